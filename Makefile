@@ -1,0 +1,52 @@
+# Front door. Every target installs what is missing first, so on a fresh machine
+# `make test` alone does all the set-up.
+SHELL := /bin/bash
+BUILD ?= build
+JOBS ?= $(shell nproc)
+CMAKE_FLAGS ?=
+
+# Debian packages the project builds, tests and runs with.
+DEB_PACKAGES := cmake g++ make pkg-config libeigen3-dev libhdf5-dev libvtk9-dev libfmt-dev \
+  libspdlog-dev libgtest-dev libgmock-dev libtomlplusplus-dev libcli11-dev nlohmann-json3-dev xvfb xauth
+
+.PHONY: all deps configure build test bench bench-peer clean
+
+all: build
+
+deps:
+	@missing=""; for p in $(DEB_PACKAGES); do \
+	  dpkg-query -W -f='$${Status}\n' $$p 2>/dev/null | grep -q '^install ok installed' || missing="$$missing $$p"; \
+	done; \
+	if [ -n "$$missing" ]; then \
+	  echo "make deps: installing$$missing"; \
+	  if [ "$$(id -u)" != 0 ]; then echo "make deps: need root (apt-get) for:$$missing" >&2; exit 1; fi; \
+	  apt-get update -q >/dev/null && \
+	  DEBIAN_FRONTEND=noninteractive apt-get install -y -q $$missing >/tmp/regolith-deps.log 2>&1 \
+	    || { tail -n 30 /tmp/regolith-deps.log; exit 1; }; \
+	fi
+
+$(BUILD)/CMakeCache.txt: | deps
+	cmake -S . -B $(BUILD) -DCMAKE_BUILD_TYPE=Release $(CMAKE_FLAGS)
+
+configure: deps $(BUILD)/CMakeCache.txt
+
+build: configure
+	cmake --build $(BUILD) -j $(JOBS)
+
+test: build
+	cd $(BUILD) && ctest --output-on-failure -j $(JOBS)
+
+BENCH_BED ?= ../shared/bench/bed25k.csv
+BENCH_STEPS ?= 20000
+bench: build
+	@for env in terrestrial lunar; do for t in 1 2; do \
+	  echo "== regolith bench: $$env, $$t thread(s)"; \
+	  $(BUILD)/bin/regolith bench --bed $(BENCH_BED) --steps $(BENCH_STEPS) --threads $$t --environment $$env || exit 1; \
+	done; done
+
+# The LAMMPS GRANULAR peer on the same bed (apt-get install lammps).
+bench-peer: build
+	bash tests/bench/compare.sh $(BENCH_BED) $(BENCH_STEPS)
+
+clean:
+	rm -rf $(BUILD)

@@ -1,0 +1,17 @@
+#pragma once
+// What built this binary: stamped into every output (provenance).
+#include <string>
+
+namespace regolith {
+
+struct BuildInfo {
+  std::string version;
+  std::string git_commit;
+  bool git_dirty;
+  std::string compiler;
+  std::string flags;
+};
+
+const BuildInfo& buildInfo();
+
+}  // namespace regolith

@@ -1,0 +1,152 @@
+#pragma once
+// The lunar regolith contact law (MODEL.md §2–3) as a small pure evaluator: it sees one
+// contact's kinematics and history and returns forces. Neighbour lists, threads and
+// accumulation live in the force loop (world.cpp).
+#include <cmath>
+#include <string>
+#include <string_view>
+#include <vector>
+
+namespace regolith {
+
+enum class CommonRadius { Harmonic, Mean };
+enum class StiffnessReading { Contact, PerBall };
+
+// Material parameters with the defaults of MODEL.md (Table 1 and the marked choices).
+struct Material {
+  double density = 2600.0;        // kg/m^3, solid
+  double kn = 7.5e7;              // N/m
+  double ks = 5.0e7;              // N/m
+  double friction = 1.0;          // disk–disk mu
+  double rolling_beta = 1.3;      // B = beta * rbar
+  double damping_ratio = 0.4;     // xi_n
+  double shear_damping_ratio = 0.4;  // xi_s, off while sliding
+  double rolling_kappa = 0.5;     // d(theta_r) = kappa (w_i - w_j) dt
+  double rolling_damping = 0.0;   // xi_r of an optional rolling dashpot
+  CommonRadius common_radius = CommonRadius::Harmonic;
+  StiffnessReading stiffness_is = StiffnessReading::Contact;
+  bool damping_clamp = true;      // F_n >= -F_v: the dashpot never pulls harder than adhesion
+  double thickness = 1.0;         // disk thickness t, m
+};
+
+// A named environment: whether the van der Waals branch acts, and its constants.
+struct Environment {
+  std::string name;
+  bool vdw = false;
+  double hamaker = 4.3e-20;          // J
+  double layer_thickness = 1.5e-8;   // D, m
+};
+
+// The built-in environments (MODEL.md §5); throws std::invalid_argument for other names.
+Environment builtinEnvironment(std::string_view name);
+std::vector<std::string> builtinEnvironmentNames();
+
+CommonRadius commonRadiusByName(std::string_view name);
+StiffnessReading stiffnessReadingByName(std::string_view name);
+std::string_view name(CommonRadius c);
+std::string_view name(StiffnessReading s);
+
+// Surface of a rigid wall: per-wall friction and switches (MODEL.md §3).
+struct WallSurface {
+  double friction = 0.0;
+  bool rolling = false;
+  bool vdw = false;
+};
+
+// Resolved coefficients of one family of contacts (disk–disk, or disk–one wall).
+struct ContactLaw {
+  double kn = 0, ks = 0, mu = 0, beta = 0, kappa = 0;
+  double cn_coef = 0;     // c_n = cn_coef * sqrt(m_eff) = 2 xi_n sqrt(m_eff kn)
+  double cs_coef = 0;     // c_s = cs_coef * sqrt(m_eff)
+  double xi_r = 0;
+  double vdw_pressure = 0;  // A t / (6 pi D^3): F_v = vdw_pressure * B; 0 without vdW
+  bool rolling = true;
+  bool clamp = true;
+  CommonRadius common_radius = CommonRadius::Harmonic;
+
+  double commonRadius(double ri, double rj) const {
+    return common_radius == CommonRadius::Harmonic ? 2.0 * ri * rj / (ri + rj) : 0.5 * (ri + rj);
+  }
+  double contactWidth(double rbar) const { return beta * rbar; }
+  double vdwForce(double rbar) const { return vdw_pressure * beta * rbar; }
+  double rollingStiffness(double rbar) const {
+    const double b = beta * rbar;
+    return kn * b * b / 12.0;
+  }
+};
+
+ContactLaw diskLaw(const Material& m, const Environment& env);
+ContactLaw wallLaw(const Material& m, const Environment& env, const WallSurface& surface);
+
+// Kinematics of one contact, i the first body, j the second (a wall is always j).
+// n points from i to j, t is n turned +90 degrees.
+struct ContactKinematics {
+  double overlap;  // u_n > 0
+  double rbar;     // common radius (the disk radius for a wall)
+  double m_eff;    // effective mass (the disk mass for a wall)
+  double vn;       // (v_j - v_i) . n at the contact points: > 0 separating
+  double vt;       // (v_j - v_i) . t at the contact points, rotation included
+  double dw;       // w_i - w_j
+};
+
+// History carried by a contact from step to step, kept in the contact's own frame.
+struct ContactHistory {
+  double fs = 0.0;  // tangential spring force on j along t
+  double mr = 0.0;  // rolling spring moment on j (i receives -mr)
+};
+
+struct ContactForces {
+  double fn;     // normal force on j along n, compression positive
+  double fs;     // tangential force on j along t (spring, plus dashpot while sticking)
+  double mr;     // rolling moment on j; i receives -mr
+  bool sliding;  // the tangential spring sits on the Coulomb limit
+};
+
+// Evaluates the law for one step of length dt; dt = 0 reads forces without advancing history.
+inline ContactForces evaluate(const ContactLaw& law, const ContactKinematics& k,
+                              ContactHistory& h, double dt) {
+  const double f_elastic = law.kn * k.overlap;
+  const double sqrt_m = std::sqrt(k.m_eff);
+  const double b = law.beta * k.rbar;
+  const double f_vdw = law.vdw_pressure * b;
+
+  // Normal: spring minus the constant vdW attraction plus the dashpot, net pull <= F_v.
+  double fn = f_elastic - f_vdw - law.cn_coef * sqrt_m * k.vn;
+  if (law.clamp && fn < -f_vdw) fn = -f_vdw;
+
+  // Tangential: incremental spring, strength from the overlap (mu kn u_n = mu (F_n + F_v)).
+  double fs = h.fs - law.ks * k.vt * dt;
+  const double fs_max = law.mu * f_elastic;
+  bool sliding = false;
+  double fs_total;
+  if (std::abs(fs) > fs_max) {
+    fs = std::copysign(fs_max, fs);
+    sliding = true;
+    fs_total = fs;  // PFC "slip" mode: no shear dashpot while sliding
+  } else {
+    fs_total = fs - law.cs_coef * sqrt_m * k.vt;
+  }
+  h.fs = fs;
+
+  // Rolling: elastic-perfectly plastic moment, K_r = kn B^2/12, cap kn u_n B/6.
+  double mr_total = 0.0;
+  if (law.rolling) {
+    const double kr = law.kn * b * b / 12.0;
+    double mr = h.mr + kr * law.kappa * k.dw * dt;
+    const double mr_max = f_elastic * b / 6.0;
+    bool rolling_plastic = false;
+    if (std::abs(mr) > mr_max) {
+      mr = std::copysign(mr_max, mr);
+      rolling_plastic = true;
+    }
+    h.mr = mr;
+    mr_total = mr;
+    if (law.xi_r > 0.0 && !rolling_plastic) {
+      const double i_eff = 0.5 * k.m_eff * k.rbar * k.rbar;
+      mr_total += 2.0 * law.xi_r * std::sqrt(i_eff * kr) * law.kappa * k.dw;
+    }
+  }
+  return {fn, fs_total, mr_total, sliding};
+}
+
+}  // namespace regolith

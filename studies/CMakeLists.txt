@@ -1,0 +1,6 @@
+add_library(regolith_studies bench.cpp)
+target_include_directories(regolith_studies PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
+target_link_libraries(regolith_studies PUBLIC regolith_core spdlog::spdlog)
+
+add_executable(regolith main.cpp)
+target_link_libraries(regolith PRIVATE regolith_studies CLI11::CLI11)

@@ -1,0 +1,76 @@
+#include "bench.hpp"
+
+#include <sys/resource.h>
+
+#include <chrono>
+#include <cstdio>
+
+#include <fmt/format.h>
+#include <spdlog/spdlog.h>
+
+#include "bed_io.hpp"
+#include "state_hash.hpp"
+#include "world.hpp"
+
+namespace regolith {
+
+namespace {
+double peakRssMb() {
+  rusage u{};
+  getrusage(RUSAGE_SELF, &u);
+  return static_cast<double>(u.ru_maxrss) / 1024.0;  // ru_maxrss is in KiB on Linux
+}
+}  // namespace
+
+int runBench(const BenchOptions& o) {
+  const Material material;  // Table 1
+  World world(material, builtinEnvironment(o.environment));
+  world.particles() = loadBedCsv(o.bed, material.density, material.thickness);
+  const double r_min = world.particles().minRadius();
+  world.setSkin(o.skin > 0 ? o.skin : 0.1 * r_min);
+  world.setSortInterval(o.sort_interval);
+  world.setThreads(o.threads);
+  world.setTimeStep(o.dt);
+  world.setGravity({0.0, -9.8});
+
+  // The bin: floor y = 0 (mu 1.0), frictionless sides x = 0 and x = 0.5 (MODEL.md §3).
+  const double top = 0.3;
+  world.addWall({.name = "floor", .a = {0.0, 0.0}, .b = {0.5, 0.0}, .surface = {.friction = 1.0}});
+  world.addWall({.name = "left", .a = {0.0, 0.0}, .b = {0.0, top}, .surface = {.friction = 0.0}});
+  world.addWall({.name = "right", .a = {0.5, 0.0}, .b = {0.5, top}, .surface = {.friction = 0.0}});
+  world.prepare();
+
+  const std::size_t n = world.particles().size();
+  const std::int64_t report_every = std::max<std::int64_t>(1, o.steps / 10);
+  const auto t0 = std::chrono::steady_clock::now();
+  for (std::int64_t s = 0; s < o.steps; ++s) {
+    world.step();
+    if ((s + 1) % report_every == 0 && s + 1 < o.steps) {
+      const double el = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+      const double rate = static_cast<double>(n) * (s + 1) / el;
+      spdlog::info("bench: step {}/{}, {:.3g} particle-steps/s, ETA {:.0f} s", s + 1, o.steps, rate,
+                   (o.steps - s - 1) * n / rate);
+    }
+  }
+  const double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+
+  const auto e = world.energy();
+  fmt::print("environment={}\n", o.environment);
+  fmt::print("particles={}\n", n);
+  fmt::print("steps={}\n", o.steps);
+  fmt::print("threads={}\n", o.threads);
+  fmt::print("dt={:g}\n", o.dt);
+  fmt::print("skin={:g}\n", world.skin());
+  fmt::print("rebuilds={}\n", world.rebuildCount());
+  fmt::print("contacts={}\n", world.touchingPairs());
+  fmt::print("kinetic_energy={:.6e}\n", e.kinetic());
+  fmt::print("floor_force_y={:.6f}\n", world.wall(0).force.y());
+  fmt::print("seconds={:.4f}\n", seconds);
+  fmt::print("particle_steps_per_s={:.6e}\n", static_cast<double>(n) * o.steps / seconds);
+  fmt::print("peak_rss_mb={:.1f}\n", peakRssMb());
+  fmt::print("state_hash={}\n", hexHash(stateHash(world.particles())));
+  std::fflush(stdout);
+  return 0;
+}
+
+}  // namespace regolith

@@ -1,0 +1,5 @@
+include(GoogleTest)
+add_executable(core_tests
+  core/test_contact_law.cpp)
+target_link_libraries(core_tests PRIVATE regolith_core GTest::gtest_main)
+gtest_discover_tests(core_tests DISCOVERY_TIMEOUT 60)

@@ -1,0 +1,157 @@
+// The contact evaluator against MODEL.md's numbers and sign conventions (pure, no engine).
+#include <gtest/gtest.h>
+
+#include <cmath>
+
+#include "contact_law.hpp"
+
+using namespace regolith;
+
+namespace {
+
+const Material kTable1;
+const Environment kLunar = builtinEnvironment("lunar");
+const Environment kTerrestrial = builtinEnvironment("terrestrial");
+constexpr double kR = 0.875e-3;  // equal disks: harmonic common radius = r
+
+ContactKinematics still(double overlap, double m_eff = 3e-3) {
+  return {overlap, kR, m_eff, 0.0, 0.0, 0.0};
+}
+
+}  // namespace
+
+TEST(ContactLaw, VdwForceAndRollingStiffnessMatchModelTable) {
+  const ContactLaw law = diskLaw(kTable1, kLunar);
+  // MODEL.md §6: A/(6 pi D^3) = 675.9 Pa; F_v = 0.659 / 0.769 / 0.879 N/m; K_r = 8.09.
+  EXPECT_NEAR(law.vdw_pressure, 675.9, 0.05);
+  EXPECT_NEAR(law.vdwForce(0.75e-3), 0.659, 0.0005);
+  EXPECT_NEAR(law.vdwForce(0.875e-3), 0.769, 0.0005);
+  EXPECT_NEAR(law.vdwForce(1.0e-3), 0.879, 0.0005);
+  EXPECT_NEAR(law.rollingStiffness(kR), 8.09, 0.005);
+  EXPECT_NEAR(law.vdwForce(kR) / law.kn, 1.03e-8, 0.005e-8);
+  EXPECT_EQ(diskLaw(kTable1, kTerrestrial).vdw_pressure, 0.0);
+}
+
+TEST(ContactLaw, CommonRadiusAndStiffnessReadings) {
+  Material m = kTable1;
+  const ContactLaw h = diskLaw(m, kTerrestrial);
+  EXPECT_DOUBLE_EQ(h.commonRadius(1e-3, 0.5e-3), 2 * 1e-3 * 0.5e-3 / 1.5e-3);
+  m.common_radius = commonRadiusByName("mean");
+  EXPECT_DOUBLE_EQ(diskLaw(m, kTerrestrial).commonRadius(1e-3, 0.5e-3), 0.75e-3);
+  m.stiffness_is = stiffnessReadingByName("per_ball");
+  EXPECT_DOUBLE_EQ(diskLaw(m, kTerrestrial).kn, 3.75e7);
+  EXPECT_DOUBLE_EQ(diskLaw(m, kTerrestrial).ks, 2.5e7);
+  EXPECT_THROW(commonRadiusByName("geometric"), std::invalid_argument);
+  EXPECT_THROW(stiffnessReadingByName("ball"), std::invalid_argument);
+  EXPECT_THROW(builtinEnvironment("mars"), std::invalid_argument);
+}
+
+TEST(ContactLaw, StaticNormalForceIsSpringMinusAdhesion) {
+  const ContactLaw law = diskLaw(kTable1, kLunar);
+  const double p = 2.0;  // N/m pressing
+  const double fv = law.vdwForce(kR);
+  ContactHistory h;
+  // In equilibrium under P the overlap is (P + F_v)/kn and the net normal force is P.
+  const auto f = evaluate(law, still((p + fv) / law.kn), h, 1e-6);
+  EXPECT_NEAR(f.fn, p, 1e-12);
+  ContactHistory h2;
+  EXPECT_NEAR(evaluate(diskLaw(kTable1, kTerrestrial), still(p / law.kn), h2, 1e-6).fn, p, 1e-12);
+}
+
+TEST(ContactLaw, NormalDashpotOpposesRelativeNormalMotion) {
+  ContactLaw law = diskLaw(kTable1, kTerrestrial);
+  const double u = 1e-7, m_eff = 3e-3;
+  const double cn = 2 * 0.4 * std::sqrt(m_eff * law.kn);
+  ContactHistory h;
+  auto k = still(u, m_eff);
+  k.vn = -0.01;  // approaching: the dashpot adds compression
+  EXPECT_NEAR(evaluate(law, k, h, 0).fn, law.kn * u + cn * 0.01, 1e-9);
+  k.vn = 0.001;  // separating slowly: it subtracts
+  EXPECT_NEAR(evaluate(law, k, h, 0).fn, law.kn * u - cn * 0.001, 1e-9);
+}
+
+TEST(ContactLaw, ClampKeepsNetAttractionAtMostVdw) {
+  for (const auto& env : {kTerrestrial, kLunar}) {
+    ContactLaw law = diskLaw(kTable1, env);
+    ContactHistory h;
+    auto k = still(1e-9);
+    k.vn = 10.0;  // fast separation: the raw dashpot would pull hard
+    const double fv = law.vdwForce(kR);
+    EXPECT_DOUBLE_EQ(evaluate(law, k, h, 0).fn, -fv) << env.name;
+    law.clamp = false;
+    EXPECT_LT(evaluate(law, k, h, 0).fn, -fv - 1.0) << env.name;
+  }
+}
+
+TEST(ContactLaw, TangentialSpringOpposesSlipAndIsCappedByOverlap) {
+  for (const auto& env : {kTerrestrial, kLunar}) {
+    const ContactLaw law = diskLaw(kTable1, env);
+    const double u = 2e-8, dt = 1e-6;
+    ContactHistory h;
+    auto k = still(u);
+    k.vt = 1e-4;  // j's contact point moves along +t relative to i
+    const auto f1 = evaluate(law, k, h, dt);
+    EXPECT_DOUBLE_EQ(h.fs, -law.ks * 1e-4 * dt);
+    EXPECT_FALSE(f1.sliding);
+    // The shear dashpot acts while sticking, in the same sense.
+    EXPECT_NEAR(f1.fs, h.fs - 2 * 0.4 * std::sqrt(k.m_eff * law.ks) * k.vt, 1e-15);
+    // Push far past the limit: the spring sits on mu kn u_n and the dashpot is off.
+    k.vt = 10.0;
+    const auto f2 = evaluate(law, k, h, dt);
+    EXPECT_TRUE(f2.sliding);
+    EXPECT_DOUBLE_EQ(f2.fs, -law.mu * law.kn * u);
+    EXPECT_DOUBLE_EQ(h.fs, -law.mu * law.kn * u);
+  }
+}
+
+TEST(ContactLaw, SlidingStrengthGrowsWithAdhesion) {
+  // Under the same pressing force P, the vacuum contact resists mu (P + F_v), not mu P.
+  const double p = 0.5;
+  const ContactLaw lunar = diskLaw(kTable1, kLunar), terr = diskLaw(kTable1, kTerrestrial);
+  const double fv = lunar.vdwForce(kR);
+  ContactHistory hl, ht;
+  auto kl = still((p + fv) / lunar.kn), kt = still(p / terr.kn);
+  kl.vt = kt.vt = 100.0;
+  EXPECT_NEAR(std::abs(evaluate(lunar, kl, hl, 1e-6).fs), 1.0 * (p + fv), 1e-12);
+  EXPECT_NEAR(std::abs(evaluate(terr, kt, ht, 1e-6).fs), 1.0 * p, 1e-12);
+}
+
+TEST(ContactLaw, RollingMomentOpposesRelativeRotationAndCapsAtKnUB6) {
+  for (const double kappa : {0.5, 1.0}) {
+    Material m = kTable1;
+    m.rolling_kappa = kappa;
+    const ContactLaw law = diskLaw(m, kLunar);
+    const double u = 3e-8, dt = 1e-6, dw = 0.2;
+    ContactHistory h;
+    auto k = still(u);
+    k.dw = dw;  // i turns faster than j: i gets -mr < 0, j gets +mr > 0
+    const auto f = evaluate(law, k, h, dt);
+    const double kr = law.rollingStiffness(kR);
+    EXPECT_DOUBLE_EQ(f.mr, kr * kappa * dw * dt);
+    EXPECT_GT(f.mr, 0.0);
+    k.dw = 1e4;  // far beyond the elastic range
+    const auto g = evaluate(law, k, h, dt);
+    EXPECT_DOUBLE_EQ(g.mr, law.kn * u * law.beta * kR / 6.0);
+  }
+}
+
+TEST(ContactLaw, RollingDashpotIsOffByDefault) {
+  Material m = kTable1;
+  ContactHistory h1, h2;
+  auto k = still(3e-8);
+  k.dw = 0.1;
+  const double plain = evaluate(diskLaw(m, kTerrestrial), k, h1, 0.0).mr;
+  EXPECT_EQ(plain, 0.0);  // dt = 0: no spring increment, no dashpot
+  m.rolling_damping = 0.3;
+  EXPECT_GT(evaluate(diskLaw(m, kTerrestrial), k, h2, 0.0).mr, 0.0);
+}
+
+TEST(ContactLaw, WallLawTakesPerWallSwitches) {
+  const ContactLaw w = wallLaw(kTable1, kLunar, {.friction = 0.5, .rolling = false, .vdw = false});
+  EXPECT_EQ(w.mu, 0.5);
+  EXPECT_FALSE(w.rolling);
+  EXPECT_EQ(w.vdw_pressure, 0.0);
+  const ContactLaw v = wallLaw(kTable1, kLunar, {.friction = 0.5, .rolling = true, .vdw = true});
+  EXPECT_GT(v.vdw_pressure, 0.0);
+  EXPECT_TRUE(v.rolling);
+}
