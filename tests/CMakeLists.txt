@@ -1,5 +1,6 @@
 include(GoogleTest)
 add_executable(core_tests
-  core/test_contact_law.cpp)
+  core/test_contact_law.cpp
+  core/test_physics.cpp)
 target_link_libraries(core_tests PRIVATE regolith_core GTest::gtest_main)
 gtest_discover_tests(core_tests DISCOVERY_TIMEOUT 60)

@@ -1,0 +1,300 @@
+// Engine-level verification cases with known answers (PROCEDURES.md §6), each stepping the
+// full engine: lists, force loop, integration.
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <numbers>
+
+#include "fixtures.hpp"
+#include "world.hpp"
+
+using namespace regolith;
+using regolith::testing::diskMass;
+
+namespace {
+
+constexpr double kR = 0.875e-3;
+const Environment kTerr = builtinEnvironment("terrestrial");
+const Environment kLunar = builtinEnvironment("lunar");
+
+// Disk 0 (id 1) fixed at the origin; disk 1 (id 2) resting on it with overlap u0, in a world
+// with fixed particle order.
+World stackedPair(const Environment& env, double u0, const Material& m = Material{}) {
+  World w(m, env);
+  w.particles().add(1, 0.0, 0.0, kR, m.density);
+  w.particles().add(2, 0.0, 2 * kR - u0, kR, m.density);
+  w.particles().fixTranslation(0);
+  w.particles().fixRotation(0);
+  w.setSortInterval(0);
+  w.setSkin(1e-5);
+  w.setThreads(1);
+  w.setTimeStep(stableTimeStep(w.particles().minMass(), w.diskContactLaw().kn, 0.15));
+  w.setGravity({0, 0});
+  return w;
+}
+
+double overlapOf(const World& w) {
+  const auto& p = w.particles();
+  return p.r[0] + p.r[1] - std::hypot(p.x[1] - p.x[0], p.y[1] - p.y[0]);
+}
+
+double steps(const World& w, double seconds) { return std::ceil(seconds / w.timeStep()); }
+
+// Applies a load quasi-statically: gravity ramps linearly to g over `ramp` seconds, then holds.
+// (A sudden load overshoots by up to twice its static displacement, which is not what the
+// static onset tests ask about.)
+void rampGravity(World& w, const Vec2& g, double ramp, double hold) {
+  const auto n_ramp = static_cast<std::int64_t>(steps(w, ramp));
+  for (std::int64_t k = 1; k <= n_ramp; ++k) {
+    w.setGravity(g * (static_cast<double>(k) / n_ramp));
+    w.step();
+  }
+  w.run(static_cast<std::int64_t>(steps(w, hold)));
+}
+
+}  // namespace
+
+TEST(Physics, PressedPairOverlapIsLoadOverStiffness) {
+  for (const auto& env : {kTerr, kLunar}) {
+    World w = stackedPair(env, 0.0);
+    const double p = 1.5;  // N/m
+    const double fv = w.diskContactLaw().vdwForce(kR);
+    w.setGravity({0, -p / diskMass(kR)});
+    w.run(static_cast<std::int64_t>(steps(w, 0.02)));
+    // Static: kn u_n - F_v = P. Damped to rest, the residual is round-off.
+    EXPECT_NEAR(overlapOf(w), (p + fv) / w.diskContactLaw().kn, 1e-6 * (p + fv) / 7.5e7) << env.name;
+    EXPECT_NEAR(w.particles().fy[1], 0.0, 1e-6 * p) << env.name;
+  }
+}
+
+TEST(Physics, PullOffAtVdwForce) {
+  const double fv = diskLaw(Material{}, kLunar).vdwForce(kR);
+  const double kn = 7.5e7;
+  for (const double pull : {0.9, 1.1}) {
+    World w = stackedPair(kLunar, fv / kn);  // at rest: adhesion alone holds the overlap
+    rampGravity(w, {0, pull * fv / diskMass(kR)}, 0.01, 0.01);
+    if (pull < 1.0) {
+      EXPECT_EQ(w.touchingPairs(), 1u);
+      EXPECT_NEAR(overlapOf(w), (1.0 - pull) * fv / kn, 1e-6 * fv / kn);
+    } else {
+      EXPECT_EQ(w.touchingPairs(), 0u);
+      EXPECT_LT(overlapOf(w), -1e-4);  // gone, and accelerating away
+    }
+  }
+  // Without vdW any pull separates.
+  World t = stackedPair(kTerr, 0.0);
+  t.setGravity({0, 0.01 * fv / diskMass(kR)});
+  t.run(static_cast<std::int64_t>(steps(t, 0.02)));
+  EXPECT_EQ(t.touchingPairs(), 0u);
+}
+
+TEST(Physics, SlidingOnsetAtMuTimesLoadPlusVdw) {
+  // Upper disk with rotation held, pressed by P and pushed sideways by Q (tilted gravity).
+  const double p = 0.769;  // about F_v, so vacuum doubles the sliding strength
+  for (const auto& env : {kTerr, kLunar}) {
+    const double fv = diskLaw(Material{}, env).vdwForce(kR);
+    const double limit = 1.0 * (p + fv);
+    for (const double ratio : {0.95, 1.05}) {
+      World w = stackedPair(env, fv / 7.5e7);  // at rest before the load
+      w.particles().fixRotation(1);
+      const double q = ratio * limit;
+      rampGravity(w, {q / diskMass(kR), -p / diskMass(kR)}, 0.01, 0.01);
+      const double dx = w.particles().x[1];
+      if (ratio < 1.0)
+        EXPECT_LT(std::abs(dx), 2.0 * q / 5.0e7) << env.name;  // elastic: Q / ks
+      else
+        EXPECT_GT(dx, 1e-5) << env.name;  // slides away
+    }
+  }
+}
+
+TEST(Physics, RollingMomentGrowsWithKrKappaThenCapsAtLoadPlusVdw) {
+  const double p = 1.0;
+  for (const auto& env : {kTerr, kLunar}) {
+    for (const double kappa : {0.5, 1.0}) {
+      Material m;
+      m.rolling_kappa = kappa;
+      const double fv = diskLaw(m, env).vdwForce(kR);
+      World w = stackedPair(env, (p + fv) / 7.5e7, m);
+      // Counter-rotating at prescribed rates: no tangential slip, pure relative rotation.
+      auto& q = w.particles();
+      q.fixTranslation(1);
+      q.fixRotation(1);
+      const double omega = 1e-3;
+      q.w[0] = -omega;  // disk 0 is body i, disk 1 body j: w_i - w_j = -2 omega
+      q.w[1] = omega;
+      const int n = 50;
+      w.run(n);
+      const ContactLaw& law = w.diskContactLaw();
+      const double kr = law.rollingStiffness(kR);
+      // Disk j receives +M with M = K_r kappa (w_i - w_j) t; tq[1] = -r fs + M with fs = 0.
+      EXPECT_NEAR(q.tq[1], kr * kappa * (-2 * omega) * n * w.timeStep(), 1e-12 * kr) << env.name;
+      EXPECT_NEAR(q.tq[0], -q.tq[1], 1e-18);
+      w.run(static_cast<std::int64_t>(steps(w, 0.5)));
+      const double cap = (p + fv) * law.beta * kR / 6.0;
+      EXPECT_NEAR(std::abs(q.tq[1]), cap, 1e-9 * cap) << env.name << " kappa " << kappa;
+    }
+  }
+}
+
+namespace {
+
+// Head-on collision of two equal free disks at relative speed 2 v0; returns e.
+double headOnRestitution(const Material& m, double fraction) {
+  World w(m, kTerr);
+  const double v0 = 0.1;
+  w.particles().add(1, -kR - 1e-6, 0.0, kR, m.density);
+  w.particles().add(2, kR + 1e-6, 0.0, kR, m.density);
+  w.particles().vx[0] = v0;
+  w.particles().vx[1] = -v0;
+  w.setSortInterval(0);
+  w.setSkin(1e-5);
+  w.setGravity({0, 0});
+  w.setTimeStep(stableTimeStep(w.particles().minMass(), w.diskContactLaw().kn, fraction));
+  w.run(static_cast<std::int64_t>(std::ceil(2e-4 / w.timeStep())));
+  EXPECT_EQ(w.touchingPairs(), 0u);
+  return (w.particles().vx[1] - w.particles().vx[0]) / (2 * v0);
+}
+
+double dashpotRestitution(double xi) { return std::exp(-std::numbers::pi * xi / std::sqrt(1 - xi * xi)); }
+
+// With F_n >= 0 the contact lets go when kn u + c du/dt = 0, before u returns to 0.
+double clampedDashpotRestitution(double xi) {
+  const double s = std::sqrt(1 - xi * xi);
+  const double phi = std::numbers::pi - std::atan(2 * xi * s / (1 - 2 * xi * xi));
+  return std::exp(-xi * phi / s) * ((xi / s) * std::sin(phi) - std::cos(phi));
+}
+
+}  // namespace
+
+TEST(Physics, RestitutionOfTheNormalDashpot) {
+  Material m;
+  m.damping_clamp = false;
+  const double e = dashpotRestitution(0.4);
+  EXPECT_NEAR(e, 0.254, 0.0005);
+  // The error is first order in w0 dt (the dashpot sees the half-step velocity; contact start
+  // and end fall between steps): w0 dt = f sqrt(2) for equal disks, so a few per cent of e
+  // at f = 0.15 and ~0.1 % at f = 0.005.
+  EXPECT_NEAR(headOnRestitution(m, 0.15), e, 0.03 * e);
+  EXPECT_NEAR(headOnRestitution(m, 0.02), e, 0.03 * e);
+  EXPECT_NEAR(headOnRestitution(m, 0.005), e, 0.005 * e);
+  // The default clamp (no net pull) lets go early, when kn u + c du/dt = 0: e = 0.364.
+  m.damping_clamp = true;
+  const double ec = clampedDashpotRestitution(0.4);
+  EXPECT_NEAR(ec, 0.3635, 0.0005);
+  EXPECT_NEAR(headOnRestitution(m, 0.02), ec, 0.03 * ec);
+  EXPECT_NEAR(headOnRestitution(m, 0.005), ec, 0.005 * ec);
+}
+
+namespace {
+// Oblique collision without damping or friction; returns |E_after - E_before| / E_before.
+// (With friction the law itself dissipates: the tangential and rolling caps fall to zero
+// with the overlap as the contact ends, so only the normal spring can be checked this way.)
+double undampedEnergyError(double fraction, double gap) {
+  Material m;
+  m.damping_ratio = m.shear_damping_ratio = 0.0;
+  m.friction = 0.0;
+  World w(m, kTerr);
+  // Centres 0.3 r apart across the line of approach, surfaces 2 um apart.
+  const double dy = 0.3 * kR, reach = 1.9 * kR + gap;
+  w.particles().add(1, 0.0, 0.0, kR, m.density);
+  w.particles().add(2, std::sqrt(reach * reach - dy * dy), dy, 0.9 * kR, m.density);
+  auto& p = w.particles();
+  p.vx[0] = 0.1;
+  p.vy[0] = 0.05;
+  p.vx[1] = -0.1;
+  w.setSortInterval(0);
+  w.setSkin(1e-5);
+  w.setGravity({0, 0});
+  w.setTimeStep(stableTimeStep(p.minMass(), w.diskContactLaw().kn, fraction));
+  w.prepare();
+  const double e0 = w.energy().total();
+  int touching_steps = 0;
+  w.addObserver(1, [&](const World& ww) { touching_steps += ww.touchingPairs() > 0; });
+  w.run(static_cast<std::int64_t>(std::ceil(3e-4 / w.timeStep())));
+  EXPECT_GT(touching_steps, 10);  // the collision happened, over many steps
+  EXPECT_EQ(w.touchingPairs(), 0u);
+  return std::abs(w.energy().total() - e0) / e0;
+}
+}  // namespace
+
+// Worst error over a few phases of the contact against the step grid (the phase at which
+// contact starts and ends scatters single runs).
+double worstEnergyError(double fraction) {
+  double worst = 0;
+  for (const double gap : {1.0e-6, 1.3e-6, 1.7e-6, 2.1e-6})
+    worst = std::max(worst, undampedEnergyError(fraction, gap));
+  return worst;
+}
+
+TEST(Physics, UndampedCollisionConservesEnergyToSecondOrder) {
+  const double e16 = worstEnergyError(0.16), e4 = worstEnergyError(0.04), e1 = worstEnergyError(0.01);
+  EXPECT_LT(e16, 5e-3);
+  // Two halvings of dt: a second-order error falls 16-fold, a first-order one 4-fold.
+  EXPECT_LT(e4, e16 / 6.0);
+  EXPECT_LT(e1, e4 / 6.0);
+}
+
+TEST(Physics, SlidingDiskEndsRollingAtTwoThirdsSpeed) {
+  Material m;
+  World w(m, kTerr);
+  const double g = 9.8, v0 = 0.1;
+  w.particles().add(1, 0.01, kR - diskMass(kR) * g / m.kn, kR, m.density);
+  w.particles().vx[0] = v0;
+  w.addWall({.name = "floor", .a = {-1, 0}, .b = {1, 0}, .surface = {.friction = 0.5}});
+  w.setGravity({0, -g});
+  w.setSkin(1e-5);
+  w.setTimeStep(stableTimeStep(w.particles().minMass(), m.kn, 0.15));
+  w.run(static_cast<std::int64_t>(steps(w, 0.03)));  // slip ends after v0/(3 mu g) = 6.8 ms
+  const auto& p = w.particles();
+  EXPECT_NEAR(p.vx[0], 2.0 * v0 / 3.0, 0.002 * v0);
+  EXPECT_NEAR(p.w[0] * kR, -p.vx[0], 0.002 * v0);  // rolling without slip
+}
+
+namespace {
+// A disk hits a floor with a large tangential speed; returns (spin, measured e).
+std::pair<double, double> obliqueImpact(const Material& m, double mu, double vn, double vt,
+                                        double fraction) {
+  World w(m, kTerr);
+  w.particles().add(1, 0.0, kR + 1e-6, kR, m.density);
+  w.particles().vx[0] = vt;
+  w.particles().vy[0] = -vn;
+  w.addWall({.name = "floor", .a = {-1, 0}, .b = {1, 0}, .surface = {.friction = mu}});
+  w.setGravity({0, 0});
+  w.setSkin(1e-5);
+  w.setTimeStep(stableTimeStep(w.particles().minMass(), m.kn, fraction));
+  w.run(static_cast<std::int64_t>(std::ceil(2e-4 / w.timeStep())));
+  EXPECT_EQ(w.wall(0).contacts, 0);
+  return {w.particles().w[0], w.particles().vy[0] / vn};
+}
+}  // namespace
+
+TEST(Physics, ObliqueImpactWithGrossSlidingSpin) {
+  const double mu = 0.5, vn = 0.1, vt = 1.0;  // vt > 3 mu (1 + e) vn: slides throughout
+  Material elastic;
+  elastic.damping_ratio = elastic.shear_damping_ratio = 0.0;
+  // Time-step error as in the restitution test: a few per cent at f = 0.02, 0.3 % at 0.005.
+  const auto [w1, e1] = obliqueImpact(elastic, mu, vn, vt, 0.005);
+  EXPECT_NEAR(e1, 1.0, 1e-3);
+  EXPECT_NEAR(w1, -2 * mu * (1 + e1) * vn / kR, 0.003 * std::abs(w1));
+  Material damped;
+  damped.damping_clamp = false;  // the tangential impulse is then mu times the normal one
+  for (const double f : {0.02, 0.005}) {
+    const auto [w2, e2] = obliqueImpact(damped, mu, vn, vt, f);
+    EXPECT_NEAR(e2, 0.254, 0.01);
+    EXPECT_NEAR(w2, -2 * mu * (1 + e2) * vn / kR, (f > 0.01 ? 0.03 : 0.003) * std::abs(w2));
+  }
+}
+
+TEST(Physics, ColumnAtRestFloorCarriesTheWeight) {
+  World w = regolith::testing::pouredBox(120, 0.012, 7, kTerr);
+  w.run(static_cast<std::int64_t>(steps(w, 0.4)));
+  double weight = 0, potential = 0;
+  for (std::size_t i = 0; i < w.particles().size(); ++i) {
+    weight += w.particles().m[i] * 9.8;
+    potential += w.particles().m[i] * 9.8 * w.particles().y[i];
+  }
+  EXPECT_LT(w.energy().kinetic(), 1e-7 * potential);  // at rest
+  EXPECT_NEAR(-w.wall(0).force.y(), weight, 1e-4 * weight);
+  EXPECT_NEAR(w.wall(1).force.y(), 0.0, 1e-9 * weight);  // frictionless sides carry none
+}
