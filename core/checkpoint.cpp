@@ -49,6 +49,7 @@ std::vector<HistoryEntry> readHistory(const H5::Group& g) {
 void writeCheckpoint(const World& world, const std::string& path,
                      const std::map<std::string, std::string>& attributes) {
   const std::string tmp = path + ".tmp";
+  H5::Exception::dontPrint();  // errors become exceptions naming the file
   try {
     H5::H5File file(tmp, H5F_ACC_TRUNC);
     H5::Group root = file.openGroup("/");
@@ -100,6 +101,7 @@ void writeCheckpoint(const World& world, const std::string& path,
 }
 
 void readCheckpoint(World& world, const std::string& path) {
+  H5::Exception::dontPrint();
   try {
     H5::H5File file(path, H5F_ACC_RDONLY);
     H5::Group root = file.openGroup("/");
@@ -152,6 +154,7 @@ void readCheckpoint(World& world, const std::string& path) {
 
 std::map<std::string, std::string> readCheckpointAttributes(const std::string& path) {
   std::map<std::string, std::string> out;
+  H5::Exception::dontPrint();
   try {
     H5::H5File file(path, H5F_ACC_RDONLY);
     H5::Group root = file.openGroup("/");

@@ -12,6 +12,9 @@ namespace regolith {
 
 namespace {
 
+// Below this many items a loop runs serially: a thread team costs more than it saves.
+constexpr std::size_t kSerialBelow = 512;
+
 std::uint64_t pairKey(std::uint32_t a, std::uint32_t b) {
   const std::uint32_t lo = std::min(a, b), hi = std::max(a, b);
   return (static_cast<std::uint64_t>(lo) << 32) | hi;
@@ -150,7 +153,7 @@ void World::step() {
   const std::size_t n = p_.size();
   double max_d2 = 0.0;
   const bool have_ref = x_ref_.size() == n;
-#pragma omp parallel for schedule(static) num_threads(threads_) reduction(max : max_d2)
+#pragma omp parallel for schedule(static) num_threads(threads_) if (n > kSerialBelow) reduction(max : max_d2)
   for (std::size_t i = 0; i < n; ++i) {
     p_.vx[i] += half * p_.fx[i] * p_.inv_m[i];
     p_.vy[i] += half * p_.fy[i] * p_.inv_m[i];
@@ -177,7 +180,7 @@ void World::step() {
   computeForces(dt);
 
   // Second half-kick.
-#pragma omp parallel for schedule(static) num_threads(threads_)
+#pragma omp parallel for schedule(static) num_threads(threads_) if (n > kSerialBelow)
   for (std::size_t i = 0; i < n; ++i) {
     p_.vx[i] += half * p_.fx[i] * p_.inv_m[i];
     p_.vy[i] += half * p_.fy[i] * p_.inv_m[i];
@@ -215,11 +218,12 @@ void World::rebuild(bool resort) {
   s_tj_.assign(ns, 0.0);
   s_touch_.assign(ns, 0);
   if (!ph.empty()) {
-#pragma omp parallel for schedule(static) num_threads(threads_)
+#pragma omp parallel for schedule(static) num_threads(threads_) if (n > kSerialBelow)
     for (std::size_t s = 0; s < ns; ++s) {
-      if (const auto* e = findHistory(ph, pairKey(p_.id[pairs_.first[s]], p_.id[pairs_.second[s]]))) {
+      const std::uint32_t id_i = p_.id[pairs_.first[s]], id_j = p_.id[pairs_.second[s]];
+      if (const auto* e = findHistory(ph, pairKey(id_i, id_j))) {
         h_fs_[s] = e->fs;
-        h_mr_[s] = e->mr;
+        h_mr_[s] = id_i < id_j ? e->mr : -e->mr;
       }
     }
   }
@@ -277,7 +281,7 @@ void World::computeForces(double dt_h) {
   const ContactLaw& law = disk_law_;
 
   // Disk–disk contacts, each into its own slot.
-#pragma omp parallel for schedule(static) num_threads(threads_)
+#pragma omp parallel for schedule(static) num_threads(threads_) if (n > kSerialBelow)
   for (std::size_t s = 0; s < ns; ++s) {
     const std::uint32_t i = pairs_.first[s], j = pairs_.second[s];
     const double dx = p_.x[j] - p_.x[i], dy = p_.y[j] - p_.y[i];
@@ -315,7 +319,7 @@ void World::computeForces(double dt_h) {
 
   // Disk–wall contacts: the disk is body i, the wall body j.
   const std::size_t nw = w_particle_.size();
-#pragma omp parallel for schedule(static) num_threads(threads_)
+#pragma omp parallel for schedule(static) num_threads(threads_) if (n > kSerialBelow)
   for (std::size_t s = 0; s < nw; ++s) {
     const std::uint32_t i = w_particle_[s];
     const Wall& wall = walls_[w_wall_[s]];
@@ -355,7 +359,7 @@ void World::computeForces(double dt_h) {
 
   // Gather: gravity, then slots as second body, as first body, then walls — a fixed order.
   const double gx = gravity_.x(), gy = gravity_.y();
-#pragma omp parallel for schedule(static) num_threads(threads_)
+#pragma omp parallel for schedule(static) num_threads(threads_) if (n > kSerialBelow)
   for (std::size_t i = 0; i < n; ++i) {
     double fx = p_.m[i] * gx, fy = p_.m[i] * gy, tq = 0.0;
     for (std::uint32_t k = tr_start_[i]; k < tr_start_[i + 1]; ++k) {
@@ -487,9 +491,12 @@ double World::maxUnbalancedForceRatio() const {
 
 std::vector<HistoryEntry> World::pairHistory() const {
   std::vector<HistoryEntry> h;
-  for (std::size_t s = 0; s < pairs_.size(); ++s)
-    if (h_fs_[s] != 0.0 || h_mr_[s] != 0.0)
-      h.push_back({pairKey(p_.id[pairs_.first[s]], p_.id[pairs_.second[s]]), h_fs_[s], h_mr_[s]});
+  for (std::size_t s = 0; s < pairs_.size(); ++s) {
+    if (h_fs_[s] == 0.0 && h_mr_[s] == 0.0) continue;
+    const std::uint32_t id_i = p_.id[pairs_.first[s]], id_j = p_.id[pairs_.second[s]];
+    // fs is the same seen from either disk; mr is stored as the moment on the higher id.
+    h.push_back({pairKey(id_i, id_j), h_fs_[s], id_i < id_j ? h_mr_[s] : -h_mr_[s]});
+  }
   std::sort(h.begin(), h.end(), [](const auto& a, const auto& b) { return a.key < b.key; });
   return h;
 }

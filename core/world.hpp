@@ -29,7 +29,8 @@ class World;
 using WallDriver = std::function<Vec2(const World& world, std::size_t wall, double t_mid)>;
 using Observer = std::function<void(const World& world)>;
 
-// A contact's history in id terms, for checkpoints: key = (lo id << 32 | hi id) for a pair,
+// A contact's history in id terms, independent of particle order: key = (lo id << 32 | hi id)
+// for a pair, with mr the moment on the higher id (fs reads the same from either disk);
 // (particle id << 32 | wall index) for a wall contact.
 struct HistoryEntry {
   std::uint64_t key;

@@ -1,6 +1,9 @@
 include(GoogleTest)
 add_executable(core_tests
   core/test_contact_law.cpp
-  core/test_physics.cpp)
+  core/test_physics.cpp
+  core/test_neighbor.cpp
+  core/test_walls.cpp
+  core/test_determinism.cpp)
 target_link_libraries(core_tests PRIVATE regolith_core GTest::gtest_main)
 gtest_discover_tests(core_tests DISCOVERY_TIMEOUT 60)

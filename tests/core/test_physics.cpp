@@ -120,7 +120,7 @@ TEST(Physics, RollingMomentGrowsWithKrKappaThenCapsAtLoadPlusVdw) {
       auto& q = w.particles();
       q.fixTranslation(1);
       q.fixRotation(1);
-      const double omega = 1e-3;
+      const double omega = 0.02;
       q.w[0] = -omega;  // disk 0 is body i, disk 1 body j: w_i - w_j = -2 omega
       q.w[1] = omega;
       const int n = 50;
@@ -130,7 +130,7 @@ TEST(Physics, RollingMomentGrowsWithKrKappaThenCapsAtLoadPlusVdw) {
       // Disk j receives +M with M = K_r kappa (w_i - w_j) t; tq[1] = -r fs + M with fs = 0.
       EXPECT_NEAR(q.tq[1], kr * kappa * (-2 * omega) * n * w.timeStep(), 1e-12 * kr) << env.name;
       EXPECT_NEAR(q.tq[0], -q.tq[1], 1e-18);
-      w.run(static_cast<std::int64_t>(steps(w, 0.5)));
+      w.run(static_cast<std::int64_t>(steps(w, 0.02)));  // the cap is reached after ~4 ms
       const double cap = (p + fv) * law.beta * kR / 6.0;
       EXPECT_NEAR(std::abs(q.tq[1]), cap, 1e-9 * cap) << env.name << " kappa " << kappa;
     }
