@@ -7,3 +7,8 @@ add_executable(core_tests
   core/test_determinism.cpp)
 target_link_libraries(core_tests PRIVATE regolith_core GTest::gtest_main)
 gtest_discover_tests(core_tests DISCOVERY_TIMEOUT 60)
+
+# The benchmark is built and checked for its interface and bit identity, never timed here.
+add_test(NAME bench_smoke
+  COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/bench/bench_smoke.sh $<TARGET_FILE:regolith>
+          ${CMAKE_SOURCE_DIR}/../shared/bench/bed25k.csv)
