@@ -122,7 +122,7 @@ void World::addObserver(std::int64_t interval, Observer observer) {
 
 void World::prepare() {
   rebuild(sort_interval_ > 0);
-  computeForces(0.0);
+  computeForces(0.0, 0.0);
 }
 
 void World::run(std::int64_t steps) {
@@ -144,7 +144,7 @@ void World::driveWalls(double t_mid) {
 void World::step() {
   if (!forces_valid_) {
     if (!lists_valid_) rebuild(sort_interval_ > 0);
-    computeForces(0.0);
+    computeForces(0.0, 0.0);
   }
   const double dt = dt_, half = 0.5 * dt_;
   driveWalls(time_ + half);
@@ -177,15 +177,7 @@ void World::step() {
       max_disp_ + wall_travel >= skin_)
     rebuild(resort);
 
-  computeForces(dt);
-
-  // Second half-kick.
-#pragma omp parallel for schedule(static) num_threads(threads_) if (n > kSerialBelow)
-  for (std::size_t i = 0; i < n; ++i) {
-    p_.vx[i] += half * p_.fx[i] * p_.inv_m[i];
-    p_.vy[i] += half * p_.fy[i] * p_.inv_m[i];
-    p_.w[i] += half * p_.tq[i] * p_.inv_i[i];
-  }
+  computeForces(dt, half);  // with the second half-kick fused into the gather
 
   ++step_;
   time_ += dt;
@@ -275,7 +267,7 @@ void World::rebuild(bool resort) {
   ++rebuilds_;
 }
 
-void World::computeForces(double dt_h) {
+void World::computeForces(double dt_h, double kick) {
   const std::size_t n = p_.size();
   const std::size_t ns = pairs_.size();
   const ContactLaw& law = disk_law_;
@@ -357,7 +349,8 @@ void World::computeForces(double dt_h) {
     ws_touch_[s] = 1;
   }
 
-  // Gather: gravity, then slots as second body, as first body, then walls — a fixed order.
+  // Gather: gravity, then slots as second body, as first body, then walls — a fixed order;
+  // then the kick v += kick F/m (the step's second half-kick; 0 when only reading forces).
   const double gx = gravity_.x(), gy = gravity_.y();
 #pragma omp parallel for schedule(static) num_threads(threads_) if (n > kSerialBelow)
   for (std::size_t i = 0; i < n; ++i) {
@@ -381,6 +374,11 @@ void World::computeForces(double dt_h) {
     p_.fx[i] = fx;
     p_.fy[i] = fy;
     p_.tq[i] = tq;
+    if (kick != 0.0) {
+      p_.vx[i] += kick * fx * p_.inv_m[i];
+      p_.vy[i] += kick * fy * p_.inv_m[i];
+      p_.w[i] += kick * tq * p_.inv_i[i];
+    }
   }
 
   // Wall totals in slot order.

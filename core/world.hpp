@@ -121,7 +121,7 @@ class World {
  private:
   void driveWalls(double t_mid);
   void rebuild(bool resort);
-  void computeForces(double dt_history);
+  void computeForces(double dt_history, double kick);
   void updateWallLaws();
 
   Material material_;
