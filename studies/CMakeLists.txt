@@ -1,6 +1,10 @@
-add_library(regolith_studies bench.cpp)
+find_package(nlohmann_json REQUIRED)
+find_package(tomlplusplus REQUIRED)
+
+add_library(regolith_studies bench.cpp parameters.cpp manifest.cpp expand.cpp)
 target_include_directories(regolith_studies PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
-target_link_libraries(regolith_studies PUBLIC regolith_core spdlog::spdlog)
+target_link_libraries(regolith_studies PUBLIC regolith_core spdlog::spdlog
+  PRIVATE nlohmann_json::nlohmann_json tomlplusplus::tomlplusplus)
 
 add_executable(regolith main.cpp)
 target_link_libraries(regolith PRIVATE regolith_studies CLI11::CLI11)

@@ -9,6 +9,8 @@
 
 #include "bench.hpp"
 #include "build_info.hpp"
+#include "expand.hpp"
+#include "manifest.hpp"
 
 int main(int argc, char** argv) {
   using namespace regolith;
@@ -35,6 +37,10 @@ int main(int argc, char** argv) {
   cmd_bench->add_option("--sort-interval", bench.sort_interval, "steps between spatial re-sorts (0: never)")
       ->capture_default_str()->check(CLI::NonNegativeNumber);
 
+  std::string expand_manifest;
+  auto* cmd_expand = app.add_subcommand("expand", "Print a manifest's run table and work estimate; run nothing");
+  cmd_expand->add_option("MANIFEST", expand_manifest, "manifest (TOML)")->required();
+
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {
@@ -42,6 +48,10 @@ int main(int argc, char** argv) {
   }
   try {
     if (*cmd_bench) return runBench(bench);
+    if (*cmd_expand) return runExpand(expand_manifest);
+  } catch (const ManifestError& e) {
+    spdlog::error("{}", e.what());
+    return 2;
   } catch (const std::exception& e) {
     spdlog::error("{}", e.what());
     return 1;

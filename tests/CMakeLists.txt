@@ -12,3 +12,7 @@ gtest_discover_tests(core_tests DISCOVERY_TIMEOUT 60)
 add_test(NAME bench_smoke
   COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/bench/bench_smoke.sh $<TARGET_FILE:regolith>
           ${CMAKE_SOURCE_DIR}/../shared/bench/bed25k.csv)
+
+add_executable(studies_tests studies/test_manifest.cpp)
+target_link_libraries(studies_tests PRIVATE regolith_studies GTest::gtest_main)
+gtest_discover_tests(studies_tests DISCOVERY_TIMEOUT 60)

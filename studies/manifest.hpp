@@ -1,0 +1,63 @@
+#pragma once
+// Study manifests (manifests/*.toml, schema 1): parsing with strict validation, and expansion
+// into runs with content-derived identities. The schema is documented in manifests/README.md.
+#include <cstdint>
+#include <map>
+#include <stdexcept>
+#include <string>
+#include <vector>
+
+#include "parameters.hpp"
+
+namespace regolith {
+
+inline constexpr std::int64_t kManifestSchema = 1;
+
+// A manifest that cannot run; the message reads "FILE:LINE: KEY.PATH: what is wrong".
+struct ManifestError : std::runtime_error {
+  using std::runtime_error::runtime_error;
+};
+
+struct SweepAxis {
+  std::string path;  // "gravity", "environment", "seed" or a parameter's dotted path
+  std::vector<Value> values;
+};
+
+struct Manifest {
+  std::string file;
+  std::string name;
+  std::string scenario;  // consolidation | cutting | repose | biaxial
+  std::int64_t root_seed = 0;
+  ParamSet base;  // every parameter: defaults, overridden by the manifest's tables
+  std::map<std::string, ParamSet> environments;  // name -> {vdw, hamaker, layer_thickness}
+  std::vector<SweepAxis> sweep;                  // gravity, environment, seed, then the others
+  std::map<std::string, int> lines;              // where each key was set, for messages
+};
+
+struct RunSpec {
+  std::string id;  // short hash of the canonical resolved parameters
+  ParamSet params;  // everything the run depends on (thread count is not a parameter)
+  std::vector<std::pair<std::string, Value>> swept;  // this run's value of each sweep axis
+};
+
+Manifest loadManifest(const std::string& path);
+Manifest parseManifest(const std::string& text, const std::string& file_name);
+
+// The Cartesian product of the sweep, in manifest order (the last axis varies fastest).
+// Throws ManifestError for a combination that is inconsistent (e.g. d_min > d_max).
+std::vector<RunSpec> expand(const Manifest& m);
+
+// The replicate's RNG seed: a function of the root seed and the replicate index only.
+std::uint64_t replicateSeed(std::int64_t root_seed, std::int64_t replicate);
+
+// Canonical JSON of a parameter set (sorted keys, shortest round-trip numbers) and its hash.
+std::string canonicalJson(const ParamSet& p);
+std::string shortHash(const std::string& text);
+
+// Key of a cached stage: the hash of the parameters that stage and earlier ones depend on.
+std::string stageKey(const ParamSet& params, Stage stage);
+
+// Particle-steps a run will take, for `expand`'s estimate (0 when not known in advance).
+double estimateWork(const ParamSet& params);
+
+}  // namespace regolith

@@ -1,0 +1,120 @@
+#include "parameters.hpp"
+
+#include <stdexcept>
+
+#include <fmt/format.h>
+
+namespace regolith {
+
+namespace {
+using S = Stage;
+using T = ParamType;
+constexpr double kInf = 1e300;
+}  // namespace
+
+const std::vector<ParamSpec>& parameterTable() {
+  // Defaults: Table 1 of Jiang et al. 2017 and the [choice]s of MODEL.md / PROCEDURES.md.
+  static const std::vector<ParamSpec> table = {
+      // material (MODEL.md §1-2); the specimen is generated with its own low friction
+      {"material.density", T::Real, 2600.0, S::Specimen, 1.0, 1e5, false, {}, "solid density, kg/m^3"},
+      {"material.thickness", T::Real, 1.0, S::Specimen, 0.0, kInf, true, {}, "disk thickness t, m"},
+      {"material.kn", T::Real, 7.5e7, S::Specimen, 0.0, kInf, true, {}, "normal contact stiffness, N/m"},
+      {"material.ks", T::Real, 5.0e7, S::Specimen, 0.0, kInf, true, {}, "tangential contact stiffness, N/m"},
+      {"material.stiffness_is", T::String, std::string("contact"), S::Specimen, {}, {}, false,
+       {"contact", "per_ball"}, "Table 1's k read as a contact value, or per ball (halved)"},
+      {"material.friction", T::Real, 1.0, S::Consolidation, 0.0, 100.0, false, {}, "disk-disk friction mu"},
+      {"material.rolling_beta", T::Real, 1.3, S::Consolidation, 0.0, 10.0, false, {}, "contact width B = beta * rbar"},
+      {"material.damping_ratio", T::Real, 0.4, S::Specimen, 0.0, 1.0, false, {}, "normal dashpot ratio xi_n"},
+      {"material.shear_damping_ratio", T::Real, 0.4, S::Specimen, 0.0, 1.0, false, {}, "shear dashpot ratio xi_s"},
+      {"material.rolling_kappa", T::Real, 0.5, S::Consolidation, 0.0, 2.0, true, {}, "d(theta_r) = kappa (w_i - w_j) dt"},
+      {"material.rolling_damping", T::Real, 0.0, S::Consolidation, 0.0, 1.0, false, {}, "rolling dashpot ratio"},
+      {"material.common_radius", T::String, std::string("harmonic"), S::Specimen, {}, {}, false,
+       {"harmonic", "mean"}, "common radius of a contact"},
+      {"material.damping_clamp", T::Boolean, true, S::Specimen, {}, {}, false, {}, "F_n >= -F_v"},
+      // walls (MODEL.md §3)
+      {"walls.floor_friction", T::Real, 1.0, S::Consolidation, 0.0, 100.0, false, {}, "bin floor mu"},
+      {"walls.side_friction", T::Real, 0.0, S::Consolidation, 0.0, 100.0, false, {}, "bin sides mu"},
+      {"walls.blade_friction", T::Real, 0.5, S::Run, 0.0, 100.0, false, {}, "blade mu (steel-regolith)"},
+      // specimen (PROCEDURES.md §1)
+      {"specimen.length", T::Real, 0.5, S::Specimen, 0.0, kInf, true, {}, "bin length L, m"},
+      {"specimen.height", T::Real, 0.15, S::Specimen, 0.0, kInf, true, {}, "ground height H, m"},
+      {"specimen.void_ratio", T::Real, 0.22, S::Specimen, 0.18, 2.0, false, {}, "planar void ratio e"},
+      {"specimen.d_min", T::Real, 1.5e-3, S::Specimen, 0.0, kInf, true, {}, "smallest diameter, m"},
+      {"specimen.d_max", T::Real, 2.0e-3, S::Specimen, 0.0, kInf, true, {}, "largest diameter, m"},
+      {"specimen.layers", T::Integer, std::int64_t{10}, S::Specimen, 1.0, 1000.0, false, {}, "UCM layers N"},
+      {"specimen.undercompaction", T::Real, 0.15, S::Specimen, 0.0, 1.0, false, {}, "U_1 of the bottom layer"},
+      {"specimen.undercompaction_exponent", T::Real, 1.0, S::Specimen, 0.0, 10.0, true, {}, "p in U_k = U_1((N-k)/(N-1))^p"},
+      {"specimen.compaction_friction", T::Real, 0.1, S::Specimen, 0.0, 10.0, false, {}, "mu during compaction"},
+      // time (MODEL.md §4)
+      {"time.step_fraction", T::Real, 0.15, S::Specimen, 0.0, 1.0, true, {}, "dt = f sqrt(m_min/kn)"},
+      {"time.force_step", T::Boolean, false, S::Specimen, {}, {}, false, {}, "allow f > 0.3"},
+      // consolidation (PROCEDURES.md §2)
+      {"consolidation.unbalanced_ratio", T::Real, 1e-3, S::Consolidation, 0.0, 1.0, true, {},
+       "equilibrium: mean unbalanced / mean contact force below this"},
+      {"consolidation.max_time", T::Real, 3.0, S::Consolidation, 0.0, kInf, true, {}, "give up after, s"},
+      {"consolidation.strip_height", T::Real, 0.01, S::Consolidation, 0.0, kInf, true, {}, "stress strips, m"},
+      {"consolidation.wall_margin", T::Real, 0.05, S::Consolidation, 0.0, kInf, false, {}, "strips stay this far from the sides, m"},
+      // output
+      {"output.checkpoint_interval", T::Real, 600.0, S::Run, 1.0, kInf, false, {}, "seconds of wall time between checkpoints"},
+  };
+  return table;
+}
+
+const std::vector<ParamSpec>& environmentParameterTable() {
+  static const std::vector<ParamSpec> table = {
+      {"vdw", T::Boolean, true, S::Consolidation, {}, {}, false, {}, "van der Waals branch on"},
+      {"hamaker", T::Real, 4.3e-20, S::Consolidation, 0.0, kInf, true, {}, "Hamaker constant A, J"},
+      {"layer_thickness", T::Real, 1.5e-8, S::Consolidation, 0.0, kInf, true, {}, "adsorbed layer D, m"},
+  };
+  return table;
+}
+
+const ParamSpec* findParameter(const std::string& path) {
+  for (const auto& p : parameterTable())
+    if (p.path == path) return &p;
+  return nullptr;
+}
+
+std::string typeName(ParamType t) {
+  switch (t) {
+    case T::Boolean: return "boolean";
+    case T::Integer: return "integer";
+    case T::Real: return "number";
+    case T::String: return "string";
+  }
+  return "?";
+}
+
+std::string describe(const Value& v) {
+  return std::visit(
+      [](const auto& x) -> std::string {
+        using X = std::decay_t<decltype(x)>;
+        if constexpr (std::is_same_v<X, bool>) return x ? "true" : "false";
+        else if constexpr (std::is_same_v<X, std::string>) return fmt::format("\"{}\"", x);
+        else if constexpr (std::is_same_v<X, double>) return fmt::format("{}", x);
+        else return fmt::format("{}", x);
+      },
+      v);
+}
+
+namespace {
+template <class X>
+const X& get(const ParamSet& p, const std::string& path) {
+  const auto it = p.find(path);
+  if (it == p.end()) throw std::out_of_range(fmt::format("parameter {} is not set", path));
+  if (const X* x = std::get_if<X>(&it->second)) return *x;
+  throw std::logic_error(fmt::format("parameter {} has another type", path));
+}
+}  // namespace
+
+double getReal(const ParamSet& p, const std::string& path) {
+  const auto it = p.find(path);
+  if (it != p.end())
+    if (const auto* i = std::get_if<std::int64_t>(&it->second)) return static_cast<double>(*i);
+  return get<double>(p, path);
+}
+std::int64_t getInt(const ParamSet& p, const std::string& path) { return get<std::int64_t>(p, path); }
+const std::string& getString(const ParamSet& p, const std::string& path) { return get<std::string>(p, path); }
+bool getBool(const ParamSet& p, const std::string& path) { return get<bool>(p, path); }
+
+}  // namespace regolith

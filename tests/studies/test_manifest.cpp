@@ -1,0 +1,154 @@
+// Manifests: parsing, every error class (file:line: key), expansion and run identity.
+#include <gtest/gtest.h>
+
+#include <set>
+
+#include <fmt/format.h>
+
+#include "manifest.hpp"
+
+using namespace regolith;
+
+namespace {
+
+const char* kGood = R"(schema = 1
+[study]
+name = "consolidation-check"
+scenario = "consolidation"
+root_seed = 20170101
+[sweep]
+gravity = [0.1667, 1.0]
+environment = ["terrestrial", "lunar"]
+seed = [1, 2]
+"material.friction" = [0.5, 1.0]
+[specimen]
+length = 0.1
+height = 0.05
+[environments.hot]
+layer_thickness = 1.0e-8
+)";
+
+// Expects parsing to fail with a message that starts "test.toml:LINE: KEY".
+void expectError(const std::string& text, int line, const std::string& key, const std::string& words = "") {
+  try {
+    parseManifest(text, "test.toml");
+    ADD_FAILURE() << "accepted:\n" << text;
+  } catch (const ManifestError& e) {
+    const std::string msg = e.what();
+    const std::string prefix = key.empty() ? fmt::format("test.toml:{}:", line)  // line:column
+                                           : fmt::format("test.toml:{}: {}", line, key);
+    EXPECT_EQ(msg.rfind(prefix, 0), 0u) << msg;
+    EXPECT_NE(msg.find(words), std::string::npos) << msg;
+  }
+}
+
+// kGood's first ten lines (study and sweep), to append one table to.
+std::string withLine(const std::string& extra) {
+  const std::string good = kGood;
+  return good.substr(0, good.find("[specimen]")) + extra;
+}
+
+}  // namespace
+
+TEST(Manifest, ParsesAndExpandsTheCartesianProduct) {
+  const Manifest m = parseManifest(kGood, "test.toml");
+  EXPECT_EQ(m.name, "consolidation-check");
+  EXPECT_EQ(m.scenario, "consolidation");
+  const auto runs = expand(m);
+  ASSERT_EQ(runs.size(), 16u);
+  std::set<std::string> ids;
+  for (const auto& r : runs) ids.insert(r.id);
+  EXPECT_EQ(ids.size(), 16u);
+  // Set in the manifest, defaulted otherwise.
+  EXPECT_DOUBLE_EQ(getReal(runs[0].params, "specimen.length"), 0.1);
+  EXPECT_DOUBLE_EQ(getReal(runs[0].params, "material.kn"), 7.5e7);
+  EXPECT_EQ(getString(runs[0].params, "run.environment"), "terrestrial");
+  // The last axis varies fastest.
+  EXPECT_DOUBLE_EQ(getReal(runs[0].params, "material.friction"), 0.5);
+  EXPECT_DOUBLE_EQ(getReal(runs[1].params, "material.friction"), 1.0);
+  EXPECT_EQ(runs[0].swept.size(), 4u);
+}
+
+TEST(Manifest, IdentityIsContentDerived) {
+  const auto a = expand(parseManifest(kGood, "a.toml"));
+  // Same parameters in another file, another study name, keys reordered: same ids.
+  std::string renamed = kGood;
+  renamed.replace(renamed.find("consolidation-check"), 19, "another-name");
+  const auto b = expand(parseManifest(renamed, "b.toml"));
+  for (std::size_t k = 0; k < a.size(); ++k) EXPECT_EQ(a[k].id, b[k].id);
+  // Any change of a parameter: new ids.
+  std::string changed = kGood;
+  changed.replace(changed.find("height = 0.05"), 13, "height = 0.06");
+  const auto c = expand(parseManifest(changed, "c.toml"));
+  for (std::size_t k = 0; k < a.size(); ++k) EXPECT_NE(a[k].id, c[k].id);
+  // Setting a parameter to its default changes nothing.
+  const auto d = expand(parseManifest(std::string(kGood) + "[time]\nstep_fraction = 0.15\n", "d.toml"));
+  for (std::size_t k = 0; k < a.size(); ++k) EXPECT_EQ(a[k].id, d[k].id);
+}
+
+TEST(Manifest, SpecimenStageIsSharedByEveryRunOfASeed) {
+  const auto runs = expand(parseManifest(kGood, "test.toml"));
+  std::set<std::string> specimens, consolidated;
+  for (const auto& r : runs) {
+    specimens.insert(stageKey(r.params, Stage::Specimen));
+    consolidated.insert(stageKey(r.params, Stage::Consolidation));
+  }
+  EXPECT_EQ(specimens.size(), 2u);  // one per seed: gravity, environment, friction don't enter
+  EXPECT_EQ(consolidated.size(), 16u);
+}
+
+TEST(Manifest, ReplicateSeedDependsOnRootAndReplicateOnly) {
+  EXPECT_EQ(replicateSeed(20170101, 1), replicateSeed(20170101, 1));
+  EXPECT_NE(replicateSeed(20170101, 1), replicateSeed(20170101, 2));
+  EXPECT_NE(replicateSeed(20170101, 1), replicateSeed(20170102, 1));
+}
+
+TEST(Manifest, EnvironmentsBuiltInAndUserDefined) {
+  std::string text = kGood;
+  text.replace(text.find(R"(["terrestrial", "lunar"])"), 24, R"(["terrestrial", "hot"])");
+  const auto runs = expand(parseManifest(text, "test.toml"));
+  bool saw_hot = false;
+  for (const auto& r : runs)
+    if (getString(r.params, "run.environment") == "hot") {
+      saw_hot = true;
+      EXPECT_DOUBLE_EQ(getReal(r.params, "environment.layer_thickness"), 1.0e-8);
+      EXPECT_TRUE(getBool(r.params, "environment.vdw"));
+    }
+  EXPECT_TRUE(saw_hot);
+}
+
+TEST(Manifest, ErrorsNameFileLineAndKey) {
+  // syntax
+  expectError("schema = 1\n[study\n", 2, "", "TOML syntax");
+  // schema
+  expectError("[study]\nname = \"x\"\n", 1, "schema", "missing");
+  expectError("schema = 2\n", 1, "schema", "schema = 1");
+  // unknown keys, in every table
+  expectError(withLine("[material]\nfrictoin = 0.5\n"), 12, "material.frictoin", "unknown parameter");
+  expectError(withLine("[blade]\nangle = 0\n"), 11, "blade", "unknown key");
+  expectError(withLine("[environments.hot2]\nhamakr = 1e-20\n"), 12, "environments.hot2.hamakr", "unknown key");
+  expectError("schema = 1\n[study]\nname = \"x\"\nscenario = \"cutting\"\nseed = 3\n", 5, "study.seed", "unknown key");
+  // wrong types
+  expectError(withLine("[material]\nkn = \"stiff\"\n"), 12, "material.kn", "expected a number, got a string");
+  expectError(withLine("[specimen]\nlayers = 2.5\n"), 12, "specimen.layers", "expected an integer");
+  expectError(withLine("[time]\nforce_step = 1\n"), 12, "time.force_step", "expected a boolean");
+  // out of range, bad choices
+  expectError(withLine("[material]\ndamping_ratio = 1.5\n"), 12, "material.damping_ratio", "out of range");
+  expectError(withLine("[material]\nkn = 0\n"), 12, "material.kn", "must be > 0");
+  expectError(withLine("[material]\ncommon_radius = \"geometric\"\n"), 12, "material.common_radius", "harmonic, mean");
+  expectError(withLine("[specimen]\nvoid_ratio = 0.1\n"), 12, "specimen.void_ratio", "out of range");
+  // inconsistent combinations, reported at the key's line
+  expectError(withLine("[specimen]\nd_min = 2.5e-3\n"), 12, "specimen.d_min", "exceeds d_max");
+  expectError(withLine("[time]\nstep_fraction = 0.35\n"), 12, "time.step_fraction", "stability guard");
+  // sweeps
+  expectError("schema = 1\n[study]\nname = \"x\"\nscenario = \"cutting\"\n[sweep]\nenvironment = [\"mars\"]\n", 6,
+              "sweep.environment", "mars");
+  expectError("schema = 1\n[study]\nname = \"x\"\nscenario = \"cutting\"\n[sweep]\ngravity = [1.0, 1.0]\n", 6,
+              "sweep.gravity", "twice");
+  expectError("schema = 1\n[study]\nname = \"x\"\nscenario = \"cutting\"\n[sweep]\ngravity = [-1.0]\n", 6,
+              "sweep.gravity", "out of range");
+  expectError("schema = 1\n[study]\nname = \"x\"\nscenario = \"cutting\"\n[sweep]\n\"material.frict\" = [1]\n", 6,
+              "sweep.material.frict", "unknown parameter");
+  expectError(withLine("[material]\nfriction = 0.7\n"), 10, "sweep.material.friction", "set it in one place");
+  expectError("schema = 1\n[study]\nname = \"x\"\nscenario = \"digging\"\n", 4, "study.scenario", "digging");
+}
