@@ -152,6 +152,20 @@ void readCheckpoint(World& world, const std::string& path) {
   }
 }
 
+Particles readCheckpointParticles(const std::string& path) {
+  H5::Exception::dontPrint();
+  try {
+    H5::H5File file(path, H5F_ACC_RDONLY);
+    H5::Group gp = file.openGroup("/particles");
+    Particles p;
+    p.id = h5::readU32(gp, "id");
+    for (const auto& f : kParticleFields) p.*(f.member) = h5::readDoubles(gp, f.name);
+    return p;
+  } catch (const H5::Exception& e) {
+    throw std::runtime_error(fmt::format("{}: cannot read checkpoint: {}", path, e.getDetailMsg()));
+  }
+}
+
 std::map<std::string, std::string> readCheckpointAttributes(const std::string& path) {
   std::map<std::string, std::string> out;
   H5::Exception::dontPrint();

@@ -21,4 +21,7 @@ void readCheckpoint(World& world, const std::string& path);
 
 std::map<std::string, std::string> readCheckpointAttributes(const std::string& path);
 
+// Just the disks of a checkpoint (to start another stage from a stored packing).
+Particles readCheckpointParticles(const std::string& path);
+
 }  // namespace regolith

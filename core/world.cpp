@@ -487,6 +487,36 @@ double World::maxUnbalancedForceRatio() const {
   return (unbalanced / nf) / (contact / nc);
 }
 
+double World::maxOverlapRatio() const {
+  double worst = 0.0;
+  for (std::size_t s = 0; s < pairs_.size(); ++s) {
+    if (!s_touch_[s]) continue;
+    const std::uint32_t i = pairs_.first[s], j = pairs_.second[s];
+    const double d = std::hypot(p_.x[j] - p_.x[i], p_.y[j] - p_.y[i]);
+    worst = std::max(worst, (p_.r[i] + p_.r[j] - d) / std::min(p_.r[i], p_.r[j]));
+  }
+  for (std::size_t s = 0; s < w_particle_.size(); ++s) {
+    if (!ws_touch_[s]) continue;
+    const std::uint32_t i = w_particle_[s];
+    worst = std::max(worst, (p_.r[i] - std::hypot(ws_cx_[s] - p_.x[i], ws_cy_[s] - p_.y[i])) / p_.r[i]);
+  }
+  return worst;
+}
+
+void World::checkStability(double max_overlap_ratio) const {
+  for (std::size_t i = 0; i < p_.size(); ++i)
+    if (!std::isfinite(p_.x[i]) || !std::isfinite(p_.y[i]) || !std::isfinite(p_.vx[i]) || !std::isfinite(p_.vy[i]) ||
+        !std::isfinite(p_.w[i]))
+      throw std::runtime_error(fmt::format("unstable integration at step {}: disk {} has a non-finite state",
+                                           step_, p_.id[i]));
+  const double worst = maxOverlapRatio();
+  if (worst > max_overlap_ratio)
+    throw std::runtime_error(fmt::format(
+        "unstable integration at step {}: an overlap reached {:.0f} % of a radius (limit {:.0f} %); "
+        "reduce time.step_fraction or the loading rate",
+        step_, 100 * worst, 100 * max_overlap_ratio));
+}
+
 std::vector<HistoryEntry> World::pairHistory() const {
   std::vector<HistoryEntry> h;
   for (std::size_t s = 0; s < pairs_.size(); ++s) {

@@ -110,6 +110,12 @@ class World {
   std::size_t touchingPairs() const;
   std::vector<int> contactsPerParticle() const;  // disk–disk plus wall contacts, by index
   double maxUnbalancedForceRatio() const;        // mean |F_net| / mean |contact force|
+  // Largest overlap over the smaller radius of its contact (wall contacts included): an
+  // explicit integration that has gone unstable shows here first.
+  double maxOverlapRatio() const;
+  // Throws std::runtime_error when the state is no longer a valid DEM state (non-finite
+  // values, overlaps beyond `max_overlap_ratio` of a radius).
+  void checkStability(double max_overlap_ratio = 0.25) const;
 
   // Checkpoint support: history keyed by ids, and a wholesale state restore.
   std::vector<HistoryEntry> pairHistory() const;

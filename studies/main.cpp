@@ -11,6 +11,8 @@
 #include "build_info.hpp"
 #include "expand.hpp"
 #include "manifest.hpp"
+#include "runner.hpp"
+#include "table_diff.hpp"
 
 int main(int argc, char** argv) {
   using namespace regolith;
@@ -41,6 +43,39 @@ int main(int argc, char** argv) {
   auto* cmd_expand = app.add_subcommand("expand", "Print a manifest's run table and work estimate; run nothing");
   cmd_expand->add_option("MANIFEST", expand_manifest, "manifest (TOML)")->required();
 
+  RunOptions run;
+  auto* cmd_run = app.add_subcommand("run", "Run a study: every run of a manifest, resuming what is unfinished");
+  cmd_run->add_option("MANIFEST", run.manifest, "manifest (TOML)")->required();
+  cmd_run->add_option("--out", run.out, "output folder; the study goes to OUT/<study name>")->capture_default_str();
+  cmd_run->add_option("--jobs", run.jobs, "runs at once (default: fill the machine)")->check(CLI::PositiveNumber);
+  cmd_run->add_option("--threads", run.threads, "threads per run (default: cores / jobs)")->check(CLI::PositiveNumber);
+  cmd_run->add_option("--only", run.only, "comma-separated filter: run-id prefixes or axis=value (gravity=1,environment=lunar)");
+
+  std::string job_study, job_name;
+  int job_threads = 1;
+  auto* cmd_job = app.add_subcommand("_job", "(internal) execute one job of a study in this process");
+  cmd_job->group("");
+  cmd_job->add_option("STUDY_DIR", job_study)->required();
+  cmd_job->add_option("JOB", job_name)->required();
+  cmd_job->add_option("--threads", job_threads);
+
+  std::string status_dir;
+  auto* cmd_status = app.add_subcommand("status", "Show done / running / pending / failed runs of a study folder");
+  cmd_status->add_option("DIR", status_dir, "study folder (OUT/<study name>)")->required()->check(CLI::ExistingDirectory);
+
+  std::string summarize_dir;
+  auto* cmd_summarize = app.add_subcommand("summarize", "Write a study's tables (summary.csv, ...) from its finished runs");
+  cmd_summarize->add_option("DIR", summarize_dir, "study folder")->required()->check(CLI::ExistingDirectory);
+
+  std::string diff_ref, diff_cand;
+  DiffOptions diff;
+  auto* cmd_diff = app.add_subcommand("diff", "Compare two summary tables within tolerances (exit 1 on differences)");
+  cmd_diff->add_option("REFERENCE", diff_ref, "reference CSV")->required();
+  cmd_diff->add_option("CANDIDATE", diff_cand, "candidate CSV")->required();
+  cmd_diff->add_option("--rtol", diff.rtol, "relative tolerance")->capture_default_str();
+  cmd_diff->add_option("--atol", diff.atol, "absolute tolerance")->capture_default_str();
+  cmd_diff->add_option("--columns", diff.columns, "compare only these columns")->delimiter(',');
+
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {
@@ -49,6 +84,11 @@ int main(int argc, char** argv) {
   try {
     if (*cmd_bench) return runBench(bench);
     if (*cmd_expand) return runExpand(expand_manifest);
+    if (*cmd_run) return runStudy(run);
+    if (*cmd_job) return runJob(job_study, "", job_name, job_threads);
+    if (*cmd_status) return studyStatus(status_dir);
+    if (*cmd_summarize) return summarizeStudy(summarize_dir);
+    if (*cmd_diff) return runDiff(diff_ref, diff_cand, diff);
   } catch (const ManifestError& e) {
     spdlog::error("{}", e.what());
     return 2;

@@ -13,6 +13,7 @@
 #include <toml++/toml.h>
 
 #include "contact_law.hpp"
+#include "counter_rng.hpp"
 #include "world.hpp"
 
 namespace regolith {
@@ -252,14 +253,8 @@ Manifest parseManifest(const std::string& text, const std::string& file) {
 }
 
 std::uint64_t replicateSeed(std::int64_t root_seed, std::int64_t replicate) {
-  // splitmix64 of the pair: independent streams per replicate, whatever the run order.
-  auto mix = [](std::uint64_t z) {
-    z += 0x9e3779b97f4a7c15ull;
-    z = (z ^ (z >> 30)) * 0xbf58476d1ce4e5b9ull;
-    z = (z ^ (z >> 27)) * 0x94d049bb133111ebull;
-    return z ^ (z >> 31);
-  };
-  return mix(mix(static_cast<std::uint64_t>(root_seed)) ^ static_cast<std::uint64_t>(replicate));
+  // Independent streams per replicate, whatever the run order.
+  return splitmix64(splitmix64(static_cast<std::uint64_t>(root_seed)) ^ static_cast<std::uint64_t>(replicate));
 }
 
 std::string canonicalJson(const ParamSet& p) {

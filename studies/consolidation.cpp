@@ -1,0 +1,119 @@
+#include "consolidation.hpp"
+
+#include <cmath>
+#include <filesystem>
+#include <fstream>
+#include <numbers>
+
+#include <fmt/format.h>
+#include <fmt/os.h>
+
+#include "checkpoint.hpp"
+#include "results.hpp"
+
+namespace regolith {
+
+World consolidationWorld(const ParamSet& p, const std::string& specimen_h5, int threads) {
+  const Material m = materialFrom(p);
+  World w(m, environmentFrom(p));
+  const Particles stored = readCheckpointParticles(specimen_h5);
+  auto& q = w.particles();
+  q.reserve(stored.size());
+  for (std::size_t i = 0; i < stored.size(); ++i) q.add(stored.id[i], stored.x[i], stored.y[i], stored.r[i], m.density, m.thickness);
+  w.setThreads(threads);
+  w.setGravity({0.0, -9.8 * getReal(p, "run.gravity")});
+  w.setTimeStep(timeStepFrom(p, q.minMass(), w.diskContactLaw().kn));
+  w.setSkin(0.1 * q.minRadius());
+  const double length = getReal(p, "specimen.length");
+  addBin(w, length, 3.0 * getReal(p, "specimen.height"), getReal(p, "walls.floor_friction"),
+         getReal(p, "walls.side_friction"));
+  return w;
+}
+
+const std::vector<std::string>& consolidationColumns() {
+  static const std::vector<std::string> c = {"n_particles", "void_ratio", "coordination_number",
+                                             "sigma_v_kPa_per_m", "sigma_h_kPa_per_m", "k0",
+                                             "surface_m", "settle_time_s", "equilibrium"};
+  return c;
+}
+
+ConsolidationResult runConsolidation(const ParamSet& p, const std::string& specimen_h5, const JobContext& ctx) {
+  World w = consolidationWorld(p, specimen_h5, ctx.threads);
+  const auto& q = w.particles();
+  double weight = 0, d_mean = 0;
+  for (std::size_t i = 0; i < q.size(); ++i) {
+    weight += q.m[i] * std::abs(w.gravity().y());
+    d_mean += 2 * q.r[i];
+  }
+  d_mean /= static_cast<double>(q.size());
+
+  bool resumed = false;
+  if (std::filesystem::exists(ctx.path("checkpoint.h5"))) {
+    readCheckpoint(w, ctx.path("checkpoint.h5"));
+    resumed = true;
+  } else {
+    w.prepare();
+  }
+  const double dt = w.timeStep();
+  const auto min_steps = static_cast<std::int64_t>(std::ceil(getReal(p, "consolidation.min_time") / dt));
+  const auto max_steps = static_cast<std::int64_t>(std::ceil(getReal(p, "consolidation.max_time") / dt));
+  const double ratio = getReal(p, "consolidation.unbalanced_ratio");
+  const double ke_limit = getReal(p, "consolidation.kinetic_ratio") * weight * d_mean;
+
+  SteppingLoop loop(ctx, 2000);
+  ConsolidationResult r;
+  r.equilibrium = loop.run(
+      w, 0, max_steps, resumed,
+      [&](const World& ww) {
+        return ww.stepCount() >= min_steps && ww.energy().kinetic() < ke_limit &&
+               ww.maxUnbalancedForceRatio() < ratio;
+      },
+      {{"stage", "consolidation"}},
+      [&](const World& ww) {
+        return Progress{"consolidation", std::min(0.99, static_cast<double>(ww.stepCount()) / max_steps)};
+      });
+
+  // The initial stress state, away from the side walls.
+  const double length = getReal(p, "specimen.length"), margin = getReal(p, "consolidation.wall_margin");
+  const double x0 = std::min(margin, 0.25 * length), x1 = length - x0;
+  r.n_particles = static_cast<int>(q.size());
+  r.surface_m = surfaceHeight(q, x0, x1, 2.0 * d_mean);
+  r.profile = stressProfile(w, x0, x1, getReal(p, "consolidation.strip_height"), r.surface_m, 2.0 * d_mean);
+  std::vector<double> depth, sv, sh;
+  for (const auto& s : r.profile) {
+    depth.push_back(s.depth);
+    sv.push_back(s.sigma_v / 1e3);
+    sh.push_back(s.sigma_h / 1e3);
+  }
+  r.sigma_v_kPa_per_m = slopeThroughOrigin(depth, sv);
+  r.sigma_h_kPa_per_m = slopeThroughOrigin(depth, sh);
+  r.k0 = r.sigma_v_kPa_per_m != 0 ? r.sigma_h_kPa_per_m / r.sigma_v_kPa_per_m : 0;
+  r.void_ratio = stripVoidRatios(q, length, 0.0, r.surface_m, 1)[0];
+  r.coordination_number = coordinationNumber(w);
+  r.settle_time_s = w.time();
+
+  writeCheckpoint(w, ctx.path("consolidated.h5"), {{"stage", "consolidated"}});
+  {
+    CsvWriter csv(ctx.path("profile.csv"), {"depth_m", "sigma_v_kPa", "sigma_h_kPa", "k0", "void_ratio", "contacts"});
+    for (const auto& s : r.profile)
+      csv.row({fmtNumber(s.depth), fmtNumber(s.sigma_v / 1e3), fmtNumber(s.sigma_h / 1e3),
+               fmtNumber(s.sigma_v != 0 ? s.sigma_h / s.sigma_v : 0.0), fmtNumber(s.void_ratio),
+               std::to_string(s.contacts)});
+    csv.commit();
+  }
+  writeResult(ctx.path("result.json"),
+              {{"n_particles", std::to_string(r.n_particles)},
+               {"void_ratio", fmtNumber(r.void_ratio)},
+               {"coordination_number", fmtNumber(r.coordination_number)},
+               {"sigma_v_kPa_per_m", fmtNumber(r.sigma_v_kPa_per_m)},
+               {"sigma_h_kPa_per_m", fmtNumber(r.sigma_h_kPa_per_m)},
+               {"k0", fmtNumber(r.k0)},
+               {"surface_m", fmtNumber(r.surface_m)},
+               {"settle_time_s", fmtNumber(r.settle_time_s)},
+               {"equilibrium", r.equilibrium ? "true" : "false"}},
+              loop.particleSteps(), loop.wallSeconds());
+  std::filesystem::remove(ctx.path("checkpoint.h5"));
+  return r;
+}
+
+}  // namespace regolith

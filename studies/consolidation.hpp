@@ -1,0 +1,32 @@
+#pragma once
+// Gravity consolidation of a stored specimen and the initial stress state (PROCEDURES.md §2).
+#include <string>
+#include <vector>
+
+#include "measure.hpp"
+#include "parameters.hpp"
+#include "scenario.hpp"
+
+namespace regolith {
+
+struct ConsolidationResult {
+  int n_particles = 0;
+  double void_ratio = 0, coordination_number = 0;
+  double sigma_v_kPa_per_m = 0, sigma_h_kPa_per_m = 0, k0 = 0;
+  double surface_m = 0, settle_time_s = 0;
+  bool equilibrium = false;
+  std::vector<StressStrip> profile;
+};
+
+// The world a cutting or consolidation run starts from: the specimen's disks at rest in the
+// bin, with the run's model, gravity and time step.
+World consolidationWorld(const ParamSet& p, const std::string& specimen_h5, int threads);
+
+// Cycles to equilibrium (resuming from ctx's checkpoint if there is one), measures, and writes
+// consolidated.h5, profile.csv and summary.csv into ctx.dir.
+ConsolidationResult runConsolidation(const ParamSet& p, const std::string& specimen_h5, const JobContext& ctx);
+
+// Scenario columns of summary.csv for "consolidation", in order.
+const std::vector<std::string>& consolidationColumns();
+
+}  // namespace regolith

@@ -1,0 +1,38 @@
+#pragma once
+// Writing results so that nothing partial looks complete: every file goes to a temporary
+// name and is renamed into place when whole.
+#include <map>
+#include <string>
+#include <vector>
+
+namespace regolith {
+
+// Shortest text that reads back to the same double (deterministic across runs).
+std::string fmtNumber(double v);
+
+class CsvWriter {
+ public:
+  CsvWriter(std::string path, const std::vector<std::string>& header);
+  ~CsvWriter();  // an uncommitted table is discarded
+  void row(const std::vector<std::string>& fields);
+  void commit();
+
+ private:
+  std::string path_, tmp_;
+  std::string text_;
+  std::size_t columns_;
+  bool committed_ = false;
+};
+
+void writeTextAtomically(const std::string& path, const std::string& text);
+
+// A job's scenario results (column -> text) with its particle-steps and wall time.
+void writeResult(const std::string& path, const std::map<std::string, std::string>& columns,
+                 double particle_steps, double wall_seconds);
+struct JobResult {
+  std::map<std::string, std::string> columns;
+  double particle_steps = 0, wall_seconds = 0;
+};
+JobResult readResult(const std::string& path);
+
+}  // namespace regolith

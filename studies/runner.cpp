@@ -1,0 +1,604 @@
+#include "runner.hpp"
+
+#include <fcntl.h>
+#include <signal.h>
+#include <spawn.h>
+#include <sys/file.h>
+#include <sys/wait.h>
+#include <unistd.h>
+
+#include <atomic>
+#include <csignal>
+#include <cstring>
+#include <chrono>
+#include <cmath>
+#include <ctime>
+#include <filesystem>
+#include <fstream>
+#include <map>
+#include <set>
+#include <sstream>
+#include <thread>
+
+#include <fmt/format.h>
+#include <nlohmann/json.hpp>
+#include <omp.h>
+#include <spdlog/spdlog.h>
+
+#include "build_info.hpp"
+#include "consolidation.hpp"
+#include "results.hpp"
+#include "specimen.hpp"
+
+extern char** environ;
+
+namespace regolith {
+
+namespace fs = std::filesystem;
+
+namespace {
+
+volatile std::sig_atomic_t g_stop = 0;
+void onStopSignal(int) { g_stop = 1; }
+
+void installStopHandlers() {
+  struct sigaction sa {};
+  sa.sa_handler = onStopSignal;
+  sigemptyset(&sa.sa_mask);
+  sigaction(SIGINT, &sa, nullptr);
+  sigaction(SIGTERM, &sa, nullptr);
+}
+
+std::string nowIso() {
+  const std::time_t t = std::time(nullptr);
+  char buf[32];
+  std::strftime(buf, sizeof buf, "%Y-%m-%dT%H:%M:%SZ", std::gmtime(&t));
+  return buf;
+}
+
+std::string hostName() {
+  char buf[256] = {0};
+  gethostname(buf, sizeof buf - 1);
+  return buf;
+}
+
+nlohmann::json readJson(const fs::path& p) {
+  std::ifstream in(p);
+  if (!in) return nullptr;
+  try {
+    return nlohmann::json::parse(in);
+  } catch (const nlohmann::json::exception&) {
+    return nullptr;
+  }
+}
+
+void writeJson(const fs::path& p, const nlohmann::json& j) { writeTextAtomically(p.string(), j.dump(2) + "\n"); }
+
+nlohmann::json paramsJson(const ParamSet& params) {
+  nlohmann::json j = nlohmann::json::object();
+  for (const auto& [k, v] : params) std::visit([&](const auto& x) { j[k] = x; }, v);
+  return j;
+}
+
+std::string plain(const Value& v) {
+  std::string s = describe(v);
+  if (s.size() >= 2 && s.front() == '"') s = s.substr(1, s.size() - 2);
+  return s;
+}
+
+// An exclusive lock on a job folder, held while the job runs (released when the process ends).
+class JobLock {
+ public:
+  explicit JobLock(const fs::path& dir) {
+    fd_ = ::open((dir / ".lock").c_str(), O_CREAT | O_RDWR | O_CLOEXEC, 0644);
+    locked_ = fd_ >= 0 && ::flock(fd_, LOCK_EX | LOCK_NB) == 0;
+  }
+  ~JobLock() {
+    if (fd_ >= 0) ::close(fd_);
+  }
+  bool locked() const { return locked_; }
+
+ private:
+  int fd_ = -1;
+  bool locked_ = false;
+};
+
+bool isLockedByOther(const fs::path& dir) {
+  if (!fs::exists(dir / ".lock")) return false;
+  JobLock probe(dir);
+  return !probe.locked();
+}
+
+struct Study {
+  fs::path dir, cache;
+  Manifest manifest;
+  std::vector<RunSpec> runs;
+
+  explicit Study(const fs::path& study_dir)
+      : dir(study_dir), cache(study_dir.parent_path() / "cache"),
+        manifest(loadManifest((study_dir / "manifest.toml").string())), runs(expand(manifest)) {}
+
+  fs::path specimenDir(const std::string& key) const { return cache / ("specimen-" + key); }
+  fs::path runDir(const RunSpec& r) const { return dir / r.id; }
+  std::string specimenKey(const RunSpec& r) const { return stageKey(r.params, Stage::Specimen); }
+  bool specimenDone(const std::string& key) const { return fs::exists(specimenDir(key) / "specimen.json"); }
+  bool runDone(const RunSpec& r) const {
+    const auto j = readJson(runDir(r) / "run.json");
+    return !j.is_null() && j.value("status", "") == "done" && fs::exists(runDir(r) / "result.json");
+  }
+  const RunSpec* findRun(const std::string& id) const {
+    for (const auto& r : runs)
+      if (r.id == id) return &r;
+    return nullptr;
+  }
+};
+
+nlohmann::json provenance(int threads) {
+  const auto& b = buildInfo();
+  return {{"program", "regolith"},         {"version", b.version}, {"git_commit", b.git_commit},
+          {"git_dirty", b.git_dirty},      {"compiler", b.compiler}, {"flags", b.flags},
+          {"host", hostName()},            {"threads", threads}};
+}
+
+// Throttled progress file the runner reads.
+std::function<void(const Progress&)> progressWriter(const fs::path& dir) {
+  auto last = std::make_shared<std::chrono::steady_clock::time_point>();
+  return [dir, last](const Progress& p) {
+    const auto now = std::chrono::steady_clock::now();
+    if (now - *last < std::chrono::milliseconds(500)) return;
+    *last = now;
+    writeJson(dir / "progress.json",
+              {{"phase", p.phase}, {"fraction", p.fraction}, {"particle_steps", p.particle_steps}, {"rate", p.rate}});
+  };
+}
+
+int executeSpecimen(const Study& s, const std::string& key, int threads) {
+  const RunSpec* run = nullptr;
+  for (const auto& r : s.runs)
+    if (s.specimenKey(r) == key) run = &r;
+  if (!run) throw std::runtime_error(fmt::format("no run of {} uses specimen {}", s.dir.string(), key));
+  const fs::path dir = s.specimenDir(key);
+  fs::create_directories(dir);
+  JobLock lock(dir);
+  if (!lock.locked()) return 4;
+  if (s.specimenDone(key)) return 0;
+  JobContext ctx;
+  ctx.dir = dir.string();
+  ctx.threads = threads;
+  ctx.checkpoint_interval_s = getReal(run->params, "output.checkpoint_interval");
+  ctx.stop_requested = [] { return g_stop != 0; };
+  ctx.report = progressWriter(dir);
+  nlohmann::json stage = {{"stage", "specimen"}, {"key", key}, {"status", "running"}, {"started", nowIso()},
+                          {"provenance", provenance(threads)}};
+  ParamSet specimen_params;
+  for (const auto& [k, v] : run->params)
+    if (k.rfind("specimen.", 0) == 0 || k.rfind("material.", 0) == 0 || k.rfind("time.", 0) == 0 ||
+        k == "run.seed" || k == "run.rng_seed")
+      specimen_params[k] = v;
+  stage["parameters"] = paramsJson(specimen_params);
+  writeJson(dir / "stage.json", stage);
+  try {
+    const SpecimenReport rep = generateSpecimen(run->params, ctx);
+    stage["status"] = "done";
+    stage["ended"] = nowIso();
+    stage["wall_time_s"] = rep.wall_time;
+    stage["particle_steps_per_s"] = rep.particle_steps / std::max(1e-9, rep.wall_time);
+    writeJson(dir / "stage.json", stage);
+    return 0;
+  } catch (const Interrupted&) {
+    stage["status"] = "interrupted";
+    writeJson(dir / "stage.json", stage);
+    return 3;
+  } catch (const std::exception& e) {
+    stage["status"] = "failed";
+    stage["reason"] = e.what();
+    writeJson(dir / "stage.json", stage);
+    spdlog::error("specimen {}: {}", key, e.what());
+    return 1;
+  }
+}
+
+int executeRun(const Study& s, const std::string& id, int threads) {
+  const RunSpec* run = s.findRun(id);
+  if (!run) throw std::runtime_error(fmt::format("no run {} in {}", id, s.dir.string()));
+  const fs::path dir = s.runDir(*run);
+  fs::create_directories(dir);
+  JobLock lock(dir);
+  if (!lock.locked()) return 4;
+  if (s.runDone(*run)) return 0;
+  // A folder of another run (same id, other parameters) is never reused.
+  if (const auto old = readJson(dir / "run.json"); !old.is_null() && old.contains("parameters") &&
+                                                   old["parameters"] != paramsJson(run->params))
+    throw std::runtime_error(fmt::format("{}: holds a run with other parameters; refusing to touch it", dir.string()));
+
+  const std::string key = s.specimenKey(*run);
+  nlohmann::json rec = {{"run_id", run->id},
+                        {"study", s.manifest.name},
+                        {"scenario", s.manifest.scenario},
+                        {"status", "running"},
+                        {"started", nowIso()},
+                        {"specimen", key},
+                        {"provenance", provenance(threads)},
+                        {"parameters", paramsJson(run->params)}};
+  nlohmann::json swept = nlohmann::json::object();
+  for (const auto& [k, v] : run->swept) swept[k] = plain(v);
+  rec["swept"] = swept;
+  if (const auto old = readJson(dir / "run.json"); !old.is_null() && old.contains("started"))
+    rec["first_started"] = old.value("first_started", old["started"].get<std::string>());
+  writeJson(dir / "run.json", rec);
+
+  JobContext ctx;
+  ctx.dir = dir.string();
+  ctx.threads = threads;
+  ctx.checkpoint_interval_s = getReal(run->params, "output.checkpoint_interval");
+  ctx.stop_requested = [] { return g_stop != 0; };
+  ctx.report = progressWriter(dir);
+  const auto t0 = std::chrono::steady_clock::now();
+  try {
+    const fs::path specimen = s.specimenDir(key) / "specimen.h5";
+    if (!s.specimenDone(key)) throw std::runtime_error(fmt::format("specimen {} is not ready", key));
+    if (s.manifest.scenario == "consolidation") {
+      runConsolidation(run->params, specimen.string(), ctx);
+    } else {
+      throw std::runtime_error(fmt::format("scenario '{}' is not implemented yet", s.manifest.scenario));
+    }
+    const JobResult res = readResult(ctx.path("result.json"));
+    rec["status"] = "done";
+    rec["ended"] = nowIso();
+    rec["wall_time_s"] = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+    rec["particle_steps"] = res.particle_steps;
+    rec["particle_steps_per_s"] = res.particle_steps / std::max(1e-9, res.wall_seconds);
+    writeJson(dir / "run.json", rec);
+    return 0;
+  } catch (const Interrupted&) {
+    rec["status"] = "interrupted";
+    rec["ended"] = nowIso();
+    writeJson(dir / "run.json", rec);
+    return 3;
+  } catch (const std::exception& e) {
+    rec["status"] = "failed";
+    rec["reason"] = e.what();
+    rec["ended"] = nowIso();
+    writeJson(dir / "run.json", rec);
+    spdlog::error("run {}: {}", id, e.what());
+    return 1;
+  }
+}
+
+// A job the runner schedules: a process running `regolith _job`.
+struct Job {
+  std::string name;  // "specimen:<key>" or "run:<id>"
+  fs::path dir;
+  std::string label;
+  std::string needs;  // specimen key a run waits for ("" for specimens)
+  pid_t pid = 0;
+  enum State { Pending, Running, Done, Failed, Skipped } state = Pending;
+  std::string reason;
+  double fraction = 0, rate = 0;
+  std::string phase;
+};
+
+std::string selfExe() { return fs::read_symlink("/proc/self/exe").string(); }
+
+pid_t spawnJob(const fs::path& study_dir, const Job& job, int threads) {
+  fs::create_directories(job.dir);
+  const std::string exe = selfExe(), log = (job.dir / "log.txt").string(), t = std::to_string(threads);
+  const std::string sd = study_dir.string();
+  std::vector<std::string> args = {exe, "_job", sd, job.name, "--threads", t};
+  std::vector<char*> argv;
+  for (auto& a : args) argv.push_back(a.data());
+  argv.push_back(nullptr);
+  posix_spawn_file_actions_t fa;
+  posix_spawn_file_actions_init(&fa);
+  posix_spawn_file_actions_addopen(&fa, 1, log.c_str(), O_WRONLY | O_CREAT | O_APPEND, 0644);
+  posix_spawn_file_actions_adddup2(&fa, 1, 2);
+  posix_spawn_file_actions_addopen(&fa, 0, "/dev/null", O_RDONLY, 0);
+  pid_t pid = 0;
+  const int rc = posix_spawn(&pid, exe.c_str(), &fa, nullptr, argv.data(), environ);
+  posix_spawn_file_actions_destroy(&fa);
+  if (rc != 0) throw std::runtime_error(fmt::format("cannot start {}: {}", exe, std::strerror(rc)));
+  return pid;
+}
+
+std::string duration(double s) {
+  if (!std::isfinite(s) || s < 0) return "?";
+  if (s < 90) return fmt::format("{:.0f}s", s);
+  if (s < 5400) return fmt::format("{:.0f}m", s / 60);
+  return fmt::format("{:.1f}h", s / 3600);
+}
+
+}  // namespace
+
+bool matchesFilter(const RunSpec& run, const std::string& filter) {
+  if (filter.empty()) return true;
+  std::stringstream ss(filter);
+  std::string term;
+  while (std::getline(ss, term, ',')) {
+    if (term.empty()) continue;
+    const auto eq = term.find('=');
+    if (eq == std::string::npos) {
+      if (run.id.rfind(term, 0) != 0) return false;
+      continue;
+    }
+    const std::string key = term.substr(0, eq), want = term.substr(eq + 1);
+    bool found = false, ok = false;
+    for (const auto& [k, v] : run.swept)
+      if (k == key) {
+        found = true;
+        const std::string have = plain(v);
+        char* end = nullptr;
+        const double a = std::strtod(have.c_str(), &end), b = std::strtod(want.c_str(), nullptr);
+        ok = have == want || (end && *end == 0 && !have.empty() && a == b);
+      }
+    if (!found) throw ManifestError(fmt::format("--only: '{}' is not a sweep axis", key));
+    if (!ok) return false;
+  }
+  return true;
+}
+
+int runJob(const std::string& study_dir, const std::string& out, const std::string& job, int threads) {
+  (void)out;
+  installStopHandlers();
+  const Study s{fs::path(study_dir)};
+  omp_set_num_threads(threads);
+  const auto colon = job.find(':');
+  const std::string kind = job.substr(0, colon), key = colon == std::string::npos ? "" : job.substr(colon + 1);
+  if (kind == "specimen") return executeSpecimen(s, key, threads);
+  if (kind == "run") return executeRun(s, key, threads);
+  throw std::runtime_error(fmt::format("unknown job '{}'", job));
+}
+
+int runStudy(const RunOptions& o) {
+  // The whole manifest is validated before anything runs.
+  const Manifest m = loadManifest(o.manifest);
+  const auto all_runs = expand(m);
+  const fs::path study_dir = fs::path(o.out) / m.name;
+  fs::create_directories(study_dir);
+  {
+    std::ifstream in(o.manifest);
+    std::stringstream text;
+    text << in.rdbuf();
+    writeTextAtomically((study_dir / "manifest.toml").string(), text.str());
+  }
+  const Study s{study_dir};
+
+  std::vector<Job> jobs;
+  std::set<std::string> specimen_keys;
+  std::vector<const RunSpec*> selected;
+  for (const auto& r : s.runs)
+    if (matchesFilter(r, o.only)) selected.push_back(&r);
+  for (const RunSpec* r : selected) {
+    const std::string key = s.specimenKey(*r);
+    if (specimen_keys.insert(key).second) {
+      Job j{"specimen:" + key, s.specimenDir(key), "specimen " + key.substr(0, 6), ""};
+      if (s.specimenDone(key)) j.state = Job::Done;
+      jobs.push_back(j);
+    }
+  }
+  for (const RunSpec* r : selected) {
+    std::string label = "run " + r->id.substr(0, 6);
+    for (const auto& [k, v] : r->swept) label += fmt::format(" {}={}", k, plain(v));
+    Job j{"run:" + r->id, s.runDir(*r), label, s.specimenKey(*r)};
+    if (s.runDone(*r)) j.state = Job::Done;
+    jobs.push_back(j);
+  }
+  const auto count = [&](Job::State st) {
+    return static_cast<int>(std::count_if(jobs.begin(), jobs.end(), [&](const Job& j) { return j.state == st; }));
+  };
+  const int total = static_cast<int>(jobs.size()), done_at_start = count(Job::Done);
+  const int ncpu = static_cast<int>(std::max(1u, std::thread::hardware_concurrency()));
+  const int pending = total - done_at_start;
+  int njobs = o.jobs > 0 ? o.jobs : (o.threads > 0 ? std::max(1, ncpu / o.threads) : std::clamp(pending, 1, ncpu));
+  const int threads = o.threads > 0 ? o.threads : std::max(1, ncpu / njobs);
+  spdlog::info("study {}: {} runs ({} selected), {} specimen(s); {} job(s) to do, {} at a time x {} thread(s); out {}",
+               m.name, all_runs.size(), selected.size(), specimen_keys.size(), pending, njobs, threads,
+               study_dir.string());
+
+  installStopHandlers();
+  const bool tty = isatty(STDERR_FILENO);
+  const auto t0 = std::chrono::steady_clock::now();
+  auto last_line = t0 - std::chrono::hours(1);
+  bool stopping = false;
+  for (;;) {
+    // Reap finished jobs.
+    for (auto& j : jobs) {
+      if (j.state != Job::Running) continue;
+      int status = 0;
+      if (waitpid(j.pid, &status, WNOHANG) != j.pid) continue;
+      const int code = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
+      if (code == 0) {
+        j.state = Job::Done;
+      } else {
+        j.state = Job::Failed;
+        const auto rec = readJson(j.dir / (j.needs.empty() ? "stage.json" : "run.json"));
+        if (code == 3) j.reason = "interrupted (checkpoint written; run again to resume)";
+        else if (code == 4) j.reason = "locked: running in another process";
+        else if (!rec.is_null() && rec.contains("reason")) j.reason = rec["reason"].get<std::string>();
+        else if (WIFSIGNALED(status)) j.reason = fmt::format("killed by signal {}", WTERMSIG(status));
+        else j.reason = fmt::format("exit code {}", code);
+        if (!stopping || code != 3) spdlog::error("{} failed: {} (log: {})", j.label, j.reason, (j.dir / "log.txt").string());
+      }
+      if (!tty) spdlog::info("{}: {}", j.label, j.state == Job::Done ? "done" : "FAILED");
+    }
+    // A run whose specimen failed cannot start.
+    for (auto& j : jobs)
+      if (j.state == Job::Pending && !j.needs.empty())
+        for (const auto& sp : jobs)
+          if (sp.name == "specimen:" + j.needs && (sp.state == Job::Failed || sp.state == Job::Skipped)) {
+            j.state = Job::Skipped;
+            j.reason = "its specimen failed";
+          }
+    if (g_stop && !stopping) {
+      stopping = true;
+      spdlog::warn("stopping: asking running jobs to checkpoint and exit");
+      for (auto& j : jobs)
+        if (j.state == Job::Running) kill(j.pid, SIGTERM);
+    }
+    // Start what is ready.
+    int running = count(Job::Running);
+    for (auto& j : jobs) {
+      if (stopping || running >= njobs) break;
+      if (j.state != Job::Pending) continue;
+      if (!j.needs.empty()) {
+        const auto sp = std::find_if(jobs.begin(), jobs.end(), [&](const Job& x) { return x.name == "specimen:" + j.needs; });
+        if (sp->state != Job::Done) continue;
+      }
+      j.pid = spawnJob(study_dir, j, threads);
+      j.state = Job::Running;
+      ++running;
+    }
+    if (count(Job::Running) == 0 && (stopping || count(Job::Pending) == 0)) break;
+
+    // Progress.
+    double frac = 0, rate = 0;
+    std::string current;
+    for (auto& j : jobs) {
+      if (j.state != Job::Running) continue;
+      const auto pj = readJson(j.dir / "progress.json");
+      if (!pj.is_null()) {
+        j.fraction = pj.value("fraction", 0.0);
+        j.rate = pj.value("rate", 0.0);
+        j.phase = pj.value("phase", "");
+      }
+      frac += j.fraction;
+      rate += j.rate;
+      current += fmt::format(" | {} {} {:.0f}%", j.label.substr(0, 28), j.phase, 100 * j.fraction);
+    }
+    const double elapsed = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+    const double f = (count(Job::Done) - done_at_start + frac) / std::max(1, total - done_at_start);
+    const std::string line =
+        fmt::format("{}/{} done, {} running, {} failed{} | {:.3g} particle-steps/s | ETA {}", count(Job::Done), total,
+                    count(Job::Running), count(Job::Failed) + count(Job::Skipped), current, rate,
+                    f > 0.01 ? duration(elapsed * (1 - f) / f) : "?");
+    const auto now = std::chrono::steady_clock::now();
+    if (tty) {
+      fmt::print(stderr, "\r\033[K{}", line.substr(0, 200));
+      std::fflush(stderr);
+    } else if (now - last_line >= std::chrono::seconds(30)) {
+      spdlog::info("{}", line);
+      last_line = now;
+    }
+    std::this_thread::sleep_for(std::chrono::milliseconds(200));
+  }
+  if (tty) fmt::print(stderr, "\n");
+
+  summarizeStudy(study_dir.string());
+  const int failed = count(Job::Failed) + count(Job::Skipped);
+  spdlog::info("study {}: {} of {} jobs done, {} failed, {} not started; tables in {}", m.name, count(Job::Done),
+               total, failed, count(Job::Pending), study_dir.string());
+  for (const auto& j : jobs)
+    if (j.state == Job::Failed || j.state == Job::Skipped) spdlog::warn("  {}: {}", j.label, j.reason);
+  if (stopping) return 130;
+  return failed ? 1 : 0;
+}
+
+int studyStatus(const std::string& study_dir_s) {
+  const Study s{fs::path(study_dir_s)};
+  std::map<std::string, int> tally;
+  fmt::print("study {} ({}): {} runs\n", s.manifest.name, s.manifest.scenario, s.runs.size());
+  fmt::print("{:<14} {:<12} {}\n", "run_id", "state", "sweep / reason");
+  std::set<std::string> keys;
+  const auto state_of = [&](const fs::path& dir, const std::string& json, bool done) -> std::pair<std::string, std::string> {
+    if (done) return {"done", ""};
+    if (isLockedByOther(dir)) {
+      const auto pj = readJson(dir / "progress.json");
+      return {"running", pj.is_null() ? "" : fmt::format("{} {:.0f}%", pj.value("phase", ""), 100 * pj.value("fraction", 0.0))};
+    }
+    const auto rec = readJson(dir / json);
+    if (rec.is_null()) return {"pending", ""};
+    const std::string st = rec.value("status", "pending");
+    if (st == "failed") return {"failed", rec.value("reason", "")};
+    if (st == "interrupted" || st == "running")
+      return {"pending", fs::exists(dir / "checkpoint.h5") ? "resumes from its checkpoint" : "restarts"};
+    return {st, ""};
+  };
+  for (const auto& r : s.runs) {
+    const std::string key = s.specimenKey(r);
+    if (keys.insert(key).second) {
+      const auto [st, why] = state_of(s.specimenDir(key), "stage.json", s.specimenDone(key));
+      fmt::print("{:<14} {:<12} specimen (seed {}) {}\n", key, st, getInt(r.params, "run.seed"), why);
+      ++tally["specimen " + st];
+    }
+  }
+  for (const auto& r : s.runs) {
+    const auto [st, why] = state_of(s.runDir(r), "run.json", s.runDone(r));
+    std::string sweep;
+    for (const auto& [k, v] : r.swept) sweep += fmt::format("{}={} ", k, plain(v));
+    fmt::print("{:<14} {:<12} {}{}\n", r.id, st, sweep, why);
+    ++tally["run " + st];
+  }
+  std::string line;
+  for (const auto& [k, n] : tally) line += fmt::format("{}: {}  ", k, n);
+  fmt::print("{}\n", line);
+  return 0;
+}
+
+int summarizeStudy(const std::string& study_dir_s) {
+  const Study s{fs::path(study_dir_s)};
+  const auto& m = s.manifest;
+  std::vector<std::string> extra_axes;
+  for (const auto& axis : m.sweep)
+    if (axis.path != "gravity" && axis.path != "environment" && axis.path != "seed") extra_axes.push_back(axis.path);
+  std::vector<std::string> scenario_cols;
+  if (m.scenario == "consolidation") scenario_cols = consolidationColumns();
+  std::vector<std::string> header = {"run_id", "scenario", "gravity", "environment", "seed"};
+  header.insert(header.end(), extra_axes.begin(), extra_axes.end());
+  header.insert(header.end(), scenario_cols.begin(), scenario_cols.end());
+  CsvWriter summary((s.dir / "summary.csv").string(), header);
+
+  struct Group {
+    std::vector<double> sv, sh, k0;
+  };
+  std::map<std::vector<std::string>, Group> groups;
+  int rows = 0;
+  for (const auto& r : s.runs) {
+    if (!s.runDone(r)) continue;
+    const JobResult res = readResult((s.runDir(r) / "result.json").string());
+    std::map<std::string, std::string> swept;
+    for (const auto& [k, v] : r.swept) swept[k] = plain(v);
+    std::vector<std::string> row = {r.id, m.scenario, swept["gravity"], swept["environment"], swept["seed"]};
+    for (const auto& a : extra_axes) row.push_back(swept[a]);
+    for (const auto& c : scenario_cols) row.push_back(res.columns.count(c) ? res.columns.at(c) : "");
+    summary.row(row);
+    ++rows;
+    if (m.scenario == "consolidation") {
+      std::vector<std::string> key = {swept["environment"], swept["gravity"]};
+      for (const auto& a : extra_axes) key.push_back(swept[a]);
+      auto& g = groups[key];
+      g.sv.push_back(std::stod(res.columns.at("sigma_v_kPa_per_m")));
+      g.sh.push_back(std::stod(res.columns.at("sigma_h_kPa_per_m")));
+      g.k0.push_back(std::stod(res.columns.at("k0")));
+    }
+  }
+  summary.commit();
+
+  if (m.scenario == "consolidation") {
+    std::vector<std::string> h = {"environment", "gravity"};
+    h.insert(h.end(), extra_axes.begin(), extra_axes.end());
+    for (const char* c : {"n_seeds", "sigma_v_kPa_per_m", "sigma_v_sd", "sigma_h_kPa_per_m", "sigma_h_sd", "k0", "k0_sd"})
+      h.push_back(c);
+    CsvWriter table((s.dir / "initial_stress.csv").string(), h);
+    const auto stats = [](const std::vector<double>& v) {
+      double mean = 0, var = 0;
+      for (double x : v) mean += x;
+      mean /= v.size();
+      for (double x : v) var += (x - mean) * (x - mean);
+      return std::pair{mean, v.size() > 1 ? std::sqrt(var / (v.size() - 1)) : 0.0};
+    };
+    for (const auto& [key, g] : groups) {
+      std::vector<std::string> row = key;
+      row.push_back(std::to_string(g.sv.size()));
+      for (const auto* v : {&g.sv, &g.sh, &g.k0}) {
+        const auto [mean, sd] = stats(*v);
+        row.push_back(fmtNumber(mean));
+        row.push_back(fmtNumber(sd));
+      }
+      table.row(row);
+    }
+    table.commit();
+  }
+  spdlog::info("summarize {}: {} of {} runs in summary.csv", s.dir.string(), rows, s.runs.size());
+  return 0;
+}
+
+}  // namespace regolith

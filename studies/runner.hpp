@@ -1,0 +1,38 @@
+#pragma once
+// The study runner: expands a manifest into jobs (shared stages first, then runs), runs each
+// job in its own process, N at a time, resumes whatever is unfinished, and writes the
+// study tables.
+//
+// Layout under OUT:
+//   cache/specimen-<key>/   specimen.h5, specimen.json (done marker), stage.json, log.txt
+//   <study>/manifest.toml   the manifest as last run
+//   <study>/<run id>/       run.json, result.json, profile.csv, consolidated.h5, log.txt
+//   <study>/summary.csv ... the study tables
+#include <string>
+#include <vector>
+
+#include "manifest.hpp"
+
+namespace regolith {
+
+struct RunOptions {
+  std::string manifest;
+  std::string out = "runs";
+  int jobs = 0, threads = 0;  // 0: fill the machine
+  std::string only;           // comma-separated: run-id prefixes or axis=value terms
+};
+
+int runStudy(const RunOptions& options);
+
+// Executes one job ("specimen:<key>" or "run:<id>") of the study in OUT/<study> in this
+// process. Exit codes: 0 done, 1 failed, 3 interrupted (checkpoint written), 4 locked by
+// another process.
+int runJob(const std::string& study_dir, const std::string& out, const std::string& job, int threads);
+
+int studyStatus(const std::string& study_dir);
+int summarizeStudy(const std::string& study_dir);
+
+// Whether a run matches an --only filter.
+bool matchesFilter(const RunSpec& run, const std::string& filter);
+
+}  // namespace regolith

@@ -1,0 +1,86 @@
+#include "scenario.hpp"
+
+#include "checkpoint.hpp"
+
+namespace regolith {
+
+Material materialFrom(const ParamSet& p) {
+  Material m;
+  m.density = getReal(p, "material.density");
+  m.thickness = getReal(p, "material.thickness");
+  m.kn = getReal(p, "material.kn");
+  m.ks = getReal(p, "material.ks");
+  m.stiffness_is = stiffnessReadingByName(getString(p, "material.stiffness_is"));
+  m.friction = getReal(p, "material.friction");
+  m.rolling_beta = getReal(p, "material.rolling_beta");
+  m.damping_ratio = getReal(p, "material.damping_ratio");
+  m.shear_damping_ratio = getReal(p, "material.shear_damping_ratio");
+  m.rolling_kappa = getReal(p, "material.rolling_kappa");
+  m.rolling_damping = getReal(p, "material.rolling_damping");
+  m.common_radius = commonRadiusByName(getString(p, "material.common_radius"));
+  m.damping_clamp = getBool(p, "material.damping_clamp");
+  return m;
+}
+
+Environment environmentFrom(const ParamSet& p) {
+  Environment e;
+  e.name = getString(p, "run.environment");
+  e.vdw = getBool(p, "environment.vdw");
+  e.hamaker = getReal(p, "environment.hamaker");
+  e.layer_thickness = getReal(p, "environment.layer_thickness");
+  return e;
+}
+
+double timeStepFrom(const ParamSet& p, double min_mass, double kn) {
+  return stableTimeStep(min_mass, kn, getReal(p, "time.step_fraction"), getBool(p, "time.force_step"));
+}
+
+void addBin(World& w, double length, double height, double floor_friction, double side_friction) {
+  w.addWall({.name = "floor", .a = {0, 0}, .b = {length, 0}, .surface = {.friction = floor_friction}});
+  w.addWall({.name = "left", .a = {0, 0}, .b = {0, height}, .surface = {.friction = side_friction}});
+  w.addWall({.name = "right", .a = {length, 0}, .b = {length, height}, .surface = {.friction = side_friction}});
+}
+
+SteppingLoop::SteppingLoop(const JobContext& ctx, std::int64_t chunk)
+    : ctx_(ctx), chunk_(chunk), start_(std::chrono::steady_clock::now()), last_checkpoint_(start_) {}
+
+double SteppingLoop::wallSeconds() const {
+  return std::chrono::duration<double>(std::chrono::steady_clock::now() - start_).count();
+}
+
+void SteppingLoop::checkpoint(const World& w, const std::map<std::string, std::string>& attrs) {
+  writeCheckpoint(w, ctx_.path("checkpoint.h5"), attrs);
+  last_checkpoint_ = std::chrono::steady_clock::now();
+}
+
+bool SteppingLoop::run(World& w, std::int64_t phase_start_step, std::int64_t max_steps, bool resumed,
+                       const std::function<bool(const World&)>& done,
+                       const std::map<std::string, std::string>& attrs,
+                       const std::function<Progress(const World&)>& progress) {
+  const double n = static_cast<double>(w.particles().size());
+  for (bool first = true;; first = false) {
+    const std::int64_t into_phase = w.stepCount() - phase_start_step;
+    // Checks fall on whole chunks from the phase start. A checkpoint is written only after
+    // the check at its step said "not done", so a run resumed there skips that check (its
+    // diagnostics need one evaluated step) and carries on exactly as the straight run did.
+    if (into_phase > 0 && into_phase % chunk_ == 0 && !(first && resumed) && done(w)) return true;
+    if (into_phase >= max_steps) return false;
+    if (ctx_.stop_requested()) {
+      checkpoint(w, attrs);
+      throw Interrupted();
+    }
+    if (std::chrono::duration<double>(std::chrono::steady_clock::now() - last_checkpoint_).count() >=
+        ctx_.checkpoint_interval_s)
+      checkpoint(w, attrs);
+    const std::int64_t to_boundary = chunk_ - into_phase % chunk_;
+    w.run(to_boundary);
+    w.checkStability();
+    particle_steps_ += n * static_cast<double>(to_boundary);
+    Progress pr = progress(w);
+    pr.particle_steps = particle_steps_;
+    pr.rate = particle_steps_ / std::max(1e-9, wallSeconds());
+    ctx_.report(pr);
+  }
+}
+
+}  // namespace regolith

@@ -1,0 +1,66 @@
+#pragma once
+// What every scenario shares: the resolved model from a run's parameters, the bin, and the
+// resumable stepping loop (chunks, periodic checkpoints, clean stop on a signal, progress).
+#include <chrono>
+#include <functional>
+#include <map>
+#include <string>
+
+#include "parameters.hpp"
+#include "world.hpp"
+
+namespace regolith {
+
+Material materialFrom(const ParamSet& p);
+Environment environmentFrom(const ParamSet& p);  // "environment.*" of a run
+// The rule of MODEL.md §4 with the manifest's fraction and guard.
+double timeStepFrom(const ParamSet& p, double min_mass, double kn);
+
+// Walls "floor", "left", "right" of a bin [0, length] x [0, height].
+void addBin(World& w, double length, double height, double floor_friction, double side_friction);
+
+// Thrown when a job stopped on request (SIGINT/SIGTERM) after writing its checkpoint.
+struct Interrupted : std::runtime_error {
+  Interrupted() : std::runtime_error("interrupted; checkpoint written") {}
+};
+
+struct Progress {
+  std::string phase;
+  double fraction = 0;       // of the job, 0..1
+  double particle_steps = 0;
+  double rate = 0;           // particle-steps per second of wall time
+};
+
+// A job's folder and the services a scenario needs from the runner.
+struct JobContext {
+  std::string dir;
+  int threads = 1;
+  double checkpoint_interval_s = 600;
+  std::function<bool()> stop_requested = [] { return false; };
+  std::function<void(const Progress&)> report = [](const Progress&) {};
+
+  std::string path(const std::string& name) const { return dir + "/" + name; }
+};
+
+// Steps `w` in chunks until `done(w)` (checked at whole chunks from `phase_start_step`) or
+// `max_steps` since the phase start. Between chunks: progress, a periodic checkpoint (with
+// `attrs` naming the phase), and on a stop request a checkpoint, then Interrupted.
+// `resumed`: the world was just restored from this phase's checkpoint. True if done.
+class SteppingLoop {
+ public:
+  SteppingLoop(const JobContext& ctx, std::int64_t chunk);
+  bool run(World& w, std::int64_t phase_start_step, std::int64_t max_steps, bool resumed,
+           const std::function<bool(const World&)>& done, const std::map<std::string, std::string>& attrs,
+           const std::function<Progress(const World&)>& progress);
+  void checkpoint(const World& w, const std::map<std::string, std::string>& attrs);
+  double particleSteps() const { return particle_steps_; }
+  double wallSeconds() const;
+
+ private:
+  const JobContext& ctx_;
+  std::int64_t chunk_;
+  std::chrono::steady_clock::time_point start_, last_checkpoint_;
+  double particle_steps_ = 0;
+};
+
+}  // namespace regolith
