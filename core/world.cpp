@@ -509,6 +509,12 @@ void World::checkStability(double max_overlap_ratio) const {
         !std::isfinite(p_.w[i]))
       throw std::runtime_error(fmt::format("unstable integration at step {}: disk {} has a non-finite state",
                                            step_, p_.id[i]));
+  for (std::size_t i = 0; i < p_.size(); ++i)
+    if (p_.x[i] < domain_lo_.x() || p_.x[i] > domain_hi_.x() || p_.y[i] < domain_lo_.y() || p_.y[i] > domain_hi_.y())
+      throw std::runtime_error(fmt::format(
+          "unstable integration at step {}: disk {} left the domain, at ({:.4g}, {:.4g}) m; reduce "
+          "time.step_fraction or the loading rate",
+          step_, p_.id[i], p_.x[i], p_.y[i]));
   const double worst = maxOverlapRatio();
   if (worst > max_overlap_ratio)
     throw std::runtime_error(fmt::format(

@@ -10,6 +10,7 @@
 //      count); wall totals are summed over wall slots in slot order
 //   5. second half-kick
 //   6. observers whose interval divides the step count
+#include <cmath>
 #include <cstdint>
 #include <functional>
 #include <string>
@@ -113,9 +114,14 @@ class World {
   // Largest overlap over the smaller radius of its contact (wall contacts included): an
   // explicit integration that has gone unstable shows here first.
   double maxOverlapRatio() const;
-  // Throws std::runtime_error when the state is no longer a valid DEM state (non-finite
-  // values, overlaps beyond `max_overlap_ratio` of a radius).
+  // Throws std::runtime_error when the state is no longer a valid DEM state: non-finite
+  // values, overlaps beyond `max_overlap_ratio` of a radius, a disk outside the domain.
   void checkStability(double max_overlap_ratio = 0.25) const;
+  // The box no disk may leave (a scenario's bin with a margin); unbounded by default.
+  void setDomain(const Vec2& lo, const Vec2& hi) {
+    domain_lo_ = lo;
+    domain_hi_ = hi;
+  }
 
   // Checkpoint support: history keyed by ids, and a wholesale state restore.
   std::vector<HistoryEntry> pairHistory() const;
@@ -140,6 +146,7 @@ class World {
   std::vector<bool> wall_active_;
 
   Vec2 gravity_{0.0, -9.8};
+  Vec2 domain_lo_{-INFINITY, -INFINITY}, domain_hi_{INFINITY, INFINITY};
   double dt_ = 1e-6;
   double time_ = 0.0;
   std::int64_t step_ = 0;

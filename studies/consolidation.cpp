@@ -25,8 +25,9 @@ World consolidationWorld(const ParamSet& p, const std::string& specimen_h5, int 
   w.setTimeStep(timeStepFrom(p, q.minMass(), w.diskContactLaw().kn));
   w.setSkin(0.1 * q.minRadius());
   const double length = getReal(p, "specimen.length");
-  addBin(w, length, 3.0 * getReal(p, "specimen.height"), getReal(p, "walls.floor_friction"),
-         getReal(p, "walls.side_friction"));
+  const double height = getReal(p, "specimen.height"), margin = 2 * q.maxRadius();
+  addBin(w, length, 3.0 * height, getReal(p, "walls.floor_friction"), getReal(p, "walls.side_friction"));
+  w.setDomain({-margin, -margin}, {length + margin, 3.0 * height});
   return w;
 }
 

@@ -55,7 +55,7 @@ const std::vector<ParamSpec>& parameterTable() {
        "... and kinetic energy is below this fraction of (1/2) M v_plate^2"},
       {"specimen.max_layer_time", T::Real, 1.0, S::Specimen, 0.0, kInf, true, {}, "give up on a layer after, s"},
       // time (MODEL.md §4)
-      {"time.step_fraction", T::Real, 0.15, S::Specimen, 0.0, 1.0, true, {}, "dt = f sqrt(m_min/kn)"},
+      {"time.step_fraction", T::Real, 0.15, S::Specimen, 0.0, 5.0, true, {}, "dt = f sqrt(m_min/kn)"},
       {"time.force_step", T::Boolean, false, S::Specimen, {}, {}, false, {}, "allow f > 0.3"},
       // consolidation (PROCEDURES.md §2)
       {"consolidation.unbalanced_ratio", T::Real, 1e-3, S::Consolidation, 0.0, 1.0, true, {},

@@ -75,6 +75,7 @@ SpecimenReport generateSpecimen(const ParamSet& p, const JobContext& ctx) {
   w.setSkin(0.1 * d_min_drawn / 2.0);
   const double wall_height = 20.0 * getReal(p, "specimen.height");
   addBin(w, length, wall_height, m.friction, 0.0);
+  w.setDomain({-dmax, -dmax}, {length + dmax, wall_height});
   w.addWall({.name = "plate", .a = {length, wall_height}, .b = {0, wall_height}, .surface = {.friction = m.friction}});
 
   // Layers of equal solid area, in draw order; each layer's target height.

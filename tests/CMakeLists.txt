@@ -16,3 +16,8 @@ add_test(NAME bench_smoke
 add_executable(studies_tests studies/test_manifest.cpp studies/test_table_diff.cpp)
 target_link_libraries(studies_tests PRIVATE regolith_studies GTest::gtest_main)
 gtest_discover_tests(studies_tests DISCOVERY_TIMEOUT 60)
+
+add_test(NAME runner_end_to_end
+  COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/studies/runner_test.sh $<TARGET_FILE:regolith>
+          ${CMAKE_CURRENT_SOURCE_DIR}/studies/data/small_consolidation.toml)
+set_tests_properties(runner_end_to_end PROPERTIES TIMEOUT 900 RUN_SERIAL TRUE)

@@ -6,6 +6,8 @@
 #include <filesystem>
 #include <random>
 
+#include <unistd.h>
+
 #include "checkpoint.hpp"
 #include "fixtures.hpp"
 #include "state_hash.hpp"
@@ -71,7 +73,7 @@ TEST(Determinism, BitIdenticalForOneTwoAndFourThreads) {
 }
 
 TEST(Determinism, CheckpointRestartContinuesBitIdentically) {
-  const auto dir = std::filesystem::temp_directory_path() / "regolith_test_checkpoint";
+  const auto dir = std::filesystem::temp_directory_path() / ("regolith_test_checkpoint_" + std::to_string(::getpid()));
   std::filesystem::create_directories(dir);
   const std::string path = (dir / "state.h5").string();
   for (const char* env : {"terrestrial", "lunar"}) {
@@ -96,7 +98,7 @@ TEST(Determinism, CheckpointRestartContinuesBitIdentically) {
 }
 
 TEST(Determinism, CheckpointOfAnotherSceneIsRefused) {
-  const auto path = (std::filesystem::temp_directory_path() / "regolith_test_walls.h5").string();
+  const auto path = (std::filesystem::temp_directory_path() / ("regolith_test_walls_" + std::to_string(::getpid()) + ".h5")).string();
   World w = scene(builtinEnvironment("terrestrial"));
   w.run(10);
   writeCheckpoint(w, path);

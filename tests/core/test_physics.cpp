@@ -6,6 +6,7 @@
 #include <numbers>
 
 #include "fixtures.hpp"
+#include "neighbor.hpp"
 #include "world.hpp"
 
 using namespace regolith;
@@ -297,4 +298,54 @@ TEST(Physics, ColumnAtRestFloorCarriesTheWeight) {
   EXPECT_LT(w.energy().kinetic(), 1e-7 * potential);  // at rest
   EXPECT_NEAR(-w.wall(0).force.y(), weight, 1e-4 * weight);
   EXPECT_NEAR(w.wall(1).force.y(), 0.0, 1e-9 * weight);  // frictionless sides carry none
+}
+
+TEST(Physics, SpinningDiskDrivesItsNeighbourLikeAGear) {
+  // Disk 1 spins at a prescribed +w on top of disk 0 (free to turn), both held in place at
+  // overlap u0. Sliding friction mu kn u0 at the contact turns disk 0 the other way; the
+  // rolling moment, once plastic, opposes that with kn u0 B/6.
+  for (const auto& env : {kTerr, kLunar}) {
+    const double u0 = 2e-8;
+    World w = stackedPair(env, u0);
+    auto& q = w.particles();
+    q.inv_i[0] = 2.0 / (q.m[0] * kR * kR);  // disk 0 free to turn
+    q.fixTranslation(1);
+    q.fixRotation(1);
+    q.w[1] = 10.0;
+    w.run(10);  // tangential spring capped after 1 step, rolling after ~5; gears lock after ~17
+    const ContactLaw& law = w.diskContactLaw();
+    const double fe = law.kn * u0;
+    EXPECT_LT(q.w[0], 0.0) << env.name;
+    EXPECT_NEAR(q.tq[0], -kR * law.mu * fe + fe * law.beta * kR / 6.0, 1e-9 * kR * fe) << env.name;
+  }
+}
+
+TEST(Physics, VerletListNeverMissesAContact) {
+  // Against brute force at every 25th step of a lively scene (fast disks, rebuilds, re-sorts).
+  World w = regolith::testing::pouredBox(600, 0.03, 21, kTerr);
+  auto& p = w.particles();
+  for (std::size_t i = 0; i < p.size(); ++i) {
+    p.vx[i] = 0.5 * std::sin(1.7 * i);
+    p.vy[i] = 0.5 * std::cos(2.3 * i);
+  }
+  w.setSortInterval(300);
+  int checks = 0;
+  w.addObserver(25, [&](const World& ww) {
+    EXPECT_EQ(ww.touchingPairs(), bruteForcePairList(ww.particles(), 0.0).size()) << "step " << ww.stepCount();
+    ++checks;
+  });
+  w.run(3000);
+  EXPECT_EQ(checks, 120);
+  EXPECT_GT(w.rebuildCount(), 20);
+}
+
+TEST(Physics, StabilityGuardCatchesBlowUpsAndEscapes) {
+  World w = stackedPair(kTerr, 0.5 * kR);  // half a radius of overlap: not a DEM state
+  w.prepare();
+  EXPECT_THROW(w.checkStability(), std::runtime_error);
+  World ok = stackedPair(kTerr, 1e-8);
+  ok.prepare();
+  EXPECT_NO_THROW(ok.checkStability());
+  ok.setDomain({-0.01, -0.01}, {0.01, 0.001});  // the upper disk sits at y = 1.75 mm
+  EXPECT_THROW(ok.checkStability(), std::runtime_error);
 }

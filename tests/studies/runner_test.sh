@@ -1,0 +1,79 @@
+#!/usr/bin/env bash
+# End-to-end checks of the study runner on a minute-scale consolidation study:
+#  - a finished study does no work when run again; one specimen per seed is shared;
+#  - the tables are bit-identical for another thread count;
+#  - after kill -9 at a random moment, and after Ctrl-C (SIGINT), a re-run finishes only what
+#    is missing and gives bit-identical tables;
+#  - bad manifests fail before anything runs, naming file:line: key;
+#  - a run that goes unstable is reported failed with its cause.
+set -euo pipefail
+regolith=$1
+manifest=$2
+work=$(mktemp -d "${TMPDIR:-/tmp}/regolith-runner.XXXXXX")
+trap 'rm -rf "$work"' EXIT
+study=small-consolidation
+fail() { echo "FAILED: $*"; exit 1; }
+tables() { for t in summary.csv initial_stress.csv; do echo "== $t"; cat "$1/$study/$t"; done; }
+
+echo "-- reference run (2 jobs x 1 thread)"
+"$regolith" run "$manifest" --out "$work/a" --jobs 2 --threads 1 > "$work/a.log" 2>&1 || { cat "$work/a.log"; fail "reference run"; }
+[ "$(ls -d "$work/a/cache"/specimen-* | wc -l)" = 2 ] || fail "expected one specimen per seed (2)"
+[ "$(tail -n +2 "$work/a/$study/summary.csv" | wc -l)" = 4 ] || fail "expected 4 rows in summary.csv"
+for f in run.json result.json profile.csv consolidated.h5; do
+  [ "$(ls "$work/a/$study"/*/$f | wc -l)" = 4 ] || fail "every run has $f"
+done
+grep -q '"git_commit"' "$work/a/$study"/*/run.json || fail "run.json records provenance"
+"$regolith" status "$work/a/$study" | tee "$work/status.txt" | tail -n 1
+grep -q "run done: 4" "$work/status.txt" || fail "status shows 4 runs done"
+
+echo "-- re-running a finished study does no work"
+before=$(stat -c %Y "$work/a/$study"/*/result.json | sort | md5sum)
+"$regolith" run "$manifest" --out "$work/a" > "$work/a2.log" 2>&1 || fail "second run"
+grep -q "0 job(s) to do" "$work/a2.log" || { cat "$work/a2.log"; fail "expected no work"; }
+[ "$before" = "$(stat -c %Y "$work/a/$study"/*/result.json | sort | md5sum)" ] || fail "results were rewritten"
+
+echo "-- another thread count gives bit-identical tables"
+"$regolith" run "$manifest" --out "$work/t" --jobs 1 --threads 2 > "$work/t.log" 2>&1 || fail "2-thread run"
+diff <(tables "$work/a") <(tables "$work/t") || fail "tables differ between 1 and 2 threads"
+
+echo "-- kill -9 at a random moment, then resume"
+delay=$(( 4 + RANDOM % 16 ))
+setsid "$regolith" run "$manifest" --out "$work/k" --jobs 2 --threads 1 > "$work/k1.log" 2>&1 &
+pid=$!
+sleep "$delay"
+kill -9 -- -"$pid" 2>/dev/null || true
+wait "$pid" 2>/dev/null || true
+echo "   killed after ${delay} s; checkpoints left: $(find "$work/k" -name checkpoint.h5 | wc -l)"
+"$regolith" status "$work/k/$study" | tail -n 1
+"$regolith" run "$manifest" --out "$work/k" --jobs 2 --threads 1 > "$work/k2.log" 2>&1 || { cat "$work/k2.log"; fail "resume after kill"; }
+diff <(tables "$work/a") <(tables "$work/k") || fail "tables differ after kill -9 and resume"
+"$regolith" diff "$work/a/$study/summary.csv" "$work/k/$study/summary.csv" --rtol 0 --atol 0 | tail -n 1
+
+echo "-- Ctrl-C (SIGINT) checkpoints and exits cleanly, then resume"
+setsid "$regolith" run "$manifest" --out "$work/c" --jobs 2 --threads 1 > "$work/c1.log" 2>&1 &
+pid=$!
+sleep $(( 6 + RANDOM % 8 ))
+kill -INT -- -"$pid"
+rc=0
+wait "$pid" || rc=$?
+[ "$rc" = 130 ] || { cat "$work/c1.log"; fail "expected exit 130 after SIGINT, got $rc"; }
+grep -rqs '"status": "interrupted"' "$work/c" || fail "an interrupted job says so"
+[ "$(find "$work/c" -name checkpoint.h5 | wc -l)" -ge 1 ] || fail "interrupted jobs left checkpoints"
+"$regolith" run "$manifest" --out "$work/c" --jobs 2 --threads 1 > "$work/c2.log" 2>&1 || fail "resume after SIGINT"
+diff <(tables "$work/a") <(tables "$work/c") || fail "tables differ after SIGINT and resume"
+[ -z "$(find "$work/c" -name '*.tmp')" ] || fail "temporary files left behind"
+
+echo "-- bad manifests fail before anything runs"
+sed 's/^length = 0.06/length = "wide"/' "$manifest" > "$work/bad.toml"
+rc=0; "$regolith" run "$work/bad.toml" --out "$work/bad" > "$work/bad.log" 2>&1 || rc=$?
+[ "$rc" = 2 ] || fail "bad manifest: exit $rc"
+grep -q "bad.toml:[0-9]*: specimen.length: expected a number" "$work/bad.log" || { cat "$work/bad.log"; fail "message names file:line: key"; }
+[ ! -e "$work/bad" ] || fail "nothing may run for a bad manifest"
+
+echo "-- an unstable run is reported failed with its cause"
+sed 's/^\[output\]/[time]\nstep_fraction = 2.5\nforce_step = true\n\n[output]/; s/^seed = \[1, 2\]/seed = [1]/' "$manifest" > "$work/unstable.toml"
+rc=0; "$regolith" run "$work/unstable.toml" --out "$work/u" > "$work/u.log" 2>&1 || rc=$?
+[ "$rc" = 1 ] || { cat "$work/u.log"; fail "unstable study: exit $rc"; }
+grep -q "unstable integration" "$work/u.log" || { cat "$work/u.log"; fail "the cause is reported"; }
+"$regolith" status "$work/u/$study" | grep -q "failed" || fail "status shows the failure"
+echo "runner tests: all passed"
