@@ -272,7 +272,7 @@ struct Job {
   std::string label;
   std::string needs;  // specimen key a run waits for ("" for specimens)
   pid_t pid = 0;
-  enum State { Pending, Running, Done, Failed, Skipped } state = Pending;
+  enum State { Pending, Running, Done, Failed, Skipped, Interrupted } state = Pending;
   std::string reason;
   double fraction = 0, rate = 0;
   std::string phase;
@@ -408,17 +408,21 @@ int runStudy(const RunOptions& o) {
       const int code = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
       if (code == 0) {
         j.state = Job::Done;
+      } else if (code == 3) {
+        j.state = Job::Interrupted;
+        j.reason = "interrupted (checkpoint written; run again to resume)";
       } else {
         j.state = Job::Failed;
         const auto rec = readJson(j.dir / (j.needs.empty() ? "stage.json" : "run.json"));
-        if (code == 3) j.reason = "interrupted (checkpoint written; run again to resume)";
-        else if (code == 4) j.reason = "locked: running in another process";
+        if (code == 4) j.reason = "locked: running in another process";
         else if (!rec.is_null() && rec.contains("reason")) j.reason = rec["reason"].get<std::string>();
         else if (WIFSIGNALED(status)) j.reason = fmt::format("killed by signal {}", WTERMSIG(status));
         else j.reason = fmt::format("exit code {}", code);
-        if (!stopping || code != 3) spdlog::error("{} failed: {} (log: {})", j.label, j.reason, (j.dir / "log.txt").string());
+        spdlog::error("{} failed: {} (log: {})", j.label, j.reason, (j.dir / "log.txt").string());
       }
-      if (!tty) spdlog::info("{}: {}", j.label, j.state == Job::Done ? "done" : "FAILED");
+      if (!tty)
+        spdlog::info("{}: {}", j.label,
+                     j.state == Job::Done ? "done" : j.state == Job::Interrupted ? "interrupted" : "FAILED");
     }
     // A run whose specimen failed cannot start.
     for (auto& j : jobs)
@@ -484,10 +488,11 @@ int runStudy(const RunOptions& o) {
 
   summarizeStudy(study_dir.string());
   const int failed = count(Job::Failed) + count(Job::Skipped);
-  spdlog::info("study {}: {} of {} jobs done, {} failed, {} not started; tables in {}", m.name, count(Job::Done),
-               total, failed, count(Job::Pending), study_dir.string());
+  spdlog::info("study {}: {} of {} jobs done, {} failed, {} interrupted, {} not started; tables in {}", m.name,
+               count(Job::Done), total, failed, count(Job::Interrupted), count(Job::Pending), study_dir.string());
   for (const auto& j : jobs)
     if (j.state == Job::Failed || j.state == Job::Skipped) spdlog::warn("  {}: {}", j.label, j.reason);
+  if (count(Job::Interrupted)) spdlog::info("interrupted jobs resume from their checkpoints when the study is run again");
   if (stopping) return 130;
   return failed ? 1 : 0;
 }
