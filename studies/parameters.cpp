@@ -50,7 +50,7 @@ const std::vector<ParamSpec>& parameterTable() {
       {"specimen.max_compaction_stress", T::Real, 10000.0, S::Specimen, 0.0, kInf, true, {},
        "the plate pauses above this stress (Pa): a layer that jams is compacted by creep, not crushed"},
       {"specimen.equilibrium_ratio", T::Real, 1e-2, S::Specimen, 0.0, 1.0, true, {},
-       "a layer is done when the plate is at its height, mean unbalanced / mean contact force is below this"},
+       "a layer is done when the plate is at its height, kinetic energy is low and (if the layer pushes on the plate) mean unbalanced / mean contact force is below this"},
       {"specimen.kinetic_fraction", T::Real, 1e-3, S::Specimen, 0.0, 1.0, true, {},
        "... and kinetic energy is below this fraction of (1/2) M v_plate^2"},
       {"specimen.max_layer_time", T::Real, 1.0, S::Specimen, 0.0, kInf, true, {}, "give up on a layer after, s"},

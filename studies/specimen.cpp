@@ -172,8 +172,12 @@ SpecimenReport generateSpecimen(const ParamSet& p, const JobContext& ctx) {
     const bool settled = loop.run(
         w, start, max_steps, resumed,
         [&](const World& ww) {
-          const bool placed = ww.wall(kPlate).a.y() <= h + kPlateTolerance;
-          return placed && ww.energy().kinetic() < ke_limit && ww.maxUnbalancedForceRatio() < ratio_limit;
+          // An under-compacted layer at its height is often not jammed: its contacts are
+          // passing collisions and the force ratio means nothing; then the energy decides.
+          const Wall& plate = ww.wall(kPlate);
+          const bool placed = plate.a.y() <= h + kPlateTolerance;
+          const bool loaded = plate.force.y() > 1e-3 * f_max;
+          return placed && ww.energy().kinetic() < ke_limit && (!loaded || ww.maxUnbalancedForceRatio() < ratio_limit);
         },
         attrs,
         [&](const World& ww) {
