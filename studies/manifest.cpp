@@ -272,12 +272,14 @@ std::string shortHash(const std::string& text) {
   return fmt::format("{:012x}", h >> 16);
 }
 
-std::string stageKey(const ParamSet& params, Stage stage) {
+ParamSet stageParameters(const ParamSet& params, Stage stage) {
   ParamSet sub;
   for (const auto& [k, v] : params)
     if (static_cast<int>(stageOf(k)) <= static_cast<int>(stage)) sub[k] = v;
-  return shortHash(canonicalJson(sub));
+  return sub;
 }
+
+std::string stageKey(const ParamSet& params, Stage stage) { return shortHash(canonicalJson(stageParameters(params, stage))); }
 
 std::vector<RunSpec> expand(const Manifest& m) {
   std::vector<RunSpec> runs;

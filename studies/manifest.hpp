@@ -54,7 +54,9 @@ std::uint64_t replicateSeed(std::int64_t root_seed, std::int64_t replicate);
 std::string canonicalJson(const ParamSet& p);
 std::string shortHash(const std::string& text);
 
-// Key of a cached stage: the hash of the parameters that stage and earlier ones depend on.
+// The parameters a stage depends on (its own and earlier stages'), and the key of its cached
+// result: their hash.
+ParamSet stageParameters(const ParamSet& params, Stage stage);
 std::string stageKey(const ParamSet& params, Stage stage);
 
 // Particle-steps a run will take, for `expand`'s estimate (0 when not known in advance).

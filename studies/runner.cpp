@@ -152,6 +152,16 @@ std::function<void(const Progress&)> progressWriter(const fs::path& dir) {
   };
 }
 
+JobContext jobContext(const fs::path& dir, const ParamSet& params, int threads) {
+  JobContext ctx;
+  ctx.dir = dir.string();
+  ctx.threads = threads;
+  ctx.checkpoint_interval_s = getReal(params, "output.checkpoint_interval");
+  ctx.stop_requested = [] { return g_stop != 0; };
+  ctx.report = progressWriter(dir);
+  return ctx;
+}
+
 int executeSpecimen(const Study& s, const std::string& key, int threads) {
   const RunSpec* run = nullptr;
   for (const auto& r : s.runs)
@@ -162,20 +172,10 @@ int executeSpecimen(const Study& s, const std::string& key, int threads) {
   JobLock lock(dir);
   if (!lock.locked()) return 4;
   if (s.specimenDone(key)) return 0;
-  JobContext ctx;
-  ctx.dir = dir.string();
-  ctx.threads = threads;
-  ctx.checkpoint_interval_s = getReal(run->params, "output.checkpoint_interval");
-  ctx.stop_requested = [] { return g_stop != 0; };
-  ctx.report = progressWriter(dir);
+  const JobContext ctx = jobContext(dir, run->params, threads);
   nlohmann::json stage = {{"stage", "specimen"}, {"key", key}, {"status", "running"}, {"started", nowIso()},
                           {"provenance", provenance(threads)}};
-  ParamSet specimen_params;
-  for (const auto& [k, v] : run->params)
-    if (k.rfind("specimen.", 0) == 0 || k.rfind("material.", 0) == 0 || k.rfind("time.", 0) == 0 ||
-        k == "run.seed" || k == "run.rng_seed")
-      specimen_params[k] = v;
-  stage["parameters"] = paramsJson(specimen_params);
+  stage["parameters"] = paramsJson(stageParameters(run->params, Stage::Specimen));
   writeJson(dir / "stage.json", stage);
   try {
     const SpecimenReport rep = generateSpecimen(run->params, ctx);
@@ -227,12 +227,7 @@ int executeRun(const Study& s, const std::string& id, int threads) {
     rec["first_started"] = old.value("first_started", old["started"].get<std::string>());
   writeJson(dir / "run.json", rec);
 
-  JobContext ctx;
-  ctx.dir = dir.string();
-  ctx.threads = threads;
-  ctx.checkpoint_interval_s = getReal(run->params, "output.checkpoint_interval");
-  ctx.stop_requested = [] { return g_stop != 0; };
-  ctx.report = progressWriter(dir);
+  const JobContext ctx = jobContext(dir, run->params, threads);
   const auto t0 = std::chrono::steady_clock::now();
   try {
     const fs::path specimen = s.specimenDir(key) / "specimen.h5";
@@ -278,11 +273,13 @@ struct Job {
   std::string phase;
 };
 
-std::string selfExe() { return fs::read_symlink("/proc/self/exe").string(); }
+// Jobs run this very binary: /proc/self/exe stays valid even if the file is rebuilt meanwhile.
+constexpr const char* kSelfExe = "/proc/self/exe";
+std::string selfName() { return fs::read_symlink(kSelfExe).string(); }
 
 pid_t spawnJob(const fs::path& study_dir, const Job& job, int threads) {
   fs::create_directories(job.dir);
-  const std::string exe = selfExe(), log = (job.dir / "log.txt").string(), t = std::to_string(threads);
+  const std::string exe = selfName(), log = (job.dir / "log.txt").string(), t = std::to_string(threads);
   const std::string sd = study_dir.string();
   std::vector<std::string> args = {exe, "_job", sd, job.name, "--threads", t};
   std::vector<char*> argv;
@@ -294,7 +291,7 @@ pid_t spawnJob(const fs::path& study_dir, const Job& job, int threads) {
   posix_spawn_file_actions_adddup2(&fa, 1, 2);
   posix_spawn_file_actions_addopen(&fa, 0, "/dev/null", O_RDONLY, 0);
   pid_t pid = 0;
-  const int rc = posix_spawn(&pid, exe.c_str(), &fa, nullptr, argv.data(), environ);
+  const int rc = posix_spawn(&pid, kSelfExe, &fa, nullptr, argv.data(), environ);
   posix_spawn_file_actions_destroy(&fa);
   if (rc != 0) throw std::runtime_error(fmt::format("cannot start {}: {}", exe, std::strerror(rc)));
   return pid;
