@@ -270,6 +270,7 @@ struct Job {
   enum State { Pending, Running, Done, Failed, Skipped, Interrupted } state = Pending;
   std::string reason;
   double fraction = 0, rate = 0;
+  double first_fraction = -1;  // as first seen by this runner: a resumed job starts part done
   std::string phase;
 };
 
@@ -460,8 +461,10 @@ int runStudy(const RunOptions& o) {
         j.fraction = pj.value("fraction", 0.0);
         j.rate = pj.value("rate", 0.0);
         j.phase = pj.value("phase", "");
+        if (j.first_fraction < 0) j.first_fraction = j.fraction;
       }
-      frac += j.fraction;
+      // Progress made in this session (for the ETA): a resumed job's earlier part is not.
+      frac += (j.fraction - std::max(0.0, j.first_fraction)) / std::max(1e-9, 1.0 - std::max(0.0, j.first_fraction));
       rate += j.rate;
       current += fmt::format(" | {} {} {:.0f}%", j.label.substr(0, 28), j.phase, 100 * j.fraction);
     }
