@@ -262,16 +262,16 @@ int executeRun(const Study& s, const std::string& id, int threads) {
 
 // A job the runner schedules: a process running `regolith _job`.
 struct Job {
-  std::string name;  // "specimen:<key>" or "run:<id>"
-  fs::path dir;
-  std::string label;
-  std::string needs;  // specimen key a run waits for ("" for specimens)
+  std::string name{};  // "specimen:<key>" or "run:<id>"
+  fs::path dir{};
+  std::string label{};
+  std::string needs{};  // specimen key a run waits for ("" for specimens)
   pid_t pid = 0;
   enum State { Pending, Running, Done, Failed, Skipped, Interrupted } state = Pending;
-  std::string reason;
+  std::string reason{};
   double fraction = 0, rate = 0;
   double first_fraction = -1;  // as first seen by this runner: a resumed job starts part done
-  std::string phase;
+  std::string phase{};
 };
 
 // Jobs run this very binary: /proc/self/exe stays valid even if the file is rebuilt meanwhile.
@@ -368,7 +368,7 @@ int runStudy(const RunOptions& o) {
   for (const RunSpec* r : selected) {
     const std::string key = s.specimenKey(*r);
     if (specimen_keys.insert(key).second) {
-      Job j{"specimen:" + key, s.specimenDir(key), "specimen " + key.substr(0, 6), ""};
+      Job j{.name = "specimen:" + key, .dir = s.specimenDir(key), .label = "specimen " + key.substr(0, 6)};
       if (s.specimenDone(key)) j.state = Job::Done;
       jobs.push_back(j);
     }
@@ -376,7 +376,7 @@ int runStudy(const RunOptions& o) {
   for (const RunSpec* r : selected) {
     std::string label = "run " + r->id.substr(0, 6);
     for (const auto& [k, v] : r->swept) label += fmt::format(" {}={}", k, plain(v));
-    Job j{"run:" + r->id, s.runDir(*r), label, s.specimenKey(*r)};
+    Job j{.name = "run:" + r->id, .dir = s.runDir(*r), .label = label, .needs = s.specimenKey(*r)};
     if (s.runDone(*r)) j.state = Job::Done;
     jobs.push_back(j);
   }
