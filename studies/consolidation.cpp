@@ -48,9 +48,11 @@ ConsolidationResult runConsolidation(const ParamSet& p, const std::string& speci
   }
   d_mean /= static_cast<double>(q.size());
 
+  SteppingLoop loop(ctx, 2000);
   bool resumed = false;
   if (std::filesystem::exists(ctx.path("checkpoint.h5"))) {
     readCheckpoint(w, ctx.path("checkpoint.h5"));
+    loop.resume(readCheckpointAttributes(ctx.path("checkpoint.h5")));
     resumed = true;
   } else {
     w.prepare();
@@ -61,7 +63,6 @@ ConsolidationResult runConsolidation(const ParamSet& p, const std::string& speci
   const double ratio = getReal(p, "consolidation.unbalanced_ratio");
   const double ke_limit = getReal(p, "consolidation.kinetic_ratio") * weight * d_mean;
 
-  SteppingLoop loop(ctx, 2000);
   ConsolidationResult r;
   r.equilibrium = loop.run(
       w, 0, max_steps, resumed,

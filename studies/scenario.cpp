@@ -1,5 +1,7 @@
 #include "scenario.hpp"
 
+#include <fmt/format.h>
+
 #include "checkpoint.hpp"
 
 namespace regolith {
@@ -45,12 +47,20 @@ SteppingLoop::SteppingLoop(const JobContext& ctx, std::int64_t chunk)
     : ctx_(ctx), chunk_(chunk), start_(std::chrono::steady_clock::now()), last_checkpoint_(start_) {}
 
 double SteppingLoop::wallSeconds() const {
-  return std::chrono::duration<double>(std::chrono::steady_clock::now() - start_).count();
+  return earlier_wall_seconds_ + std::chrono::duration<double>(std::chrono::steady_clock::now() - start_).count();
 }
 
 void SteppingLoop::checkpoint(const World& w, const std::map<std::string, std::string>& attrs) {
-  writeCheckpoint(w, ctx_.path("checkpoint.h5"), attrs);
+  auto all = attrs;
+  all["loop.particle_steps"] = fmt::format("{}", particle_steps_);
+  all["loop.wall_seconds"] = fmt::format("{}", wallSeconds());
+  writeCheckpoint(w, ctx_.path("checkpoint.h5"), all);
   last_checkpoint_ = std::chrono::steady_clock::now();
+}
+
+void SteppingLoop::resume(const std::map<std::string, std::string>& a) {
+  if (a.count("loop.particle_steps")) particle_steps_ = std::stod(a.at("loop.particle_steps"));
+  if (a.count("loop.wall_seconds")) earlier_wall_seconds_ = std::stod(a.at("loop.wall_seconds"));
 }
 
 bool SteppingLoop::run(World& w, std::int64_t phase_start_step, std::int64_t max_steps, bool resumed,

@@ -52,7 +52,10 @@ class SteppingLoop {
   bool run(World& w, std::int64_t phase_start_step, std::int64_t max_steps, bool resumed,
            const std::function<bool(const World&)>& done, const std::map<std::string, std::string>& attrs,
            const std::function<Progress(const World&)>& progress);
+  // Checkpoints also carry the work done so far; resume() takes it back, so the totals
+  // of a resumed job count every segment.
   void checkpoint(const World& w, const std::map<std::string, std::string>& attrs);
+  void resume(const std::map<std::string, std::string>& checkpoint_attrs);
   double particleSteps() const { return particle_steps_; }
   double wallSeconds() const;
 
@@ -61,6 +64,7 @@ class SteppingLoop {
   std::int64_t chunk_;
   std::chrono::steady_clock::time_point start_, last_checkpoint_;
   double particle_steps_ = 0;
+  double earlier_wall_seconds_ = 0;
 };
 
 }  // namespace regolith

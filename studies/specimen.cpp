@@ -126,6 +126,7 @@ SpecimenReport generateSpecimen(const ParamSet& p, const JobContext& ctx) {
     first_layer = std::stoi(attrs.at("layer"));
     resume_start = std::stoll(attrs.at("layer_start_step"));
     rep.layers_unsettled = std::stoi(attrs.at("layers_unsettled"));
+    loop.resume(attrs);
   }
 
   for (int k = first_layer; k < layers; ++k) {

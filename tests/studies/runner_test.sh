@@ -47,6 +47,8 @@ echo "   killed after ${delay} s; checkpoints left: $(find "$work/k" -name check
 "$regolith" status "$work/k/$study" | tail -n 1
 "$regolith" run "$manifest" --out "$work/k" --jobs 2 --threads 1 > "$work/k2.log" 2>&1 || { cat "$work/k2.log"; fail "resume after kill"; }
 diff <(tables "$work/a") <(tables "$work/k") || fail "tables differ after kill -9 and resume"
+work_done() { for f in "$1"/cache/*/specimen.json "$1/$study"/*/result.json; do grep -h '"particle_steps"' "$f"; done; }
+diff <(work_done "$work/a") <(work_done "$work/k") || fail "a resumed job counts its work once, all segments included"
 "$regolith" diff "$work/a/$study/summary.csv" "$work/k/$study/summary.csv" --rtol 0 --atol 0 | tail -n 1
 
 echo "-- Ctrl-C (SIGINT) checkpoints and exits cleanly, then resume"
