@@ -85,7 +85,7 @@ int main(int argc, char** argv) {
     if (*cmd_bench) return runBench(bench);
     if (*cmd_expand) return runExpand(expand_manifest);
     if (*cmd_run) return runStudy(run);
-    if (*cmd_job) return runJob(job_study, "", job_name, job_threads);
+    if (*cmd_job) return runJob(job_study, job_name, job_threads);
     if (*cmd_status) return studyStatus(status_dir);
     if (*cmd_summarize) return summarizeStudy(summarize_dir);
     if (*cmd_diff) return runDiff(diff_ref, diff_cand, diff);

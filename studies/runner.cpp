@@ -334,8 +334,7 @@ bool matchesFilter(const RunSpec& run, const std::string& filter) {
   return true;
 }
 
-int runJob(const std::string& study_dir, const std::string& out, const std::string& job, int threads) {
-  (void)out;
+int runJob(const std::string& study_dir, const std::string& job, int threads) {
   installStopHandlers();
   const Study s{fs::path(study_dir)};
   omp_set_num_threads(threads);

@@ -27,7 +27,7 @@ int runStudy(const RunOptions& options);
 // Executes one job ("specimen:<key>" or "run:<id>") of the study in OUT/<study> in this
 // process. Exit codes: 0 done, 1 failed, 3 interrupted (checkpoint written), 4 locked by
 // another process.
-int runJob(const std::string& study_dir, const std::string& out, const std::string& job, int threads);
+int runJob(const std::string& study_dir, const std::string& job, int threads);
 
 int studyStatus(const std::string& study_dir);
 int summarizeStudy(const std::string& study_dir);

@@ -4,7 +4,6 @@
 #include <cmath>
 #include <cstdlib>
 #include <filesystem>
-#include <fstream>
 #include <numbers>
 
 #include <fmt/format.h>
@@ -13,6 +12,7 @@
 #include "checkpoint.hpp"
 #include "counter_rng.hpp"
 #include "measure.hpp"
+#include "results.hpp"
 
 namespace regolith {
 
@@ -22,16 +22,6 @@ constexpr std::uint64_t kDiameterStream = 1, kJitterStream = 2;
 constexpr std::size_t kPlate = 3;  // wall index after floor, left, right
 constexpr double kPlateTolerance = 1e-9;  // m: the plate is at its target height
 constexpr double kApproach = 0.01;        // s
-
-void writeJsonAtomically(const std::string& path, const nlohmann::json& j) {
-  const std::string tmp = path + ".tmp";
-  {
-    std::ofstream out(tmp);
-    out << j.dump(2) << "\n";
-    if (!out) throw std::runtime_error(fmt::format("{}: cannot write", tmp));
-  }
-  std::filesystem::rename(tmp, path);
-}
 
 }  // namespace
 
@@ -213,25 +203,9 @@ SpecimenReport generateSpecimen(const ParamSet& p, const JobContext& ctx) {
                       {"simulated_time_s", rep.simulated_time},
                       {"wall_time_s", rep.wall_time},
                       {"particle_steps", rep.particle_steps}};
-  writeJsonAtomically(ctx.path("specimen.json"), j);
+  writeTextAtomically(ctx.path("specimen.json"), j.dump(2) + "\n");
   std::filesystem::remove(ctx.path("checkpoint.h5"));
   return rep;
-}
-
-SpecimenReport readSpecimenReport(const std::string& path) {
-  std::ifstream in(path);
-  if (!in) throw std::runtime_error(fmt::format("{}: cannot open", path));
-  const nlohmann::json j = nlohmann::json::parse(in);
-  SpecimenReport r;
-  r.n_particles = j.at("n_particles");
-  r.void_ratio = j.at("void_ratio");
-  r.layer_void_ratios = j.at("layer_void_ratios").get<std::vector<double>>();
-  r.layer_target = j.at("layer_targets").get<std::vector<double>>();
-  r.layers_unsettled = j.at("layers_unsettled");
-  r.simulated_time = j.at("simulated_time_s");
-  r.wall_time = j.at("wall_time_s");
-  r.particle_steps = j.at("particle_steps");
-  return r;
 }
 
 }  // namespace regolith

@@ -26,6 +26,4 @@ std::vector<double> drawDiameters(const ParamSet& p);
 // specimen.json. Returns the report.
 SpecimenReport generateSpecimen(const ParamSet& p, const JobContext& ctx);
 
-SpecimenReport readSpecimenReport(const std::string& json_path);
-
 }  // namespace regolith
