@@ -2,10 +2,11 @@ find_package(nlohmann_json REQUIRED)
 find_package(tomlplusplus REQUIRED)
 
 add_library(regolith_studies bench.cpp parameters.cpp manifest.cpp expand.cpp scenario.cpp measure.cpp
-  results.cpp specimen.cpp consolidation.cpp table_diff.cpp runner.cpp)
+  results.cpp specimen.cpp consolidation.cpp table_diff.cpp runner.cpp snapshots.cpp
+  reductions.cpp cutting.cpp study_tables.cpp)
 target_include_directories(regolith_studies PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(regolith_studies PUBLIC regolith_core spdlog::spdlog
-  PRIVATE nlohmann_json::nlohmann_json tomlplusplus::tomlplusplus)
+  PRIVATE nlohmann_json::nlohmann_json tomlplusplus::tomlplusplus ${VTK_LIBRARIES})
 
 add_executable(regolith main.cpp)
 target_link_libraries(regolith PRIVATE regolith_studies CLI11::CLI11)

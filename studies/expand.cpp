@@ -22,12 +22,12 @@ int runExpand(const std::string& path) {
       if (s.size() > 2 && s.front() == '"') s = s.substr(1, s.size() - 2);
       row += fmt::format(" {:>14}", s);
     }
-    const double work = estimateWork(r.params);
+    const double work = estimateWork(r.params, m.scenario);
     total += work;
     row += fmt::format(" {:>14} {:>14.3g}", stageKey(r.params, Stage::Specimen), work);
     fmt::print("{}\n", row);
   }
-  fmt::print("estimated work: {:.3g} particle-steps in all (upper bound of the consolidation stage)\n", total);
+  fmt::print("estimated work: {:.3g} particle-steps in all (consolidation counted to its time limit: an upper bound)\n", total);
   return 0;
 }
 

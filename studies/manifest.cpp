@@ -21,7 +21,7 @@ namespace regolith {
 namespace {
 
 const std::set<std::string> kScenarios = {"consolidation", "cutting", "repose", "biaxial"};
-const std::set<std::string> kParameterTables = {"material", "walls", "specimen", "time", "consolidation", "output"};
+const std::set<std::string> kParameterTables = {"material", "walls", "specimen", "time", "consolidation", "cutting", "output"};
 
 int lineOf(const toml::node& n) { return static_cast<int>(n.source().begin.line); }
 
@@ -108,6 +108,18 @@ void checkConsistency(const Manifest& m, const ParamSet& p) {
          fmt::format("{} exceeds the stability guard 0.3 (set time.force_step = true to run anyway)", f));
   if (d_max > 0.25 * std::min(getReal(p, "specimen.length"), getReal(p, "specimen.height")))
     fail(m.file, where("specimen.d_max"), "specimen.d_max", "disks must be far smaller than the bin");
+  if (m.scenario == "cutting") {
+    const double depth = getReal(p, "cutting.depth"), height = getReal(p, "specimen.height");
+    if (depth >= height - 2 * d_max)
+      fail(m.file, where("cutting.depth"), "cutting.depth",
+           fmt::format("the blade tip ({} m deep) must stay above the floor of a {} m ground", depth, height));
+    const double travel = getReal(p, "cutting.travel");
+    if (getReal(p, "cutting.energy_at") > travel)
+      fail(m.file, where("cutting.energy_at"), "cutting.energy_at",
+           fmt::format("{} m is beyond the blade travel {} m", getReal(p, "cutting.energy_at"), travel));
+    if (travel > 0.8 * getReal(p, "specimen.length"))
+      fail(m.file, where("cutting.travel"), "cutting.travel", "the blade would run into the far wall");
+  }
 }
 
 }  // namespace
@@ -144,7 +156,7 @@ Manifest parseManifest(const std::string& text, const std::string& file) {
     if (!kParameterTables.count(key))
       fail(file, lineOf(node), key,
            "unknown key (top-level keys: schema, study, sweep, environments, material, walls, specimen, "
-           "time, consolidation, output)");
+           "time, consolidation, cutting, output)");
     for (auto&& [pk, pnode] : requireTable(file, node, key)) {
       const std::string path = key + "." + std::string(pk.str());
       const ParamSpec* spec = findParameter(path);
@@ -313,8 +325,8 @@ std::vector<RunSpec> expand(const Manifest& m) {
   }
 }
 
-double estimateWork(const ParamSet& p) {
-  // Disks in the bin times steps of the longest stage bound (compaction is extra).
+double estimateWork(const ParamSet& p, const std::string& scenario) {
+  // Disks in the bin times steps: the consolidation stage's bound, plus the cut itself.
   const double dmin = getReal(p, "specimen.d_min"), dmax = getReal(p, "specimen.d_max");
   const double mean_area = std::numbers::pi / 4.0 * (dmin * dmin + dmin * dmax + dmax * dmax) / 3.0;
   const double solid = getReal(p, "specimen.length") * getReal(p, "specimen.height") /
@@ -324,7 +336,17 @@ double estimateWork(const ParamSet& p) {
                        getReal(p, "material.thickness");
   const double kn = getReal(p, "material.kn") * (getString(p, "material.stiffness_is") == "per_ball" ? 0.5 : 1.0);
   const double dt = getReal(p, "time.step_fraction") * std::sqrt(m_min / kn);
-  return n * getReal(p, "consolidation.max_time") / dt;
+  double time = getReal(p, "consolidation.max_time");
+  if (scenario == "cutting") time += cuttingDuration(p);
+  return n * time / dt;
+}
+
+double cuttingDuration(const ParamSet& p) {
+  // Uniform acceleration over t_a covers v t_a / 2, then constant speed.
+  const double v = getReal(p, "cutting.speed"), ta = getReal(p, "cutting.acceleration_time");
+  const double travel = getReal(p, "cutting.travel");
+  if (travel <= 0.5 * v * ta) return std::sqrt(2.0 * travel * ta / v);
+  return ta + (travel - 0.5 * v * ta) / v;
 }
 
 }  // namespace regolith

@@ -59,7 +59,10 @@ std::string shortHash(const std::string& text);
 ParamSet stageParameters(const ParamSet& params, Stage stage);
 std::string stageKey(const ParamSet& params, Stage stage);
 
-// Particle-steps a run will take, for `expand`'s estimate (0 when not known in advance).
-double estimateWork(const ParamSet& params);
+// Particle-steps a run will take, for `expand`'s estimate (an upper bound: consolidation runs
+// to its time limit).
+double estimateWork(const ParamSet& params, const std::string& scenario);
+// Simulated seconds the blade needs for its travel.
+double cuttingDuration(const ParamSet& params);
 
 }  // namespace regolith

@@ -33,21 +33,38 @@ std::vector<double> stripVoidRatios(const Particles& p, double length, double y0
   return e;
 }
 
-double surfaceHeight(const Particles& p, double x0, double x1, double bin) {
+namespace {
+// Highest disk top per bin (-inf where a bin holds no disk centre); bins of equal width
+// close to `bin` tiling [x0, x1].
+std::vector<double> binTops(const Particles& p, double x0, double x1, double bin) {
   const int nb = std::max(1, static_cast<int>(std::floor((x1 - x0) / bin)));
   std::vector<double> top(nb, -INFINITY);
   for (std::size_t i = 0; i < p.size(); ++i) {
     const int b = static_cast<int>(std::floor((p.x[i] - x0) / (x1 - x0) * nb));
     if (b >= 0 && b < nb) top[b] = std::max(top[b], p.y[i] + p.r[i]);
   }
+  return top;
+}
+}  // namespace
+
+double surfaceHeight(const Particles& p, double x0, double x1, double bin) {
   double sum = 0;
   int count = 0;
-  for (double t : top)
+  for (double t : binTops(p, x0, x1, bin))
     if (std::isfinite(t)) {
       sum += t;
       ++count;
     }
   return count ? sum / count : 0.0;
+}
+
+std::vector<SurfacePoint> surfaceProfile(const Particles& p, double x0, double x1, double bin) {
+  const auto top = binTops(p, x0, x1, bin);
+  const double w = (x1 - x0) / static_cast<double>(top.size());
+  std::vector<SurfacePoint> out;
+  for (std::size_t b = 0; b < top.size(); ++b)
+    out.push_back({x0 + (static_cast<double>(b) + 0.5) * w, std::isfinite(top[b]) ? top[b] : 0.0});
+  return out;
 }
 
 std::vector<StressStrip> stressProfile(const World& w, double x0, double x1, double strip,

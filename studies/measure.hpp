@@ -16,6 +16,13 @@ std::vector<double> stripVoidRatios(const Particles& p, double length, double y0
 // Mean over x bins (of width `bin`) within [x0, x1] of the highest disk top: the free surface.
 double surfaceHeight(const Particles& p, double x0, double x1, double bin);
 
+// Height of the highest disk top in each bin of width `bin` from x0 to x1 (bins with no disk
+// get the bin's floor, 0): the surface profile y(x), at the bins' centres.
+struct SurfacePoint {
+  double x, y;
+};
+std::vector<SurfacePoint> surfaceProfile(const Particles& p, double x0, double x1, double bin);
+
 struct StressStrip {
   double depth;    // of the strip's centre below the surface, m
   double sigma_v;  // sigma_yy, Pa, compression positive

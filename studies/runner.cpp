@@ -27,6 +27,9 @@
 
 #include "build_info.hpp"
 #include "consolidation.hpp"
+#include "cutting.hpp"
+#include "reductions.hpp"
+#include "study_tables.hpp"
 #include "results.hpp"
 #include "specimen.hpp"
 
@@ -119,6 +122,18 @@ struct Study {
         manifest(loadManifest((study_dir / "manifest.toml").string())), runs(expand(manifest)) {}
 
   fs::path specimenDir(const std::string& key) const { return cache / ("specimen-" + key); }
+  fs::path consolidatedDir(const std::string& key) const { return cache / ("consolidated-" + key); }
+  // Cutting starts from a consolidated ground shared by every run of one seed, gravity and
+  // environment (other scenarios consolidate, or not, within the run).
+  bool cachesConsolidation() const { return manifest.scenario == "cutting"; }
+  std::string consolidationKey(const RunSpec& r) const { return stageKey(r.params, Stage::Consolidation); }
+  bool consolidationDone(const std::string& key) const {
+    return fs::exists(consolidatedDir(key) / "result.json") && fs::exists(consolidatedDir(key) / "consolidated.h5");
+  }
+  // The job a run waits for.
+  std::string prerequisite(const RunSpec& r) const {
+    return cachesConsolidation() ? "consolidation:" + consolidationKey(r) : "specimen:" + specimenKey(r);
+  }
   fs::path runDir(const RunSpec& r) const { return dir / r.id; }
   std::string specimenKey(const RunSpec& r) const { return stageKey(r.params, Stage::Specimen); }
   bool specimenDone(const std::string& key) const { return fs::exists(specimenDir(key) / "specimen.json"); }
@@ -162,27 +177,42 @@ JobContext jobContext(const fs::path& dir, const ParamSet& params, int threads) 
   return ctx;
 }
 
-int executeSpecimen(const Study& s, const std::string& key, int threads) {
+// A cached stage ("specimen" or "consolidation") of the runs that share `key`.
+int executeStage(const Study& s, const std::string& kind, const std::string& key, int threads) {
+  const bool specimen = kind == "specimen";
   const RunSpec* run = nullptr;
   for (const auto& r : s.runs)
-    if (s.specimenKey(r) == key) run = &r;
-  if (!run) throw std::runtime_error(fmt::format("no run of {} uses specimen {}", s.dir.string(), key));
-  const fs::path dir = s.specimenDir(key);
+    if ((specimen ? s.specimenKey(r) : s.consolidationKey(r)) == key) run = &r;
+  if (!run) throw std::runtime_error(fmt::format("no run of {} uses {} {}", s.dir.string(), kind, key));
+  const fs::path dir = specimen ? s.specimenDir(key) : s.consolidatedDir(key);
   fs::create_directories(dir);
   JobLock lock(dir);
   if (!lock.locked()) return 4;
-  if (s.specimenDone(key)) return 0;
+  if (specimen ? s.specimenDone(key) : s.consolidationDone(key)) return 0;
   const JobContext ctx = jobContext(dir, run->params, threads);
-  nlohmann::json stage = {{"stage", "specimen"}, {"key", key}, {"status", "running"}, {"started", nowIso()},
+  const Stage stage_id = specimen ? Stage::Specimen : Stage::Consolidation;
+  nlohmann::json stage = {{"stage", kind}, {"key", key}, {"status", "running"}, {"started", nowIso()},
                           {"provenance", provenance(threads)}};
-  stage["parameters"] = paramsJson(stageParameters(run->params, Stage::Specimen));
+  stage["parameters"] = paramsJson(stageParameters(run->params, stage_id));
   writeJson(dir / "stage.json", stage);
   try {
-    const SpecimenReport rep = generateSpecimen(run->params, ctx);
+    double wall = 0, steps = 0;
+    if (specimen) {
+      const SpecimenReport rep = generateSpecimen(run->params, ctx);
+      wall = rep.wall_time;
+      steps = rep.particle_steps;
+    } else {
+      const std::string sk = s.specimenKey(*run);
+      if (!s.specimenDone(sk)) throw std::runtime_error(fmt::format("specimen {} is not ready", sk));
+      runConsolidation(run->params, (s.specimenDir(sk) / "specimen.h5").string(), ctx);
+      const JobResult res = readResult(ctx.path("result.json"));
+      wall = res.wall_seconds;
+      steps = res.particle_steps;
+    }
     stage["status"] = "done";
     stage["ended"] = nowIso();
-    stage["wall_time_s"] = rep.wall_time;
-    stage["particle_steps_per_s"] = rep.particle_steps / std::max(1e-9, rep.wall_time);
+    stage["wall_time_s"] = wall;
+    stage["particle_steps_per_s"] = steps / std::max(1e-9, wall);
     writeJson(dir / "stage.json", stage);
     return 0;
   } catch (const Interrupted&) {
@@ -193,7 +223,7 @@ int executeSpecimen(const Study& s, const std::string& key, int threads) {
     stage["status"] = "failed";
     stage["reason"] = e.what();
     writeJson(dir / "stage.json", stage);
-    spdlog::error("specimen {}: {}", key, e.what());
+    spdlog::error("{} {}: {}", kind, key, e.what());
     return 1;
   }
 }
@@ -218,6 +248,7 @@ int executeRun(const Study& s, const std::string& id, int threads) {
                         {"status", "running"},
                         {"started", nowIso()},
                         {"specimen", key},
+                        {"consolidated", s.cachesConsolidation() ? s.consolidationKey(*run) : ""},
                         {"provenance", provenance(threads)},
                         {"parameters", paramsJson(run->params)}};
   nlohmann::json swept = nlohmann::json::object();
@@ -227,13 +258,22 @@ int executeRun(const Study& s, const std::string& id, int threads) {
     rec["first_started"] = old.value("first_started", old["started"].get<std::string>());
   writeJson(dir / "run.json", rec);
 
-  const JobContext ctx = jobContext(dir, run->params, threads);
+  JobContext ctx = jobContext(dir, run->params, threads);
+  ctx.stamp = {{"program", "regolith"},
+               {"version", buildInfo().version},
+               {"git_commit", buildInfo().git_commit},
+               {"study", s.manifest.name},
+               {"run_id", run->id}};
   const auto t0 = std::chrono::steady_clock::now();
   try {
     const fs::path specimen = s.specimenDir(key) / "specimen.h5";
     if (!s.specimenDone(key)) throw std::runtime_error(fmt::format("specimen {} is not ready", key));
     if (s.manifest.scenario == "consolidation") {
       runConsolidation(run->params, specimen.string(), ctx);
+    } else if (s.manifest.scenario == "cutting") {
+      const std::string ck = s.consolidationKey(*run);
+      if (!s.consolidationDone(ck)) throw std::runtime_error(fmt::format("consolidated ground {} is not ready", ck));
+      runCutting(run->params, (s.consolidatedDir(ck) / "consolidated.h5").string(), ctx);
     } else {
       throw std::runtime_error(fmt::format("scenario '{}' is not implemented yet", s.manifest.scenario));
     }
@@ -265,7 +305,7 @@ struct Job {
   std::string name{};  // "specimen:<key>" or "run:<id>"
   fs::path dir{};
   std::string label{};
-  std::string needs{};  // specimen key a run waits for ("" for specimens)
+  std::string needs{};  // name of the job this one waits for ("" for none)
   pid_t pid = 0;
   enum State { Pending, Running, Done, Failed, Skipped, Interrupted } state = Pending;
   std::string reason{};
@@ -340,7 +380,7 @@ int runJob(const std::string& study_dir, const std::string& job, int threads) {
   omp_set_num_threads(threads);
   const auto colon = job.find(':');
   const std::string kind = job.substr(0, colon), key = colon == std::string::npos ? "" : job.substr(colon + 1);
-  if (kind == "specimen") return executeSpecimen(s, key, threads);
+  if (kind == "specimen" || kind == "consolidation") return executeStage(s, kind, key, threads);
   if (kind == "run") return executeRun(s, key, threads);
   throw std::runtime_error(fmt::format("unknown job '{}'", job));
 }
@@ -372,10 +412,23 @@ int runStudy(const RunOptions& o) {
       jobs.push_back(j);
     }
   }
+  std::set<std::string> consolidation_keys;
+  if (s.cachesConsolidation())
+    for (const RunSpec* r : selected) {
+      const std::string key = s.consolidationKey(*r);
+      if (!consolidation_keys.insert(key).second) continue;
+      std::string label = "ground " + key.substr(0, 6);
+      for (const auto& [k, v] : r->swept)
+        if (k == "gravity" || k == "environment" || k == "seed") label += fmt::format(" {}={}", k, plain(v));
+      Job j{.name = "consolidation:" + key, .dir = s.consolidatedDir(key), .label = label,
+            .needs = "specimen:" + s.specimenKey(*r)};
+      if (s.consolidationDone(key)) j.state = Job::Done;
+      jobs.push_back(j);
+    }
   for (const RunSpec* r : selected) {
     std::string label = "run " + r->id.substr(0, 6);
     for (const auto& [k, v] : r->swept) label += fmt::format(" {}={}", k, plain(v));
-    Job j{.name = "run:" + r->id, .dir = s.runDir(*r), .label = label, .needs = s.specimenKey(*r)};
+    Job j{.name = "run:" + r->id, .dir = s.runDir(*r), .label = label, .needs = s.prerequisite(*r)};
     if (s.runDone(*r)) j.state = Job::Done;
     jobs.push_back(j);
   }
@@ -387,9 +440,11 @@ int runStudy(const RunOptions& o) {
   const int pending = total - done_at_start;
   int njobs = o.jobs > 0 ? o.jobs : (o.threads > 0 ? std::max(1, ncpu / o.threads) : std::clamp(pending, 1, ncpu));
   const int threads = o.threads > 0 ? o.threads : std::max(1, ncpu / njobs);
-  spdlog::info("study {}: {} runs ({} selected), {} specimen(s); {} job(s) to do, {} at a time x {} thread(s); out {}",
-               m.name, all_runs.size(), selected.size(), specimen_keys.size(), pending, njobs, threads,
-               study_dir.string());
+  spdlog::info(
+      "study {}: {} runs ({} selected), {} specimen(s), {} consolidated ground(s); {} job(s) to do, {} at a time x {} "
+      "thread(s); out {}",
+      m.name, all_runs.size(), selected.size(), specimen_keys.size(), consolidation_keys.size(), pending, njobs,
+      threads, study_dir.string());
 
   installStopHandlers();
   const bool tty = isatty(STDERR_FILENO);
@@ -410,7 +465,7 @@ int runStudy(const RunOptions& o) {
         j.reason = "interrupted (checkpoint written; run again to resume)";
       } else {
         j.state = Job::Failed;
-        const auto rec = readJson(j.dir / (j.needs.empty() ? "stage.json" : "run.json"));
+        const auto rec = readJson(j.dir / (j.name.rfind("run:", 0) == 0 ? "run.json" : "stage.json"));
         if (code == 4) j.reason = "locked: running in another process";
         else if (!rec.is_null() && rec.contains("reason")) j.reason = rec["reason"].get<std::string>();
         else if (WIFSIGNALED(status)) j.reason = fmt::format("killed by signal {}", WTERMSIG(status));
@@ -421,13 +476,13 @@ int runStudy(const RunOptions& o) {
         spdlog::info("{}: {}", j.label,
                      j.state == Job::Done ? "done" : j.state == Job::Interrupted ? "interrupted" : "FAILED");
     }
-    // A run whose specimen failed cannot start.
+    // A job whose prerequisite failed cannot start.
     for (auto& j : jobs)
       if (j.state == Job::Pending && !j.needs.empty())
         for (const auto& sp : jobs)
-          if (sp.name == "specimen:" + j.needs && (sp.state == Job::Failed || sp.state == Job::Skipped)) {
+          if (sp.name == j.needs && (sp.state == Job::Failed || sp.state == Job::Skipped)) {
             j.state = Job::Skipped;
-            j.reason = "its specimen failed";
+            j.reason = fmt::format("its {} failed", sp.name.substr(0, sp.name.find(':')));
           }
     if (g_stop && !stopping) {
       stopping = true;
@@ -441,7 +496,7 @@ int runStudy(const RunOptions& o) {
       if (stopping || running >= njobs) break;
       if (j.state != Job::Pending) continue;
       if (!j.needs.empty()) {
-        const auto sp = std::find_if(jobs.begin(), jobs.end(), [&](const Job& x) { return x.name == "specimen:" + j.needs; });
+        const auto sp = std::find_if(jobs.begin(), jobs.end(), [&](const Job& x) { return x.name == j.needs; });
         if (sp->state != Job::Done) continue;
       }
       j.pid = spawnJob(study_dir, j, threads);
@@ -524,6 +579,15 @@ int studyStatus(const std::string& study_dir_s) {
       ++tally["specimen " + st];
     }
   }
+  if (s.cachesConsolidation())
+    for (const auto& r : s.runs) {
+      const std::string key = s.consolidationKey(r);
+      if (!keys.insert(key).second) continue;
+      const auto [st, why] = state_of(s.consolidatedDir(key), "stage.json", s.consolidationDone(key));
+      fmt::print("{:<14} {:<12} ground (seed {}, gravity {}, {}) {}\n", key, st, getInt(r.params, "run.seed"),
+                 getReal(r.params, "run.gravity"), getString(r.params, "run.environment"), why);
+      ++tally["ground " + st];
+    }
   for (const auto& r : s.runs) {
     const auto [st, why] = state_of(s.runDir(r), "run.json", s.runDone(r));
     std::string sweep;
@@ -545,6 +609,8 @@ int summarizeStudy(const std::string& study_dir_s) {
     if (axis.path != "gravity" && axis.path != "environment" && axis.path != "seed") extra_axes.push_back(axis.path);
   std::vector<std::string> scenario_cols;
   if (m.scenario == "consolidation") scenario_cols = consolidationColumns();
+  if (m.scenario == "cutting") scenario_cols = cuttingColumns();
+  for (const char* c : {"wall_time_s", "particle_steps_per_s"}) scenario_cols.push_back(c);
   std::vector<std::string> header = {"run_id", "scenario", "gravity", "environment", "seed"};
   header.insert(header.end(), extra_axes.begin(), extra_axes.end());
   header.insert(header.end(), scenario_cols.begin(), scenario_cols.end());
@@ -555,9 +621,12 @@ int summarizeStudy(const std::string& study_dir_s) {
   };
   std::map<std::vector<std::string>, Group> groups;
   int rows = 0;
+  std::vector<ResultRow> results;
   for (const auto& r : s.runs) {
     if (!s.runDone(r)) continue;
-    const JobResult res = readResult((s.runDir(r) / "result.json").string());
+    JobResult res = readResult((s.runDir(r) / "result.json").string());
+    res.columns["wall_time_s"] = fmtNumber(res.wall_seconds);
+    res.columns["particle_steps_per_s"] = fmtNumber(res.particle_steps / std::max(1e-9, res.wall_seconds));
     std::map<std::string, std::string> swept;
     for (const auto& [k, v] : r.swept) swept[k] = plain(v);
     std::vector<std::string> row = {r.id, m.scenario, swept["gravity"], swept["environment"], swept["seed"]};
@@ -565,6 +634,9 @@ int summarizeStudy(const std::string& study_dir_s) {
     for (const auto& c : scenario_cols) row.push_back(res.columns.count(c) ? res.columns.at(c) : "");
     summary.row(row);
     ++rows;
+    ResultRow rr{swept["gravity"], swept["environment"], swept["seed"], {}, res.columns};
+    for (const auto& a : extra_axes) rr.extra.push_back(swept[a]);
+    results.push_back(rr);
     if (m.scenario == "consolidation") {
       std::vector<std::string> key = {swept["environment"], swept["gravity"]};
       for (const auto& a : extra_axes) key.push_back(swept[a]);
@@ -600,6 +672,10 @@ int summarizeStudy(const std::string& study_dir_s) {
       table.row(row);
     }
     table.commit();
+  }
+  if (m.scenario == "cutting") {
+    writeVdwFractionTable((s.dir / "vdw_fraction.csv").string(), extra_axes, results);
+    writeFitsTable((s.dir / "fits.csv").string(), extra_axes, results);
   }
   spdlog::info("summarize {}: {} of {} runs in summary.csv", s.dir.string(), rows, s.runs.size());
   return 0;

@@ -1,5 +1,7 @@
 #include "scenario.hpp"
 
+#include <algorithm>
+
 #include <fmt/format.h>
 
 #include "checkpoint.hpp"
@@ -52,6 +54,8 @@ double SteppingLoop::wallSeconds() const {
 
 void SteppingLoop::checkpoint(const World& w, const std::map<std::string, std::string>& attrs) {
   auto all = attrs;
+  if (extra_state)
+    for (const auto& [k, v] : extra_state()) all[k] = v;
   all["loop.particle_steps"] = fmt::format("{}", particle_steps_);
   all["loop.wall_seconds"] = fmt::format("{}", wallSeconds());
   writeCheckpoint(w, ctx_.path("checkpoint.h5"), all);
@@ -82,7 +86,7 @@ bool SteppingLoop::run(World& w, std::int64_t phase_start_step, std::int64_t max
     if (std::chrono::duration<double>(std::chrono::steady_clock::now() - last_checkpoint_).count() >=
         ctx_.checkpoint_interval_s)
       checkpoint(w, attrs);
-    const std::int64_t to_boundary = chunk_ - into_phase % chunk_;
+    const std::int64_t to_boundary = std::min(chunk_ - into_phase % chunk_, max_steps - into_phase);
     w.run(to_boundary);
     w.checkStability();
     particle_steps_ += n * static_cast<double>(to_boundary);

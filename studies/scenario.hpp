@@ -38,6 +38,7 @@ struct JobContext {
   double checkpoint_interval_s = 600;
   std::function<bool()> stop_requested = [] { return false; };
   std::function<void(const Progress&)> report = [](const Progress&) {};
+  std::map<std::string, std::string> stamp;  // provenance for output files (run id, version, ...)
 
   std::string path(const std::string& name) const { return dir + "/" + name; }
 };
@@ -56,6 +57,9 @@ class SteppingLoop {
   // of a resumed job count every segment.
   void checkpoint(const World& w, const std::map<std::string, std::string>& attrs);
   void resume(const std::map<std::string, std::string>& checkpoint_attrs);
+  // Called at every checkpoint: attributes to add (a scenario's own state) after writing
+  // whatever side files that state needs.
+  std::function<std::map<std::string, std::string>()> extra_state;
   double particleSteps() const { return particle_steps_; }
   double wallSeconds() const;
 

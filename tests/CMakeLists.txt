@@ -13,8 +13,10 @@ add_test(NAME bench_smoke
   COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/bench/bench_smoke.sh $<TARGET_FILE:regolith>
           ${CMAKE_SOURCE_DIR}/../shared/bench/bed25k.csv)
 
-add_executable(studies_tests studies/test_manifest.cpp studies/test_table_diff.cpp)
-target_link_libraries(studies_tests PRIVATE regolith_studies GTest::gtest_main)
+add_executable(studies_tests studies/test_manifest.cpp studies/test_table_diff.cpp
+  studies/test_snapshots.cpp)
+# VTK directly: the snapshot test reads its files back with VTK's readers.
+target_link_libraries(studies_tests PRIVATE regolith_studies GTest::gtest_main ${VTK_LIBRARIES})
 gtest_discover_tests(studies_tests DISCOVERY_TIMEOUT 60)
 
 add_test(NAME runner_end_to_end

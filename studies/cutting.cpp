@@ -1,0 +1,445 @@
+#include "cutting.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <filesystem>
+#include <fstream>
+#include <numbers>
+#include <sstream>
+
+#include <fmt/format.h>
+
+#include "checkpoint.hpp"
+#include "consolidation.hpp"
+#include "hdf5_io.hpp"
+#include "manifest.hpp"
+#include "measure.hpp"
+#include "reductions.hpp"
+#include "results.hpp"
+#include "snapshots.hpp"
+
+namespace regolith {
+
+namespace fs = std::filesystem;
+
+double bladeSpeed(double v, double acceleration_time, double t) {
+  if (t <= 0) return 0.0;
+  return acceleration_time > 0 && t < acceleration_time ? v * t / acceleration_time : v;
+}
+
+const std::vector<std::string>& seriesColumns() {
+  static const std::vector<std::string> c = {
+      "step",          "time_s",          "displacement_m", "fx_N_per_m",           "fy_N_per_m",
+      "moment_tip_Nm_per_m", "moment_joint_Nm_per_m", "energy_J_per_m", "kinetic_J_per_m", "blade_contacts"};
+  return c;
+}
+
+const std::vector<std::string>& cuttingColumns() {
+  static const std::vector<std::string> c = {
+      "n_particles",         "peak_force_N_per_m", "peak_displacement_m", "peak_moment_Nm_per_m",
+      "moment_arm_m",        "energy_J_per_m",     "coordination_number", "affected_particles",
+      "affected_mean_velocity_m_per_s", "heap_height_m", "heap_front_slope_deg", "peak_found",
+      "max_force_N_per_m",   "final_displacement_m"};
+  return c;
+}
+
+World cuttingWorld(const ParamSet& p, const std::string& consolidated_h5, int threads, CuttingSetup& s) {
+  World w = consolidationWorld(p, consolidated_h5, threads);
+  readCheckpoint(w, consolidated_h5);
+  const auto& q = w.particles();
+  s.d_mean = 0;
+  for (std::size_t i = 0; i < q.size(); ++i) s.d_mean += 2 * q.r[i] / static_cast<double>(q.size());
+  const double length = getReal(p, "specimen.length");
+  const double margin = std::min(getReal(p, "consolidation.wall_margin"), 0.25 * length);
+  s.surface = surfaceHeight(q, margin, length - margin, 2 * s.d_mean);
+  s.start_time = w.time();
+  s.start_step = w.stepCount();
+
+  const double depth = getReal(p, "cutting.depth");
+  const double angle = getReal(p, "cutting.attack_angle") * std::numbers::pi / 180.0;
+  const double above = getReal(p, "cutting.blade_above_surface");
+  s.tip0 = {0.0, s.surface - depth};
+  const double length_along = (depth + above) / std::cos(angle);
+  s.top0 = s.tip0 + length_along * Vec2(std::sin(angle), std::cos(angle));
+  // The left wall stays below the tip; above it the blade takes its place.
+  w.wall(w.wallIndex("left")).b = s.tip0;
+  const double v = getReal(p, "cutting.speed"), ta = getReal(p, "cutting.acceleration_time");
+  const double t0 = s.start_time;
+  s.blade = w.addWall({.name = "blade",
+                       .a = s.tip0,
+                       .b = s.top0,
+                       .surface = {.friction = getReal(p, "walls.blade_friction"),
+                                   .rolling = getBool(p, "walls.blade_rolling"),
+                                   .vdw = getBool(p, "walls.blade_vdw")}},
+                      [v, ta, t0](const World&, std::size_t, double t_mid) {
+                        return Vec2(bladeSpeed(v, ta, t_mid - t0), 0.0);
+                      });
+  return w;
+}
+
+CuttingReductions reduceSeries(const std::vector<SeriesRow>& rows, double window, double drop, double energy_at) {
+  CuttingReductions r;
+  std::vector<double> s, fx, m, e;
+  for (const auto& row : rows) {
+    s.push_back(row.displacement);
+    fx.push_back(row.fx);
+    m.push_back(row.moment_tip);
+    e.push_back(row.energy);
+  }
+  r.fx_smooth = movingAverage(s, fx, window);
+  r.moment_smooth = movingAverage(s, m, window);
+  const Peak peak = initialPeak(s, r.fx_smooth, drop);
+  r.peak_found = peak.found;
+  r.peak_force = peak.value;
+  r.peak_displacement = peak.x;
+  if (!rows.empty()) {
+    r.peak_moment = r.moment_smooth[peak.index];
+    r.moment_arm = peak.value != 0 ? r.peak_moment / peak.value : 0.0;
+    r.max_force = *std::max_element(r.fx_smooth.begin(), r.fx_smooth.end());
+  }
+  r.energy = interpolateAt(s, e, energy_at);
+  return r;
+}
+
+namespace {
+
+std::string rowText(const SeriesRow& r) {
+  return fmt::format("{},{},{},{},{},{},{},{},{},{}", r.step, fmtNumber(r.time), fmtNumber(r.displacement),
+                     fmtNumber(r.fx), fmtNumber(r.fy), fmtNumber(r.moment_tip), fmtNumber(r.moment_joint),
+                     fmtNumber(r.energy), fmtNumber(r.kinetic), r.contacts);
+}
+
+// The rows recorded before a checkpoint, read back exactly (shortest round-trip numbers).
+std::vector<SeriesRow> readPartialSeries(const std::string& path) {
+  std::ifstream in(path);
+  if (!in) throw std::runtime_error(path + ": missing (needed to resume the series)");
+  std::vector<SeriesRow> rows;
+  std::string line;
+  std::getline(in, line);  // header
+  while (std::getline(in, line)) {
+    if (line.empty()) continue;
+    std::stringstream ss(line);
+    std::string f[10];
+    for (auto& x : f) std::getline(ss, x, ',');
+    rows.push_back({std::stoll(f[0]), std::stod(f[1]), std::stod(f[2]), std::stod(f[3]), std::stod(f[4]),
+                    std::stod(f[5]), std::stod(f[6]), std::stod(f[7]), std::stod(f[8]), std::stoi(f[9])});
+  }
+  return rows;
+}
+
+std::string joinNumbers(const std::vector<double>& v) {
+  std::string s;
+  for (double x : v) s += (s.empty() ? "" : ";") + fmtNumber(x);
+  return s;
+}
+std::vector<double> splitNumbers(const std::string& s) {
+  std::vector<double> v;
+  std::stringstream ss(s);
+  std::string x;
+  while (std::getline(ss, x, ';'))
+    if (!x.empty()) v.push_back(std::stod(x));
+  return v;
+}
+
+// Blade travel at which field snapshots are due, before the end (the end always gets one).
+std::vector<double> snapshotSchedule(const ParamSet& p) {
+  const double travel = getReal(p, "cutting.travel"), every = getReal(p, "cutting.snapshot_interval");
+  std::vector<double> at = {0.0};
+  if (every > 0)
+    for (int k = 1; k * every < travel * (1 - 1e-12); ++k) at.push_back(k * every);
+  const double e = getReal(p, "cutting.energy_at");
+  if (e < travel) at.push_back(e);
+  std::sort(at.begin(), at.end());
+  at.erase(std::unique(at.begin(), at.end(), [](double a, double b) { return std::abs(a - b) < 1e-12; }), at.end());
+  return at;
+}
+
+struct Start {
+  std::vector<double> x, y, theta;  // by id
+};
+
+class SnapshotWriter {
+ public:
+  SnapshotWriter(const fs::path& dir, const CuttingSetup& s, const ParamSet& p, const Start& start)
+      : dir_(dir), setup_(s), start_(start), v_(getReal(p, "cutting.speed")),
+        cell_(getReal(p, "cutting.map_cell") * s.d_mean), length_(getReal(p, "specimen.length")),
+        height_(getReal(p, "specimen.height")) {}
+
+  void write(const World& w, double displacement) {
+    fs::create_directories(dir_);
+    const std::size_t k = keys.size();
+    const auto& q = w.particles();
+    const auto cn = w.contactsPerParticle();
+    std::vector<std::size_t> order(q.size());
+    for (std::size_t i = 0; i < q.size(); ++i) order[i] = i;
+    std::sort(order.begin(), order.end(), [&](std::size_t a, std::size_t b) { return q.id[a] < q.id[b]; });
+    ParticleSnapshot snap;
+    snap.time = w.time() - setup_.start_time;
+    snap.blade_displacement = displacement;
+    snap.blade_speed = v_;
+    const Wall& blade = w.wall(setup_.blade);
+    snap.blade[0] = blade.a.x();
+    snap.blade[1] = blade.a.y();
+    snap.blade[2] = blade.b.x();
+    snap.blade[3] = blade.b.y();
+    snap.bin[0] = length_;
+    snap.bin[1] = height_;
+    for (std::size_t i : order) {
+      const std::uint32_t id = q.id[i];
+      snap.id.push_back(id);
+      snap.x.push_back(q.x[i]);
+      snap.y.push_back(q.y[i]);
+      snap.radius.push_back(q.r[i]);
+      snap.vx.push_back(q.vx[i]);
+      snap.vy.push_back(q.vy[i]);
+      snap.ux.push_back(q.x[i] - start_.x[id]);
+      snap.uy.push_back(q.y[i] - start_.y[id]);
+      snap.rotation.push_back(q.theta[i] - start_.theta[id]);
+      snap.coordination.push_back(cn[i]);
+    }
+    const std::string stem = fmt::format("{:03d}", k);
+    writeParticleSnapshot((dir_ / ("particles_" + stem + ".vtp")).string(), snap);
+    double top = 0;
+    for (std::size_t i = 0; i < q.size(); ++i) top = std::max(top, q.y[i] + q.r[i]);
+    GridMap g = gridMaps(q, 0.0, 0.0, length_, top, cell_);
+    g.time = snap.time;
+    g.blade_displacement = displacement;
+    writeGridMap((dir_ / ("maps_" + stem + ".vti")).string(), g);
+    keys.push_back(displacement);
+    writeCollections();
+  }
+
+  void writeCollections() const {
+    std::vector<CollectionEntry> parts, maps;
+    for (std::size_t k = 0; k < keys.size(); ++k) {
+      parts.push_back({keys[k], fmt::format("particles_{:03d}.vtp", k)});
+      maps.push_back({keys[k], fmt::format("maps_{:03d}.vti", k)});
+    }
+    writeCollection((dir_ / "particles.pvd").string(), parts);
+    writeCollection((dir_ / "maps.pvd").string(), maps);
+  }
+
+  std::vector<double> keys;  // blade displacement of each snapshot taken
+
+ private:
+  fs::path dir_;
+  const CuttingSetup& setup_;
+  const Start& start_;
+  double v_, cell_, length_, height_;
+};
+
+void writeSeriesH5(const std::string& path, const std::vector<SeriesRow>& rows, const CuttingReductions& red,
+                   const std::map<std::string, std::string>& stamp) {
+  const std::string tmp = path + ".tmp";
+  try {
+    H5::H5File file(tmp, H5F_ACC_TRUNC);
+    H5::Group root = file.openGroup("/");
+    for (const auto& [k, v] : stamp) h5::writeAttribute(root, k, v);
+    h5::writeAttribute(root, "schema", std::int64_t{1});
+    H5::Group g = file.createGroup("/series");
+    const auto column = [&](auto get) {
+      std::vector<double> v;
+      for (const auto& r : rows) v.push_back(get(r));
+      return v;
+    };
+    std::vector<std::int64_t> steps;
+    for (const auto& r : rows) steps.push_back(r.step);
+    h5::writeArray(g, "step", steps);
+    h5::writeArray(g, "time_s", column([](const SeriesRow& r) { return r.time; }));
+    h5::writeArray(g, "displacement_m", column([](const SeriesRow& r) { return r.displacement; }));
+    h5::writeArray(g, "fx_N_per_m", column([](const SeriesRow& r) { return r.fx; }));
+    h5::writeArray(g, "fy_N_per_m", column([](const SeriesRow& r) { return r.fy; }));
+    h5::writeArray(g, "moment_tip_Nm_per_m", column([](const SeriesRow& r) { return r.moment_tip; }));
+    h5::writeArray(g, "moment_joint_Nm_per_m", column([](const SeriesRow& r) { return r.moment_joint; }));
+    h5::writeArray(g, "energy_J_per_m", column([](const SeriesRow& r) { return r.energy; }));
+    h5::writeArray(g, "kinetic_J_per_m", column([](const SeriesRow& r) { return r.kinetic; }));
+    h5::writeArray(g, "blade_contacts", column([](const SeriesRow& r) { return static_cast<double>(r.contacts); }));
+    h5::writeArray(g, "fx_smooth_N_per_m", red.fx_smooth);
+    h5::writeArray(g, "moment_tip_smooth_Nm_per_m", red.moment_smooth);
+  } catch (const H5::Exception& e) {
+    throw std::runtime_error(fmt::format("{}: cannot write: {}", path, e.getDetailMsg()));
+  }
+  fs::rename(tmp, path);
+}
+
+}  // namespace
+
+void runCutting(const ParamSet& p, const std::string& consolidated_h5, const JobContext& ctx) {
+  CuttingSetup setup;
+  World w = cuttingWorld(p, consolidated_h5, ctx.threads, setup);
+  Start start;
+  {
+    const auto& q = w.particles();
+    std::uint32_t max_id = 0;
+    for (auto id : q.id) max_id = std::max(max_id, id);
+    start.x.assign(max_id + 1, 0.0);
+    start.y.assign(max_id + 1, 0.0);
+    start.theta.assign(max_id + 1, 0.0);
+    for (std::size_t i = 0; i < q.size(); ++i) {
+      start.x[q.id[i]] = q.x[i];
+      start.y[q.id[i]] = q.y[i];
+      start.theta[q.id[i]] = q.theta[i];
+    }
+  }
+  const double v = getReal(p, "cutting.speed");
+  const double out_every = getReal(p, "cutting.output_interval");
+  const auto schedule = snapshotSchedule(p);
+  SnapshotWriter snapshots(fs::path(ctx.dir) / "snapshots", setup, p, start);
+
+  // The observer's state; all of it travels in the checkpoint.
+  std::vector<SeriesRow> rows;
+  double energy = 0, last_s = 0;
+  std::int64_t next_row = 0;
+  std::size_t next_snapshot = 0;
+
+  SteppingLoop loop(ctx, 2000);
+  bool resumed = false;
+  if (fs::exists(ctx.path("checkpoint.h5"))) {
+    const auto attrs = readCheckpointAttributes(ctx.path("checkpoint.h5"));
+    if (attrs.at("stage") != "cutting") throw std::runtime_error(ctx.path("checkpoint.h5") + ": not a cutting run");
+    readCheckpoint(w, ctx.path("checkpoint.h5"));
+    loop.resume(attrs);
+    energy = std::stod(attrs.at("cut.energy"));
+    next_row = std::stoll(attrs.at("cut.next_row"));
+    snapshots.keys = splitNumbers(attrs.at("cut.snapshots"));
+    next_snapshot = snapshots.keys.size();
+    rows = readPartialSeries(ctx.path("series.partial.csv"));
+    last_s = w.wall(setup.blade).a.x() - setup.tip0.x();
+    resumed = true;
+  } else {
+    w.prepare();
+  }
+  const auto record = [&](const World& ww, double s) {
+    const Wall& b = ww.wall(setup.blade);
+    rows.push_back({ww.stepCount(), ww.time() - setup.start_time, s, -b.force.x(), b.force.y(),
+                    b.momentAbout(b.a), b.momentAbout(b.b), energy, ww.energy().kinetic(), b.contacts});
+  };
+  if (!resumed) {
+    record(w, 0.0);
+    next_row = 1;
+    snapshots.write(w, 0.0);
+    next_snapshot = 1;
+  }
+  // Every step: W = sum F_x ds with the step's own force and travel; rows and snapshots when
+  // the blade passes their displacement.
+  w.addObserver(1, [&](const World& ww) {
+    const Wall& b = ww.wall(setup.blade);
+    const double s = b.a.x() - setup.tip0.x();
+    energy += -b.force.x() * (s - last_s);
+    last_s = s;
+    if (s >= static_cast<double>(next_row) * out_every) {
+      record(ww, s);
+      next_row = static_cast<std::int64_t>(std::floor(s / out_every)) + 1;
+    }
+    if (next_snapshot < schedule.size() && s >= schedule[next_snapshot]) {
+      snapshots.write(ww, s);
+      ++next_snapshot;
+    }
+  });
+  loop.extra_state = [&] {
+    std::string text = "step,time_s,displacement_m,fx,fy,moment_tip,moment_joint,energy,kinetic,contacts\n";
+    for (const auto& r : rows) text += rowText(r) + "\n";
+    writeTextAtomically(ctx.path("series.partial.csv"), text);
+    return std::map<std::string, std::string>{{"cut.energy", fmtNumber(energy)},
+                                              {"cut.next_row", std::to_string(next_row)},
+                                              {"cut.snapshots", joinNumbers(snapshots.keys)}};
+  };
+
+  // The blade's travel takes a known number of steps (midpoint velocities integrate the
+  // piecewise-linear kinematics exactly, up to one step at the kink).
+  const double duration = cuttingDuration(p);
+  const auto total_steps = static_cast<std::int64_t>(std::ceil(duration / w.timeStep()));
+  const std::int64_t phase_start = setup.start_step;
+  loop.run(
+      w, phase_start, total_steps, resumed, [](const World&) { return false; }, {{"stage", "cutting"}},
+      [&](const World& ww) {
+        const double s = ww.wall(setup.blade).a.x() - setup.tip0.x();
+        return Progress{fmt::format("cut {:.1f}/{:.0f} mm", 1e3 * s, 1e3 * getReal(p, "cutting.travel")),
+                        std::min(0.99, static_cast<double>(ww.stepCount() - phase_start) / total_steps)};
+      });
+  w.clearObservers();
+
+  // The end state: a last row and snapshot.
+  const double s_end = w.wall(setup.blade).a.x() - setup.tip0.x();
+  if (rows.back().step != w.stepCount()) record(w, s_end);
+  snapshots.write(w, s_end);
+
+  const CuttingReductions red = reduceSeries(rows, getReal(p, "cutting.smoothing_window"),
+                                             getReal(p, "cutting.peak_drop"), getReal(p, "cutting.energy_at"));
+  {
+    auto header = seriesColumns();
+    header.insert(header.end(), {"fx_smooth_N_per_m", "moment_tip_smooth_Nm_per_m", "moment_arm_smooth_m"});
+    CsvWriter csv(ctx.path("series.csv"), header);
+    for (std::size_t i = 0; i < rows.size(); ++i) {
+      const auto& r = rows[i];
+      csv.row({std::to_string(r.step), fmtNumber(r.time), fmtNumber(r.displacement), fmtNumber(r.fx),
+               fmtNumber(r.fy), fmtNumber(r.moment_tip), fmtNumber(r.moment_joint), fmtNumber(r.energy),
+               fmtNumber(r.kinetic), std::to_string(r.contacts), fmtNumber(red.fx_smooth[i]),
+               fmtNumber(red.moment_smooth[i]),
+               fmtNumber(red.fx_smooth[i] > 0 ? red.moment_smooth[i] / red.fx_smooth[i] : 0.0)});
+    }
+    csv.commit();
+  }
+  writeSeriesH5(ctx.path("series.h5"), rows, red, ctx.stamp);
+
+  // The ground at the end: affected zone, heap, coordination.
+  const auto& q = w.particles();
+  const double threshold = getReal(p, "cutting.affected_speed_ratio") * v;
+  int affected = 0;
+  double affected_speed = 0;
+  for (std::size_t i = 0; i < q.size(); ++i) {
+    const double speed = std::hypot(q.vx[i], q.vy[i]);
+    if (speed > threshold) {
+      ++affected;
+      affected_speed += speed;
+    }
+  }
+  if (affected) affected_speed /= affected;
+  const double length = getReal(p, "specimen.length");
+  const double blade_x = std::max(w.wall(setup.blade).a.x(), w.wall(setup.blade).b.x());
+  const auto profile = surfaceProfile(q, 0.0, length, 2 * setup.d_mean);
+  {
+    CsvWriter csv(ctx.path("heap.csv"), {"x_m", "surface_m", "rise_m"});
+    for (const auto& pt : profile) csv.row({fmtNumber(pt.x), fmtNumber(pt.y), fmtNumber(pt.y - setup.surface)});
+    csv.commit();
+  }
+  // Heap ahead of the blade: its highest point above the initial surface, and the slope of
+  // its front from the crest to where it meets the undisturbed surface (within a diameter).
+  double heap = 0, crest_x = blade_x;
+  for (const auto& pt : profile)
+    if (pt.x > blade_x && pt.y - setup.surface > heap) {
+      heap = pt.y - setup.surface;
+      crest_x = pt.x;
+    }
+  std::vector<double> fx_, fy_;
+  for (const auto& pt : profile) {
+    if (pt.x < crest_x) continue;
+    if (pt.y - setup.surface < setup.d_mean) break;
+    fx_.push_back(pt.x);
+    fy_.push_back(pt.y);
+  }
+  const LinearFit front = linearFit(fx_, fy_);
+  const double front_slope = fx_.size() >= 3 ? std::atan(-front.slope) * 180.0 / std::numbers::pi : NAN;
+
+  writeCheckpoint(w, ctx.path("final.h5"), {{"stage", "cutting-final"}});
+  writeResult(ctx.path("result.json"),
+              {{"n_particles", std::to_string(q.size())},
+               {"peak_force_N_per_m", fmtNumber(red.peak_force)},
+               {"peak_displacement_m", fmtNumber(red.peak_displacement)},
+               {"peak_moment_Nm_per_m", fmtNumber(red.peak_moment)},
+               {"moment_arm_m", fmtNumber(red.moment_arm)},
+               {"energy_J_per_m", fmtNumber(red.energy)},
+               {"coordination_number", fmtNumber(coordinationNumber(w))},
+               {"affected_particles", std::to_string(affected)},
+               {"affected_mean_velocity_m_per_s", fmtNumber(affected_speed)},
+               {"heap_height_m", fmtNumber(heap)},
+               {"heap_front_slope_deg", fmtNumber(front_slope)},
+               {"peak_found", red.peak_found ? "true" : "false"},
+               {"max_force_N_per_m", fmtNumber(red.max_force)},
+               {"final_displacement_m", fmtNumber(s_end)}},
+              loop.particleSteps(), loop.wallSeconds());
+  fs::remove(ctx.path("checkpoint.h5"));
+  fs::remove(ctx.path("series.partial.csv"));
+}
+
+}  // namespace regolith

@@ -1,0 +1,63 @@
+#pragma once
+// The soil cutting test (PROCEDURES.md §3): a rigid blade driven through the consolidated
+// ground of the run's seed, gravity and environment; force, moment and energy series, field
+// snapshots, and the run's reductions.
+//
+// Outputs in the run folder: series.csv, series.h5, heap.csv, final.h5, result.json,
+// snapshots/{particles,maps}_NNN.{vtp,vti} indexed by snapshots/{particles,maps}.pvd.
+#include <cstdint>
+#include <string>
+#include <vector>
+
+#include "parameters.hpp"
+#include "scenario.hpp"
+
+namespace regolith {
+
+// Blade speed at `t` seconds after the cut began: uniform acceleration to v over t_a.
+double bladeSpeed(double v, double acceleration_time, double t);
+
+struct CuttingSetup {
+  std::size_t blade = 0;     // wall index
+  Vec2 tip0{0, 0}, top0{0, 0};  // blade ends at the start, m
+  double surface = 0;        // initial ground surface, m
+  double start_time = 0;     // world time when the cut began, s
+  std::int64_t start_step = 0;  // ... and the world's step count then (its clock carries on)
+  double d_mean = 0;
+};
+
+// The consolidated ground (floor, left, right walls, its full state) with the left wall cut
+// at the blade tip and the blade added at the left of the bin, driven by the kinematics.
+World cuttingWorld(const ParamSet& p, const std::string& consolidated_h5, int threads, CuttingSetup& setup);
+
+// One row of the series, recorded each output interval of blade travel.
+struct SeriesRow {
+  std::int64_t step = 0;
+  double time = 0;          // since the cut began, s
+  double displacement = 0;  // of the blade tip along x, m
+  double fx = 0;            // cutting resistance: the disks' push on the blade against its motion, N/m
+  double fy = 0;            // vertical force of the disks on the blade, up positive, N/m
+  double moment_tip = 0;    // of the disks' forces about the blade tip, N m/m (counter-clockwise +)
+  double moment_joint = 0;  // ... about the blade's top end (the joint)
+  double energy = 0;        // W = sum F_x ds, accumulated every step, J/m
+  double kinetic = 0;       // of all disks, J/m
+  int contacts = 0;         // blade contacts
+};
+const std::vector<std::string>& seriesColumns();
+
+struct CuttingReductions {
+  double peak_force = 0, peak_displacement = 0, peak_moment = 0, moment_arm = 0;
+  bool peak_found = false;
+  double max_force = 0, energy = 0;
+  std::vector<double> fx_smooth, moment_smooth;
+};
+// Smoothing, initial peak, moment and arm at the peak, W at `energy_at` (pure).
+CuttingReductions reduceSeries(const std::vector<SeriesRow>& rows, double window, double drop, double energy_at);
+
+// Runs the cut (resuming from ctx's checkpoint if there is one) and writes the outputs.
+void runCutting(const ParamSet& p, const std::string& consolidated_h5, const JobContext& ctx);
+
+// Scenario columns of summary.csv for "cutting", in order.
+const std::vector<std::string>& cuttingColumns();
+
+}  // namespace regolith

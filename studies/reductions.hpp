@@ -1,0 +1,38 @@
+#pragma once
+// Reductions of recorded series, pure functions: smoothing over the blade travel, the initial
+// peak, interpolation, linear fits (PROCEDURES.md §3).
+#include <cstddef>
+#include <vector>
+
+namespace regolith {
+
+// Centred moving average of y over x: the mean of the y_j with |x_j - x_i| <= window / 2.
+// x must be non-decreasing. A window of 0 returns y.
+std::vector<double> movingAverage(const std::vector<double>& x, const std::vector<double>& y, double window);
+
+struct Peak {
+  bool found = false;      // false: no maximum was followed by the drop; index is the global max
+  std::size_t index = 0;
+  double x = 0, value = 0;
+};
+// The first local maximum of y after which y falls below (1 - drop) * max before rising
+// above that maximum again: a true peak, not a wiggle.
+Peak initialPeak(const std::vector<double>& x, const std::vector<double>& y, double drop);
+
+// y(x0) by linear interpolation; NaN outside [x.front(), x.back()].
+double interpolateAt(const std::vector<double>& x, const std::vector<double>& y, double x0);
+
+struct LinearFit {
+  double slope = 0, intercept = 0, r2 = 0;
+  std::size_t n = 0;
+};
+// Least squares y = slope x + intercept; r2 = 1 - SS_res / SS_tot (1 for a perfect fit).
+LinearFit linearFit(const std::vector<double>& x, const std::vector<double>& y);
+
+struct MeanSpread {
+  double mean = 0, sd = 0;  // sample standard deviation (0 for one value)
+  std::size_t n = 0;
+};
+MeanSpread meanSpread(const std::vector<double>& v);
+
+}  // namespace regolith

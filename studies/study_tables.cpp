@@ -1,0 +1,96 @@
+#include "study_tables.hpp"
+
+#include <cmath>
+#include <algorithm>
+#include <set>
+
+#include "reductions.hpp"
+#include "results.hpp"
+
+namespace regolith {
+
+namespace {
+
+double number(const ResultRow& r, const std::string& c) {
+  const auto it = r.columns.find(c);
+  if (it == r.columns.end() || it->second.empty()) return NAN;
+  return std::stod(it->second);
+}
+
+std::vector<std::string> join(std::vector<std::string> a, const std::vector<std::string>& b) {
+  a.insert(a.end(), b.begin(), b.end());
+  return a;
+}
+
+}  // namespace
+
+const std::vector<std::string>& cuttingMeasures() {
+  static const std::vector<std::string> m = {"peak_force_N_per_m", "peak_moment_Nm_per_m", "energy_J_per_m"};
+  return m;
+}
+
+void writeVdwFractionTable(const std::string& path, const std::vector<std::string>& extra_axes,
+                           const std::vector<ResultRow>& rows) {
+  CsvWriter csv(path, join(join({"gravity"}, extra_axes), {"seed", "force_fraction", "moment_fraction",
+                                                           "energy_fraction"}));
+  // (gravity, extra...) -> seed -> environment -> row
+  std::map<std::vector<std::string>, std::map<std::string, std::map<std::string, const ResultRow*>>> pairs;
+  for (const auto& r : rows) pairs[join({r.gravity}, r.extra)][r.seed][r.environment] = &r;
+  const auto by_number = [](const std::string& a, const std::string& b) { return std::stod(a) < std::stod(b); };
+  std::vector<std::vector<std::string>> keys;
+  for (const auto& [k, _] : pairs) keys.push_back(k);
+  std::stable_sort(keys.begin(), keys.end(), [&](const auto& a, const auto& b) {
+    return by_number(a[0], b[0]) || (!by_number(b[0], a[0]) && a < b);
+  });
+  for (const auto& key : keys) {
+    std::vector<std::vector<double>> fractions(cuttingMeasures().size());
+    for (const auto& [seed, envs] : pairs[key]) {
+      if (!envs.count("lunar") || !envs.count("terrestrial")) continue;
+      std::vector<std::string> out = join(key, {seed});
+      for (std::size_t q = 0; q < cuttingMeasures().size(); ++q) {
+        const double lunar = number(*envs.at("lunar"), cuttingMeasures()[q]);
+        const double terr = number(*envs.at("terrestrial"), cuttingMeasures()[q]);
+        const double f = (lunar - terr) / lunar;
+        fractions[q].push_back(f);
+        out.push_back(fmtNumber(f));
+      }
+      csv.row(out);
+    }
+    if (fractions[0].empty()) continue;
+    std::vector<std::string> mean = join(key, {"mean"}), sd = join(key, {"sd"});
+    for (const auto& f : fractions) {
+      const MeanSpread ms = meanSpread(f);
+      mean.push_back(fmtNumber(ms.mean));
+      sd.push_back(fmtNumber(ms.sd));
+    }
+    csv.row(mean);
+    csv.row(sd);
+  }
+  csv.commit();
+}
+
+void writeFitsTable(const std::string& path, const std::vector<std::string>& extra_axes,
+                    const std::vector<ResultRow>& rows) {
+  CsvWriter csv(path, join(join({"environment"}, extra_axes), {"quantity", "slope", "intercept", "r2", "n"}));
+  std::map<std::vector<std::string>, std::vector<const ResultRow*>> groups;
+  for (const auto& r : rows) groups[join({r.environment}, r.extra)].push_back(&r);
+  for (const auto& [key, members] : groups) {
+    std::set<double> gravities;
+    for (const auto* r : members) gravities.insert(std::stod(r->gravity));
+    if (gravities.size() < 2) continue;
+    for (const auto& q : cuttingMeasures()) {
+      std::vector<double> x, y;
+      for (const auto* r : members) {
+        const double v = number(*r, q);
+        if (!std::isfinite(v)) continue;
+        x.push_back(std::stod(r->gravity));
+        y.push_back(v);
+      }
+      const LinearFit f = linearFit(x, y);
+      csv.row(join(key, {q, fmtNumber(f.slope), fmtNumber(f.intercept), fmtNumber(f.r2), std::to_string(f.n)}));
+    }
+  }
+  csv.commit();
+}
+
+}  // namespace regolith

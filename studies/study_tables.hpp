@@ -1,0 +1,29 @@
+#pragma once
+// Study-level tables derived from the runs' results (pure: rows in, CSV out).
+#include <map>
+#include <string>
+#include <vector>
+
+namespace regolith {
+
+struct ResultRow {
+  std::string gravity, environment, seed;  // as written in summary.csv
+  std::vector<std::string> extra;          // values of the other sweep axes
+  std::map<std::string, std::string> columns;
+};
+
+// vdw_fraction.csv: for each gravity (and other axes) and seed where both "lunar" and
+// "terrestrial" ran, X_vdW = (X_lunar - X_terrestrial) / X_lunar of peak force, peak moment
+// and energy; then rows with seed "mean" and "sd" over the seeds.
+void writeVdwFractionTable(const std::string& path, const std::vector<std::string>& extra_axes,
+                           const std::vector<ResultRow>& rows);
+
+// fits.csv: for each environment (and other axes) and each of peak force, peak moment and
+// energy, the least-squares line against gravity over every run: slope, intercept, r2, n.
+void writeFitsTable(const std::string& path, const std::vector<std::string>& extra_axes,
+                    const std::vector<ResultRow>& rows);
+
+// The quantities both tables use, in order.
+const std::vector<std::string>& cuttingMeasures();
+
+}  // namespace regolith
