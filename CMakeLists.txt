@@ -34,7 +34,7 @@ find_package(CLI11 REQUIRED)
 find_package(GTest REQUIRED)
 # Debian's VTK package links VTK::mpi against MPI::MPI_C, so MPI must be found first.
 find_package(MPI COMPONENTS C)
-find_package(VTK REQUIRED COMPONENTS CommonCore CommonDataModel IOXML IOXMLParser)
+find_package(VTK REQUIRED COMPONENTS CommonCore CommonDataModel CommonExecutionModel IOXML IOXMLParser)
 
 # Provenance: version, commit and flags compiled into the binary.
 string(JOIN " " REGOLITH_FLAGS_STRING ${CMAKE_CXX_FLAGS_RELEASE} ${REGOLITH_ARCH_FLAGS} -ffp-contract=off)

@@ -28,9 +28,12 @@ std::vector<double> movingAverage(const std::vector<double>& x, const std::vecto
 Peak initialPeak(const std::vector<double>& x, const std::vector<double>& y, double drop) {
   Peak p;
   if (y.empty()) return p;
-  // Running maximum; once y falls below (1 - drop) of it, that maximum was the peak.
-  std::size_t best = 0;
-  for (std::size_t i = 1; i < y.size(); ++i) {
+  // Running maximum from where y first rises (a series that starts by falling has not
+  // peaked yet); once y falls below (1 - drop) of it, that maximum was the peak.
+  std::size_t start = 0;
+  while (start + 1 < y.size() && y[start + 1] <= y[start]) ++start;
+  std::size_t best = start;
+  for (std::size_t i = start + 1; i < y.size(); ++i) {
     if (y[i] > y[best]) best = i;
     else if (y[best] > 0 && y[i] < (1.0 - drop) * y[best]) {
       p.found = true;

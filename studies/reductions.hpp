@@ -16,7 +16,8 @@ struct Peak {
   double x = 0, value = 0;
 };
 // The first local maximum of y after which y falls below (1 - drop) * max before rising
-// above that maximum again: a true peak, not a wiggle.
+// above that maximum again: a true peak, not a wiggle. An initial fall (the smoothing's
+// truncated window at the start) is skipped: the peak is a local maximum, never the first point.
 Peak initialPeak(const std::vector<double>& x, const std::vector<double>& y, double drop);
 
 // y(x0) by linear interpolation; NaN outside [x.front(), x.back()].

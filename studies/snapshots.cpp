@@ -7,6 +7,7 @@
 #include <initializer_list>
 #include <limits>
 #include <numbers>
+#include <sstream>
 #include <stdexcept>
 #include <system_error>
 
@@ -16,6 +17,7 @@
 #include <vtkCellData.h>
 #include <vtkCommand.h>
 #include <vtkDoubleArray.h>
+#include <vtkExecutive.h>
 #include <vtkFieldData.h>
 #include <vtkIdTypeArray.h>
 #include <vtkImageData.h>
@@ -27,7 +29,6 @@
 #include <vtkTypeUInt32Array.h>
 #include <vtkXMLImageDataWriter.h>
 #include <vtkXMLPolyDataWriter.h>
-#include <vtkXMLWriter.h>
 
 #include "results.hpp"
 
@@ -44,7 +45,9 @@ constexpr double kCellCountTolerance = 1e-9;
 
 // Half chord sqrt(r^2 - c^2) where the line at c cuts the circle (0 outside it); the factored
 // form keeps its digits near the rim, where thin caps need them.
-double halfChord(double c, double r) { return std::sqrt(std::max(0.0, (r - c) * (r + c))); }
+double halfChord(double c, double r) {
+  return std::sqrt(std::max(0.0, (r - c) * (r + c)));
+}
 
 // Integral of sqrt(r^2 - u^2) over [p, q], -r <= p <= q <= r: (u s(u) + r^2 asin(u/r)) / 2
 // between the ends, with the asin difference taken as the angle between the rim points
@@ -82,8 +85,13 @@ void checkSnapshot(const std::string& path, const ParticleSnapshot& s) {
 struct ErrorCapture {
   std::string message;
   void onError(vtkObject*, unsigned long, void* data) {
-    if (!message.empty()) message += "; ";
-    message += data ? static_cast<const char*>(data) : "unknown VTK error";
+    // VTK's text is "ERROR: In file, line N\nClass (address): what\n\n"; keep the "what" lines.
+    std::istringstream lines(data ? static_cast<const char*>(data) : "unknown VTK error");
+    for (std::string line; std::getline(lines, line);) {
+      if (line.empty() || line.starts_with("ERROR: In ")) continue;
+      if (!message.empty()) message += "; ";
+      message += line;
+    }
   }
 };
 
@@ -112,12 +120,15 @@ void removeQuietly(const std::string& path) {
   std::filesystem::remove(path, ec);
 }
 
-// Writes through `writer` to path + ".tmp" (the XML writers do not look at the extension) and
+// Writes with a `Writer` to path + ".tmp" (the XML writers do not look at the extension) and
 // renames it into place, so a file under its final name is always whole.
-void writeAtomically(vtkXMLWriter* writer, vtkDataObject* data, const std::string& path) {
+template <class Writer>
+void writeAtomically(vtkDataObject* data, const std::string& path) {
   const std::string tmp = path + ".tmp";
-  ErrorCapture errors;
+  ErrorCapture errors, pipeline;  // the pipeline only repeats that the writer failed
+  vtkNew<Writer> writer;          // declared after its observers, so it goes first
   writer->AddObserver(vtkCommand::ErrorEvent, &errors, &ErrorCapture::onError);
+  writer->GetExecutive()->AddObserver(vtkCommand::ErrorEvent, &pipeline, &ErrorCapture::onError);
   writer->SetInputData(data);
   writer->SetFileName(tmp.c_str());
   writer->SetDataModeToAppended();
@@ -126,14 +137,16 @@ void writeAtomically(vtkXMLWriter* writer, vtkDataObject* data, const std::strin
   writer->SetHeaderTypeToUInt64();
   if (writer->Write() != 1 || !errors.message.empty()) {
     removeQuietly(tmp);
-    throw std::runtime_error(fmt::format("{}: cannot write VTK file: {}", path,
-                                         errors.message.empty() ? "writer failed" : errors.message));
+    throw std::runtime_error(
+        fmt::format("{}: cannot write VTK file: {}", path,
+                    errors.message.empty() ? "writer failed" : errors.message));
   }
   std::error_code ec;
   std::filesystem::rename(tmp, path, ec);
   if (ec) {
     removeQuietly(tmp);
-    throw std::runtime_error(fmt::format("{}: cannot rename {} into place: {}", path, tmp, ec.message()));
+    throw std::runtime_error(
+        fmt::format("{}: cannot rename {} into place: {}", path, tmp, ec.message()));
   }
 }
 
@@ -141,11 +154,20 @@ std::string xmlEscape(const std::string& s) {
   std::string out;
   for (char c : s) {
     switch (c) {
-      case '&': out += "&amp;"; break;
-      case '<': out += "&lt;"; break;
-      case '>': out += "&gt;"; break;
-      case '"': out += "&quot;"; break;
-      default: out += c;
+      case '&':
+        out += "&amp;";
+        break;
+      case '<':
+        out += "&lt;";
+        break;
+      case '>':
+        out += "&gt;";
+        break;
+      case '"':
+        out += "&quot;";
+        break;
+      default:
+        out += c;
     }
   }
   return out;
@@ -187,8 +209,8 @@ double diskAreaInRectangle(double xc, double yc, double r, double x0, double x1,
 GridMap gridMaps(const Particles& p, double x0, double y0, double x1, double y1, double cell) {
   if (!(cell > 0) || !std::isfinite(cell) || !std::isfinite(x0) || !std::isfinite(y0) ||
       !(x1 > x0) || !(y1 > y0) || !std::isfinite(x1) || !std::isfinite(y1))
-    throw std::invalid_argument(fmt::format(
-        "gridMaps: bad grid [{}, {}] x [{}, {}], cell {}", x0, x1, y0, y1, cell));
+    throw std::invalid_argument(
+        fmt::format("gridMaps: bad grid [{}, {}] x [{}, {}], cell {}", x0, x1, y0, y1, cell));
   const auto cells = [cell](double length) {
     const double n = std::ceil(length / cell - kCellCountTolerance);
     if (n > 1e8) throw std::invalid_argument(fmt::format("gridMaps: {} cells across", n));
@@ -292,8 +314,8 @@ void writeParticleSnapshot(const std::string& vtp_path, const ParticleSnapshot& 
   poly->SetVerts(verts);
   vtkPointData* pd = poly->GetPointData();
   for (vtkAbstractArray* a : std::initializer_list<vtkAbstractArray*>{
-           id, radius, velocity, speed_ratio, velocity_ratio, displacement,
-           displacement_magnitude, rotation, coordination})
+           id, radius, velocity, speed_ratio, velocity_ratio, displacement, displacement_magnitude,
+           rotation, coordination})
     pd->AddArray(a);
   vtkFieldData* fd = poly->GetFieldData();
   addFieldScalar(fd, "time", s.time);
@@ -302,8 +324,7 @@ void writeParticleSnapshot(const std::string& vtp_path, const ParticleSnapshot& 
   addFieldTuple(fd, "blade", s.blade, 4);
   addFieldTuple(fd, "bin", s.bin, 2);
 
-  vtkNew<vtkXMLPolyDataWriter> writer;
-  writeAtomically(writer, poly, vtp_path);
+  writeAtomically<vtkXMLPolyDataWriter>(poly, vtp_path);
 }
 
 void writeGridMap(const std::string& vti_path, const GridMap& g) {
@@ -330,8 +351,7 @@ void writeGridMap(const std::string& vti_path, const GridMap& g) {
   addFieldScalar(image->GetFieldData(), "time", g.time);
   addFieldScalar(image->GetFieldData(), "blade_displacement", g.blade_displacement);
 
-  vtkNew<vtkXMLImageDataWriter> writer;
-  writeAtomically(writer, image, vti_path);
+  writeAtomically<vtkXMLImageDataWriter>(image, vti_path);
 }
 
 void writeCollection(const std::string& pvd_path, const std::vector<CollectionEntry>& entries) {

@@ -14,6 +14,7 @@ add_test(NAME bench_smoke
           ${CMAKE_SOURCE_DIR}/../shared/bench/bed25k.csv)
 
 add_executable(studies_tests studies/test_manifest.cpp studies/test_table_diff.cpp
+  studies/test_reductions.cpp studies/test_cutting.cpp
   studies/test_snapshots.cpp)
 # VTK directly: the snapshot test reads its files back with VTK's readers.
 target_link_libraries(studies_tests PRIVATE regolith_studies GTest::gtest_main ${VTK_LIBRARIES})

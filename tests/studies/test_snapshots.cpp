@@ -147,8 +147,8 @@ Particles squareLattice(int n, double r, double vx, double vy) {
   Particles p;
   for (int j = 0; j < n; ++j)
     for (int i = 0; i < n; ++i) {
-      const std::size_t k = p.add(static_cast<std::uint32_t>(j * n + i), (2 * i + 1) * r,
-                                  (2 * j + 1) * r, r, 2650.0);
+      const std::size_t k =
+          p.add(static_cast<std::uint32_t>(j * n + i), (2 * i + 1) * r, (2 * j + 1) * r, r, 2650.0);
       p.vx[k] = vx;
       p.vy[k] = vy;
     }
@@ -195,15 +195,16 @@ TEST(GridMaps, SquareLatticeCellsThroughCentres) {
 
 TEST(GridMaps, CellCountRoundsUpAndTotalAreaIsKept) {
   Particles p;
-  p.add(0, 0.31, 0.27, 0.12, 1000.0);
-  p.add(1, 0.05, 0.52, 0.08, 1000.0);  // partly left of the grid
-  const GridMap g = gridMaps(p, 0.0, 0.0, 0.45, 0.5, 0.1);
+  p.add(0, 0.031, 0.027, 0.012, 1000.0);
+  p.add(1, 0.005, 0.052, 0.008, 1000.0);  // partly left of the grid
+  const GridMap g = gridMaps(p, 0.0, 0.0, 0.045, 0.07, 0.01);
   EXPECT_EQ(g.nx, 5);  // ceil(4.5)
-  EXPECT_EQ(g.ny, 5);  // exactly 5, no sliver row from rounding
+  EXPECT_EQ(g.ny, 7);  // 0.07 / 0.01 is 7.000000000000001: no sliver row from rounding
   double area = 0;
-  for (double s : g.solid_fraction) area += s * 0.1 * 0.1;
-  const double inside = kPi * 0.12 * 0.12 + diskAreaInRectangle(0.05, 0.52, 0.08, 0, 0.5, 0, 0.5);
-  EXPECT_NEAR(area, inside, 1e-14);
+  for (double s : g.solid_fraction) area += s * 0.01 * 0.01;
+  const double inside =
+      kPi * 0.012 * 0.012 + diskAreaInRectangle(0.005, 0.052, 0.008, 0, 0.05, 0, 0.07);
+  EXPECT_NEAR(area, inside, 1e-16);
 }
 
 TEST(GridMaps, SpeedIsAreaWeighted) {
@@ -316,10 +317,11 @@ void expectParticleFile(const std::string& file, const ParticleSnapshot& s) {
   EXPECT_EQ(poly->GetNumberOfCells(), n);
   vtkPointData* pd = poly->GetPointData();
   EXPECT_EQ(pd->GetNumberOfArrays(), 9);
-  for (const char* name : {"id", "radius", "speed_ratio", "displacement_magnitude", "rotation",
-                           "coordination"})
+  for (const char* name :
+       {"id", "radius", "speed_ratio", "displacement_magnitude", "rotation", "coordination"})
     requireArray(pd, name, 1, n);
-  for (const char* name : {"velocity", "velocity_ratio", "displacement"}) requireArray(pd, name, 3, n);
+  for (const char* name : {"velocity", "velocity_ratio", "displacement"})
+    requireArray(pd, name, 3, n);
   ASSERT_NE(pd->GetArray("id"), nullptr);
   EXPECT_EQ(pd->GetArray("id")->GetDataType(), VTK_UNSIGNED_INT);
   ASSERT_NE(pd->GetArray("coordination"), nullptr);
@@ -344,7 +346,8 @@ void expectParticleFile(const std::string& file, const ParticleSnapshot& s) {
   }
   vtkFieldData* fd = poly->GetFieldData();
   EXPECT_EQ(fd->GetNumberOfArrays(), 5);
-  for (const char* name : {"time", "blade_displacement", "blade_speed"}) requireArray(fd, name, 1, 1);
+  for (const char* name : {"time", "blade_displacement", "blade_speed"})
+    requireArray(fd, name, 1, 1);
   requireArray(fd, "blade", 4, 1);
   requireArray(fd, "bin", 2, 1);
   expectTuple(fd, "time", 0, {s.time});
@@ -369,6 +372,14 @@ TEST_F(SnapshotFiles, ParticleSnapshotRoundTrip) {
   const std::string text = readText(path("p.vtp"));
   EXPECT_NE(text.find("compressor=\"vtkZLibDataCompressor\""), std::string::npos);
   EXPECT_NE(text.find("<AppendedData encoding=\"raw\">"), std::string::npos);
+  expectNoTmpFiles();
+}
+
+TEST_F(SnapshotFiles, EmptyParticleSnapshot) {
+  ParticleSnapshot s;
+  s.blade_speed = 0.02;
+  writeParticleSnapshot(path("empty.vtp"), s);
+  expectParticleFile(path("empty.vtp"), s);
   expectNoTmpFiles();
 }
 
@@ -475,8 +486,11 @@ TEST_F(SnapshotFiles, FailuresNameThePathAndLeaveNothing) {
   Particles p;
   const GridMap g = gridMaps(p, 0, 0, 1, 1, 0.5);
   expectFailure([&](const std::string& f) { writeGridMap(f, g); }, missing + ".vti");
-  expectFailure([](const std::string& f) { writeCollection(f, {{0.0, "a.vtp"}}); },
-                missing + ".pvd");
+  expectFailure(
+      [](const std::string& f) {
+        writeCollection(f, {{0.0, "a.vtp"}});
+      },
+      missing + ".pvd");
   expectNoTmpFiles();
 
   ParticleSnapshot bad = sampleSnapshot(0);

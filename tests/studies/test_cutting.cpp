@@ -1,0 +1,303 @@
+// The cutting test: blade force against the contacts it touches, moments about two points,
+// kinematics, W as the integral of the recorded F_x, resume bit identity, and the snapshots
+// read back with VTK's own readers.
+#include <gtest/gtest.h>
+#include <unistd.h>
+
+#include <fmt/format.h>
+
+#include <cmath>
+#include <filesystem>
+#include <fstream>
+#include <numbers>
+#include <sstream>
+
+#include <vtkCellData.h>
+#include <vtkFieldData.h>
+#include <vtkImageData.h>
+#include <vtkNew.h>
+#include <vtkPointData.h>
+#include <vtkPolyData.h>
+#include <vtkXMLDataElement.h>
+#include <vtkXMLDataParser.h>
+#include <vtkXMLImageDataReader.h>
+#include <vtkXMLPolyDataReader.h>
+
+#include "checkpoint.hpp"
+#include "consolidation.hpp"
+#include "cutting.hpp"
+#include "manifest.hpp"
+#include "results.hpp"
+
+using namespace regolith;
+namespace fs = std::filesystem;
+
+TEST(Blade, ForceOnPinnedDisksEqualsItsContactsAndTheSprings) {
+  // No gravity: two disks at heights y1, y2, each held between the blade (x = 0, moving +x)
+  // and a fixed wall at x = 2r. The blade advances by delta and stops; at rest each disk's two
+  // contacts in series carry F = kn delta / 2, the blade's force is the sum of its contact
+  // records (2 F), the fixed wall feels the opposite, and the moment about the tip is
+  // F (y1 + y2). (A longer row would buckle: a compressed chain is unstable.)
+  Material m;
+  World w(m, builtinEnvironment("terrestrial"));
+  w.setGravity({0, 0});
+  const double r = 1e-3, y1 = 0.005, y2 = 0.015, delta = 2e-6;
+  w.particles().add(1, r, y1, r, m.density);
+  w.particles().add(2, r, y2, r, m.density);
+  const double v = 0.01, ta = 0.0;
+  const double t_stop = delta / v;
+  const std::size_t blade = w.addWall({.name = "blade", .a = {0, 0}, .b = {0, 0.05}, .surface = {.friction = 0.5}},
+                                      [&](const World&, std::size_t, double t) {
+                                        return Vec2(t < t_stop ? bladeSpeed(v, ta, t) : 0.0, 0.0);
+                                      });
+  const std::size_t right = w.addWall({.name = "right", .a = {2 * r, 0}, .b = {2 * r, 0.05}});
+  w.setTimeStep(stableTimeStep(w.particles().minMass(), w.diskContactLaw().kn, 0.15));
+  w.setSkin(0.1 * r);
+  w.prepare();
+  w.run(static_cast<std::int64_t>(std::llround(t_stop / w.timeStep())) + 20000);
+  ASSERT_LT(w.energy().kinetic(), 1e-14);
+  const double travel = w.wall(blade).a.x();
+  ASSERT_NEAR(travel, delta, v * w.timeStep());
+  const double expected = 2 * m.kn * travel / 2;
+  EXPECT_NEAR(-w.wall(blade).force.x(), expected, 1e-6 * expected);
+  EXPECT_NEAR(w.wall(right).force.x(), expected, 1e-6 * expected);
+  Vec2 sum(0, 0);
+  int contacts = 0;
+  for (const auto& c : w.contacts())
+    if (c.wall && c.j == blade) {
+      sum += c.force_on_j;
+      ++contacts;
+    }
+  EXPECT_EQ(contacts, 2);
+  EXPECT_EQ(w.wall(blade).contacts, 2);
+  EXPECT_NEAR(sum.x(), w.wall(blade).force.x(), 1e-12 * expected);
+  EXPECT_NEAR(sum.y(), w.wall(blade).force.y(), 1e-12 * expected);
+  // Pushes against the motion at heights y1, y2 above the tip: M_tip = F (y1 + y2) with F
+  // = expected / 2 each (counter-clockwise positive), and about the top end (0.05 m up)
+  // M = F (y1 + y2 - 2 * 0.05); the arm M_tip / F_x is their mean height.
+  const Wall& b = w.wall(blade);
+  EXPECT_NEAR(b.momentAbout(b.a), expected / 2 * (y1 + y2), 1e-6 * expected * y2);
+  EXPECT_NEAR(b.momentAbout(b.b), expected / 2 * (y1 + y2 - 0.1), 1e-6 * expected * 0.05);
+  EXPECT_NEAR(b.momentAbout(b.a) / -b.force.x(), (y1 + y2) / 2, 1e-6 * y2);
+}
+
+TEST(Blade, MomentsAboutTwoPointsDifferByForceTimesDistance) {
+  Wall w;
+  w.force = {-123.0, 45.0};
+  w.moment_origin = 6.7;
+  const Vec2 p(0.01, -0.07), q(0.03, 0.12);
+  // M_p - M_q = (q - p) x F
+  EXPECT_NEAR(w.momentAbout(p) - w.momentAbout(q), cross(q - p, w.force), 1e-12);
+  EXPECT_NEAR(w.momentAbout(p), 6.7 - cross(p, w.force), 1e-12);
+}
+
+TEST(Blade, Kinematics) {
+  // a = v / t_a: v(t) ramps to v at t_a; the travel of 0.1 m at v = 0.01, t_a = 0.5 takes
+  // 0.5 s for the first 2.5 mm and 9.75 s more.
+  EXPECT_DOUBLE_EQ(bladeSpeed(0.01, 0.5, 0.25), 0.005);
+  EXPECT_DOUBLE_EQ(bladeSpeed(0.01, 0.5, 0.7), 0.01);
+  EXPECT_DOUBLE_EQ(bladeSpeed(0.01, 0.5, -1.0), 0.0);
+  EXPECT_DOUBLE_EQ(bladeSpeed(0.01, 0.0, 0.1), 0.01);
+  const Manifest m = parseManifest("schema = 1\n[study]\nname = \"k\"\nscenario = \"cutting\"\nroot_seed = 1\n", "k.toml");
+  EXPECT_NEAR(cuttingDuration(expand(m)[0].params), 10.25, 1e-12);
+}
+
+namespace {
+
+// A tiny consolidated ground, made once: ~120 disks in a 3 cm x 1.2 cm bin.
+const char* kTiny = R"(schema = 1
+[study]
+name = "tiny-cut"
+scenario = "cutting"
+root_seed = 7
+[specimen]
+length = 0.03
+height = 0.012
+[consolidation]
+max_time = 0.03
+min_time = 0.0
+wall_margin = 0.005
+[cutting]
+depth = 0.005
+speed = 0.05
+acceleration_time = 0.01
+travel = 0.002
+energy_at = 0.0015
+snapshot_interval = 0.001
+blade_above_surface = 0.01
+smoothing_window = 2e-4
+)";
+
+ParamSet tinyParams(const std::string& extra = "") {
+  return expand(parseManifest(std::string(kTiny) + extra, "tiny.toml"))[0].params;
+}
+
+class CuttingRun : public ::testing::Test {
+ protected:
+  static void SetUpTestSuite() {
+    root_ = fs::temp_directory_path() / fmt::format("regolith-cut-{}", ::getpid());
+    fs::create_directories(root_ / "ground");
+    const ParamSet p = tinyParams();
+    // A loose lattice as the "specimen"; consolidation lets it settle under gravity.
+    Material mat;
+    World w(mat, builtinEnvironment("terrestrial"));
+    const double length = 0.03, d = 2.05e-3;
+    std::uint32_t id = 1;
+    for (int row = 0; row < 8; ++row)
+      for (int col = 0; col < 13; ++col)
+        w.particles().add(id++, d * (0.6 + col) + (row % 2) * 0.2 * d, d * (0.55 + 1.01 * row),
+                          (0.75e-3 + 0.25e-3 * ((col * 7 + row * 3) % 5) / 4.0), mat.density);
+    addBin(w, length, 0.036, 1.0, 0.0);
+    writeCheckpoint(w, (root_ / "specimen.h5").string());
+    JobContext ctx;
+    ctx.dir = (root_ / "ground").string();
+    runConsolidation(p, (root_ / "specimen.h5").string(), ctx);
+  }
+  static void TearDownTestSuite() { fs::remove_all(root_); }
+
+  static std::string ground() { return (root_ / "ground" / "consolidated.h5").string(); }
+  static JobContext context(const std::string& name) {
+    JobContext ctx;
+    ctx.dir = (root_ / name).string();
+    fs::create_directories(ctx.dir);
+    return ctx;
+  }
+  static std::string read(const fs::path& p) {
+    std::ifstream in(p);
+    std::stringstream ss;
+    ss << in.rdbuf();
+    return ss.str();
+  }
+  static std::vector<std::vector<double>> csv(const fs::path& p) {
+    std::ifstream in(p);
+    std::string line;
+    std::getline(in, line);
+    std::vector<std::vector<double>> rows;
+    while (std::getline(in, line)) {
+      std::vector<double> row;
+      std::stringstream ss(line);
+      std::string f;
+      while (std::getline(ss, f, ',')) row.push_back(std::stod(f));
+      rows.push_back(row);
+    }
+    return rows;
+  }
+  static inline fs::path root_;
+};
+
+}  // namespace
+
+TEST_F(CuttingRun, EnergyIsTheIntegralOfTheRecordedForce) {
+  // A row every step: W must be exactly the sum of F_x ds over the recorded rows.
+  const ParamSet p = tinyParams("output_interval = 1e-12\n");
+  const JobContext ctx = context("every-step");
+  runCutting(p, ground(), ctx);
+  const auto rows = csv(fs::path(ctx.dir) / "series.csv");  // step,time,s,fx,fy,mt,mj,W,ke,contacts,...
+  ASSERT_GT(rows.size(), 1000u);
+  double w = 0, max_fx = 0;
+  for (std::size_t i = 1; i < rows.size(); ++i) {
+    EXPECT_EQ(rows[i][0], rows[i - 1][0] + 1) << "a row every step";
+    w += rows[i][3] * (rows[i][2] - rows[i - 1][2]);
+    max_fx = std::max(max_fx, rows[i][3]);
+  }
+  EXPECT_GT(max_fx, 0.1);  // the blade did push on the ground
+  EXPECT_NEAR(rows.back()[7], w, 1e-12 * std::abs(w));
+  EXPECT_GT(w, 0);
+  // The travel is reached within a step.
+  const double dt = rows[1][1] - rows[0][1];
+  EXPECT_NEAR(rows.back()[2], 0.002, 0.05 * dt * 2);
+  const JobResult res = readResult((fs::path(ctx.dir) / "result.json").string());
+  for (const auto& c : cuttingColumns()) EXPECT_TRUE(res.columns.count(c)) << c;
+  EXPECT_NEAR(std::stod(res.columns.at("final_displacement_m")), 0.002, 1e-6);
+  EXPECT_FALSE(fs::exists(fs::path(ctx.dir) / "checkpoint.h5"));
+  EXPECT_FALSE(fs::exists(fs::path(ctx.dir) / "series.partial.csv"));
+}
+
+TEST_F(CuttingRun, ResumedRunIsBitIdentical) {
+  const ParamSet p = tinyParams();
+  const JobContext straight = context("straight");
+  runCutting(p, ground(), straight);
+
+  JobContext broken = context("broken");
+  int checks = 0;
+  broken.stop_requested = [&] { return ++checks == 9; };  // mid-cut, after a snapshot or two
+  EXPECT_THROW(runCutting(p, ground(), broken), Interrupted);
+  ASSERT_TRUE(fs::exists(fs::path(broken.dir) / "checkpoint.h5"));
+  EXPECT_FALSE(fs::exists(fs::path(broken.dir) / "result.json"));
+  broken.stop_requested = [] { return false; };
+  runCutting(p, ground(), broken);
+
+  for (const char* f : {"series.csv", "heap.csv", "snapshots/particles.pvd", "snapshots/maps.pvd"})
+    EXPECT_EQ(read(fs::path(straight.dir) / f), read(fs::path(broken.dir) / f)) << f;
+  const auto a = readResult((fs::path(straight.dir) / "result.json").string());
+  const auto b = readResult((fs::path(broken.dir) / "result.json").string());
+  EXPECT_EQ(a.columns, b.columns);
+  EXPECT_EQ(a.particle_steps, b.particle_steps);
+}
+
+TEST_F(CuttingRun, SnapshotsOpenWithVtkReadersWithEveryArray) {
+  const ParamSet p = tinyParams();
+  const JobContext ctx = context("vtk");
+  runCutting(p, ground(), ctx);
+  const fs::path snaps = fs::path(ctx.dir) / "snapshots";
+  // Snapshots at 0, 1 mm, 1.5 mm (energy_at) and the end. Debian's VTK 9.1 has no .pvd
+  // reader (vtkXMLCollectionReader went to ParaView), so the collection is parsed with VTK's
+  // XML parser and each data set opened with VTK's XML readers, as ParaView does.
+  const auto collection = [](const fs::path& pvd) {
+    vtkNew<vtkXMLDataParser> parser;
+    parser->SetFileName(pvd.c_str());
+    EXPECT_EQ(parser->Parse(), 1) << pvd;
+    std::vector<std::pair<double, std::string>> sets;
+    vtkXMLDataElement* root = parser->GetRootElement();
+    EXPECT_STREQ(root->GetAttribute("type"), "Collection");
+    vtkXMLDataElement* c = root->FindNestedElementWithName("Collection");
+    for (int k = 0; c && k < c->GetNumberOfNestedElements(); ++k) {
+      vtkXMLDataElement* d = c->GetNestedElement(k);
+      sets.emplace_back(std::stod(d->GetAttribute("timestep")), (pvd.parent_path() / d->GetAttribute("file")).string());
+    }
+    return sets;
+  };
+  const auto parts = collection(snaps / "particles.pvd");
+  ASSERT_EQ(parts.size(), 4u);
+  EXPECT_EQ(parts[0].first, 0.0);
+  EXPECT_NEAR(parts[1].first, 0.001, 1e-5);
+  EXPECT_NEAR(parts[2].first, 0.0015, 1e-5);
+  EXPECT_NEAR(parts[3].first, 0.002, 1e-5);
+  vtkNew<vtkXMLPolyDataReader> reader;
+  reader->SetFileName(parts[2].second.c_str());
+  reader->Update();
+  vtkPolyData* poly = reader->GetOutput();
+  ASSERT_NE(poly, nullptr);
+  const JobResult res = readResult((fs::path(ctx.dir) / "result.json").string());
+  EXPECT_EQ(poly->GetNumberOfPoints(), std::stoll(res.columns.at("n_particles")));
+  for (const auto& [name, comps] : std::vector<std::pair<std::string, int>>{{"id", 1},
+                                                                           {"radius", 1},
+                                                                           {"velocity", 3},
+                                                                           {"velocity_ratio", 3},
+                                                                           {"speed_ratio", 1},
+                                                                           {"displacement", 3},
+                                                                           {"displacement_magnitude", 1},
+                                                                           {"rotation", 1},
+                                                                           {"coordination", 1}}) {
+    auto* a = poly->GetPointData()->GetArray(name.c_str());
+    ASSERT_NE(a, nullptr) << name;
+    EXPECT_EQ(a->GetNumberOfComponents(), comps) << name;
+  }
+  // The disks ahead of the blade moved: some displacement is non-zero by now.
+  auto* u = poly->GetPointData()->GetArray("displacement_magnitude");
+  double umax = 0;
+  for (vtkIdType i = 0; i < u->GetNumberOfTuples(); ++i) umax = std::max(umax, u->GetTuple1(i));
+  EXPECT_GT(umax, 1e-5);
+  EXPECT_NE(poly->GetFieldData()->GetArray("blade_displacement"), nullptr);
+
+  const auto maps = collection(snaps / "maps.pvd");
+  ASSERT_EQ(maps.size(), 4u);
+  vtkNew<vtkXMLImageDataReader> map_reader;
+  map_reader->SetFileName(maps[3].second.c_str());
+  map_reader->Update();
+  vtkImageData* img = map_reader->GetOutput();
+  ASSERT_NE(img, nullptr);
+  EXPECT_GT(img->GetNumberOfCells(), 4);
+  for (const char* name : {"void_ratio", "speed", "solid_fraction"})
+    EXPECT_NE(img->GetCellData()->GetArray(name), nullptr) << name;
+}

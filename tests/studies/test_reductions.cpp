@@ -1,0 +1,101 @@
+// Series reductions on synthetic series with known answers: moving average, initial peak,
+// interpolation, linear fit.
+#include <gtest/gtest.h>
+
+#include <algorithm>
+#include <cmath>
+
+#include "reductions.hpp"
+
+using namespace regolith;
+
+namespace {
+std::vector<double> grid(int n, double dx) {
+  std::vector<double> x(n);
+  for (int i = 0; i < n; ++i) x[i] = i * dx;
+  return x;
+}
+}  // namespace
+
+TEST(Reductions, MovingAverageOfALineIsTheLineAwayFromTheEnds) {
+  const auto x = grid(101, 0.001);
+  std::vector<double> y;
+  for (double xi : x) y.push_back(3.0 + 2.0 * xi);
+  const auto s = movingAverage(x, y, 0.0101);  // 11 points: i-5..i+5
+  for (int i = 5; i < 96; ++i) EXPECT_NEAR(s[i], y[i], 1e-12) << i;
+  // At the ends the window is truncated: the first point averages points 0..5.
+  EXPECT_NEAR(s[0], 3.0 + 2.0 * 0.0025, 1e-12);
+  EXPECT_EQ(movingAverage(x, y, 0.0), y);
+}
+
+TEST(Reductions, MovingAverageRemovesAnAlternatingWiggle) {
+  const auto x = grid(200, 1e-4);
+  std::vector<double> y;
+  for (int i = 0; i < 200; ++i) y.push_back(10.0 + (i % 2 ? 1.0 : -1.0));
+  const auto s = movingAverage(x, y, 2e-4 * 1.0001 * 2);  // 5 points: residual +-1/5
+  for (int i = 2; i < 198; ++i) EXPECT_NEAR(std::abs(s[i] - 10.0), 0.2, 1e-12) << i;
+}
+
+TEST(Reductions, InitialPeakIsTheFirstTruePeak) {
+  // A hump at x = 0.3 (height 5) dropping to 3, then a higher rise (to 15) later: the initial
+  // peak is the first hump, not the global maximum.
+  const auto x = grid(1001, 0.001);
+  std::vector<double> y;
+  for (double xi : x) {
+    const double hump = std::exp(-std::pow((xi - 0.3) / 0.08, 2));
+    y.push_back(xi <= 0.3 ? 5.0 * hump : 3.0 + 2.0 * hump + (xi > 0.7 ? 40.0 * (xi - 0.7) : 0.0));
+  }
+  const Peak p = initialPeak(x, y, 0.1);
+  EXPECT_TRUE(p.found);
+  EXPECT_NEAR(p.x, 0.3, 1e-9);
+  EXPECT_NEAR(p.value, 5.0, 1e-9);
+}
+
+TEST(Reductions, AWiggleSmallerThanTheDropIsNoPeak) {
+  const auto x = grid(101, 0.01);
+  std::vector<double> y;
+  for (double xi : x) y.push_back(1.0 + xi + 0.02 * std::sin(60 * xi));  // rising with 2 % wiggles
+  const Peak p = initialPeak(x, y, 0.1);
+  EXPECT_FALSE(p.found);
+  EXPECT_EQ(p.index, static_cast<std::size_t>(std::max_element(y.begin(), y.end()) - y.begin()));  // the global max
+}
+
+TEST(Reductions, AnInitialFallIsNotAPeak) {
+  // Starts high (e.g. a truncated smoothing window), falls, then peaks at x = 5.
+  const std::vector<double> x = {0, 1, 2, 3, 4, 5, 6, 7, 8};
+  const std::vector<double> y = {9, 8, 4, 5, 7, 8, 6, 5, 9};
+  const Peak p = initialPeak(x, y, 0.2);
+  EXPECT_TRUE(p.found);
+  EXPECT_EQ(p.index, 5u);
+}
+
+TEST(Reductions, InterpolateAt) {
+  const std::vector<double> x = {0, 1, 3}, y = {0, 10, 30};
+  EXPECT_DOUBLE_EQ(interpolateAt(x, y, 2.0), 20.0);
+  EXPECT_DOUBLE_EQ(interpolateAt(x, y, 1.0), 10.0);
+  EXPECT_DOUBLE_EQ(interpolateAt(x, y, 0.0), 0.0);
+  EXPECT_TRUE(std::isnan(interpolateAt(x, y, 3.5)));
+}
+
+TEST(Reductions, LinearFitRecoversALineAndScoresNoise) {
+  const std::vector<double> g = {0.1667, 0.5, 1, 2, 5};
+  std::vector<double> y;
+  for (double x : g) y.push_back(120.0 * x + 35.0);
+  const LinearFit f = linearFit(g, y);
+  EXPECT_NEAR(f.slope, 120.0, 1e-9);
+  EXPECT_NEAR(f.intercept, 35.0, 1e-9);
+  EXPECT_NEAR(f.r2, 1.0, 1e-12);
+  // Residuals +-e about the line: r2 = 1 - SS_res/SS_tot, computed by hand.
+  const std::vector<double> x2 = {0, 1, 2, 3}, y2 = {1, 2, 5, 6};  // slope 1.8, intercept 0.8
+  const LinearFit f2 = linearFit(x2, y2);
+  EXPECT_NEAR(f2.slope, 1.8, 1e-12);
+  EXPECT_NEAR(f2.intercept, 0.8, 1e-12);
+  EXPECT_NEAR(f2.r2, 1.0 - 0.8 / 17.0, 1e-12);
+}
+
+TEST(Reductions, MeanSpread) {
+  const MeanSpread m = meanSpread({1.0, 2.0, 3.0, 4.0});
+  EXPECT_DOUBLE_EQ(m.mean, 2.5);
+  EXPECT_NEAR(m.sd, std::sqrt(5.0 / 3.0), 1e-15);
+  EXPECT_EQ(meanSpread({7.0}).sd, 0.0);
+}
