@@ -9,7 +9,7 @@ CMAKE_FLAGS ?=
 DEB_PACKAGES := cmake g++ make pkg-config libeigen3-dev libhdf5-dev libvtk9-dev libfmt-dev \
   libspdlog-dev libgtest-dev libgmock-dev libtomlplusplus-dev libcli11-dev nlohmann-json3-dev xvfb xauth
 
-.PHONY: all deps configure build test bench bench-peer clean
+.PHONY: all deps configure build test bench bench-peer study paper smoke-reference clean
 
 all: build
 
@@ -35,6 +35,23 @@ build: configure
 
 test: build
 	cd $(BUILD) && ctest --output-on-failure -j $(JOBS)
+
+# The embedded default study (manifests/quick.toml): runs, tables (and figures when the
+# analysis is built) under $(OUT)/quick.
+OUT ?= runs
+study: build
+	$(BUILD)/bin/regolith run manifests/quick.toml --out $(OUT)
+
+# The full reproduction of Jiang et al. 2017 (30 runs of ~25k disks: see the README for its cost).
+paper: build
+	$(BUILD)/bin/regolith run manifests/paper.toml --out $(OUT)
+
+# Regenerates CI's reference tables; commit them with a note on why the numbers moved.
+smoke-reference: build
+	rm -rf $(BUILD)/smoke-reference
+	$(BUILD)/bin/regolith run manifests/smoke.toml --out $(BUILD)/smoke-reference --jobs 2 --threads 1
+	mkdir -p manifests/reference/smoke
+	cp $(BUILD)/smoke-reference/smoke/{summary,vdw_fraction,fits}.csv manifests/reference/smoke/
 
 BENCH_BED ?= ../shared/bench/bed25k.csv
 BENCH_STEPS ?= 20000

@@ -181,8 +181,9 @@ DiffResult diffTables(const CsvTable& ref, const CsvTable& cand, const DiffOptio
       if (inBoth(k)) keys.push_back(k);
     for (const auto& c : ref.header)
       if (c.find('.') != std::string::npos && inBoth(c) && !contains(keys, c)) keys.push_back(c);
-    if (inBoth("confining_kPa") && !contains(keys, "confining_kPa"))
-      keys.push_back("confining_kPa");
+    // Keys of the derived tables: biaxial confinement, and fits.csv's quantity.
+    for (const char* k : {"confining_kPa", "quantity"})
+      if (inBoth(k) && !contains(keys, k)) keys.push_back(k);
   }
 
   // Value columns. Timings are machine-dependent; run_id and scenario are identity, not results.

@@ -24,3 +24,8 @@ add_test(NAME runner_end_to_end
   COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/studies/runner_test.sh $<TARGET_FILE:regolith>
           ${CMAKE_CURRENT_SOURCE_DIR}/studies/data/small_consolidation.toml)
 set_tests_properties(runner_end_to_end PROPERTIES TIMEOUT 900 RUN_SERIAL TRUE)
+
+add_test(NAME smoke_study
+  COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/studies/smoke_test.sh $<TARGET_FILE:regolith>
+          ${CMAKE_SOURCE_DIR}/manifests/smoke.toml ${CMAKE_SOURCE_DIR}/manifests/reference/smoke)
+set_tests_properties(smoke_study PROPERTIES TIMEOUT 900 RUN_SERIAL TRUE)
