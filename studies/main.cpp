@@ -11,6 +11,7 @@
 #include "build_info.hpp"
 #include "expand.hpp"
 #include "manifest.hpp"
+#include "parameters.hpp"
 #include "runner.hpp"
 #include "table_diff.hpp"
 
@@ -76,6 +77,8 @@ int main(int argc, char** argv) {
   cmd_diff->add_option("--atol", diff.atol, "absolute tolerance")->capture_default_str();
   cmd_diff->add_option("--columns", diff.columns, "compare only these columns")->delimiter(',');
 
+  auto* cmd_params = app.add_subcommand("parameters", "Print every manifest parameter as a Markdown table");
+
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {
@@ -89,6 +92,10 @@ int main(int argc, char** argv) {
     if (*cmd_status) return studyStatus(status_dir);
     if (*cmd_summarize) return summarizeStudy(summarize_dir);
     if (*cmd_diff) return runDiff(diff_ref, diff_cand, diff);
+    if (*cmd_params) {
+      fmt::print("{}", parameterTableMarkdown());
+      return 0;
+    }
   } catch (const ManifestError& e) {
     spdlog::error("{}", e.what());
     return 2;

@@ -44,9 +44,9 @@ const std::vector<ParamSpec>& parameterTable() {
       {"specimen.layers", T::Integer, std::int64_t{10}, S::Specimen, 1.0, 1000.0, false, {}, "UCM layers N"},
       {"specimen.undercompaction", T::Real, 0.15, S::Specimen, 0.0, 1.0, false, {}, "U_1 of the bottom layer"},
       {"specimen.undercompaction_exponent", T::Real, 1.0, S::Specimen, 0.0, 10.0, true, {}, "p in U_k = U_1((N-k)/(N-1))^p"},
-      {"specimen.compaction_friction", T::Real, 0.0, S::Specimen, 0.0, 10.0, false, {},
-       "mu during compaction (0.1 jams above e = 0.22: e = 0.239 in a 6 x 3 cm bin)"},
-      {"specimen.compaction_speed", T::Real, 0.2, S::Specimen, 0.0, 100.0, true, {}, "top plate speed, m/s"},
+      {"specimen.compaction_friction", T::Real, 0.15, S::Specimen, 0.0, 10.0, false, {},
+       "mu during compaction (the most uniform layers at e = 0.22 of 0, 0.02, 0.05, 0.1, 0.15, 0.2, 0.4: README)"},
+      {"specimen.compaction_speed", T::Real, 0.05, S::Specimen, 0.0, 100.0, true, {}, "top plate speed, m/s"},
       {"specimen.max_compaction_stress", T::Real, 10000.0, S::Specimen, 0.0, kInf, true, {},
        "the plate pauses above this stress (Pa): a layer that jams is compacted by creep, not crushed"},
       {"specimen.equilibrium_ratio", T::Real, 1e-2, S::Specimen, 0.0, 1.0, true, {},
@@ -118,6 +118,30 @@ std::string typeName(ParamType t) {
     case T::String: return "string";
   }
   return "?";
+}
+
+std::string parameterTableMarkdown() {
+  const auto stage = [](Stage st) {
+    return st == Stage::Specimen ? "specimen" : st == Stage::Consolidation ? "consolidation" : "run";
+  };
+  const auto kind = [](ParamType t) {
+    return t == T::Real ? "real" : t == T::Integer ? "integer" : t == T::Boolean ? "boolean" : "string";
+  };
+  const auto row = [&](const std::string& key, const ParamSpec& p) {
+    std::string doc = p.doc;
+    if (!p.choices.empty()) {
+      doc += " (";
+      for (std::size_t i = 0; i < p.choices.size(); ++i) doc += (i ? ", " : "") + p.choices[i];
+      doc += ")";
+    }
+    std::string def = describe(p.default_value);
+    if (p.type == T::Real && def.find_first_of(".e") == std::string::npos) def += ".0";
+    return fmt::format("| `{}` | {} | `{}` | {} | {} |\n", key, kind(p.type), def, stage(p.stage), doc);
+  };
+  std::string out = "| key | type | default | stage | meaning |\n|---|---|---|---|---|\n";
+  for (const auto& p : parameterTable()) out += row(p.path, p);
+  for (const auto& p : environmentParameterTable()) out += row("environments.NAME." + p.path, p);
+  return out;
 }
 
 std::string describe(const Value& v) {

@@ -34,6 +34,8 @@ const ParamSpec* findParameter(const std::string& path);
 const std::vector<ParamSpec>& environmentParameterTable();
 
 std::string describe(const Value& v);  // as TOML would write it
+// The table of manifests/README.md: every parameter, its type, default, stage and meaning.
+std::string parameterTableMarkdown();
 std::string typeName(ParamType t);
 
 // Resolved parameters of one run: every parameter with a value, ordered by path.

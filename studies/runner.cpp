@@ -307,6 +307,7 @@ struct Job {
   std::string label{};
   std::string needs{};  // name of the job this one waits for ("" for none)
   pid_t pid = 0;
+  int threads = 1;
   enum State { Pending, Running, Done, Failed, Skipped, Interrupted } state = Pending;
   std::string reason{};
   double fraction = 0, rate = 0;
@@ -490,18 +491,29 @@ int runStudy(const RunOptions& o) {
       for (auto& j : jobs)
         if (j.state == Job::Running) kill(j.pid, SIGTERM);
     }
-    // Start what is ready.
-    int running = count(Job::Running);
+    // Start what is ready. Without --threads, the machine's cores are shared among the jobs
+    // that can run now: a lone job (the specimen, typically) gets them all. Thread counts
+    // never change results.
+    const auto ready = [&](const Job& j) {
+      if (j.state != Job::Pending) return false;
+      if (j.needs.empty()) return true;
+      const auto sp = std::find_if(jobs.begin(), jobs.end(), [&](const Job& x) { return x.name == j.needs; });
+      return sp->state == Job::Done;
+    };
+    int running = count(Job::Running), busy = 0;
+    for (const auto& j : jobs)
+      if (j.state == Job::Running) busy += j.threads;
+    int waiting = static_cast<int>(std::count_if(jobs.begin(), jobs.end(), ready));
     for (auto& j : jobs) {
-      if (stopping || running >= njobs) break;
-      if (j.state != Job::Pending) continue;
-      if (!j.needs.empty()) {
-        const auto sp = std::find_if(jobs.begin(), jobs.end(), [&](const Job& x) { return x.name == j.needs; });
-        if (sp->state != Job::Done) continue;
-      }
-      j.pid = spawnJob(study_dir, j, threads);
+      if (stopping || running >= njobs || busy >= njobs * threads) break;
+      if (!ready(j)) continue;
+      const int free = njobs * threads - busy;
+      j.threads = o.threads > 0 ? threads : std::max(1, free / std::max(1, std::min(waiting, njobs - running)));
+      j.pid = spawnJob(study_dir, j, j.threads);
       j.state = Job::Running;
       ++running;
+      --waiting;
+      busy += j.threads;
     }
     if (count(Job::Running) == 0 && (stopping || count(Job::Pending) == 0)) break;
 

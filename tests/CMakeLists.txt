@@ -18,6 +18,7 @@ add_executable(studies_tests studies/test_manifest.cpp studies/test_table_diff.c
   studies/test_snapshots.cpp)
 # VTK directly: the snapshot test reads its files back with VTK's readers.
 target_link_libraries(studies_tests PRIVATE regolith_studies GTest::gtest_main ${VTK_LIBRARIES})
+target_compile_definitions(studies_tests PRIVATE REGOLITH_SOURCE_DIR="${CMAKE_SOURCE_DIR}")
 gtest_discover_tests(studies_tests DISCOVERY_TIMEOUT 60)
 
 add_test(NAME runner_end_to_end

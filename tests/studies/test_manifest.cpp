@@ -1,11 +1,14 @@
 // Manifests: parsing, every error class (file:line: key), expansion and run identity.
 #include <gtest/gtest.h>
 
+#include <fstream>
 #include <set>
+#include <sstream>
 
 #include <fmt/format.h>
 
 #include "manifest.hpp"
+#include "parameters.hpp"
 
 using namespace regolith;
 
@@ -151,4 +154,13 @@ TEST(Manifest, ErrorsNameFileLineAndKey) {
               "sweep.material.frict", "unknown parameter");
   expectError(withLine("[material]\nfriction = 0.7\n"), 10, "sweep.material.friction", "set it in one place");
   expectError("schema = 1\n[study]\nname = \"x\"\nscenario = \"digging\"\n", 4, "study.scenario", "digging");
+}
+
+TEST(ManifestDocs, ReadmeTableIsTheParameterTable) {
+  // manifests/README.md shows `regolith parameters`; a parameter added without its line fails.
+  std::ifstream in(std::string(REGOLITH_SOURCE_DIR) + "/manifests/README.md");
+  std::stringstream ss;
+  ss << in.rdbuf();
+  EXPECT_NE(ss.str().find(parameterTableMarkdown()), std::string::npos)
+      << "regenerate the table: build/bin/regolith parameters";
 }
