@@ -13,6 +13,7 @@
 #include "manifest.hpp"
 #include "parameters.hpp"
 #include "runner.hpp"
+#include "slurm.hpp"
 #include "table_diff.hpp"
 
 int main(int argc, char** argv) {
@@ -79,6 +80,20 @@ int main(int argc, char** argv) {
 
   auto* cmd_params = app.add_subcommand("parameters", "Print every manifest parameter as a Markdown table");
 
+  SubmitOptions submit;
+  bool submit_slurm = false;
+  auto* cmd_submit = app.add_subcommand("submit", "Submit a study to a cluster scheduler (Slurm job arrays)");
+  cmd_submit->add_option("MANIFEST", submit.manifest, "study manifest (TOML)")->required()->check(CLI::ExistingFile);
+  cmd_submit->add_flag("--slurm", submit_slurm, "submit to Slurm with sbatch (the one scheduler supported)")->required();
+  cmd_submit->add_option("--out", submit.out, "output root on a file system every node shares")->capture_default_str();
+  cmd_submit->add_option("--partition", submit.partition, "Slurm partition");
+  cmd_submit->add_option("--time", submit.time, "time limit per task, HH:MM:SS (a task stopped at it resumes when resubmitted)");
+  cmd_submit->add_option("--cpus-per-run", submit.cpus_per_run, "cores (OpenMP threads) per task")->capture_default_str();
+  cmd_submit->add_option("--max-parallel", submit.max_parallel, "at most this many tasks of an array at once (%K)");
+  cmd_submit->add_option("--account", submit.account, "Slurm account");
+  cmd_submit->add_flag("--dry-run", submit.dry_run, "print the run table and the scripts; submit nothing");
+
+
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {
@@ -92,6 +107,7 @@ int main(int argc, char** argv) {
     if (*cmd_status) return studyStatus(status_dir);
     if (*cmd_summarize) return summarizeStudy(summarize_dir);
     if (*cmd_diff) return runDiff(diff_ref, diff_cand, diff);
+    if (*cmd_submit) return submitStudy(submit);
     if (*cmd_params) {
       fmt::print("{}", parameterTableMarkdown());
       return 0;

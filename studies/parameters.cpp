@@ -79,7 +79,7 @@ const std::vector<ParamSpec>& parameterTable() {
       {"cutting.output_interval", T::Real, 1e-4, S::Run, 0.0, kInf, true, {}, "series row every this much travel, m"},
       {"cutting.smoothing_window", T::Real, 2e-3, S::Run, 0.0, kInf, false, {},
        "centred moving average over this much travel, m"},
-      {"cutting.peak_drop", T::Real, 0.05, S::Run, 0.0, 1.0, true, {},
+      {"cutting.peak_drop", T::Real, 0.1, S::Run, 0.0, 1.0, true, {},
        "the initial peak is the first maximum of smoothed F_x followed by a drop of this fraction"},
       {"cutting.energy_at", T::Real, 0.0825, S::Run, 0.0, kInf, true, {}, "report W at this travel, m (<= travel)"},
       {"cutting.snapshot_interval", T::Real, 0.01, S::Run, 0.0, kInf, false, {},

@@ -32,6 +32,8 @@
 #include "study_tables.hpp"
 #include "results.hpp"
 #include "specimen.hpp"
+#include "slurm.hpp"
+#include "study.hpp"
 
 extern char** environ;
 
@@ -64,18 +66,6 @@ std::string hostName() {
   gethostname(buf, sizeof buf - 1);
   return buf;
 }
-
-nlohmann::json readJson(const fs::path& p) {
-  std::ifstream in(p);
-  if (!in) return nullptr;
-  try {
-    return nlohmann::json::parse(in);
-  } catch (const nlohmann::json::exception&) {
-    return nullptr;
-  }
-}
-
-void writeJson(const fs::path& p, const nlohmann::json& j) { writeTextAtomically(p.string(), j.dump(2) + "\n"); }
 
 nlohmann::json paramsJson(const ParamSet& params) {
   nlohmann::json j = nlohmann::json::object();
@@ -112,41 +102,6 @@ bool isLockedByOther(const fs::path& dir) {
   return !probe.locked();
 }
 
-struct Study {
-  fs::path dir, cache;
-  Manifest manifest;
-  std::vector<RunSpec> runs;
-
-  explicit Study(const fs::path& study_dir)
-      : dir(study_dir), cache(study_dir.parent_path() / "cache"),
-        manifest(loadManifest((study_dir / "manifest.toml").string())), runs(expand(manifest)) {}
-
-  fs::path specimenDir(const std::string& key) const { return cache / ("specimen-" + key); }
-  fs::path consolidatedDir(const std::string& key) const { return cache / ("consolidated-" + key); }
-  // Cutting starts from a consolidated ground shared by every run of one seed, gravity and
-  // environment (other scenarios consolidate, or not, within the run).
-  bool cachesConsolidation() const { return manifest.scenario == "cutting"; }
-  std::string consolidationKey(const RunSpec& r) const { return stageKey(r.params, Stage::Consolidation); }
-  bool consolidationDone(const std::string& key) const {
-    return fs::exists(consolidatedDir(key) / "result.json") && fs::exists(consolidatedDir(key) / "consolidated.h5");
-  }
-  // The job a run waits for.
-  std::string prerequisite(const RunSpec& r) const {
-    return cachesConsolidation() ? "consolidation:" + consolidationKey(r) : "specimen:" + specimenKey(r);
-  }
-  fs::path runDir(const RunSpec& r) const { return dir / r.id; }
-  std::string specimenKey(const RunSpec& r) const { return stageKey(r.params, Stage::Specimen); }
-  bool specimenDone(const std::string& key) const { return fs::exists(specimenDir(key) / "specimen.json"); }
-  bool runDone(const RunSpec& r) const {
-    const auto j = readJson(runDir(r) / "run.json");
-    return !j.is_null() && j.value("status", "") == "done" && fs::exists(runDir(r) / "result.json");
-  }
-  const RunSpec* findRun(const std::string& id) const {
-    for (const auto& r : runs)
-      if (r.id == id) return &r;
-    return nullptr;
-  }
-};
 
 nlohmann::json provenance(int threads) {
   const auto& b = buildInfo();
@@ -390,14 +345,7 @@ int runStudy(const RunOptions& o) {
   // The whole manifest is validated before anything runs.
   const Manifest m = loadManifest(o.manifest);
   const auto all_runs = expand(m);
-  const fs::path study_dir = fs::path(o.out) / m.name;
-  fs::create_directories(study_dir);
-  {
-    std::ifstream in(o.manifest);
-    std::stringstream text;
-    text << in.rdbuf();
-    writeTextAtomically((study_dir / "manifest.toml").string(), text.str());
-  }
+  const fs::path study_dir = prepareStudyDir(o.manifest, o.out);
   const Study s{study_dir};
 
   std::vector<Job> jobs;
@@ -565,6 +513,12 @@ int runStudy(const RunOptions& o) {
 
 int studyStatus(const std::string& study_dir_s) {
   const Study s{fs::path(study_dir_s)};
+  // A submitted study: each job's Slurm task beside its state.
+  const auto slurm = slurmTaskStates(study_dir_s);
+  const auto scheduler = [&](const std::string& job) {
+    const auto it = slurm.find(job);
+    return it == slurm.end() ? std::string() : " [slurm " + it->second + "]";
+  };
   std::map<std::string, int> tally;
   fmt::print("study {} ({}): {} runs\n", s.manifest.name, s.manifest.scenario, s.runs.size());
   fmt::print("{:<14} {:<12} {}\n", "run_id", "state", "sweep / reason");
@@ -587,7 +541,8 @@ int studyStatus(const std::string& study_dir_s) {
     const std::string key = s.specimenKey(r);
     if (keys.insert(key).second) {
       const auto [st, why] = state_of(s.specimenDir(key), "stage.json", s.specimenDone(key));
-      fmt::print("{:<14} {:<12} specimen (seed {}) {}\n", key, st, getInt(r.params, "run.seed"), why);
+      fmt::print("{:<14} {:<12} specimen (seed {}) {}{}\n", key, st, getInt(r.params, "run.seed"), why,
+                 scheduler("specimen:" + key));
       ++tally["specimen " + st];
     }
   }
@@ -596,15 +551,16 @@ int studyStatus(const std::string& study_dir_s) {
       const std::string key = s.consolidationKey(r);
       if (!keys.insert(key).second) continue;
       const auto [st, why] = state_of(s.consolidatedDir(key), "stage.json", s.consolidationDone(key));
-      fmt::print("{:<14} {:<12} ground (seed {}, gravity {}, {}) {}\n", key, st, getInt(r.params, "run.seed"),
-                 getReal(r.params, "run.gravity"), getString(r.params, "run.environment"), why);
+      fmt::print("{:<14} {:<12} ground (seed {}, gravity {}, {}) {}{}\n", key, st, getInt(r.params, "run.seed"),
+                 getReal(r.params, "run.gravity"), getString(r.params, "run.environment"), why,
+                 scheduler("consolidation:" + key));
       ++tally["ground " + st];
     }
   for (const auto& r : s.runs) {
     const auto [st, why] = state_of(s.runDir(r), "run.json", s.runDone(r));
     std::string sweep;
     for (const auto& [k, v] : r.swept) sweep += fmt::format("{}={} ", k, plain(v));
-    fmt::print("{:<14} {:<12} {}{}\n", r.id, st, sweep, why);
+    fmt::print("{:<14} {:<12} {}{}{}\n", r.id, st, sweep, why, scheduler("run:" + r.id));
     ++tally["run " + st];
   }
   std::string line;

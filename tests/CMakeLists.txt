@@ -30,3 +30,9 @@ add_test(NAME smoke_study
   COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/studies/smoke_test.sh $<TARGET_FILE:regolith>
           ${CMAKE_SOURCE_DIR}/manifests/smoke.toml ${CMAKE_SOURCE_DIR}/manifests/reference/smoke)
 set_tests_properties(smoke_study PROPERTIES TIMEOUT 900 RUN_SERIAL TRUE)
+
+# A real one-node Slurm (needs root; skipped otherwise).
+add_test(NAME slurm_submit
+  COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/slurm/slurm_test.sh $<TARGET_FILE:regolith>
+          ${CMAKE_SOURCE_DIR}/manifests/smoke.toml)
+set_tests_properties(slurm_submit PROPERTIES TIMEOUT 1200 RUN_SERIAL TRUE SKIP_RETURN_CODE 77)

@@ -1,0 +1,52 @@
+#include "study.hpp"
+
+#include <fstream>
+#include <set>
+#include <sstream>
+
+#include "results.hpp"
+
+namespace regolith {
+
+nlohmann::json readJson(const fs::path& p) {
+  std::ifstream in(p);
+  if (!in) return nullptr;
+  try {
+    return nlohmann::json::parse(in);
+  } catch (const nlohmann::json::exception&) {
+    return nullptr;
+  }
+}
+
+void writeJson(const fs::path& p, const nlohmann::json& j) { writeTextAtomically(p.string(), j.dump(2) + "\n"); }
+
+fs::path prepareStudyDir(const std::string& manifest, const std::string& out) {
+  const Manifest m = loadManifest(manifest);
+  expand(m);  // the whole sweep is valid before anything is written
+  const fs::path dir = fs::path(out) / m.name;
+  fs::create_directories(dir);
+  std::ifstream in(manifest);
+  std::stringstream text;
+  text << in.rdbuf();
+  writeTextAtomically((dir / "manifest.toml").string(), text.str());
+  return dir;
+}
+
+PendingWork pendingWork(const Study& s) {
+  PendingWork w;
+  std::set<std::string> specimens, grounds;
+  for (const auto& r : s.runs) {
+    if (s.runDone(r)) continue;
+    w.runs.push_back("run:" + r.id);
+    const std::string sk = s.specimenKey(r);
+    if (s.cachesConsolidation()) {
+      const std::string ck = s.consolidationKey(r);
+      if (!s.consolidationDone(ck) && grounds.insert(ck).second) w.consolidations.push_back("consolidation:" + ck);
+      if (s.consolidationDone(ck)) continue;
+    }
+    if (!s.specimenDone(sk) && specimens.insert(sk).second) w.specimens.push_back("specimen:" + sk);
+  }
+  return w;
+}
+
+}  // namespace regolith

@@ -1,0 +1,67 @@
+#pragma once
+// A study folder (OUT/<study>) as the runner and the Slurm submitter see it: its manifest, its
+// runs, where each stage and run keeps its files, and what is finished.
+#include <filesystem>
+#include <string>
+#include <vector>
+
+#include <nlohmann/json.hpp>
+
+#include "manifest.hpp"
+
+namespace regolith {
+
+namespace fs = std::filesystem;
+
+// A JSON file, or null if it is missing or unreadable (e.g. being replaced).
+nlohmann::json readJson(const fs::path& p);
+void writeJson(const fs::path& p, const nlohmann::json& j);  // atomically
+
+// Copies the manifest into OUT/<study>/manifest.toml after validating all of it; returns the
+// study folder.
+fs::path prepareStudyDir(const std::string& manifest, const std::string& out);
+
+struct Study {
+  fs::path dir, cache;
+  Manifest manifest;
+  std::vector<RunSpec> runs;
+
+  explicit Study(const fs::path& study_dir)
+      : dir(study_dir), cache(study_dir.parent_path() / "cache"),
+        manifest(loadManifest((study_dir / "manifest.toml").string())), runs(expand(manifest)) {}
+
+  fs::path specimenDir(const std::string& key) const { return cache / ("specimen-" + key); }
+  fs::path consolidatedDir(const std::string& key) const { return cache / ("consolidated-" + key); }
+  // Cutting starts from a consolidated ground shared by every run of one seed, gravity and
+  // environment (other scenarios consolidate, or not, within the run).
+  bool cachesConsolidation() const { return manifest.scenario == "cutting"; }
+  std::string consolidationKey(const RunSpec& r) const { return stageKey(r.params, Stage::Consolidation); }
+  bool consolidationDone(const std::string& key) const {
+    return fs::exists(consolidatedDir(key) / "result.json") && fs::exists(consolidatedDir(key) / "consolidated.h5");
+  }
+  // The job a run waits for.
+  std::string prerequisite(const RunSpec& r) const {
+    return cachesConsolidation() ? "consolidation:" + consolidationKey(r) : "specimen:" + specimenKey(r);
+  }
+  fs::path runDir(const RunSpec& r) const { return dir / r.id; }
+  std::string specimenKey(const RunSpec& r) const { return stageKey(r.params, Stage::Specimen); }
+  bool specimenDone(const std::string& key) const { return fs::exists(specimenDir(key) / "specimen.json"); }
+  bool runDone(const RunSpec& r) const {
+    const auto j = readJson(runDir(r) / "run.json");
+    return !j.is_null() && j.value("status", "") == "done" && fs::exists(runDir(r) / "result.json");
+  }
+  const RunSpec* findRun(const std::string& id) const {
+    for (const auto& r : runs)
+      if (r.id == id) return &r;
+    return nullptr;
+  }
+};
+
+// The jobs still to do, stage by stage, in the order they must run: specimens, consolidated
+// grounds (cutting only), runs. Names are "specimen:<key>", "consolidation:<key>", "run:<id>".
+struct PendingWork {
+  std::vector<std::string> specimens, consolidations, runs;
+};
+PendingWork pendingWork(const Study& s);
+
+}  // namespace regolith
