@@ -85,7 +85,7 @@ std::string summarizeScript(const SubmitOptions& o, const std::string& exe, cons
 
 int submitStudy(const SubmitOptions& o) {
   if (o.cpus_per_run < 1) throw std::runtime_error("--cpus-per-run must be at least 1");
-  const fs::path study_dir = fs::absolute(prepareStudyDir(o.manifest, o.out));
+  const fs::path study_dir = fs::absolute(prepareStudyDir(o.manifest, o.out)).lexically_normal();
   const Study s{study_dir};
   const PendingWork work = pendingWork(s);
   const std::string exe = fs::read_symlink("/proc/self/exe").string();
