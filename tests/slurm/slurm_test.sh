@@ -54,7 +54,7 @@ port=$(( 20000 + RANDOM % 20000 ))
 mkdir -p "$work/state" "$work/spool"
 cat > "$work/slurm.conf" <<EOF
 ClusterName=regolithtest
-SlurmctldHost=localhost
+SlurmctldHost=localhost(127.0.0.1)
 SlurmctldPort=$port
 SlurmdPort=$((port + 1))
 SlurmUser=root

@@ -13,7 +13,13 @@ work=$(mktemp -d "${TMPDIR:-/tmp}/regolith-runner.XXXXXX")
 trap 'rm -rf "$work"' EXIT
 study=small-consolidation
 fail() { echo "FAILED: $*"; exit 1; }
-tables() { for t in summary.csv initial_stress.csv; do echo "== $t"; cat "$1/$study/$t"; done; }
+# The tables, less summary.csv's last two columns (wall_time_s, particle_steps_per_s: timings).
+tables() {
+  echo "== summary.csv"
+  awk -F, -v OFS=, '{NF -= 2; print}' "$1/$study/summary.csv"
+  echo "== initial_stress.csv"
+  cat "$1/$study/initial_stress.csv"
+}
 
 echo "-- reference run (2 jobs x 1 thread)"
 "$regolith" run "$manifest" --out "$work/a" --jobs 2 --threads 1 > "$work/a.log" 2>&1 || { cat "$work/a.log"; fail "reference run"; }
