@@ -34,7 +34,12 @@ find_package(CLI11 REQUIRED)
 find_package(GTest REQUIRED)
 # Debian's VTK package links VTK::mpi against MPI::MPI_C, so MPI must be found first.
 find_package(MPI COMPONENTS C)
-find_package(VTK REQUIRED COMPONENTS CommonCore CommonDataModel CommonExecutionModel IOXML IOXMLParser)
+# The rendering and chart modules are for analysis/ (off-screen PNG); none of them pulls in
+# VTK's HDF5, which would redo HDF5 detection and break the serial HDF5 C++ link.
+find_package(VTK REQUIRED COMPONENTS CommonCore CommonDataModel CommonExecutionModel IOXML IOXMLParser
+  CommonColor FiltersCore FiltersGeneral FiltersSources ImagingCore IOImage RenderingCore
+  RenderingOpenGL2 RenderingFreeType RenderingAnnotation RenderingContext2D
+  RenderingContextOpenGL2 InteractionStyle ChartsCore ViewsContext2D)
 
 # Provenance: version, commit and flags compiled into the binary.
 string(JOIN " " REGOLITH_FLAGS_STRING ${CMAKE_CXX_FLAGS_RELEASE} ${REGOLITH_ARCH_FLAGS} -ffp-contract=off)
@@ -46,6 +51,7 @@ add_custom_target(git_describe
 
 add_subdirectory(core)
 add_subdirectory(studies)
+add_subdirectory(analysis)
 
 enable_testing()
 add_subdirectory(tests)

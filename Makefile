@@ -10,7 +10,7 @@ DEB_PACKAGES := cmake g++ make pkg-config libeigen3-dev libhdf5-dev libvtk9-dev 
   libspdlog-dev libgtest-dev libgmock-dev libtomlplusplus-dev libcli11-dev nlohmann-json3-dev xvfb xauth \
   slurmctld slurmd slurm-client munge
 
-.PHONY: all deps configure build test bench bench-peer study paper smoke-reference clean
+.PHONY: all deps configure build test bench bench-peer study figures paper smoke-reference clean
 
 all: build
 
@@ -37,11 +37,19 @@ build: configure
 test: build
 	cd $(BUILD) && ctest --output-on-failure -j $(JOBS)
 
-# The embedded default study (manifests/quick.toml): runs, tables (and figures when the
-# analysis is built) under $(OUT)/quick.
+# The embedded default study (manifests/quick.toml): runs, tables, figures and report.md/.html
+# under $(OUT)/quick.
 OUT ?= runs
 study: build
 	$(BUILD)/bin/regolith run manifests/quick.toml --out $(OUT)
+	$(BUILD)/bin/regolith figures $(OUT)/quick
+	$(BUILD)/bin/regolith report $(OUT)/quick
+
+# Figures and report of any finished study folder: make figures DIR=runs/quick
+figures: build
+	@[ -n "$(DIR)" ] || { echo "usage: make figures DIR=OUT/<study>" >&2; exit 2; }
+	$(BUILD)/bin/regolith figures $(DIR)
+	$(BUILD)/bin/regolith report $(DIR)
 
 # The full reproduction of Jiang et al. 2017 (30 runs of ~25k disks: see the README for its cost).
 paper: build

@@ -3,10 +3,10 @@ find_package(tomlplusplus REQUIRED)
 
 add_library(regolith_studies bench.cpp parameters.cpp manifest.cpp expand.cpp scenario.cpp measure.cpp
   results.cpp specimen.cpp consolidation.cpp table_diff.cpp runner.cpp snapshots.cpp
-  reductions.cpp cutting.cpp study_tables.cpp study.cpp slurm.cpp)
+  reductions.cpp cutting.cpp study_tables.cpp study.cpp slurm.cpp repose.cpp)
 target_include_directories(regolith_studies PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(regolith_studies PUBLIC regolith_core spdlog::spdlog
   PRIVATE nlohmann_json::nlohmann_json tomlplusplus::tomlplusplus ${VTK_LIBRARIES})
 
 add_executable(regolith main.cpp)
-target_link_libraries(regolith PRIVATE regolith_studies CLI11::CLI11)
+target_link_libraries(regolith PRIVATE regolith_studies regolith_analysis CLI11::CLI11)

@@ -8,6 +8,7 @@
 #include <spdlog/spdlog.h>
 
 #include "bench.hpp"
+#include "commands.hpp"  // analysis/: render, figures, report, excavator
 #include "build_info.hpp"
 #include "expand.hpp"
 #include "manifest.hpp"
@@ -93,6 +94,7 @@ int main(int argc, char** argv) {
   cmd_submit->add_option("--account", submit.account, "Slurm account");
   cmd_submit->add_flag("--dry-run", submit.dry_run, "print the run table and the scripts; submit nothing");
 
+  auto analysis = addAnalysisCommands(app);
 
   try {
     app.parse(argc, argv);
@@ -101,6 +103,7 @@ int main(int argc, char** argv) {
   }
   try {
     if (*cmd_bench) return runBench(bench);
+    if (const int rc = runAnalysisCommand(*analysis); rc >= 0) return rc;
     if (*cmd_expand) return runExpand(expand_manifest);
     if (*cmd_run) return runStudy(run);
     if (*cmd_job) return runJob(job_study, job_name, job_threads);

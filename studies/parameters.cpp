@@ -89,6 +89,15 @@ const std::vector<ParamSpec>& parameterTable() {
        "affected zone: disks faster than this times v"},
       {"walls.blade_rolling", T::Boolean, false, S::Run, {}, {}, false, {}, "rolling resistance at blade contacts"},
       {"walls.blade_vdw", T::Boolean, false, S::Run, {}, {}, false, {}, "vdW attraction at blade contacts (lunar runs)"},
+      // angle of repose (PROCEDURES.md §4): the box is the specimen (length x height)
+      {"repose.runout", T::Real, 3.0, S::Run, 0.0, kInf, true, {}, "run-out floor beyond the gate, in box heights"},
+      {"repose.lift_speed", T::Real, 0.0, S::Run, 0.0, kInf, false, {},
+       "0: the gate (right wall) is removed at once; > 0: it is lifted at this speed, m/s"},
+      {"repose.kinetic_ratio", T::Real, 1e-6, S::Run, 0.0, 1.0, true, {},
+       "settled: kinetic energy below this times total weight times mean diameter"},
+      {"repose.min_time", T::Real, 0.3, S::Run, 0.0, kInf, false, {}, "slump at least, s"},
+      {"repose.max_time", T::Real, 10.0, S::Run, 0.0, kInf, true, {}, "give up after, s"},
+      {"repose.discard", T::Real, 0.15, S::Run, 0.0, 0.45, false, {}, "fraction of the slope dropped at each end"},
       // output
       {"output.checkpoint_interval", T::Real, 600.0, S::Run, 1.0, kInf, false, {}, "seconds of wall time between checkpoints"},
   };

@@ -28,6 +28,7 @@
 #include "build_info.hpp"
 #include "consolidation.hpp"
 #include "cutting.hpp"
+#include "repose.hpp"
 #include "reductions.hpp"
 #include "study_tables.hpp"
 #include "results.hpp"
@@ -229,6 +230,10 @@ int executeRun(const Study& s, const std::string& id, int threads) {
       const std::string ck = s.consolidationKey(*run);
       if (!s.consolidationDone(ck)) throw std::runtime_error(fmt::format("consolidated ground {} is not ready", ck));
       runCutting(run->params, (s.consolidatedDir(ck) / "consolidated.h5").string(), ctx);
+    } else if (s.manifest.scenario == "repose") {
+      const std::string ck = s.consolidationKey(*run);
+      if (!s.consolidationDone(ck)) throw std::runtime_error(fmt::format("consolidated box {} is not ready", ck));
+      runRepose(run->params, (s.consolidatedDir(ck) / "consolidated.h5").string(), ctx);
     } else {
       throw std::runtime_error(fmt::format("scenario '{}' is not implemented yet", s.manifest.scenario));
     }
@@ -578,6 +583,7 @@ int summarizeStudy(const std::string& study_dir_s) {
   std::vector<std::string> scenario_cols;
   if (m.scenario == "consolidation") scenario_cols = consolidationColumns();
   if (m.scenario == "cutting") scenario_cols = cuttingColumns();
+  if (m.scenario == "repose") scenario_cols = reposeColumns();
   for (const char* c : {"wall_time_s", "particle_steps_per_s"}) scenario_cols.push_back(c);
   std::vector<std::string> header = {"run_id", "scenario", "gravity", "environment", "seed"};
   header.insert(header.end(), extra_axes.begin(), extra_axes.end());

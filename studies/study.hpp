@@ -32,9 +32,9 @@ struct Study {
 
   fs::path specimenDir(const std::string& key) const { return cache / ("specimen-" + key); }
   fs::path consolidatedDir(const std::string& key) const { return cache / ("consolidated-" + key); }
-  // Cutting starts from a consolidated ground shared by every run of one seed, gravity and
-  // environment (other scenarios consolidate, or not, within the run).
-  bool cachesConsolidation() const { return manifest.scenario == "cutting"; }
+  // Cutting and repose start from a consolidated ground shared by every run of one seed,
+  // gravity and environment (the consolidation scenario consolidates within the run).
+  bool cachesConsolidation() const { return manifest.scenario == "cutting" || manifest.scenario == "repose"; }
   std::string consolidationKey(const RunSpec& r) const { return stageKey(r.params, Stage::Consolidation); }
   bool consolidationDone(const std::string& key) const {
     return fs::exists(consolidatedDir(key) / "result.json") && fs::exists(consolidatedDir(key) / "consolidated.h5");

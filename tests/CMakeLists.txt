@@ -36,3 +36,21 @@ add_test(NAME slurm_submit
   COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/slurm/slurm_test.sh $<TARGET_FILE:regolith>
           ${CMAKE_SOURCE_DIR}/manifests/smoke.toml)
 set_tests_properties(slurm_submit PROPERTIES TIMEOUT 1200 RUN_SERIAL TRUE SKIP_RETURN_CODE 77)
+
+# Analysis (render, figures, report, excavator) on a synthetic study written with the project's
+# own writers; everything draws off-screen under a private Xvfb when there is no display.
+add_library(analysis_fixture STATIC analysis/fixture.cpp)
+target_include_directories(analysis_fixture PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/analysis)
+target_link_libraries(analysis_fixture PUBLIC regolith_studies fmt::fmt)
+add_executable(make_analysis_fixture analysis/make_fixture.cpp)
+target_link_libraries(make_analysis_fixture PRIVATE analysis_fixture)
+add_executable(analysis_tests analysis/test_render.cpp analysis/test_figures.cpp
+  analysis/test_report.cpp)
+target_link_libraries(analysis_tests PRIVATE regolith_analysis analysis_fixture GTest::gtest_main)
+target_compile_definitions(analysis_tests PRIVATE
+  ANALYSIS_TEST_DATA="${CMAKE_CURRENT_SOURCE_DIR}/analysis/data")
+gtest_discover_tests(analysis_tests DISCOVERY_TIMEOUT 60)
+add_test(NAME analysis_render_cli
+  COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/analysis/render_cli_test.sh $<TARGET_FILE:regolith>
+          $<TARGET_FILE:make_analysis_fixture>
+          ${CMAKE_CURRENT_SOURCE_DIR}/analysis/data/smoke_run/snapshots/particles_002.vtp)

@@ -301,3 +301,35 @@ TEST_F(CuttingRun, SnapshotsOpenWithVtkReadersWithEveryArray) {
   for (const char* name : {"void_ratio", "speed", "solid_fraction"})
     EXPECT_NE(img->GetCellData()->GetArray(name), nullptr) << name;
 }
+
+// The repose angle fit on synthetic heaps of known slope.
+#include "repose.hpp"
+
+TEST(Repose, FitReturnsTheSlopeOfASyntheticHeap) {
+  // A plateau at 0.2 m up to x = 0.05, a straight slope of 31.25 degrees down to the floor, a
+  // flat run-out; bins of 3.5 mm with a +-0.5 mm roughness.
+  const double theta = 31.25 * std::numbers::pi / 180.0, top = 0.2, x_crest = 0.05;
+  std::vector<SurfacePoint> profile;
+  for (int i = 0; i < 300; ++i) {
+    const double x = 0.00175 + 0.0035 * i;
+    const double y = std::max(0.0, x < x_crest ? top : top - (x - x_crest) * std::tan(theta));
+    profile.push_back({x, y + (y > 0 ? 0.0005 * ((i % 3) - 1) : 0.0)});
+  }
+  const ReposeFit f = fitReposeAngle(profile, 0.00175, 0.15);
+  EXPECT_NEAR(f.angle_deg, 31.25, 0.3);
+  EXPECT_GT(f.r2, 0.999);
+  EXPECT_GT(f.points, 40);
+  // The crest and toe are left out: the fitted stretch lies strictly inside the slope.
+  const double x_toe = x_crest + top / std::tan(theta);
+  EXPECT_GT(f.x0, x_crest + 0.1 * (x_toe - x_crest));
+  EXPECT_LT(f.x1, x_toe - 0.1 * (x_toe - x_crest));
+  // Another angle, no roughness: exact.
+  std::vector<SurfacePoint> steep;
+  for (int i = 0; i < 200; ++i) {
+    const double x = 0.001 * i;
+    steep.push_back({x, std::max(0.0, 0.1 - x * std::tan(50 * std::numbers::pi / 180.0))});
+  }
+  EXPECT_NEAR(fitReposeAngle(steep, 0.001, 0.15).angle_deg, 50.0, 1e-9);
+  // Too few points: no angle.
+  EXPECT_TRUE(std::isnan(fitReposeAngle({{0, 1}, {1, 0}}, 0.1, 0.15).angle_deg));
+}

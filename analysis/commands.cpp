@@ -1,0 +1,132 @@
+#include "commands.hpp"
+
+#include <string>
+
+#include <CLI/CLI.hpp>
+
+#include "excavator.hpp"
+#include "figures.hpp"
+#include "render.hpp"
+#include "report.hpp"
+
+namespace regolith {
+
+struct AnalysisCommands {
+  CLI::App* render = nullptr;
+  std::string snapshot, out, field = "displacement", size, range;
+  int bands = -1;
+  double contour = -1;
+  std::string title;
+
+  CLI::App* figures = nullptr;
+  std::string figures_dir, figures_out;
+  bool no_fields = false;
+
+  CLI::App* report = nullptr;
+  std::string report_dir, reference;
+
+  CLI::App* excavator = nullptr;
+  std::string excavator_dir;
+  ExcavatorOptions excavator_options;
+};
+
+std::shared_ptr<AnalysisCommands> addAnalysisCommands(CLI::App& app) {
+  auto c = std::make_shared<AnalysisCommands>();
+  c->render = app.add_subcommand(
+      "render",
+      "Draw a snapshot's field map to PNG, off-screen (starts its own Xvfb with no display)");
+  c->render->add_option("SNAPSHOT", c->snapshot, "particles_NNN.vtp or maps_NNN.vti of a run")
+      ->required()
+      ->check(CLI::ExistingFile);
+  c->render->add_option("--field", c->field, "displacement | velocity | void_ratio | coordination")
+      ->capture_default_str()
+      ->check(CLI::IsMember({"displacement", "velocity", "void_ratio", "coordination"}));
+  c->render->add_option("--out", c->out, "PNG file to write")->required();
+  c->render->add_option("--size", c->size, "image size WxH (default 1400x560)");
+  c->render->add_option(
+      "--range", c->range,
+      "colour range MIN:MAX (default: velocity 0:1, void ratio 0.1:0.4, else 0:max)");
+  c->render
+      ->add_option("--bands", c->bands,
+                   "colour bands, 0 for a smooth map (default: 5 for velocity, as in the "
+                   "paper's Fig. 12; else 0)")
+      ->check(CLI::Range(0, 64));
+  c->render->add_option("--contour", c->contour,
+                        "void_ratio: also draw the line e = VALUE (the paper draws 0.21)");
+  c->render->add_option("--title", c->title,
+                        "title (default: run, gravity, environment, blade "
+                        "displacement from the files)");
+
+  c->figures = app.add_subcommand(
+      "figures",
+      "Draw a cutting study's figures (PNG, VTK charts and field maps) into DIR/figures");
+  c->figures->add_option("DIR", c->figures_dir, "study folder (OUT/<study name>)")
+      ->required()
+      ->check(CLI::ExistingDirectory);
+  c->figures->add_option("--out", c->figures_out, "folder for the PNG files (default DIR/figures)");
+  c->figures->add_flag("--no-fields", c->no_fields, "skip the tiled field maps (Figs. 10-12)");
+
+  c->report = app.add_subcommand("report",
+                                 "Write DIR/report.md and DIR/report.html: tables, figures, and "
+                                 "the paper's values beside ours");
+  c->report->add_option("DIR", c->report_dir, "study folder")
+      ->required()
+      ->check(CLI::ExistingDirectory);
+  c->report->add_option(
+      "--reference", c->reference,
+      "folder of the paper's values (default: the checkout's ../shared/reference)");
+
+  auto& x = c->excavator_options;
+  c->excavator = app.add_subcommand(
+      "excavator",
+      "Can a machine cut this study's ground? Traction mu m g against peak resistance x width");
+  c->excavator->add_option("DIR", c->excavator_dir, "cutting study folder")
+      ->required()
+      ->check(CLI::ExistingDirectory);
+  c->excavator->add_option("--mass", x.mass, "machine mass, kg")
+      ->required()
+      ->check(CLI::PositiveNumber);
+  c->excavator
+      ->add_option("--traction-coefficient", x.mu,
+                   "traction coefficient mu (drawbar pull / weight)")
+      ->required()
+      ->check(CLI::PositiveNumber);
+  c->excavator->add_option("--blade-width", x.width, "blade width, m")
+      ->required()
+      ->check(CLI::PositiveNumber);
+  c->excavator->add_option("--out", x.out_dir, "folder for excavator.csv/.txt/.png (default DIR)");
+  return c;
+}
+
+int runAnalysisCommand(const AnalysisCommands& c) {
+  if (*c.render) {
+    RenderOptions o;
+    o.field = parseField(c.field);
+    if (!c.size.empty()) parseSize(c.size, o.width, o.height);
+    if (!c.range.empty()) {
+      parseRange(c.range, o.lo, o.hi);
+      o.has_range = true;
+    }
+    o.bands = c.bands;
+    if (c.contour >= 0) {
+      o.contour = true;
+      o.contour_value = c.contour;
+    }
+    o.title = c.title;
+    return runRender(c.snapshot, c.out, o);
+  }
+  if (*c.figures) {
+    FigureOptions o;
+    o.fields = !c.no_fields;
+    return runFigures(c.figures_dir, c.figures_out, o);
+  }
+  if (*c.report) {
+    ReportOptions o;
+    o.reference_dir = c.reference;
+    return runReport(c.report_dir, o);
+  }
+  if (*c.excavator) return runExcavator(c.excavator_dir, c.excavator_options);
+  return -1;
+}
+
+}  // namespace regolith

@@ -1,0 +1,20 @@
+#pragma once
+// The analysis subcommands of `regolith` (render, figures, report, excavator), kept here so
+// studies/main.cpp only registers them and dispatches.
+#include <memory>
+
+namespace CLI {
+class App;
+}
+
+namespace regolith {
+
+struct AnalysisCommands;
+
+// Adds the subcommands to `app`; the returned object holds their parsed options.
+std::shared_ptr<AnalysisCommands> addAnalysisCommands(CLI::App& app);
+
+// Runs the analysis subcommand that was given; -1 when none of them was.
+int runAnalysisCommand(const AnalysisCommands& commands);
+
+}  // namespace regolith

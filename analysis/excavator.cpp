@@ -1,0 +1,200 @@
+#include "excavator.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <cstdio>
+#include <filesystem>
+#include <limits>
+#include <map>
+#include <stdexcept>
+
+#include <fmt/format.h>
+#include <spdlog/spdlog.h>
+
+#include "charts.hpp"
+#include "results.hpp"
+#include "study_data.hpp"
+
+namespace fs = std::filesystem;
+
+namespace regolith {
+namespace {
+const double kNaN = std::numeric_limits<double>::quiet_NaN();
+}
+
+double availableTraction(double mass_kg, double mu, double gravity_factor) {
+  return mu * mass_kg * kStandardGravity * gravity_factor;
+}
+
+double deepestCutSquareLaw(double z0, double force_per_m, double width, double traction) {
+  if (!(z0 > 0) || !(force_per_m > 0) || !(width > 0) || !(traction >= 0)) return kNaN;
+  return z0 * std::sqrt(traction / (width * force_per_m));
+}
+
+double deepestCutFromDepths(const std::vector<double>& depths,
+                            const std::vector<double>& force_per_m, double width, double traction) {
+  std::vector<std::pair<double, double>> p;
+  for (std::size_t i = 0; i < depths.size() && i < force_per_m.size(); ++i)
+    if (depths[i] > 0 && std::isfinite(force_per_m[i]))
+      p.emplace_back(depths[i], width * force_per_m[i]);
+  if (p.empty()) return kNaN;
+  std::sort(p.begin(), p.end());
+  if (traction <= p.front().second)
+    return deepestCutSquareLaw(p.front().first, p.front().second / width, width, traction);
+  for (std::size_t i = 1; i < p.size(); ++i)
+    if (traction <= p[i].second) {
+      const auto [z0, f0] = p[i - 1];
+      const auto [z1, f1] = p[i];
+      if (f1 <= f0) continue;  // not monotone here: look deeper
+      return z0 + (traction - f0) / (f1 - f0) * (z1 - z0);
+    }
+  return deepestCutSquareLaw(p.back().first, p.back().second / width, width, traction);
+}
+
+int runExcavator(const std::string& dir, const ExcavatorOptions& o) {
+  if (!(o.mass > 0) || !(o.mu > 0) || !(o.width > 0))
+    throw std::invalid_argument(
+        "excavator: --mass, --traction-coefficient and --blade-width must be > 0");
+  const StudyData s = loadStudy(dir);
+  if (s.runs.empty()) throw std::runtime_error(dir + ": no runs in summary.csv");
+  const bool has_depth_axis =
+      std::find(s.extra_axes.begin(), s.extra_axes.end(), "cutting.depth") != s.extra_axes.end();
+
+  std::vector<ExcavatorCase> cases;
+  for (const auto& env : s.environments)
+    for (double g : s.gravities) {
+      // Peak force per depth (mean over seeds): the depth axis when swept, else the one depth.
+      std::map<double, std::vector<double>> by_depth;
+      for (const StudyRun* r : s.select(env, g)) {
+        const double z = has_depth_axis ? std::stod(r->summary.at("cutting.depth"))
+                                        : r->parameter("cutting.depth", kNaN);
+        const double f = r->number("peak_force_N_per_m");
+        if (std::isfinite(z) && std::isfinite(f)) by_depth[z].push_back(f);
+      }
+      if (by_depth.empty()) continue;
+      std::vector<double> zs, fs_mean;
+      for (const auto& [z, v] : by_depth) {
+        double m = 0;
+        for (double x : v) m += x;
+        zs.push_back(z);
+        fs_mean.push_back(m / v.size());
+      }
+      // The case reported is at the deepest studied depth (the single depth without an axis).
+      const double z0 = zs.back();
+      const auto& v0 = by_depth[z0];
+      ExcavatorCase c;
+      c.environment = env;
+      c.gravity = g;
+      c.depth = z0;
+      c.peak_force = fs_mean.back();
+      double ss = 0;
+      for (double x : v0) ss += (x - c.peak_force) * (x - c.peak_force);
+      c.peak_sd = v0.size() > 1 ? std::sqrt(ss / (v0.size() - 1)) : 0;
+      c.traction = availableTraction(o.mass, o.mu, g);
+      c.demand = c.peak_force * o.width;
+      c.margin = c.traction - c.demand;
+      c.ratio = c.demand > 0 ? c.traction / c.demand : kNaN;
+      c.from_depth_axis = zs.size() > 1;
+      c.deepest = c.from_depth_axis ? deepestCutFromDepths(zs, fs_mean, o.width, c.traction)
+                                    : deepestCutSquareLaw(z0, c.peak_force, o.width, c.traction);
+      cases.push_back(c);
+    }
+
+  std::string text = fmt::format(
+      "Excavator check on study '{}' ({}): mass {} kg, traction coefficient {}, blade width {} "
+      "m.\n\n",
+      s.name, s.dir, o.mass, o.mu, o.width);
+  text += fmt::format("{:<12} {:>6} {:>9} {:>13} {:>12} {:>12} {:>12} {:>8} {:>11}  {}\n",
+                      "environment", "g", "depth m", "peak F N/m", "traction N", "demand N",
+                      "margin N", "T/D", "deepest m", "verdict");
+  for (const auto& c : cases)
+    text += fmt::format(
+        "{:<12} {:>6} {:>9.4g} {:>13} {:>12.4g} {:>12.4g} {:>12.4g} {:>8.3g} {:>11.4g}  {}\n",
+        c.environment, gravityLabel(c.gravity), c.depth,
+        c.peak_sd > 0 ? fmt::format("{:.4g}+/-{:.2g}", c.peak_force, c.peak_sd)
+                      : fmt::format("{:.4g}", c.peak_force),
+        c.traction, c.demand, c.margin, c.ratio, c.deepest, c.margin >= 0 ? "can cut" : "stalls");
+  text += fmt::format(
+      "\nAssumptions:\n"
+      "- Traction T = mu m g at each gravity of the study (g = factor x {} m/s^2): friction on "
+      "the\n"
+      "  machine's full weight, no slip, no rolling resistance, no down-force from the blade.\n"
+      "- Demand D = initial peak cutting resistance per metre of blade (the study's 2D, "
+      "plane-strain\n"
+      "  value, mean over seeds) x blade width: no edge or side effects (a real 3D blade meets "
+      "more),\n"
+      "  same soil, depth, blade speed and attack angle as the study.\n"
+      "- Margin = T - D; the machine can cut where the margin is >= 0 (T/D >= 1).\n"
+      "- Deepest cut: {}.\n",
+      kStandardGravity,
+      has_depth_axis
+          ? "interpolated along the study's cutting.depth axis where width x F(z) reaches T, "
+            "beyond "
+            "the\n  measured depths F ~ z^2 from the nearest one"
+          : fmt::format(
+                "F(z) = F(z0) (z / z0)^2 from the study's depth z0 = {} m (Rankine passive\n"
+                "  pressure, cohesionless). A cohesive term (~ z) makes this conservative "
+                "for z > z0, optimistic for z < z0",
+                cases.empty() ? kNaN : cases.front().depth));
+  std::fputs(text.c_str(), stdout);
+  std::fflush(stdout);
+
+  const std::string out = o.out_dir.empty() ? s.dir : o.out_dir;
+  fs::create_directories(out);
+  CsvWriter csv((fs::path(out) / "excavator.csv").string(),
+                {"environment", "gravity", "depth_m", "peak_force_N_per_m", "peak_force_sd_N_per_m",
+                 "traction_N", "demand_N", "margin_N", "traction_over_demand", "deepest_cut_m",
+                 "deepest_from"});
+  for (const auto& c : cases)
+    csv.row({c.environment, fmtNumber(c.gravity), fmtNumber(c.depth), fmtNumber(c.peak_force),
+             fmtNumber(c.peak_sd), fmtNumber(c.traction), fmtNumber(c.demand), fmtNumber(c.margin),
+             fmtNumber(c.ratio), fmtNumber(c.deepest),
+             c.from_depth_axis ? "depth_axis" : "square_law"});
+  csv.commit();
+  writeTextAtomically((fs::path(out) / "excavator.txt").string(), text);
+
+  if (o.plot && !cases.empty()) {
+    ChartPanel p;
+    p.title = fmt::format("{} kg, mu = {}, blade {} m: traction against cutting resistance", o.mass,
+                          o.mu, o.width);
+    p.xlabel = "gravity (multiples of 9.8 m/s^2)";
+    p.ylabel = "force (N)";
+    PlotSeries t;
+    t.label = "available traction mu m g";
+    t.colour = {0, 0, 0};
+    t.width = 2.5;
+    const double gmax = s.gravities.back();
+    for (int i = 0; i <= 20; ++i) {
+      const double g = gmax * 1.05 * i / 20;
+      t.x.push_back(g);
+      t.y.push_back(availableTraction(o.mass, o.mu, g));
+    }
+    p.series.push_back(t);
+    for (const auto& env : s.environments) {
+      PlotSeries d;
+      d.label = env + ": peak resistance x width";
+      d.colour = environmentColour(env);
+      d.markers = true;
+      d.dashed = env == "lunar";
+      bool sd = false;
+      for (const auto& c : cases)
+        if (c.environment == env) {
+          d.x.push_back(c.gravity);
+          d.y.push_back(c.demand);
+          d.yerr.push_back(c.peak_sd * o.width);
+          sd = sd || c.peak_sd > 0;
+        }
+      if (!sd) d.yerr.clear();
+      if (!d.x.empty()) p.series.push_back(d);
+    }
+    p.fixed_x = true;
+    p.x_min = 0;
+    p.x_max = gmax * 1.05;
+    const std::string png = (fs::path(out) / "excavator.png").string();
+    writePng(png, drawCharts({p}, 900, 560, 1));
+    spdlog::info("wrote {}", png);
+  }
+  return 0;
+}
+
+}  // namespace regolith

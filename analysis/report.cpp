@@ -1,0 +1,561 @@
+#include "report.hpp"
+
+#include <algorithm>
+#include <chrono>
+#include <cmath>
+#include <ctime>
+#include <filesystem>
+#include <fstream>
+#include <limits>
+#include <map>
+#include <numbers>
+#include <sstream>
+
+#include <fmt/format.h>
+#include <spdlog/spdlog.h>
+#include <nlohmann/json.hpp>
+
+#include "figures.hpp"
+#include "reductions.hpp"
+#include "results.hpp"
+#include "study_data.hpp"
+
+#ifndef REGOLITH_REFERENCE_DIR
+#define REGOLITH_REFERENCE_DIR "../shared/reference"
+#endif
+
+namespace fs = std::filesystem;
+
+namespace regolith {
+namespace {
+const double kNaN = std::numeric_limits<double>::quiet_NaN();
+constexpr double kG = 9.8;  // m/s^2 per gravity factor, as in the paper
+
+std::string num(double v, int sig = 4) {
+  if (!std::isfinite(v)) return "-";
+  return fmt::format("{:.{}g}", v, sig);
+}
+
+double toNumber(const std::string& s) {
+  char* end = nullptr;
+  const double v = std::strtod(s.c_str(), &end);
+  return !s.empty() && end != nullptr && *end == '\0' ? v : kNaN;
+}
+
+std::string escapeHtml(const std::string& s) {
+  std::string o;
+  for (char c : s) {
+    switch (c) {
+      case '&':
+        o += "&amp;";
+        break;
+      case '<':
+        o += "&lt;";
+        break;
+      case '>':
+        o += "&gt;";
+        break;
+      case '"':
+        o += "&quot;";
+        break;
+      default:
+        o += c;
+    }
+  }
+  return o;
+}
+
+std::string mdCell(std::string s) {
+  std::string o;
+  for (char c : s) o += c == '|' ? std::string("\\|") : std::string(1, c);
+  return o;
+}
+
+std::string readFile(const fs::path& p) {
+  std::ifstream in(p, std::ios::binary);
+  std::stringstream ss;
+  ss << in.rdbuf();
+  return ss.str();
+}
+
+ReportBlock heading(const std::string& t, int level = 2) {
+  ReportBlock b;
+  b.kind = ReportBlock::heading;
+  b.level = level;
+  b.text = t;
+  return b;
+}
+ReportBlock para(const std::string& t) {
+  ReportBlock b;
+  b.kind = ReportBlock::paragraph;
+  b.text = t;
+  return b;
+}
+ReportBlock table(std::vector<std::string> header, std::vector<std::vector<std::string>> rows) {
+  ReportBlock b;
+  b.kind = ReportBlock::table;
+  b.header = std::move(header);
+  b.rows = std::move(rows);
+  return b;
+}
+
+// The runs table: the columns a reader judges a cutting study by.
+ReportBlock runsTable(const StudyData& s) {
+  struct C {
+    const char* column;
+    const char* title;
+    double scale;
+  };
+  const std::vector<C> cols{{"peak_force_N_per_m", "peak F_x (N/m)", 1},
+                            {"peak_displacement_m", "at s (mm)", 1e3},
+                            {"peak_moment_Nm_per_m", "M at peak (N m/m)", 1},
+                            {"moment_arm_m", "arm (mm)", 1e3},
+                            {"energy_J_per_m", "W (J/m)", 1},
+                            {"coordination_number", "Z", 1},
+                            {"heap_height_m", "heap (mm)", 1e3},
+                            {"peak_found", "peak found", 0},
+                            {"n_particles", "disks", 0},
+                            {"wall_time_s", "wall (s)", 1}};
+  std::vector<std::string> header{"run", "environment", "g", "seed"};
+  std::vector<const C*> present;
+  for (const auto& c : cols)
+    if (std::find(s.summary.header.begin(), s.summary.header.end(), c.column) !=
+        s.summary.header.end()) {
+      header.push_back(c.title);
+      present.push_back(&c);
+    }
+  for (const auto& a : s.extra_axes) header.insert(header.begin() + 4, a);
+  std::vector<const StudyRun*> runs;
+  for (const auto& r : s.runs) runs.push_back(&r);
+  auto rank = [&](const std::string& e) {
+    return std::find(s.environments.begin(), s.environments.end(), e) - s.environments.begin();
+  };
+  std::stable_sort(runs.begin(), runs.end(), [&](const StudyRun* a, const StudyRun* b) {
+    if (rank(a->environment) != rank(b->environment))
+      return rank(a->environment) < rank(b->environment);
+    return a->gravity < b->gravity;
+  });
+  std::vector<std::vector<std::string>> rows;
+  for (const StudyRun* r : runs) {
+    std::vector<std::string> row{r->id, r->environment, gravityLabel(r->gravity), r->seed};
+    for (const auto& a : s.extra_axes) row.push_back(r->summary.at(a));
+    for (const C* c : present)
+      row.push_back(c->scale == 0 ? r->summary.at(c->column)
+                                  : num(c->scale * r->number(c->column)));
+    rows.push_back(std::move(row));
+  }
+  return table(header, rows);
+}
+
+ReportBlock csvTable(const CsvTable& t, double percent_from = -1) {
+  std::vector<std::vector<std::string>> rows;
+  for (const auto& r : t.rows) {
+    std::vector<std::string> row;
+    for (std::size_t j = 0; j < r.size(); ++j) {
+      const double v = toNumber(r[j]);
+      const bool pct = percent_from >= 0 && j >= static_cast<std::size_t>(percent_from);
+      row.push_back(std::isfinite(v) ? (pct ? num(100 * v, 3) + " %" : num(v, 5)) : r[j]);
+    }
+    rows.push_back(row);
+  }
+  return table(t.header, rows);
+}
+
+// Our consolidated ground's stress coefficients (mean over seeds) per environment x gravity.
+struct Stress {
+  double sv = kNaN, sh = kNaN, k0 = kNaN, e = kNaN;
+};
+Stress ourStress(const StudyData& s, const std::string& env, double g) {
+  std::vector<double> sv, sh, k0, e;
+  for (const StudyRun* r : s.select(env, g)) {
+    const fs::path p = fs::path(s.cacheDir()) / ("consolidated-" + r->consolidated) / "result.json";
+    if (r->consolidated.empty() || !fs::exists(p)) continue;
+    try {
+      const JobResult jr = readResult(p.string());
+      auto get = [&](const char* k) {
+        auto it = jr.columns.find(k);
+        return it == jr.columns.end() ? kNaN : toNumber(it->second);
+      };
+      sv.push_back(get("sigma_v_kPa_per_m"));
+      sh.push_back(get("sigma_h_kPa_per_m"));
+      k0.push_back(get("k0"));
+      e.push_back(get("void_ratio"));
+    } catch (const std::exception& ex) {
+      spdlog::warn("{}: {}", p.string(), ex.what());
+    }
+  }
+  Stress st;
+  auto mean = [](const std::vector<double>& v) { return v.empty() ? kNaN : meanSpread(v).mean; };
+  st.sv = mean(sv), st.sh = mean(sh), st.k0 = mean(k0), st.e = mean(e);
+  return st;
+}
+
+std::vector<ReportBlock> paperSection(const StudyData& s, const std::string& ref) {
+  std::vector<ReportBlock> out;
+  out.push_back(heading("Against the paper (Jiang et al. 2017)"));
+  if (!fs::exists(ref)) {
+    out.push_back(para(fmt::format("The paper's values were not found (looked in `{}`).", ref)));
+    return out;
+  }
+  out.push_back(para(fmt::format(
+      "Published values we hold, from `{}`. Differences are (ours - paper) / paper. "
+      "The paper's cutting forces, moments and energies are shown only in its figures and are "
+      "not held as numbers here, so the peak force is compared with the analytic Rankine band "
+      "instead (PROCEDURES.md §5: order and trend should agree, not the values).",
+      ref)));
+
+  // Parameters.
+  const fs::path pp = fs::path(ref) / "paper_parameters.csv";
+  if (fs::exists(pp) && !s.runs.empty()) {
+    const CsvTable t = readCsv(pp.string());
+    const std::map<std::string, std::string> ours{{"e", "specimen.void_ratio"},
+                                                  {"rho", "material.density"},
+                                                  {"kn", "material.kn"},
+                                                  {"ks", "material.ks"},
+                                                  {"mu", "material.friction"},
+                                                  {"beta", "material.rolling_beta"},
+                                                  {"D", "environment.layer_thickness"},
+                                                  {"A", "environment.hamaker"},
+                                                  {"xi", "material.damping_ratio"},
+                                                  {"d_min", "specimen.d_min"},
+                                                  {"d_max", "specimen.d_max"},
+                                                  {"L", "specimen.length"},
+                                                  {"H", "specimen.height"},
+                                                  {"z", "cutting.depth"},
+                                                  {"alpha", "cutting.attack_angle"},
+                                                  {"v", "cutting.speed"},
+                                                  {"t_acc", "cutting.acceleration_time"},
+                                                  {"s_W", "cutting.energy_at"}};
+    // The Hamaker constant only acts in the lunar runs; read it there.
+    const StudyRun* lunar = nullptr;
+    for (const auto& r : s.runs)
+      if (r.environment == "lunar") lunar = &r;
+    std::vector<std::vector<std::string>> rows;
+    for (const auto& row : t.rows) {
+      if (row.size() < 4) continue;
+      const std::string& sym = row[1];
+      auto it = ours.find(sym);
+      if (it == ours.end()) continue;
+      const StudyRun& r = sym == "A" && lunar != nullptr ? *lunar : s.runs.front();
+      const double o = r.parameter(it->second, kNaN);
+      const double p = toNumber(row[2]);
+      std::string diff = "-";
+      if (std::isfinite(o) && std::isfinite(p)) {
+        if (o == p)
+          diff = "same";
+        else if (p != 0 && o / p > 0)
+          diff = fmt::format("x {:.3g}", o / p);
+        else
+          diff = fmt::format("{:+.3g}", o - p);
+      }
+      rows.push_back({row[0], sym, num(o, 5), row[2], row.size() > 3 ? row[3] : "", diff});
+    }
+    out.push_back(heading("Set-up", 3));
+    out.push_back(
+        table({"parameter", "symbol", "this study", "paper", "unit", "difference"}, rows));
+  }
+
+  // Table 2: initial stress.
+  const fs::path ps = fs::path(ref) / "paper_initial_stress.csv";
+  if (fs::exists(ps)) {
+    const Columns c = readColumns(ps.string());
+    const CsvTable t = readCsv(ps.string());
+    std::vector<std::vector<std::string>> rows;
+    for (std::size_t i = 0; i < t.rows.size(); ++i) {
+      const std::string env = t.rows[i][0];
+      const double g = c.at("g_factor")[i];
+      double match = kNaN;
+      for (double sg : s.gravities)
+        if (std::abs(sg - g) < 1e-3) match = sg;
+      if (!std::isfinite(match)) continue;
+      const Stress st = ourStress(s, env, match);
+      if (!std::isfinite(st.sv)) continue;
+      const double psv = c.at("sigma_v_kPa_per_m")[i], psh = c.at("sigma_h_kPa_per_m")[i],
+                   pk = c.at("k0")[i];
+      rows.push_back({env, gravityLabel(match), num(st.sv) + " / " + num(psv),
+                      percentDifference(st.sv, psv), num(st.sh) + " / " + num(psh),
+                      percentDifference(st.sh, psh), num(st.k0, 3) + " / " + num(pk, 3),
+                      percentDifference(st.k0, pk), num(st.e, 4)});
+    }
+    out.push_back(heading("Initial stress (paper Table 2)", 3));
+    if (rows.empty()) {
+      out.push_back(para("No consolidation results of this study's grounds were found in " +
+                         s.cacheDir() + "."));
+    } else {
+      out.push_back(
+          para("Least-squares slopes through the origin of the consolidated ground's stress "
+               "profiles, ours / paper (kPa per m of depth); K0 = sigma_h / sigma_v."));
+      out.push_back(table(
+          {"environment", "g", "sigma_v", "diff", "sigma_h", "diff", "K0", "diff", "e (ours)"},
+          rows));
+    }
+  }
+
+  // Rankine band for the peak force.
+  const fs::path pc = fs::path(ref) / "paper_calibration.csv";
+  if (fs::exists(pc) && !s.runs.empty()) {
+    double phi_t = 38.8, phi_l = 42.6, c_l = 200.0;  // the paper's biaxial values
+    const CsvTable t = readCsv(pc.string());
+    for (const auto& row : t.rows) {
+      if (row.size() < 4 || row[0] != "biaxial") continue;
+      const double v = toNumber(row[3]);
+      if (row[1] == "terrestrial" && row[2] == "peak friction angle") phi_t = v;
+      if (row[1] == "lunar" && row[2] == "peak friction angle") phi_l = v;
+      if (row[1] == "lunar" && row[2] == "cohesion") c_l = 1e3 * v;
+    }
+    const double z = s.runs.front().parameter("cutting.depth", kNaN);
+    const double rho = s.runs.front().parameter("material.density", 2600);
+    std::vector<std::vector<std::string>> rows;
+    for (const auto& env : s.environments)
+      for (double g : s.gravities) {
+        const Stat f = seedStat(s, env, g, "peak_force_N_per_m");
+        if (f.n == 0) continue;
+        const double e = ourStress(s, env, g).e;
+        const double gamma = rho * kG * g / (1 + (std::isfinite(e) ? e : 0.22));
+        const bool lunar = env == "lunar";
+        const double p = rankinePassive(gamma, z, lunar ? phi_l : phi_t, lunar ? c_l : 0.0);
+        rows.push_back({env, gravityLabel(g), num(f.mean), num(p), num(f.mean / p, 3)});
+      }
+    out.push_back(heading("Peak force beside the Rankine band", 3));
+    out.push_back(para(fmt::format(
+        "P = 1/2 gamma z^2 Kp + 2 c z sqrt(Kp), Kp = tan^2(45 + phi/2), smooth vertical blade, "
+        "z = {} m, gamma = rho g / (1 + e) with this study's e; phi = {} deg (terrestrial), {} deg "
+        "and c = {} kPa (lunar) from the paper's biaxial tests. A rough blade gives about 2.2x "
+        "the terrestrial value; heap surcharge and dilatancy raise the DEM's force further.",
+        num(z), num(phi_t), num(phi_l), num(c_l / 1e3))));
+    out.push_back(
+        table({"environment", "g", "peak F_x (N/m)", "Rankine P (N/m)", "ours / P"}, rows));
+  }
+  return out;
+}
+
+std::string nowUtc() {
+  const std::time_t t = std::chrono::system_clock::to_time_t(std::chrono::system_clock::now());
+  std::tm tm{};
+  gmtime_r(&t, &tm);
+  char buf[32];
+  std::strftime(buf, sizeof buf, "%Y-%m-%d %H:%M UTC", &tm);
+  return buf;
+}
+
+}  // namespace
+
+double rankinePassive(double gamma, double depth, double phi_deg, double cohesion) {
+  const double t = std::tan((45.0 + 0.5 * phi_deg) * std::numbers::pi / 180.0);
+  const double kp = t * t;
+  return 0.5 * gamma * depth * depth * kp + 2.0 * cohesion * depth * std::sqrt(kp);
+}
+
+std::string percentDifference(double ours, double paper) {
+  if (!std::isfinite(ours) || !std::isfinite(paper) || paper == 0) return "-";
+  return fmt::format("{:+.1f} %", 100.0 * (ours - paper) / paper);
+}
+
+std::string base64(const std::string& in) {
+  static const char* t = "ABCDEFGHIJKLMNOPQRSTUVWXYZabcdefghijklmnopqrstuvwxyz0123456789+/";
+  std::string out;
+  out.reserve((in.size() + 2) / 3 * 4);
+  std::size_t i = 0;
+  for (; i + 2 < in.size(); i += 3) {
+    const unsigned v = (static_cast<unsigned char>(in[i]) << 16) |
+                       (static_cast<unsigned char>(in[i + 1]) << 8) |
+                       static_cast<unsigned char>(in[i + 2]);
+    out += t[(v >> 18) & 63];
+    out += t[(v >> 12) & 63];
+    out += t[(v >> 6) & 63];
+    out += t[v & 63];
+  }
+  if (i < in.size()) {
+    unsigned v = static_cast<unsigned char>(in[i]) << 16;
+    if (i + 1 < in.size()) v |= static_cast<unsigned char>(in[i + 1]) << 8;
+    out += t[(v >> 18) & 63];
+    out += t[(v >> 12) & 63];
+    out += i + 1 < in.size() ? t[(v >> 6) & 63] : '=';
+    out += '=';
+  }
+  return out;
+}
+
+std::string toMarkdown(const std::vector<ReportBlock>& blocks) {
+  std::string o;
+  for (const auto& b : blocks) {
+    switch (b.kind) {
+      case ReportBlock::heading:
+        o += std::string(b.level, '#') + " " + b.text + "\n\n";
+        break;
+      case ReportBlock::paragraph:
+        o += b.text + "\n\n";
+        break;
+      case ReportBlock::code:
+        o += "```" + b.lang + "\n" + b.text + (b.text.ends_with('\n') ? "" : "\n") + "```\n\n";
+        break;
+      case ReportBlock::image:
+        o += fmt::format("![{}]({})\n\n*{}*\n\n", b.path, b.path, b.text);
+        break;
+      case ReportBlock::table: {
+        o += "|";
+        for (const auto& h : b.header) o.append(" ").append(mdCell(h)).append(" |");
+        o += "\n|";
+        for (std::size_t i = 0; i < b.header.size(); ++i) o += "---|";
+        o += "\n";
+        for (const auto& r : b.rows) {
+          o += "|";
+          for (const auto& c : r) o.append(" ").append(mdCell(c)).append(" |");
+          o += "\n";
+        }
+        o += "\n";
+        break;
+      }
+    }
+  }
+  return o;
+}
+
+std::string toHtml(const std::vector<ReportBlock>& blocks, const std::string& base) {
+  std::string o =
+      "<!DOCTYPE html>\n<html><head><meta charset=\"utf-8\"><title>regolith report</title>\n"
+      "<style>body{font-family:sans-serif;max-width:1700px;margin:2em auto;padding:0 1em}"
+      "table{border-collapse:collapse;margin:1em 0}td,th{border:1px solid #ccc;padding:3px 8px;"
+      "text-align:right}th{background:#f2f2f2}td:first-child,th:first-child{text-align:left}"
+      "img{max-width:100%;border:1px solid #eee}pre{background:#f6f6f6;padding:1em;overflow:auto}"
+      "figcaption{font-style:italic;margin-bottom:2em}</style></head><body>\n";
+  for (const auto& b : blocks) {
+    switch (b.kind) {
+      case ReportBlock::heading:
+        o += fmt::format("<h{0}>{1}</h{0}>\n", b.level, escapeHtml(b.text));
+        break;
+      case ReportBlock::paragraph: {
+        // `code` spans, as in the Markdown.
+        std::string t = escapeHtml(b.text), h;
+        bool in = false;
+        for (char c : t) {
+          if (c == '`') {
+            h += in ? "</code>" : "<code>";
+            in = !in;
+          } else {
+            h += c;
+          }
+        }
+        if (in) h += "</code>";
+        o += "<p>" + h + "</p>\n";
+        break;
+      }
+      case ReportBlock::code:
+        o += "<pre>" + escapeHtml(b.text) + "</pre>\n";
+        break;
+      case ReportBlock::image: {
+        const std::string bytes = readFile(fs::path(base) / b.path);
+        o += fmt::format(
+            "<figure><img alt=\"{}\" "
+            "src=\"data:image/png;base64,{}\"><figcaption>{}</figcaption></figure>\n",
+            escapeHtml(b.path), base64(bytes), escapeHtml(b.text));
+        break;
+      }
+      case ReportBlock::table:
+        o += "<table><tr>";
+        for (const auto& h : b.header) o += "<th>" + escapeHtml(h) + "</th>";
+        o += "</tr>\n";
+        for (const auto& r : b.rows) {
+          o += "<tr>";
+          for (const auto& c : r) o += "<td>" + escapeHtml(c) + "</td>";
+          o += "</tr>\n";
+        }
+        o += "</table>\n";
+        break;
+    }
+  }
+  return o + "</body></html>\n";
+}
+
+int runReport(const std::string& dir, const ReportOptions& options) {
+  const StudyData s = loadStudy(dir);
+  const std::string ref =
+      fs::path(options.reference_dir.empty() ? REGOLITH_REFERENCE_DIR : options.reference_dir)
+          .lexically_normal()
+          .string();
+  const fs::path figdir = fs::path(s.dir) / "figures";
+  auto figures = listFigures(figdir.string());
+  if (figures.empty() && options.draw_missing_figures) figures = writeFigures(s, figdir.string());
+
+  std::vector<ReportBlock> b;
+  b.push_back(heading(fmt::format("Study `{}`", s.name), 1));
+  std::vector<std::string> gl;
+  for (double g : s.gravities) gl.push_back(gravityLabel(g));
+  b.push_back(para(fmt::format(
+      "Scenario `{}`, {} runs: gravity {} (multiples of 9.8 m/s^2) x environment {} x {} "
+      "seed(s){}. "
+      "Folder `{}`; report written {} by `regolith report`. Error bars in the figures are +/- one "
+      "sample standard deviation over the seeds (none with one seed).",
+      s.scenario, s.runs.size(), fmt::join(gl, ", "), fmt::join(s.environments, ", "),
+      s.seeds.size(),
+      s.extra_axes.empty() ? "" : fmt::format(", other axes {}", fmt::join(s.extra_axes, ", ")),
+      s.dir, nowUtc())));
+  if (!s.runs.empty()) {
+    const StudyRun& r = s.runs.front();
+    b.push_back(para(fmt::format(
+        "Cut: depth {} m, blade speed {} m/s, energy evaluated at s = {} m, bin {} m x {} m, disks "
+        "{}-{} mm.",
+        num(r.parameter("cutting.depth", kNaN)), num(r.parameter("cutting.speed", kNaN)),
+        num(r.parameter("cutting.energy_at", kNaN)), num(r.parameter("specimen.length", kNaN)),
+        num(r.parameter("specimen.height", kNaN)), num(1e3 * r.parameter("specimen.d_min", kNaN)),
+        num(1e3 * r.parameter("specimen.d_max", kNaN)))));
+  }
+  if (!s.manifest_text.empty()) {
+    b.push_back(heading("Manifest"));
+    ReportBlock c;
+    c.kind = ReportBlock::code;
+    c.text = s.manifest_text;
+    c.lang = "toml";
+    b.push_back(c);
+  }
+  b.push_back(heading("Runs"));
+  b.push_back(para("From `summary.csv`; s is the blade displacement of the initial peak."));
+  b.push_back(runsTable(s));
+  if (s.vdw) {
+    b.push_back(heading("vdW share"));
+    b.push_back(
+        para("From `vdw_fraction.csv`: (X_lunar - X_terrestrial) / X_lunar at the same gravity and "
+             "seed."));
+    b.push_back(csvTable(*s.vdw, 2));
+  }
+  if (s.fits) {
+    b.push_back(heading("Linear fits against gravity"));
+    b.push_back(para("From `fits.csv`: X = slope x g + intercept, g in multiples of 9.8 m/s^2."));
+    b.push_back(csvTable(*s.fits));
+  }
+  b.push_back(heading("Figures"));
+  if (figures.empty()) b.push_back(para("No figures (run `regolith figures " + s.dir + "`)."));
+  for (const auto& f : figures) {
+    ReportBlock im;
+    im.kind = ReportBlock::image;
+    im.path = "figures/" + f.name;
+    im.text = f.caption;
+    b.push_back(im);
+  }
+  for (auto& blk : paperSection(s, ref)) b.push_back(std::move(blk));
+  // The last `regolith excavator` check of this study, when one was run into DIR.
+  const fs::path exc = fs::path(s.dir) / "excavator.txt";
+  if (fs::exists(exc)) {
+    b.push_back(heading("Excavator check"));
+    ReportBlock c;
+    c.kind = ReportBlock::code;
+    c.text = readFile(exc);
+    b.push_back(c);
+    if (fs::exists(fs::path(s.dir) / "excavator.png")) {
+      ReportBlock im;
+      im.kind = ReportBlock::image;
+      im.path = "excavator.png";
+      im.text = "Available traction against the peak cutting resistance x blade width.";
+      b.push_back(im);
+    }
+  }
+
+  const std::string md = (fs::path(s.dir) / "report.md").string();
+  const std::string html = (fs::path(s.dir) / "report.html").string();
+  writeTextAtomically(md, toMarkdown(b));
+  writeTextAtomically(html, toHtml(b, s.dir));
+  spdlog::info("wrote {} and {} ({} figures)", md, html, figures.size());
+  return 0;
+}
+
+}  // namespace regolith

@@ -1,0 +1,40 @@
+#pragma once
+// `regolith report DIR`: DIR/report.md and DIR/report.html (images inline) with the manifest
+// summary, the study tables, every figure and this study beside the paper's values we hold.
+#include <string>
+#include <vector>
+
+namespace regolith {
+
+// One piece of the report, rendered to Markdown and to HTML alike.
+struct ReportBlock {
+  enum Kind { heading, paragraph, table, image, code } kind = paragraph;
+  int level = 2;
+  std::string text;  // heading / paragraph / code text; image caption
+  std::vector<std::string> header;
+  std::vector<std::vector<std::string>> rows;
+  std::string path;  // image path relative to the report
+  std::string lang;  // code: the Markdown fence's language
+};
+
+std::string toMarkdown(const std::vector<ReportBlock>& blocks);
+// `base` is the folder image paths are relative to (their bytes are inlined as base64).
+std::string toHtml(const std::vector<ReportBlock>& blocks, const std::string& base);
+
+std::string base64(const std::string& bytes);
+
+// Rankine passive force on a smooth vertical blade per metre (PROCEDURES.md §5):
+// P = 1/2 gamma z^2 Kp + 2 c z sqrt(Kp), Kp = tan^2(45 deg + phi/2); gamma in N/m^3, c in Pa.
+double rankinePassive(double gamma, double depth, double phi_deg, double cohesion);
+
+// Signed relative difference (ours - paper) / paper as "+3.2 %"; "-" when undefined.
+std::string percentDifference(double ours, double paper);
+
+struct ReportOptions {
+  std::string reference_dir;  // ../shared/reference (paper values); empty: the built-in default
+  bool draw_missing_figures = true;
+};
+
+int runReport(const std::string& dir, const ReportOptions& options);
+
+}  // namespace regolith

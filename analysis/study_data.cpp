@@ -1,0 +1,176 @@
+#include "study_data.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <filesystem>
+#include <fstream>
+#include <limits>
+#include <regex>
+#include <sstream>
+#include <stdexcept>
+
+#include <fmt/format.h>
+#include <spdlog/spdlog.h>
+#include <nlohmann/json.hpp>
+
+#include "reductions.hpp"
+
+namespace fs = std::filesystem;
+
+namespace regolith {
+namespace {
+const double kNaN = std::numeric_limits<double>::quiet_NaN();
+
+double toNumber(const std::string& s) {
+  if (s.empty()) return kNaN;
+  char* end = nullptr;
+  const double v = std::strtod(s.c_str(), &end);
+  return end != nullptr && *end == '\0' ? v : kNaN;
+}
+}  // namespace
+
+Columns readColumns(const std::string& path) {
+  const CsvTable t = readCsv(path);
+  Columns c;
+  for (std::size_t j = 0; j < t.header.size(); ++j) {
+    auto& col = c[t.header[j]];
+    col.reserve(t.rows.size());
+    for (const auto& r : t.rows) col.push_back(toNumber(r[j]));
+  }
+  return c;
+}
+
+double StudyRun::number(const std::string& column) const {
+  auto it = summary.find(column);
+  return it == summary.end() ? kNaN : toNumber(it->second);
+}
+
+double StudyRun::parameter(const std::string& name, double fallback) const {
+  auto it = parameters.find(name);
+  return it == parameters.end() ? fallback : it->second;
+}
+
+std::string StudyData::cacheDir() const {
+  return (fs::path(dir).parent_path() / "cache").string();
+}
+
+std::vector<const StudyRun*> StudyData::select(const std::string& environment,
+                                               double gravity) const {
+  std::vector<const StudyRun*> out;
+  for (const auto& r : runs)
+    if (r.environment == environment &&
+        std::abs(r.gravity - gravity) <= 1e-9 * std::max(1.0, gravity))
+      out.push_back(&r);
+  return out;
+}
+
+StudyData loadStudy(const std::string& dir_in) {
+  StudyData s;
+  fs::path dir = fs::absolute(dir_in).lexically_normal();
+  if (dir.filename().empty()) dir = dir.parent_path();
+  s.dir = dir.string();
+  s.name = dir.filename().string();
+  const fs::path summary = dir / "summary.csv";
+  if (!fs::exists(summary))
+    throw std::runtime_error(s.dir +
+                             ": no summary.csv (not a study folder, or not summarized yet)");
+  s.summary = readCsv(summary.string());
+  const auto& h = s.summary.header;
+  auto col = [&](const std::string& name) {
+    auto it = std::find(h.begin(), h.end(), name);
+    return it == h.end() ? -1 : static_cast<int>(it - h.begin());
+  };
+  const int c_id = col("run_id"), c_g = col("gravity"), c_env = col("environment"),
+            c_seed = col("seed"), c_sc = col("scenario");
+  if (c_id < 0 || c_g < 0 || c_env < 0)
+    throw std::runtime_error(summary.string() + ": needs run_id, gravity and environment columns");
+  for (const auto& name : h)
+    if (name.find('.') != std::string::npos) s.extra_axes.push_back(name);
+  for (const auto& row : s.summary.rows) {
+    StudyRun r;
+    r.id = row[c_id];
+    r.gravity = toNumber(row[c_g]);
+    r.environment = row[c_env];
+    r.seed = c_seed >= 0 ? row[c_seed] : "1";
+    if (c_sc >= 0) s.scenario = row[c_sc];
+    for (std::size_t j = 0; j < h.size(); ++j) r.summary[h[j]] = row[j];
+    r.dir = (dir / r.id).string();
+    const fs::path rj = dir / r.id / "run.json";
+    if (fs::exists(rj)) {
+      try {
+        std::ifstream in(rj);
+        const auto j = nlohmann::json::parse(in);
+        r.consolidated = j.value("consolidated", "");
+        if (j.contains("parameters"))
+          for (const auto& [k, v] : j["parameters"].items())
+            if (v.is_number()) r.parameters[k] = v.get<double>();
+      } catch (const std::exception& e) {
+        spdlog::warn("{}: {}", rj.string(), e.what());
+      }
+    }
+    s.runs.push_back(std::move(r));
+  }
+  for (const auto& r : s.runs) {
+    if (std::find(s.gravities.begin(), s.gravities.end(), r.gravity) == s.gravities.end())
+      s.gravities.push_back(r.gravity);
+    if (std::find(s.environments.begin(), s.environments.end(), r.environment) ==
+        s.environments.end())
+      s.environments.push_back(r.environment);
+    if (std::find(s.seeds.begin(), s.seeds.end(), r.seed) == s.seeds.end())
+      s.seeds.push_back(r.seed);
+  }
+  std::sort(s.gravities.begin(), s.gravities.end());
+  auto rank = [](const std::string& e) { return e == "terrestrial" ? 0 : e == "lunar" ? 1 : 2; };
+  std::stable_sort(s.environments.begin(), s.environments.end(),
+                   [&](const std::string& a, const std::string& b) { return rank(a) < rank(b); });
+  if (fs::exists(dir / "vdw_fraction.csv")) s.vdw = readCsv((dir / "vdw_fraction.csv").string());
+  if (fs::exists(dir / "fits.csv")) s.fits = readCsv((dir / "fits.csv").string());
+  if (fs::exists(dir / "manifest.toml")) {
+    std::ifstream in(dir / "manifest.toml");
+    std::stringstream ss;
+    ss << in.rdbuf();
+    s.manifest_text = ss.str();
+  }
+  return s;
+}
+
+Stat seedStat(const StudyData& s, const std::string& environment, double gravity,
+              const std::string& column) {
+  std::vector<double> v;
+  for (const StudyRun* r : s.select(environment, gravity)) {
+    const double x = r->number(column);
+    if (std::isfinite(x)) v.push_back(x);
+  }
+  Stat st;
+  if (v.empty()) {
+    st.mean = st.sd = kNaN;
+    return st;
+  }
+  const MeanSpread m = meanSpread(v);
+  st.mean = m.mean;
+  st.sd = m.sd;
+  st.n = m.n;
+  return st;
+}
+
+std::string gravityLabel(double g) {
+  if (std::abs(g - 1.0 / 6.0) < 1e-3) return "1/6";
+  return fmt::format("{:g}", g);
+}
+
+std::vector<std::pair<double, std::string>> readCollection(const std::string& pvd_path) {
+  std::ifstream in(pvd_path);
+  if (!in) throw std::runtime_error(pvd_path + ": cannot open");
+  std::stringstream ss;
+  ss << in.rdbuf();
+  const std::string text = ss.str();
+  static const std::regex ds(R"re(<DataSet\s[^>]*timestep="([^"]*)"[^>]*file="([^"]*)")re");
+  std::vector<std::pair<double, std::string>> out;
+  const fs::path base = fs::path(pvd_path).parent_path();
+  for (auto it = std::sregex_iterator(text.begin(), text.end(), ds); it != std::sregex_iterator();
+       ++it)
+    out.emplace_back(toNumber((*it)[1].str()), (base / (*it)[2].str()).string());
+  return out;
+}
+
+}  // namespace regolith

@@ -1,0 +1,59 @@
+#pragma once
+// A finished study folder read back from its files (summary.csv, the runs' run.json and CSV
+// series, the consolidation cache): what figures, the report and the excavator check work from.
+#include <map>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "table_diff.hpp"
+
+namespace regolith {
+
+// Numeric columns of a CSV file by name (non-numbers read as NaN).
+using Columns = std::map<std::string, std::vector<double>>;
+Columns readColumns(const std::string& path);
+
+struct StudyRun {
+  std::string id, environment, seed;
+  double gravity = 0;
+  std::string dir;                                 // the run's folder
+  std::string consolidated;                        // key of its consolidated ground in OUT/cache
+  std::map<std::string, std::string> summary;      // its summary.csv row
+  std::map<std::string, double> parameters;        // numeric resolved parameters from run.json
+  double number(const std::string& column) const;  // summary value, NaN when absent
+  double parameter(const std::string& name, double fallback) const;
+};
+
+struct StudyData {
+  std::string dir, name, scenario;
+  CsvTable summary;
+  std::vector<StudyRun> runs;             // in summary.csv order
+  std::vector<double> gravities;          // sorted
+  std::vector<std::string> environments;  // terrestrial first, then lunar, then others
+  std::vector<std::string> seeds;
+  std::vector<std::string> extra_axes;  // summary columns of other swept parameters (dotted)
+  std::optional<CsvTable> vdw, fits;
+  std::string manifest_text;
+  std::string cacheDir() const;  // DIR/../cache
+  std::vector<const StudyRun*> select(const std::string& environment, double gravity) const;
+};
+
+// Throws std::runtime_error when DIR has no summary.csv.
+StudyData loadStudy(const std::string& dir);
+
+// Mean and sample standard deviation over seeds of a summary column at (environment, gravity).
+struct Stat {
+  double mean = 0, sd = 0;
+  std::size_t n = 0;
+};
+Stat seedStat(const StudyData& s, const std::string& environment, double gravity,
+              const std::string& column);
+
+// "0.1667" -> "1/6"; other gravities as they print.
+std::string gravityLabel(double g);
+
+// The collection (.pvd) entries: (timestep, file path).
+std::vector<std::pair<double, std::string>> readCollection(const std::string& pvd_path);
+
+}  // namespace regolith

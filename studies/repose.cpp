@@ -1,0 +1,129 @@
+#include "repose.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <filesystem>
+#include <numbers>
+
+#include <fmt/format.h>
+
+#include "checkpoint.hpp"
+#include "consolidation.hpp"
+#include "reductions.hpp"
+#include "results.hpp"
+
+namespace regolith {
+
+namespace fs = std::filesystem;
+
+const std::vector<std::string>& reposeColumns() {
+  static const std::vector<std::string> c = {"n_particles",    "repose_angle_deg", "repose_fit_r2", "settle_time_s",
+                                             "fit_points",     "runout_m",         "settled"};
+  return c;
+}
+
+ReposeFit fitReposeAngle(const std::vector<SurfacePoint>& profile, double d, double discard) {
+  ReposeFit f;
+  f.angle_deg = NAN;
+  if (profile.empty()) return f;
+  double top = 0;
+  for (const auto& pt : profile) top = std::max(top, pt.y);
+  // Crest: the last point still within d of the top; toe: the first after it within d of the floor.
+  std::size_t crest = 0;
+  for (std::size_t i = 0; i < profile.size(); ++i)
+    if (profile[i].y >= top - d) crest = i;
+  std::size_t toe = profile.size() - 1;
+  for (std::size_t i = crest; i < profile.size(); ++i)
+    if (profile[i].y <= d) {
+      toe = i;
+      break;
+    }
+  const double xa = profile[crest].x, xb = profile[toe].x, cut = discard * (xb - xa);
+  std::vector<double> x, y;
+  for (std::size_t i = crest; i <= toe; ++i)
+    if (profile[i].x >= xa + cut && profile[i].x <= xb - cut) {
+      x.push_back(profile[i].x);
+      y.push_back(profile[i].y);
+    }
+  f.points = static_cast<int>(x.size());
+  if (x.size() < 3) return f;
+  const LinearFit line = linearFit(x, y);
+  f.angle_deg = std::atan(-line.slope) * 180.0 / std::numbers::pi;
+  f.r2 = line.r2;
+  f.x0 = x.front();
+  f.x1 = x.back();
+  return f;
+}
+
+void runRepose(const ParamSet& p, const std::string& consolidated_h5, const JobContext& ctx) {
+  World w = consolidationWorld(p, consolidated_h5, ctx.threads);
+  readCheckpoint(w, consolidated_h5);
+  const double length = getReal(p, "specimen.length"), height = getReal(p, "specimen.height");
+  const double runout = getReal(p, "repose.runout") * height;
+  const auto& q = w.particles();
+  double d_mean = 0, weight = 0;
+  for (std::size_t i = 0; i < q.size(); ++i) {
+    d_mean += 2 * q.r[i] / static_cast<double>(q.size());
+    weight += q.m[i] * std::abs(w.gravity().y());
+  }
+  // The run-out: a floor of the bin's roughness beyond the gate, closed by a stop (walls have
+  // no rolling resistance, so a lone disk would roll on forever); the domain widens with it.
+  w.addWall({.name = "runout", .a = {length, 0}, .b = {length + runout, 0},
+             .surface = {.friction = getReal(p, "walls.floor_friction")}});
+  w.addWall({.name = "stop", .a = {length + runout, 0}, .b = {length + runout, height}});
+  w.setDomain({-2 * d_mean, -2 * d_mean}, {length + runout + 2 * d_mean, 3.0 * height});
+  const std::size_t gate = w.wallIndex("right");
+  const double lift = getReal(p, "repose.lift_speed");
+  const double t0 = w.time();
+
+  SteppingLoop loop(ctx, 2000);
+  bool resumed = false;
+  std::int64_t phase_start = w.stepCount();  // the consolidated world's clock carries on
+  if (fs::exists(ctx.path("checkpoint.h5"))) {
+    const auto attrs = readCheckpointAttributes(ctx.path("checkpoint.h5"));
+    readCheckpoint(w, ctx.path("checkpoint.h5"));  // the gate's state (removed or lifted) with it
+    loop.resume(attrs);
+    phase_start = std::stoll(attrs.at("repose.start_step"));
+    resumed = true;
+  } else {
+    if (lift == 0) w.removeWall(gate);
+    w.prepare();
+  }
+  // Lifting: the gate slides up at the set speed, opening from the floor.
+  if (lift > 0) w.setWallDriver(gate, [lift](const World&, std::size_t, double) { return Vec2(0.0, lift); });
+  const double dt = w.timeStep();
+  const auto min_steps = static_cast<std::int64_t>(std::ceil(getReal(p, "repose.min_time") / dt));
+  const auto max_steps = static_cast<std::int64_t>(std::ceil(getReal(p, "repose.max_time") / dt));
+  const double ke_limit = getReal(p, "repose.kinetic_ratio") * weight * d_mean;
+  const bool settled = loop.run(
+      w, phase_start, max_steps, resumed,
+      [&](const World& ww) { return ww.stepCount() - phase_start >= min_steps && ww.energy().kinetic() < ke_limit; },
+      {{"stage", "repose"}, {"repose.start_step", std::to_string(phase_start)}},
+      [&](const World& ww) {
+        return Progress{"slump", std::min(0.99, static_cast<double>(ww.stepCount() - phase_start) / max_steps)};
+      });
+
+  const auto profile = surfaceProfile(q, 0.0, length + runout, 2 * d_mean);
+  const ReposeFit fit = fitReposeAngle(profile, d_mean, getReal(p, "repose.discard"));
+  double reach = 0;
+  for (std::size_t i = 0; i < q.size(); ++i) reach = std::max(reach, q.x[i] + q.r[i]);
+  {
+    CsvWriter csv(ctx.path("surface.csv"), {"x_m", "surface_m", "fitted"});
+    for (const auto& pt : profile)
+      csv.row({fmtNumber(pt.x), fmtNumber(pt.y), pt.x >= fit.x0 && pt.x <= fit.x1 && fit.points ? "1" : "0"});
+    csv.commit();
+  }
+  writeCheckpoint(w, ctx.path("final.h5"), {{"stage", "repose-final"}});
+  writeResult(ctx.path("result.json"),
+              {{"n_particles", std::to_string(q.size())},
+               {"repose_angle_deg", fmtNumber(fit.angle_deg)},
+               {"repose_fit_r2", fmtNumber(fit.r2)},
+               {"settle_time_s", fmtNumber(w.time() - t0)},
+               {"fit_points", std::to_string(fit.points)},
+               {"runout_m", fmtNumber(reach - length)},
+               {"settled", settled ? "true" : "false"}},
+              loop.particleSteps(), loop.wallSeconds());
+  fs::remove(ctx.path("checkpoint.h5"));
+}
+
+}  // namespace regolith

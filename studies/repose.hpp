@@ -1,0 +1,32 @@
+#pragma once
+// The angle of repose (slump test, PROCEDURES.md §4): the consolidated box of the run's seed,
+// gravity and environment loses its right wall (removed, or lifted slowly) and slumps onto a
+// rough run-out floor until the kinetic energy is negligible; the angle is fitted to the top
+// of the slope, its crest and toe discarded.
+//
+// Outputs in the run folder: result.json, surface.csv (the final surface profile), final.h5.
+#include <string>
+#include <vector>
+
+#include "measure.hpp"
+#include "parameters.hpp"
+#include "scenario.hpp"
+
+namespace regolith {
+
+struct ReposeFit {
+  double angle_deg = 0, r2 = 0;
+  double x0 = 0, x1 = 0;  // the stretch of surface the line was fitted to
+  int points = 0;
+};
+
+// Fits the slope of a surface profile: the stretch where it falls from its crest (the last
+// point within `d` of the highest) to its toe (the first point within `d` of the floor),
+// less `discard` of that stretch at each end. NaN angle if fewer than 3 points remain.
+ReposeFit fitReposeAngle(const std::vector<SurfacePoint>& profile, double d, double discard);
+
+void runRepose(const ParamSet& p, const std::string& consolidated_h5, const JobContext& ctx);
+
+const std::vector<std::string>& reposeColumns();
+
+}  // namespace regolith

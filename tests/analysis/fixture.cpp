@@ -1,0 +1,207 @@
+#include "fixture.hpp"
+
+#include <cmath>
+#include <cstdlib>
+#include <filesystem>
+#include <random>
+#include <tuple>
+#include <vector>
+
+#include <fmt/format.h>
+
+#include "results.hpp"
+#include "snapshots.hpp"
+
+namespace fs = std::filesystem;
+
+namespace regolith::fixture {
+
+std::string freshDir(const std::string& tag) {
+  const char* tmp = std::getenv("TMPDIR");
+  const fs::path base = tmp != nullptr ? tmp : "/tmp";
+  static std::random_device rd;
+  for (;;) {
+    const fs::path p = base / fmt::format("regolith-analysis-{}-{:08x}", tag, rd());
+    if (fs::create_directories(p)) return p.string();
+  }
+}
+
+void writeSnapshotPair(const std::string& dir, double gravity) {
+  fs::create_directories(dir);
+  const double length = 0.12, ground = 0.05, r = 0.00175, v = 0.05;
+  const double blade_x = 0.03;
+  ParticleSnapshot s;
+  s.time = 0.5;
+  s.blade_displacement = 0.0165;
+  s.blade_speed = v;
+  s.blade[0] = blade_x;
+  s.blade[1] = 0.03;
+  s.blade[2] = blade_x;
+  s.blade[3] = 0.08;
+  s.bin[0] = length;
+  s.bin[1] = ground;
+  std::uint32_t id = 1;
+  for (int j = 0;; ++j) {
+    const double y = r + j * r * std::sqrt(3.0);
+    if (y > ground - r) break;
+    for (int i = 0;; ++i) {
+      const double x = r + i * 2 * r + (j % 2) * r;
+      if (x > length - r) break;
+      if (x < blade_x + r && y > 0.03) continue;  // the blade's wake
+      s.id.push_back(id++);
+      s.x.push_back(x);
+      s.y.push_back(y);
+      s.radius.push_back(r * (0.9 + 0.1 * ((i + j) % 3)));
+      // Speed 1.2 v at the blade falling to 0 within 6 cm: every band is used.
+      const double near = std::max(0.0, 1.0 - (x - blade_x) / 0.06) * (y > 0.03 ? 1.0 : 0.3);
+      s.vx.push_back(1.2 * v * near);
+      s.vy.push_back(0.0);
+      s.ux.push_back(0.02 * near * gravity / (1 + gravity));
+      s.uy.push_back(0.0);
+      s.rotation.push_back(0.0);
+      s.coordination.push_back((i + j) % 5);
+    }
+  }
+  writeParticleSnapshot((fs::path(dir) / "particles_000.vtp").string(), s);
+
+  GridMap g;
+  g.cell = 0.01;
+  g.nx = 12;
+  g.ny = 6;
+  g.time = s.time;
+  g.blade_displacement = s.blade_displacement;
+  for (int j = 0; j < g.ny; ++j)
+    for (int i = 0; i < g.nx; ++i) {
+      const bool above = j == g.ny - 1;
+      const double e = 0.15 + 0.12 * i / (g.nx - 1.0);
+      g.solid_fraction.push_back(above ? 0.0 : 1.0 / (1.0 + e));
+      g.void_ratio.push_back(above ? std::nan("") : e);
+      g.speed.push_back(above ? std::nan("") : 0.01 * i);
+    }
+  writeGridMap((fs::path(dir) / "maps_000.vti").string(), g);
+}
+
+}  // namespace regolith::fixture
+
+namespace regolith::fixture {
+
+std::string writeStudy(const std::string& out, bool two_seeds) {
+  const fs::path study = fs::path(out) / "fixture";
+  fs::create_directories(study);
+  const std::vector<double> gravities{0.1667, 1.0, 5.0};
+  const std::vector<std::string> envs{"terrestrial", "lunar"};
+  std::vector<int> seeds{1};
+  if (two_seeds) seeds.push_back(2);
+  writeTextAtomically((study / "manifest.toml").string(),
+                      "schema = 1\n[study]\nname = \"fixture\"\nscenario = \"cutting\"\n"
+                      "[sweep]\ngravity = [0.1667, 1.0, 5.0]\nenvironment = [\"terrestrial\", "
+                      "\"lunar\"]\nseed = [1, 2]\n[cutting]\ndepth = 0.02\nenergy_at = 0.0165\n");
+  const std::vector<std::string> header{"run_id",
+                                        "scenario",
+                                        "gravity",
+                                        "environment",
+                                        "seed",
+                                        "n_particles",
+                                        "peak_force_N_per_m",
+                                        "peak_displacement_m",
+                                        "peak_moment_Nm_per_m",
+                                        "moment_arm_m",
+                                        "energy_J_per_m",
+                                        "coordination_number",
+                                        "heap_height_m",
+                                        "heap_front_slope_deg",
+                                        "peak_found"};
+  CsvWriter summary((study / "summary.csv").string(), header);
+  int k = 0;
+  for (const auto& env : envs)
+    for (std::size_t gi = 0; gi < gravities.size(); ++gi)
+      for (int seed : seeds) {
+        const double g = gravities[gi];
+        const bool lunar = env == "lunar";
+        const double jitter = 1.0 + 0.03 * (seed == 1 ? -1 : 1);
+        const double peak = (lunar ? 40 + 110 * g : 115 * g) * jitter;
+        const double moment = peak * 0.004, energy = peak * 0.01;
+        const std::string id = fmt::format("f{:011d}", ++k);
+        const std::string key = fmt::format("c{}{}", lunar ? "l" : "t", gi);
+        summary.row({id, "cutting", fmtNumber(g), env, std::to_string(seed), "450", fmtNumber(peak),
+                     "0.002", fmtNumber(moment), "0.004", fmtNumber(energy),
+                     fmtNumber(2.0 + 0.1 * gi + (lunar ? 0.2 : 0)), "0.018", "15", "true"});
+        const fs::path run = study / id;
+        fs::create_directories(run);
+        writeTextAtomically(
+            (run / "run.json").string(),
+            fmt::format(
+                "{{\"run_id\": \"{}\", \"consolidated\": \"{}\", \"status\": \"done\", "
+                "\"swept\": {{\"gravity\": \"{}\", \"environment\": \"{}\", \"seed\": \"{}\"}}, "
+                "\"parameters\": {{\"cutting.depth\": 0.02, \"cutting.energy_at\": 0.0165, "
+                "\"cutting.speed\": 0.05, \"material.density\": 2600.0}}}}\n",
+                id, key, fmtNumber(g), env, seed));
+        CsvWriter series((run / "series.csv").string(),
+                         {"step", "time_s", "displacement_m", "fx_N_per_m", "fx_smooth_N_per_m",
+                          "moment_tip_smooth_Nm_per_m", "moment_arm_smooth_m", "energy_J_per_m"});
+        double w = 0;
+        for (int i = 0; i <= 200; ++i) {
+          const double s = 1e-4 * i;
+          const double f = peak * (1 - std::exp(-s / 0.002)) * (1 + 0.3 * std::sin(s / 0.003));
+          w += f * 1e-4;
+          series.row({std::to_string(i), fmtNumber(0.1 + s / 0.05), fmtNumber(s), fmtNumber(f),
+                      fmtNumber(f), fmtNumber(f * 0.004), fmtNumber(0.004), fmtNumber(w)});
+        }
+        series.commit();
+        CsvWriter heap((run / "heap.csv").string(), {"x_m", "surface_m", "rise_m"});
+        for (int i = 0; i < 17; ++i) {
+          const double x = 0.0035 + 0.007 * i;
+          const double rise = 0.015 * std::exp(-std::pow((x - 0.045) / 0.015, 2)) / (1 + 0.2 * gi);
+          heap.row({fmtNumber(x), fmtNumber(0.05 + rise), fmtNumber(rise)});
+        }
+        heap.commit();
+        writeSnapshotPair((run / "snapshots").string(), g);
+        writeCollection((run / "snapshots" / "particles.pvd").string(),
+                        {{0.0165, "particles_000.vtp"}});
+        writeCollection((run / "snapshots" / "maps.pvd").string(), {{0.0165, "maps_000.vti"}});
+        const fs::path cache = fs::path(out) / "cache" / ("consolidated-" + key);
+        if (!fs::exists(cache / "profile.csv")) {
+          fs::create_directories(cache);
+          CsvWriter p((cache / "profile.csv").string(),
+                      {"depth_m", "sigma_v_kPa", "sigma_h_kPa", "k0", "void_ratio", "contacts"});
+          const double k0 = lunar ? 0.4 : 0.5;
+          for (int i = 0; i < 4; ++i) {
+            const double z = 0.005 + 0.01 * i;
+            p.row({fmtNumber(z), fmtNumber(21 * g * z), fmtNumber(21 * g * z * k0), fmtNumber(k0),
+                   "0.21", "100"});
+          }
+          p.commit();
+          writeResult((cache / "result.json").string(),
+                      {{"sigma_v_kPa_per_m", fmtNumber(21 * g)},
+                       {"sigma_h_kPa_per_m", fmtNumber(21 * g * k0)},
+                       {"k0", fmtNumber(k0)},
+                       {"void_ratio", "0.21"}},
+                      1, 1);
+        }
+      }
+  summary.commit();
+  CsvWriter vdw((study / "vdw_fraction.csv").string(),
+                {"gravity", "seed", "force_fraction", "moment_fraction", "energy_fraction"});
+  for (double g : gravities) {
+    const double t = 115 * g, l = 40 + 110 * g, f = (l - t) / l;
+    for (int seed : seeds)
+      vdw.row({fmtNumber(g), std::to_string(seed), fmtNumber(f), fmtNumber(f), fmtNumber(f)});
+    vdw.row({fmtNumber(g), "mean", fmtNumber(f), fmtNumber(f), fmtNumber(f)});
+    vdw.row({fmtNumber(g), "sd", two_seeds ? "0.02" : "0", two_seeds ? "0.02" : "0",
+             two_seeds ? "0.02" : "0"});
+  }
+  vdw.commit();
+  CsvWriter fits((study / "fits.csv").string(),
+                 {"environment", "quantity", "slope", "intercept", "r2", "n"});
+  for (const auto& [env, a, b] :
+       {std::tuple{"lunar", 110.0, 40.0}, std::tuple{"terrestrial", 115.0, 0.0}}) {
+    fits.row({env, "peak_force_N_per_m", fmtNumber(a), fmtNumber(b), "0.999", "6"});
+    fits.row(
+        {env, "peak_moment_Nm_per_m", fmtNumber(a * 0.004), fmtNumber(b * 0.004), "0.999", "6"});
+    fits.row({env, "energy_J_per_m", fmtNumber(a * 0.01), fmtNumber(b * 0.01), "0.999", "6"});
+  }
+  fits.commit();
+  return study.string();
+}
+
+}  // namespace regolith::fixture

@@ -1,0 +1,146 @@
+// The report (Markdown and HTML with inline images, the paper's values beside ours) and the
+// excavator check's physics, on the synthetic study.
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <filesystem>
+#include <fstream>
+#include <sstream>
+
+#include "excavator.hpp"
+#include "figures.hpp"
+#include "fixture.hpp"
+#include "report.hpp"
+#include "results.hpp"
+#include "study_data.hpp"
+#include "table_diff.hpp"
+
+namespace fs = std::filesystem;
+using namespace regolith;
+
+namespace {
+std::string slurp(const std::string& p) {
+  std::ifstream in(p);
+  std::stringstream ss;
+  ss << in.rdbuf();
+  return ss.str();
+}
+int count(const std::string& text, const std::string& what) {
+  int n = 0;
+  for (auto p = text.find(what); p != std::string::npos; p = text.find(what, p + 1)) ++n;
+  return n;
+}
+}  // namespace
+
+TEST(Report, RankineMatchesTheProceduresBand) {
+  // PROCEDURES.md §5: z = 0.07 m, gamma(1 g) = 20.9 kN/m^3.
+  EXPECT_NEAR(rankinePassive(20.9e3, 0.07, 38.8, 0), 223, 1.0);
+  EXPECT_NEAR(rankinePassive(20.9e3 / 6, 0.07, 38.8, 0), 37, 0.5);
+  EXPECT_NEAR(rankinePassive(20.9e3, 0.07, 42.6, 200), 330, 1.5);
+  EXPECT_NEAR(rankinePassive(5 * 20.9e3, 0.07, 42.6, 200), 1393, 3);
+}
+
+TEST(Report, Base64AndDifferences) {
+  EXPECT_EQ(base64("Man"), "TWFu");
+  EXPECT_EQ(base64("Ma"), "TWE=");
+  EXPECT_EQ(base64("M"), "TQ==");
+  EXPECT_EQ(base64(""), "");
+  EXPECT_EQ(percentDifference(21, 20), "+5.0 %");
+  EXPECT_EQ(percentDifference(19, 20), "-5.0 %");
+  EXPECT_EQ(percentDifference(1, 0), "-");
+}
+
+TEST(Report, MarkdownAndHtmlHoldTablesFiguresAndThePaper) {
+  const std::string out = fixture::freshDir("report");
+  const std::string dir = fixture::writeStudy(out);
+  FigureOptions fo;
+  fo.panel_width = 320;
+  fo.panel_height = 220;
+  fo.fields = false;  // the render tests cover the maps; keep this one quick
+  const auto figures = writeFigures(loadStudy(dir), dir + "/figures", fo);
+  ASSERT_GE(figures.size(), 10u);
+  // A reference folder like ../shared/reference: Table 2 rows and the set-up.
+  const std::string ref = out + "/reference";
+  fs::create_directories(ref);
+  writeTextAtomically(ref + "/paper_initial_stress.csv",
+                      "environment,g_factor,sigma_v_kPa_per_m,sigma_h_kPa_per_m,k0,note\n"
+                      "terrestrial,1,20,10,0.5,\nlunar,5,100,40,0.4,\nlunar,2,40,16,0.4,\n");
+  writeTextAtomically(
+      ref + "/paper_parameters.csv",
+      "name,symbol,value,unit,note\ncutting depth,z,0.07,m,\nparticle density,rho,2600,kg/m^3,\n");
+  writeTextAtomically(ref + "/paper_calibration.csv",
+                      "test,environment,quantity,value,unit,note\nbiaxial,terrestrial,peak "
+                      "friction angle,38.8,deg,\n");
+  ReportOptions o;
+  o.reference_dir = ref;
+  ASSERT_EQ(runReport(dir, o), 0);
+  const std::string md = slurp(dir + "/report.md");
+  const std::string html = slurp(dir + "/report.html");
+  EXPECT_NE(md.find("# Study `fixture`"), std::string::npos);
+  EXPECT_NE(md.find("```toml"), std::string::npos);  // the manifest
+  EXPECT_NE(md.find("## Runs"), std::string::npos);
+  EXPECT_EQ(count(md, "| f000000000"), 12);  // one row a run
+  EXPECT_NE(md.find("## vdW share"), std::string::npos);
+  EXPECT_NE(md.find("## Linear fits against gravity"), std::string::npos);
+  for (const auto& f : figures)
+    EXPECT_NE(md.find("](figures/" + f.name + ")"), std::string::npos) << f.name;
+  EXPECT_EQ(count(html, "src=\"data:image/png;base64,iVBORw0KGgo"),
+            static_cast<int>(figures.size()));
+  // Table 2: sigma_v = 21 g kPa/m in the fixture against 20 at 1 g; no 2 g run, so no row.
+  EXPECT_NE(
+      md.find("| terrestrial | 1 | 21 / 20 | +5.0 % | 10.5 / 10 | +5.0 % | 0.5 / 0.5 | +0.0 % |"),
+      std::string::npos)
+      << md;
+  EXPECT_NE(md.find("| lunar | 5 | 105 / 100 | +5.0 % |"), std::string::npos);
+  EXPECT_EQ(md.find("| lunar | 2 |"), std::string::npos);
+  // Set-up: the study's depth beside the paper's.
+  EXPECT_NE(md.find("| cutting depth | z | 0.02 | 0.07 | m | x 0.286 |"), std::string::npos);
+  EXPECT_NE(md.find("| particle density | rho | 2600 | 2600 | kg/m^3 | same |"), std::string::npos);
+  EXPECT_NE(md.find("Rankine"), std::string::npos);
+  fs::remove_all(out);
+}
+
+TEST(Excavator, TractionAndDepthLaws) {
+  EXPECT_DOUBLE_EQ(availableTraction(1000, 0.5, 1.0), 0.5 * 1000 * 9.8);
+  EXPECT_NEAR(availableTraction(1000, 0.5, 0.1667), 816.83, 1e-9);
+  // F = 100 N/m at 0.02 m, 0.5 m blade: 50 N there; 200 N of traction reach twice as deep.
+  EXPECT_NEAR(deepestCutSquareLaw(0.02, 100, 0.5, 200), 0.04, 1e-12);
+  EXPECT_TRUE(std::isnan(deepestCutSquareLaw(0.02, 0, 0.5, 200)));
+  // Measured at 0.02 and 0.04 m (100 and 300 N/m), blade 1 m: 200 N is half way.
+  EXPECT_NEAR(deepestCutFromDepths({0.04, 0.02}, {300, 100}, 1.0, 200), 0.03, 1e-12);
+  // Beyond the deepest measured: square law from it.
+  EXPECT_NEAR(deepestCutFromDepths({0.02, 0.04}, {100, 300}, 1.0, 1200), 0.08, 1e-12);
+  // Shallower than the shallowest: square law down from it.
+  EXPECT_NEAR(deepestCutFromDepths({0.02, 0.04}, {100, 300}, 1.0, 25), 0.01, 1e-12);
+}
+
+TEST(Excavator, CommandWritesTableAndPlot) {
+  const std::string out = fixture::freshDir("excavator");
+  const std::string dir = fixture::writeStudy(out);
+  ExcavatorOptions o;
+  o.mass = 20;
+  o.mu = 0.5;
+  o.width = 0.5;
+  o.out_dir = out + "/exc";
+  testing::internal::CaptureStdout();
+  ASSERT_EQ(runExcavator(dir, o), 0);
+  const std::string text = testing::internal::GetCapturedStdout();
+  EXPECT_NE(text.find("Assumptions:"), std::string::npos);
+  EXPECT_NE(text.find("can cut"), std::string::npos);
+  EXPECT_NE(text.find("stalls"),
+            std::string::npos);  // 20 kg at 1/6 g: 16 N of traction against ~29 N (lunar)
+  const CsvTable t = readCsv(o.out_dir + "/excavator.csv");
+  EXPECT_EQ(t.rows.size(), 6u);
+  const Columns c = readColumns(o.out_dir + "/excavator.csv");
+  for (std::size_t i = 0; i < t.rows.size(); ++i) {
+    EXPECT_NEAR(c.at("traction_N")[i], 0.5 * 20 * 9.8 * c.at("gravity")[i], 1e-9);
+    EXPECT_NEAR(c.at("margin_N")[i], c.at("traction_N")[i] - c.at("demand_N")[i], 1e-9);
+    EXPECT_NEAR(c.at("demand_N")[i], 0.5 * c.at("peak_force_N_per_m")[i], 1e-9);
+    // Square law: width * F0 * (z / z0)^2 = T at the deepest cut.
+    const double z = c.at("deepest_cut_m")[i], z0 = c.at("depth_m")[i];
+    EXPECT_NEAR(c.at("demand_N")[i] * (z / z0) * (z / z0), c.at("traction_N")[i], 1e-6);
+  }
+  EXPECT_TRUE(fs::exists(o.out_dir + "/excavator.png"));
+  EXPECT_THROW(runExcavator(out + "/nowhere", o), std::runtime_error);
+  fs::remove_all(out);
+}
