@@ -21,7 +21,7 @@ namespace regolith {
 namespace {
 
 const std::set<std::string> kScenarios = {"consolidation", "cutting", "repose", "biaxial"};
-const std::set<std::string> kParameterTables = {"material", "walls", "specimen", "time", "consolidation", "cutting", "repose", "output"};
+const std::set<std::string> kParameterTables = {"material", "walls", "specimen", "time", "consolidation", "cutting", "repose", "biaxial", "output"};
 
 int lineOf(const toml::node& n) { return static_cast<int>(n.source().begin.line); }
 
@@ -156,7 +156,7 @@ Manifest parseManifest(const std::string& text, const std::string& file) {
     if (!kParameterTables.count(key))
       fail(file, lineOf(node), key,
            "unknown key (top-level keys: schema, study, sweep, environments, material, walls, specimen, "
-           "time, consolidation, cutting, repose, output)");
+           "time, consolidation, cutting, repose, biaxial, output)");
     for (auto&& [pk, pnode] : requireTable(file, node, key)) {
       const std::string path = key + "." + std::string(pk.str());
       const ParamSpec* spec = findParameter(path);

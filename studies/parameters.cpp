@@ -98,6 +98,21 @@ const std::vector<ParamSpec>& parameterTable() {
       {"repose.min_time", T::Real, 0.3, S::Run, 0.0, kInf, false, {}, "slump at least, s"},
       {"repose.max_time", T::Real, 10.0, S::Run, 0.0, kInf, true, {}, "give up after, s"},
       {"repose.discard", T::Real, 0.15, S::Run, 0.0, 0.45, false, {}, "fraction of the slope dropped at each end"},
+      // biaxial compression (PROCEDURES.md §4): the sample is the specimen (length = width)
+      {"biaxial.confining_kPa", T::Real, 10.0, S::Run, 0.0, kInf, true, {}, "confining stress sigma_3, kPa"},
+      {"biaxial.strain_rate", T::Real, 0.05, S::Run, 0.0, kInf, true, {},
+       "axial strain rate, 1/s (inertial number I = rate d sqrt(rho / sigma_3) is reported)"},
+      {"biaxial.max_strain", T::Real, 0.15, S::Run, 0.0, 0.5, true, {}, "compress to this axial strain"},
+      {"biaxial.servo_gain", T::Real, 0.1, S::Run, 0.0, 1.0, true, {},
+       "alpha of the wall servo v = alpha A (sigma - sigma_3) / (kn N_c dt) (the dashpots make > 0.13 chatter)"},
+      {"biaxial.servo_integral_time", T::Real, 1e-3, S::Run, 0.0, kInf, true, {},
+       "integral time of the servo, s (removes the lag behind a dilating sample)"},
+      {"biaxial.servo_speed_cap", T::Real, 0.01, S::Run, 0.0, kInf, true, {},
+       "the servo's fastest wall, m/s (its dashpot force at this speed stays small)"},
+      {"biaxial.isotropic_max_time", T::Real, 1.0, S::Run, 0.0, kInf, true, {}, "isotropic confinement at most, s"},
+      {"biaxial.platen_friction", T::Real, 0.0, S::Run, 0.0, 100.0, false, {}, "platen mu (lateral walls: 0)"},
+      {"biaxial.output_interval", T::Real, 1e-3, S::Run, 0.0, kInf, true, {}, "a series row every this much axial strain"},
+      {"biaxial.smoothing", T::Real, 5e-3, S::Run, 0.0, kInf, false, {}, "moving average of the deviator over this strain"},
       // output
       {"output.checkpoint_interval", T::Real, 600.0, S::Run, 1.0, kInf, false, {}, "seconds of wall time between checkpoints"},
   };

@@ -27,6 +27,7 @@
 
 #include "build_info.hpp"
 #include "consolidation.hpp"
+#include "biaxial.hpp"
 #include "cutting.hpp"
 #include "repose.hpp"
 #include "reductions.hpp"
@@ -230,6 +231,8 @@ int executeRun(const Study& s, const std::string& id, int threads) {
       const std::string ck = s.consolidationKey(*run);
       if (!s.consolidationDone(ck)) throw std::runtime_error(fmt::format("consolidated ground {} is not ready", ck));
       runCutting(run->params, (s.consolidatedDir(ck) / "consolidated.h5").string(), ctx);
+    } else if (s.manifest.scenario == "biaxial") {
+      runBiaxial(run->params, specimen.string(), ctx);
     } else if (s.manifest.scenario == "repose") {
       const std::string ck = s.consolidationKey(*run);
       if (!s.consolidationDone(ck)) throw std::runtime_error(fmt::format("consolidated box {} is not ready", ck));
@@ -584,6 +587,7 @@ int summarizeStudy(const std::string& study_dir_s) {
   if (m.scenario == "consolidation") scenario_cols = consolidationColumns();
   if (m.scenario == "cutting") scenario_cols = cuttingColumns();
   if (m.scenario == "repose") scenario_cols = reposeColumns();
+  if (m.scenario == "biaxial") scenario_cols = biaxialColumns();
   for (const char* c : {"wall_time_s", "particle_steps_per_s"}) scenario_cols.push_back(c);
   std::vector<std::string> header = {"run_id", "scenario", "gravity", "environment", "seed"};
   header.insert(header.end(), extra_axes.begin(), extra_axes.end());
@@ -651,6 +655,7 @@ int summarizeStudy(const std::string& study_dir_s) {
     writeVdwFractionTable((s.dir / "vdw_fraction.csv").string(), extra_axes, results);
     writeFitsTable((s.dir / "fits.csv").string(), extra_axes, results);
   }
+  if (m.scenario == "biaxial") writeMohrCoulombTable((s.dir / "mohr_coulomb.csv").string(), extra_axes, results);
   spdlog::info("summarize {}: {} of {} runs in summary.csv", s.dir.string(), rows, s.runs.size());
   return 0;
 }

@@ -4,6 +4,7 @@
 #include <algorithm>
 #include <set>
 
+#include "biaxial.hpp"
 #include "reductions.hpp"
 #include "results.hpp"
 
@@ -89,6 +90,33 @@ void writeFitsTable(const std::string& path, const std::vector<std::string>& ext
       const LinearFit f = linearFit(x, y);
       csv.row(join(key, {q, fmtNumber(f.slope), fmtNumber(f.intercept), fmtNumber(f.r2), std::to_string(f.n)}));
     }
+  }
+  csv.commit();
+}
+
+void writeMohrCoulombTable(const std::string& path, const std::vector<std::string>& extra_axes,
+                           const std::vector<ResultRow>& rows) {
+  std::vector<std::string> kept;  // other axes, less the confinement the envelope spans
+  std::vector<std::size_t> keep;
+  for (std::size_t a = 0; a < extra_axes.size(); ++a)
+    if (extra_axes[a] != "biaxial.confining_kPa") {
+      kept.push_back(extra_axes[a]);
+      keep.push_back(a);
+    }
+  CsvWriter csv(path, join(join({"environment"}, kept), {"friction_angle_deg", "cohesion_kPa", "r2", "n"}));
+  std::map<std::vector<std::string>, std::pair<std::vector<double>, std::vector<double>>> groups;
+  for (const auto& r : rows) {
+    std::vector<std::string> key = {r.environment};
+    for (std::size_t a : keep) key.push_back(r.extra[a]);
+    const double s3 = number(r, "confining_kPa"), q = number(r, "peak_deviator_kPa");
+    if (!std::isfinite(s3) || !std::isfinite(q)) continue;
+    groups[key].first.push_back(q + s3);
+    groups[key].second.push_back(s3);
+  }
+  for (const auto& [key, g] : groups) {
+    const MohrCoulomb mc = fitMohrCoulomb(g.first, g.second);
+    csv.row(join(key, {fmtNumber(mc.friction_angle_deg), fmtNumber(mc.cohesion_kPa), fmtNumber(mc.r2),
+                       std::to_string(mc.n)}));
   }
   csv.commit();
 }

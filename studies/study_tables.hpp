@@ -23,7 +23,12 @@ void writeVdwFractionTable(const std::string& path, const std::vector<std::strin
 void writeFitsTable(const std::string& path, const std::vector<std::string>& extra_axes,
                     const std::vector<ResultRow>& rows);
 
-// The quantities both tables use, in order.
+// mohr_coulomb.csv: for each environment (and other axes but the confinement), the peak
+// Mohr-Coulomb envelope over the confining stresses: friction_angle_deg, cohesion_kPa, r2, n.
+void writeMohrCoulombTable(const std::string& path, const std::vector<std::string>& extra_axes,
+                           const std::vector<ResultRow>& rows);
+
+// The quantities both cutting tables use, in order.
 const std::vector<std::string>& cuttingMeasures();
 
 }  // namespace regolith

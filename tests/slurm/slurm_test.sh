@@ -83,6 +83,9 @@ KillWait=10
 NodeName=localhost NodeAddr=127.0.0.1 CPUs=$(nproc) State=UNKNOWN
 PartitionName=test Nodes=localhost Default=YES MaxTime=INFINITE State=UP
 EOF
+# slurmd 22.05 loads a cgroup plugin even with task/none; naming v1 skips the detection that
+# fails where no cgroup file system is mounted (a chroot, a bare container). Nothing uses it.
+printf 'CgroupPlugin=cgroup/v1\nCgroupAutomount=no\n' > "$work/cgroup.conf"
 export SLURM_CONF=$work/slurm.conf
 slurmctld -D -c > "$work/slurmctld.out" 2>&1 &
 pids+=($!)

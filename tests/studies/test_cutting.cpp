@@ -333,3 +333,61 @@ TEST(Repose, FitReturnsTheSlopeOfASyntheticHeap) {
   // Too few points: no angle.
   EXPECT_TRUE(std::isnan(fitReposeAngle({{0, 1}, {1, 0}}, 0.1, 0.15).angle_deg));
 }
+
+// Biaxial compression: the Mohr-Coulomb fit on synthetic peak states, and the servo holding
+// sigma_3 on a small sample.
+#include "biaxial.hpp"
+
+TEST(Biaxial, MohrCoulombFitReturnsPhiAndCOfSyntheticPeaks) {
+  for (const auto& [phi, c] : std::vector<std::pair<double, double>>{{38.8, 0.0}, {42.6, 0.2}}) {
+    const double kp = std::pow(std::tan((45.0 + phi / 2) * std::numbers::pi / 180.0), 2);
+    std::vector<double> s1, s3;
+    for (double s : {10.0, 20.0, 40.0, 80.0}) {
+      s3.push_back(s);
+      s1.push_back(s * kp + 2 * c * std::sqrt(kp));  // the peak state on the envelope
+    }
+    const MohrCoulomb mc = fitMohrCoulomb(s1, s3);
+    EXPECT_NEAR(mc.friction_angle_deg, phi, 1e-9);
+    EXPECT_NEAR(mc.cohesion_kPa, c, 1e-9);
+    EXPECT_NEAR(mc.r2, 1.0, 1e-12);
+    EXPECT_EQ(mc.n, 4u);
+  }
+}
+
+TEST(Biaxial, ServoHoldsTheConfiningStressWhileShearing) {
+  const fs::path dir = fs::temp_directory_path() / fmt::format("regolith-biaxial-{}", ::getpid());
+  fs::create_directories(dir);
+  // ~200 disks on a loose lattice in a 2 cm x 4 cm sample: the servo confines it, then it
+  // is sheared to 2 % axial strain.
+  Material mat;
+  World w(mat, builtinEnvironment("terrestrial"));
+  const double pitch = 2.05e-3;
+  std::uint32_t id = 1;
+  for (int row = 0; row < 19; ++row)
+    for (int col = 0; col < 9; ++col)
+      w.particles().add(id++, pitch * (0.5 + col) + (row % 2) * 0.1 * pitch, pitch * (0.5 + row),
+                        0.75e-3 + 0.25e-3 * ((col * 7 + row * 3) % 5) / 4.0, mat.density);
+  writeCheckpoint(w, (dir / "specimen.h5").string());
+  const ParamSet p = expand(parseManifest(R"(schema = 1
+[study]
+name = "bx"
+scenario = "biaxial"
+root_seed = 1
+[specimen]
+length = 0.01845
+height = 0.04
+[biaxial]
+confining_kPa = 20.0
+max_strain = 0.02
+isotropic_max_time = 1.0
+)", "bx.toml"))[0].params;
+  JobContext ctx;
+  ctx.dir = dir.string();
+  runBiaxial(p, (dir / "specimen.h5").string(), ctx);
+  const JobResult r = readResult((dir / "result.json").string());
+  EXPECT_EQ(r.columns.at("isotropic_settled"), "true");
+  EXPECT_LT(std::stod(r.columns.at("max_sigma3_error")), 0.02);
+  EXPECT_GT(std::stod(r.columns.at("peak_deviator_kPa")), 5.0);  // a frictional sample resists
+  for (const auto& c : biaxialColumns()) EXPECT_TRUE(r.columns.count(c)) << c;
+  fs::remove_all(dir);
+}
