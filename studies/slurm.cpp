@@ -173,7 +173,7 @@ std::map<std::string, std::string> slurmTaskStates(const std::string& study_dir)
   for (const auto& a : arrays) ids += (ids.empty() ? "" : ",") + a;
   std::map<std::string, std::string> state;  // "123_4" -> PENDING
   try {
-    std::stringstream ss(capture(fmt::format("squeue -h -r -o '%i %T' -j {}", ids)));
+    std::stringstream ss(capture(fmt::format("squeue -h -r -t all -o '%i %T' -j {}", ids)));
     std::string task, st;
     while (ss >> task >> st) state[task] = st;
   } catch (const std::exception& e) {
@@ -182,7 +182,9 @@ std::map<std::string, std::string> slurmTaskStates(const std::string& study_dir)
   }
   for (const auto& [name, task] : task_of) {
     const auto it = state.find(task);
-    out[name] = fmt::format("{} {}", it == state.end() ? "gone" : it->second, task);
+    // Ended tasks stay listed (COMPLETED, FAILED, CANCELLED, TIMEOUT) for the controller's
+    // MinJobAge; after that Slurm forgets them.
+    out[name] = fmt::format("{} {}", it == state.end() ? "ended" : it->second, task);
   }
   return out;
 }

@@ -22,7 +22,8 @@ struct SubmitOptions {
 int submitStudy(const SubmitOptions& options);
 
 // Job name ("run:<id>", ...) -> Slurm state of its task ("PENDING 123_4", "RUNNING 123_4",
-// "gone 123_4" once it left the queue) for a study that was submitted; empty otherwise.
+// "FAILED 123_4", "CANCELLED 123_4", ..., "ended 123_4" once Slurm forgot it) for a study that
+// was submitted; empty otherwise.
 std::map<std::string, std::string> slurmTaskStates(const std::string& study_dir);
 
 }  // namespace regolith

@@ -135,6 +135,8 @@ sleep 2
 scancel "$victim"
 echo "cancelled task $victim"
 drain
+"$regolith" status "$work/k/smoke" > "$work/status-k.txt"
+grep -q "\[slurm \(CANCELLED\|FAILED\) ${victim}\]" "$work/status-k.txt" || { cat "$work/status-k.txt"; fail "status does not show the cancelled task"; }
 done_runs=$(grep -l '"status": "done"' "$work"/k/smoke/*/run.json | wc -l)
 [ "$done_runs" -lt 6 ] || fail "the cancelled task finished anyway (it ran too fast to interrupt)"
 "$regolith" submit "$manifest" --slurm --out "$work/k" --cpus-per-run 1 --max-parallel 2 | tee "$work/k2.txt"
