@@ -75,7 +75,7 @@ const std::vector<std::string>& biaxialColumns() {
   static const std::vector<std::string> c = {"n_particles",        "confining_kPa",        "peak_deviator_kPa",
                                              "peak_axial_strain",  "residual_deviator_kPa", "peak_volumetric_strain",
                                              "final_volumetric_strain", "max_sigma3_error",  "inertial_number",
-                                             "isotropic_settled"};
+                                             "isotropic_settled", "void_ratio"};
   return c;
 }
 
@@ -241,6 +241,9 @@ void runBiaxial(const ParamSet& p, const std::string& specimen_h5, const JobCont
     if (ea[i] >= ea.back() - 0.02) tail.push_back(qd[i]);
   const double residual = meanSpread(tail).mean;
   const double inertial = rate * d_mean * std::sqrt(m.density / target);
+  double solid = 0;  // the sample's void ratio when shearing began
+  for (std::size_t i = 0; i < q.size(); ++i) solid += std::numbers::pi * q.r[i] * q.r[i];
+  const double void_ratio = shear_h0 * shear_w0 / solid - 1.0;
   {
     CsvWriter csv(ctx.path("series.csv"), {"step", "axial_strain", "sigma1_kPa", "sigma3_kPa", "deviator_kPa",
                                            "volumetric_strain", "deviator_smooth_kPa"});
@@ -262,7 +265,8 @@ void runBiaxial(const ParamSet& p, const std::string& specimen_h5, const JobCont
                {"final_volumetric_strain", fmtNumber(ev.back())},
                {"max_sigma3_error", fmtNumber(max_error)},
                {"inertial_number", fmtNumber(inertial)},
-               {"isotropic_settled", iso_settled ? "true" : "false"}},
+               {"isotropic_settled", iso_settled ? "true" : "false"},
+               {"void_ratio", fmtNumber(void_ratio)}},
               loop.particleSteps(), loop.wallSeconds());
   fs::remove(ctx.path("checkpoint.h5"));
   fs::remove(ctx.path("series.partial.csv"));
