@@ -12,6 +12,7 @@
 #include "checkpoint.hpp"
 #include "reductions.hpp"
 #include "results.hpp"
+#include "table_diff.hpp"
 
 namespace regolith {
 
@@ -30,20 +31,12 @@ std::string rowText(const Row& r) {
                      fmtNumber(r.deviator), fmtNumber(r.volumetric_strain));
 }
 
+// The rows recorded before a checkpoint, read back exactly (shortest round-trip numbers).
 std::vector<Row> readRows(const std::string& path) {
-  std::ifstream in(path);
-  if (!in) throw std::runtime_error(path + ": missing (needed to resume the series)");
   std::vector<Row> rows;
-  std::string line;
-  std::getline(in, line);
-  while (std::getline(in, line)) {
-    if (line.empty()) continue;
-    std::stringstream ss(line);
-    std::string f[6];
-    for (auto& x : f) std::getline(ss, x, ',');
-    rows.push_back({std::stoll(f[0]), std::stod(f[1]), std::stod(f[2]), std::stod(f[3]), std::stod(f[4]),
-                    std::stod(f[5])});
-  }
+  for (const auto& f : readCsv(path).rows)
+    rows.push_back({std::stoll(f.at(0)), std::stod(f.at(1)), std::stod(f.at(2)), std::stod(f.at(3)),
+                    std::stod(f.at(4)), std::stod(f.at(5))});
   return rows;
 }
 }  // namespace

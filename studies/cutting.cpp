@@ -17,6 +17,7 @@
 #include "reductions.hpp"
 #include "results.hpp"
 #include "snapshots.hpp"
+#include "table_diff.hpp"
 
 namespace regolith {
 
@@ -111,19 +112,11 @@ std::string rowText(const SeriesRow& r) {
 
 // The rows recorded before a checkpoint, read back exactly (shortest round-trip numbers).
 std::vector<SeriesRow> readPartialSeries(const std::string& path) {
-  std::ifstream in(path);
-  if (!in) throw std::runtime_error(path + ": missing (needed to resume the series)");
   std::vector<SeriesRow> rows;
-  std::string line;
-  std::getline(in, line);  // header
-  while (std::getline(in, line)) {
-    if (line.empty()) continue;
-    std::stringstream ss(line);
-    std::string f[10];
-    for (auto& x : f) std::getline(ss, x, ',');
-    rows.push_back({std::stoll(f[0]), std::stod(f[1]), std::stod(f[2]), std::stod(f[3]), std::stod(f[4]),
-                    std::stod(f[5]), std::stod(f[6]), std::stod(f[7]), std::stod(f[8]), std::stoi(f[9])});
-  }
+  for (const auto& f : readCsv(path).rows)
+    rows.push_back({std::stoll(f.at(0)), std::stod(f.at(1)), std::stod(f.at(2)), std::stod(f.at(3)),
+                    std::stod(f.at(4)), std::stod(f.at(5)), std::stod(f.at(6)), std::stod(f.at(7)),
+                    std::stod(f.at(8)), std::stoi(f.at(9))});
   return rows;
 }
 
@@ -411,15 +404,15 @@ void runCutting(const ParamSet& p, const std::string& consolidated_h5, const Job
       heap = pt.y - setup.surface;
       crest_x = pt.x;
     }
-  std::vector<double> fx_, fy_;
+  std::vector<double> front_x, front_y;
   for (const auto& pt : profile) {
     if (pt.x < crest_x) continue;
     if (pt.y - setup.surface < setup.d_mean) break;
-    fx_.push_back(pt.x);
-    fy_.push_back(pt.y);
+    front_x.push_back(pt.x);
+    front_y.push_back(pt.y);
   }
-  const LinearFit front = linearFit(fx_, fy_);
-  const double front_slope = fx_.size() >= 3 ? std::atan(-front.slope) * 180.0 / std::numbers::pi : NAN;
+  const LinearFit front = linearFit(front_x, front_y);
+  const double front_slope = front_x.size() >= 3 ? std::atan(-front.slope) * 180.0 / std::numbers::pi : NAN;
 
   writeCheckpoint(w, ctx.path("final.h5"), {{"stage", "cutting-final"}});
   writeResult(ctx.path("result.json"),

@@ -225,18 +225,20 @@ int executeRun(const Study& s, const std::string& id, int threads) {
   try {
     const fs::path specimen = s.specimenDir(key) / "specimen.h5";
     if (!s.specimenDone(key)) throw std::runtime_error(fmt::format("specimen {} is not ready", key));
+    std::string ground;  // the cached consolidated ground, for the scenarios that start from one
+    if (s.cachesConsolidation()) {
+      const std::string ck = s.consolidationKey(*run);
+      if (!s.consolidationDone(ck)) throw std::runtime_error(fmt::format("consolidated ground {} is not ready", ck));
+      ground = (s.consolidatedDir(ck) / "consolidated.h5").string();
+    }
     if (s.manifest.scenario == "consolidation") {
       runConsolidation(run->params, specimen.string(), ctx);
     } else if (s.manifest.scenario == "cutting") {
-      const std::string ck = s.consolidationKey(*run);
-      if (!s.consolidationDone(ck)) throw std::runtime_error(fmt::format("consolidated ground {} is not ready", ck));
-      runCutting(run->params, (s.consolidatedDir(ck) / "consolidated.h5").string(), ctx);
+      runCutting(run->params, ground, ctx);
     } else if (s.manifest.scenario == "biaxial") {
       runBiaxial(run->params, specimen.string(), ctx);
     } else if (s.manifest.scenario == "repose") {
-      const std::string ck = s.consolidationKey(*run);
-      if (!s.consolidationDone(ck)) throw std::runtime_error(fmt::format("consolidated box {} is not ready", ck));
-      runRepose(run->params, (s.consolidatedDir(ck) / "consolidated.h5").string(), ctx);
+      runRepose(run->params, ground, ctx);
     } else {
       throw std::runtime_error(fmt::format("scenario '{}' is not implemented yet", s.manifest.scenario));
     }
@@ -350,11 +352,10 @@ int runJob(const std::string& study_dir, const std::string& job, int threads) {
 }
 
 int runStudy(const RunOptions& o) {
-  // The whole manifest is validated before anything runs.
-  const Manifest m = loadManifest(o.manifest);
-  const auto all_runs = expand(m);
+  // The whole manifest is validated (by prepareStudyDir) before anything runs.
   const fs::path study_dir = prepareStudyDir(o.manifest, o.out);
   const Study s{study_dir};
+  const Manifest& m = s.manifest;
 
   std::vector<Job> jobs;
   std::set<std::string> specimen_keys;
@@ -400,7 +401,7 @@ int runStudy(const RunOptions& o) {
   spdlog::info(
       "study {}: {} runs ({} selected), {} specimen(s), {} consolidated ground(s); {} job(s) to do, {} at a time x {} "
       "thread(s); out {}",
-      m.name, all_runs.size(), selected.size(), specimen_keys.size(), consolidation_keys.size(), pending, njobs,
+      m.name, s.runs.size(), selected.size(), specimen_keys.size(), consolidation_keys.size(), pending, njobs,
       threads, study_dir.string());
 
   installStopHandlers();
