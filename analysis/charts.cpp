@@ -58,6 +58,20 @@ unsigned char byte(double c) {
   return static_cast<unsigned char>(std::clamp(c, 0.0, 1.0) * 255 + 0.5);
 }
 
+int markerStyle(PlotSeries::Marker m) {
+  switch (m) {
+    case PlotSeries::Marker::diamond:
+      return vtkPlotPoints::DIAMOND;
+    case PlotSeries::Marker::cross:
+      return vtkPlotPoints::CROSS;
+    case PlotSeries::Marker::square:
+      return vtkPlotPoints::SQUARE;
+    case PlotSeries::Marker::circle:
+      break;
+  }
+  return vtkPlotPoints::CIRCLE;
+}
+
 void styleAxis(vtkAxis* a, const std::string& title, int font) {
   a->SetTitle(title);
   a->GetTitleProperties()->SetFontSize(textSize(font));
@@ -95,20 +109,13 @@ RgbImage drawPanel(const ChartPanel& p, int width, int height) {
     vtkPlot* plot = nullptr;
     if (p.bars) {
       plot = chart->AddPlot(vtkChart::BAR);
-    } else if (s.line) {
-      plot = chart->AddPlot(vtkChart::LINE);
-      if (s.markers) {
-        auto* pts = vtkPlotPoints::SafeDownCast(plot);
-        if (pts != nullptr) {
-          pts->SetMarkerStyle(vtkPlotPoints::CIRCLE);
-          pts->SetMarkerSize(static_cast<float>(3 * s.width + 3));
-        }
-      }
     } else {
-      plot = chart->AddPlot(vtkChart::POINTS);
+      plot = chart->AddPlot(s.line ? vtkChart::LINE : vtkChart::POINTS);
       auto* pts = vtkPlotPoints::SafeDownCast(plot);
-      pts->SetMarkerStyle(vtkPlotPoints::CIRCLE);
-      pts->SetMarkerSize(static_cast<float>(3 * s.width + 3));
+      if (pts != nullptr && (s.markers || !s.line)) {
+        pts->SetMarkerStyle(markerStyle(s.marker));
+        pts->SetMarkerSize(static_cast<float>(3 * s.width + 3));
+      }
     }
     plot->SetInputData(table, 0, 1);
     plot->SetColor(r, g, b, 255);
@@ -191,6 +198,11 @@ Rgb environmentColour(const std::string& environment) {
   if (environment == "terrestrial") return viridis(0.22);
   if (environment == "lunar") return viridis(0.72);
   return {0.4, 0.4, 0.4};
+}
+
+Rgb paperColour(const std::string& environment) {
+  if (environment == "lunar") return {0.93, 0.45, 0.10};  // orange
+  return {0.80, 0.12, 0.15};                              // red
 }
 
 }  // namespace regolith

@@ -10,10 +10,12 @@
 namespace regolith {
 
 struct PlotSeries {
+  enum class Marker { circle, diamond, cross, square };
   std::string label;               // empty: not in the legend
   std::vector<double> x, y, yerr;  // yerr empty or one per point (sample sd; <= 0: none)
   Rgb colour{0, 0, 0};
   bool line = true, markers = false, dashed = false;
+  Marker marker = Marker::circle;  // where markers are drawn
   double width = 2.0;
 };
 
@@ -38,5 +40,8 @@ RgbImage drawCharts(const std::vector<ChartPanel>& panels, int panel_width, int 
 
 // The colours that tell the environments apart in every figure.
 Rgb environmentColour(const std::string& environment);
+
+// The paper's values (reds, apart from the viridis of our series), per environment.
+Rgb paperColour(const std::string& environment);
 
 }  // namespace regolith

@@ -59,7 +59,8 @@ std::shared_ptr<AnalysisCommands> addAnalysisCommands(CLI::App& app) {
 
   c->figures = app.add_subcommand(
       "figures",
-      "Draw a cutting study's figures (PNG, VTK charts and field maps) into DIR/figures");
+      "Draw a study's figures (PNG, VTK charts; field maps for cutting; biaxial and repose "
+      "calibration plots) into DIR/figures");
   c->figures->add_option("DIR", c->figures_dir, "study folder (OUT/<study name>)")
       ->required()
       ->check(CLI::ExistingDirectory);

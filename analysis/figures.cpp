@@ -5,12 +5,14 @@
 #include <filesystem>
 #include <limits>
 #include <map>
+#include <numbers>
 
 #include <fmt/format.h>
 #include <spdlog/spdlog.h>
 
 #include "charts.hpp"
 #include "colormap.hpp"
+#include "paper_reference.hpp"
 #include "reductions.hpp"
 #include "render.hpp"
 
@@ -55,6 +57,27 @@ const std::vector<FigureFile>& catalogue() {
        "11)."},
       {"fields_velocity.png",
        "Velocity / blade speed in five bands, same runs and blade displacement (paper Fig. 12)."},
+      {"biaxial_stress_strain.png",
+       "Biaxial compression: deviator stress q = sigma_1 - sigma_3 (top) and volumetric strain "
+       "(bottom; compression positive, dilation negative) against axial strain, a line per run "
+       "coloured by the confining stress sigma_3, a column per environment (and per value of any "
+       "other swept parameter). The paper's tests show strong strain softening after the peak in "
+       "both environments."},
+      {"biaxial_envelope.png",
+       "Peak states of the biaxial tests in the s-t plane, s = (sigma_1 + sigma_3) / 2 and "
+       "t = (sigma_1 - sigma_3) / 2, with the fitted Mohr-Coulomb envelopes t = s sin(phi) + "
+       "c cos(phi) (mohr_coulomb.csv; phi and c in the legend) and the paper's, dashed "
+       "(terrestrial phi = 38.8 deg, c = 0; lunar phi = 42.6 deg, c = 0.2 kPa)."},
+      {"repose_damping.png",
+       "Angle of repose against the viscous damping ratio, a series per gravity and environment "
+       "(mean of the settled seeds, bars +/- 1 sd); runs that had not settled are crosses, kept "
+       "out of the means. The paper's 31.25 deg at xi = 0.4 (diamond) and the TJ-1 simulant's "
+       "experimental range, 30-33 deg (dashed)."},
+      {"repose_gravity.png",
+       "Angle of repose against gravity at the study's one damping ratio (mean of the settled "
+       "seeds, bars +/- 1 sd; crosses: runs that had not settled), with the paper's 31.25 deg at "
+       "xi = 0.4, which it found not to depend on gravity, and the TJ-1 simulant's experimental "
+       "range, 30-33 deg (dashed)."},
   };
   return c;
 }
@@ -100,6 +123,21 @@ std::vector<double> sparseErrors(const std::vector<double>& sd) {
   return e;
 }
 
+// One y scale across panels, so they compare at a glance; from 0 when the values are positive.
+void shareYScale(std::vector<ChartPanel>& panels) {
+  double lo = std::numeric_limits<double>::infinity(), hi = -lo;
+  for (const auto& p : panels)
+    for (const auto& ps : p.series)
+      for (double v : ps.y)
+        if (std::isfinite(v)) lo = std::min(lo, v), hi = std::max(hi, v);
+  if (!(hi > lo)) return;
+  for (auto& p : panels) {
+    p.fixed_y = true;
+    p.y_min = std::min(0.0, lo - 0.03 * (hi - lo));
+    p.y_max = hi + 0.05 * (hi - lo);
+  }
+}
+
 void save(const std::string& out_dir, const std::string& name, const RgbImage& im,
           std::vector<FigureFile>& written) {
   writePng((fs::path(out_dir) / name).string(), im);
@@ -128,7 +166,6 @@ void evolutionFigures(const StudyData& s, const std::string& out, const FigureOp
   }
   for (const auto& q : quantities) {
     std::vector<ChartPanel> panels;
-    double ylo = std::numeric_limits<double>::infinity(), yhi = -ylo;
     for (const auto& env : s.environments) {
       ChartPanel p;
       p.title = fmt::format("{}: {}{}", env, q.title, seedNote(s));
@@ -159,20 +196,12 @@ void evolutionFigures(const StudyData& s, const std::string& out, const FigureOp
         std::vector<double> sd;
         meanOverSeries(ys, ps.y, sd);
         if (ys.size() > 1) ps.yerr = sparseErrors(sd);
-        for (double v : ps.y)
-          if (std::isfinite(v)) ylo = std::min(ylo, v), yhi = std::max(yhi, v);
         p.series.push_back(std::move(ps));
       }
       if (!p.series.empty()) panels.push_back(std::move(p));
     }
     if (panels.empty()) continue;
-    // One scale for both environments, so the panels compare at a glance.
-    if (yhi > ylo)
-      for (auto& p : panels) {
-        p.fixed_y = true;
-        p.y_min = std::min(0.0, ylo - 0.03 * (yhi - ylo));
-        p.y_max = yhi + 0.05 * (yhi - ylo);
-      }
+    shareYScale(panels);  // both environments
     save(out, q.file, drawCharts(panels, o.panel_width, o.panel_height, 2), written);
   }
 }
@@ -205,6 +234,19 @@ LinearFit fitFor(const StudyData& s, const std::string& env, const std::string& 
   return linearFit(x, y);
 }
 
+// A point at the mean with its sd bar; none where there were no values.
+void addMean(PlotSeries& ps, double x, const Stat& st) {
+  if (st.n == 0) return;
+  ps.x.push_back(x);
+  ps.y.push_back(st.mean);
+  ps.yerr.push_back(st.sd);
+}
+
+// No bars at all where no point has a spread (a single seed).
+void dropEmptyBars(PlotSeries& ps) {
+  if (std::none_of(ps.yerr.begin(), ps.yerr.end(), [](double e) { return e > 0; })) ps.yerr.clear();
+}
+
 // Per environment: points (mean over seeds, sd bars) and, when `fit`, the fitted line.
 ChartPanel gravityPanel(const StudyData& s, const std::string& column, const std::string& title,
                         const std::string& ylabel, bool fit) {
@@ -220,16 +262,8 @@ ChartPanel gravityPanel(const StudyData& s, const std::string& column, const std
     pts.line = !fit;
     pts.markers = true;
     pts.dashed = false;
-    bool any_sd = false;
-    for (double g : s.gravities) {
-      const Stat st = seedStat(s, env, g, column);
-      if (st.n == 0) continue;
-      pts.x.push_back(g);
-      pts.y.push_back(st.mean);
-      pts.yerr.push_back(st.sd);
-      any_sd = any_sd || st.sd > 0;
-    }
-    if (!any_sd) pts.yerr.clear();
+    for (double g : s.gravities) addMean(pts, g, seedStat(s, env, g, column));
+    dropEmptyBars(pts);
     if (pts.x.empty()) continue;
     p.series.push_back(pts);
     if (fit) {
@@ -531,6 +565,372 @@ void fieldFigures(const StudyData& s, const std::string& out, const FigureOption
   }
 }
 
+// ---- Calibration studies: biaxial compression and angle of repose ----
+
+const char* const kConfiningAxis = "biaxial.confining_kPa";
+const char* const kDampingAxis = "material.damping_ratio";
+const Rgb kExperimentColour{0.45, 0.45, 0.45};  // measured ranges: grey, under our colours
+
+// The summary values of a column, each once, in the study's order.
+std::vector<std::string> distinctValues(const StudyData& s, const std::string& column) {
+  std::vector<std::string> out;
+  for (const auto& r : s.runs) {
+    auto it = r.summary.find(column);
+    if (it != r.summary.end() && std::find(out.begin(), out.end(), it->second) == out.end())
+      out.push_back(it->second);
+  }
+  return out;
+}
+
+// The swept axes besides those a figure plots along x that take more than one value: runs that
+// differ in them are drawn apart, never averaged like seeds.
+std::vector<std::string> otherAxes(const StudyData& s, const std::vector<std::string>& plotted) {
+  std::vector<std::string> out;
+  for (const auto& a : s.extra_axes)
+    if (std::find(plotted.begin(), plotted.end(), a) == plotted.end() &&
+        distinctValues(s, a).size() > 1)
+      out.push_back(a);
+  return out;
+}
+
+// "kappa 1" for a number; a word (stiffness_is = per_ball) speaks for itself.
+std::string axisLabel(const std::string& axis, const std::string& value) {
+  if (!std::isfinite(toNumber(value))) return value;
+  const std::string name = axis == "material.rolling_kappa"   ? "kappa"
+                           : axis == "material.damping_ratio" ? "xi"
+                                                              : axis.substr(axis.rfind('.') + 1);
+  return name + " " + value;
+}
+
+// The runs one panel or series of a calibration figure stands for.
+struct RunGroup {
+  std::string environment, label;           // label: "lunar, kappa 1" or "lunar, g = 1/6"
+  std::map<std::string, std::string> axes;  // the other axes' values
+  std::vector<const StudyRun*> runs;
+};
+
+// Runs grouped by environment (then gravity, when `by_gravity`) and the values of the other
+// axes, in the study's order of environments and gravities.
+std::vector<RunGroup> groupRuns(const StudyData& s, const std::vector<std::string>& plotted,
+                                bool by_gravity) {
+  const auto axes = otherAxes(s, plotted);
+  std::vector<RunGroup> groups;
+  auto add = [&](const StudyRun& r, double g) {
+    RunGroup key{r.environment, r.environment, {}, {}};
+    if (by_gravity) key.label += ", " + gLegend(g);
+    for (const auto& a : axes) {
+      key.axes[a] = r.summary.at(a);
+      key.label += ", " + axisLabel(a, key.axes[a]);
+    }
+    auto same = std::find_if(groups.begin(), groups.end(),
+                             [&](const RunGroup& grp) { return grp.label == key.label; });
+    if (same != groups.end()) {
+      same->runs.push_back(&r);
+      return;
+    }
+    key.runs.push_back(&r);
+    groups.push_back(std::move(key));
+  };
+  for (const auto& env : s.environments) {
+    if (by_gravity) {
+      for (double g : s.gravities)
+        for (const StudyRun* r : s.select(env, g)) add(*r, g);
+    } else {
+      for (const auto& r : s.runs)
+        if (r.environment == env) add(r, kNaN);
+    }
+  }
+  return groups;
+}
+
+// A group a colour: the environment's where each group is one environment, else viridis.
+Rgb groupColour(const std::vector<RunGroup>& groups, std::size_t i) {
+  std::vector<std::string> envs;
+  for (const auto& g : groups)
+    if (std::find(envs.begin(), envs.end(), g.environment) == envs.end())
+      envs.push_back(g.environment);
+  if (envs.size() == groups.size()) return environmentColour(groups[i].environment);
+  return seriesColour(static_cast<int>(i), static_cast<int>(groups.size()));
+}
+
+std::vector<double> percent(std::vector<double> v) {
+  for (double& x : v) x *= 100;
+  return v;
+}
+
+void biaxialStressStrainFigure(const StudyData& s, const std::string& out, const FigureOptions& o,
+                               std::vector<FigureFile>& written) {
+  std::vector<double> sigma3;  // each confining stress its colour
+  for (const auto& r : s.runs)
+    if (std::isfinite(r.number("confining_kPa"))) sigma3.push_back(r.number("confining_kPa"));
+  std::sort(sigma3.begin(), sigma3.end());
+  sigma3.erase(std::unique(sigma3.begin(), sigma3.end()), sigma3.end());
+  const std::string seeds = s.seeds.size() > 1 ? " (a line per seed)" : "";
+  std::vector<ChartPanel> deviator, volumetric;
+  for (const RunGroup& g : groupRuns(s, {kConfiningAxis}, false)) {
+    ChartPanel q, ev;
+    q.title = fmt::format("{}: deviator stress{}", g.label, seeds);
+    ev.title = fmt::format("{}: volumetric strain", g.label);
+    q.xlabel = ev.xlabel = "axial strain (%)";
+    q.ylabel = "q = sigma_1 - sigma_3 (kPa)";
+    ev.ylabel = "volumetric strain (%; + compression, - dilation)";
+    q.legend_right = true;  // the curves soften after an early peak
+    ev.legend = false;      // the same lines as above
+    ev.zero_line = true;
+    auto runs = g.runs;
+    std::stable_sort(runs.begin(), runs.end(), [](const StudyRun* a, const StudyRun* b) {
+      return a->number("confining_kPa") < b->number("confining_kPa");
+    });
+    std::vector<double> labelled;
+    for (const StudyRun* r : runs) {
+      const fs::path p = fs::path(r->dir) / "series.csv";
+      if (!fs::exists(p)) continue;
+      const Columns c = readColumns(p.string());
+      const auto strain = column(c, "axial_strain");
+      if (strain.empty()) continue;
+      const double s3 = r->number("confining_kPa");
+      const auto k = std::lower_bound(sigma3.begin(), sigma3.end(), s3) - sigma3.begin();
+      PlotSeries line;
+      line.colour = seriesColour(static_cast<int>(k), static_cast<int>(sigma3.size()));
+      line.width = 1.5;
+      if (std::find(labelled.begin(), labelled.end(), s3) == labelled.end()) {
+        line.label = fmt::format("sigma_3 = {:g} kPa", s3);
+        labelled.push_back(s3);
+      }
+      line.x = percent(strain);
+      line.y = column(c, "deviator_kPa");
+      q.series.push_back(line);
+      line.y = percent(column(c, "volumetric_strain"));
+      ev.series.push_back(line);
+    }
+    if (q.series.empty()) continue;
+    deviator.push_back(std::move(q));
+    volumetric.push_back(std::move(ev));
+  }
+  if (deviator.empty()) {
+    spdlog::warn("figures: no series.csv in the biaxial runs; stress-strain figure skipped");
+    return;
+  }
+  shareYScale(deviator);
+  shareYScale(volumetric);
+  const int columns = static_cast<int>(deviator.size());
+  std::vector<ChartPanel> panels = deviator;  // top row, then the bottom row
+  panels.insert(panels.end(), volumetric.begin(), volumetric.end());
+  save(out, "biaxial_stress_strain.png", drawCharts(panels, o.panel_width, o.panel_height, columns),
+       written);
+}
+
+// The peak of a biaxial run in the s-t plane (kPa), with sigma_1 = sigma_3 + peak deviator.
+std::pair<double, double> peakState(const StudyRun& r) {
+  const double s3 = r.number("confining_kPa"), q = r.number("peak_deviator_kPa");
+  return {s3 + 0.5 * q, 0.5 * q};
+}
+
+// t = s sin(phi) + c cos(phi), for s from 0 to s_max.
+PlotSeries envelopeLine(double phi_deg, double cohesion_kPa, double s_max) {
+  const double phi = phi_deg * std::numbers::pi / 180.0;
+  PlotSeries e;
+  e.x = {0.0, s_max};
+  e.y = {cohesion_kPa * std::cos(phi), s_max * std::sin(phi) + cohesion_kPa * std::cos(phi)};
+  e.width = 1.5;
+  return e;
+}
+
+// The group's fitted envelope from mohr_coulomb.csv, as a labelled line; no points if none.
+PlotSeries fittedEnvelope(const StudyData& s, const RunGroup& g, double s_max) {
+  if (!s.mohr_coulomb) return {};
+  const auto& h = s.mohr_coulomb->header;
+  auto idx = [&](const std::string& n) {
+    return static_cast<std::size_t>(std::find(h.begin(), h.end(), n) - h.begin());
+  };
+  const std::size_t ie = idx("environment"), iphi = idx("friction_angle_deg"),
+                    ic = idx("cohesion_kPa"), ir = idx("r2");
+  if (std::max({ie, iphi, ic, ir}) >= h.size()) return {};
+  for (const auto& row : s.mohr_coulomb->rows) {
+    bool match = row[ie] == g.environment;
+    for (const auto& [axis, value] : g.axes)
+      match = match && idx(axis) < h.size() && row[idx(axis)] == value;
+    const double phi = toNumber(row[iphi]), c = toNumber(row[ic]);
+    if (!match || !std::isfinite(phi) || !std::isfinite(c)) continue;
+    PlotSeries e = envelopeLine(phi, c, s_max);
+    e.label = fmt::format("{} fit: phi = {:.1f} deg, c = {:.2g} kPa (R^2 {:.3f})", g.label, phi, c,
+                          toNumber(row[ir]));
+    return e;
+  }
+  return {};
+}
+
+void biaxialEnvelopeFigure(const StudyData& s, const std::string& out, const FigureOptions& o,
+                           std::vector<FigureFile>& written) {
+  const auto groups = groupRuns(s, {kConfiningAxis}, false);
+  ChartPanel p;
+  p.title = "peak states and Mohr-Coulomb envelopes";
+  p.xlabel = "s = (sigma_1 + sigma_3) / 2 (kPa)";
+  p.ylabel = "t = (sigma_1 - sigma_3) / 2 (kPa)";
+  double s_max = 0;
+  for (std::size_t i = 0; i < groups.size(); ++i) {
+    PlotSeries peaks;  // every run its marker: the fit spans seeds and confinements alike
+    peaks.label = groups[i].label;
+    peaks.colour = groupColour(groups, i);
+    peaks.line = false;
+    for (const StudyRun* r : groups[i].runs) {
+      const auto [ps, pt] = peakState(*r);
+      if (!std::isfinite(ps) || !std::isfinite(pt)) continue;
+      peaks.x.push_back(ps);
+      peaks.y.push_back(pt);
+      s_max = std::max(s_max, ps);
+    }
+    if (!peaks.x.empty()) p.series.push_back(peaks);
+  }
+  if (p.series.empty()) {
+    spdlog::warn("figures: no peak deviator in the biaxial summary; envelope figure skipped");
+    return;
+  }
+  s_max *= 1.05;
+  for (std::size_t i = 0; i < groups.size(); ++i) {
+    PlotSeries fit = fittedEnvelope(s, groups[i], s_max);
+    fit.colour = groupColour(groups, i);
+    if (!fit.x.empty()) p.series.push_back(fit);
+  }
+  const PaperCalibration paper = readPaperCalibration(o.reference_dir);
+  for (const auto& env : s.environments) {
+    if (env != "terrestrial" && env != "lunar") continue;
+    PlotSeries e = envelopeLine(paper.frictionAngle(env), paper.cohesion(env), s_max);
+    e.label = fmt::format("paper, {}: phi = {:g} deg, c = {:g} kPa", env, paper.frictionAngle(env),
+                          paper.cohesion(env));
+    e.colour = paperColour(env);
+    e.dashed = true;
+    p.series.push_back(e);
+  }
+  p.fixed_x = true;
+  p.x_min = 0;
+  p.x_max = s_max;
+  save(out, "biaxial_envelope.png", drawCharts({p}, o.panel_width, o.panel_height, 1), written);
+}
+
+bool settled(const StudyRun& r) {
+  auto it = r.summary.find("settled");
+  return it == r.summary.end() || it->second != "false";
+}
+
+// Where a run sits on the repose figure's x axis.
+double reposeX(const StudyRun& r, bool by_damping) {
+  return by_damping ? r.number(kDampingAxis) : r.gravity;
+}
+
+// Mean and sd over the settled runs at each x.
+PlotSeries settledMeans(const std::vector<const StudyRun*>& runs, bool by_damping) {
+  std::map<double, std::vector<const StudyRun*>> at;
+  for (const StudyRun* r : runs)
+    if (settled(*r)) at[reposeX(*r, by_damping)].push_back(r);
+  PlotSeries m;
+  m.markers = true;
+  for (const auto& [x, rs] : at) addMean(m, x, runStat(rs, "repose_angle_deg"));
+  dropEmptyBars(m);
+  return m;
+}
+
+// The runs that had not settled, a cross each: shown, but kept out of the means.
+PlotSeries unsettledRuns(const std::vector<const StudyRun*>& runs, bool by_damping) {
+  PlotSeries u;
+  u.line = false;
+  u.marker = PlotSeries::Marker::cross;
+  u.width = 2.5;
+  for (const StudyRun* r : runs)
+    if (!settled(*r)) {
+      u.x.push_back(reposeX(*r, by_damping));
+      u.y.push_back(r->number("repose_angle_deg"));
+    }
+  return u;
+}
+
+// The paper's angle (a diamond at its damping; against gravity a line, as it found no gravity
+// dependence) and the TJ-1 experiments' range, over x in [0, x_max].
+void addReposeReferences(ChartPanel& p, const PaperCalibration& paper, bool by_damping,
+                         double x_max) {
+  PlotSeries ours;
+  ours.colour = paperColour("terrestrial");
+  ours.label = fmt::format("paper: {:g} deg at xi = {:g}", paper.repose_deg, paper.repose_damping);
+  if (by_damping) {
+    ours.line = false;
+    ours.marker = PlotSeries::Marker::diamond;
+    ours.width = 3.5;
+    ours.x = {paper.repose_damping};
+    ours.y = {paper.repose_deg};
+  } else {
+    ours.label += ", no gravity dependence";
+    ours.width = 1.5;
+    ours.x = {0.0, x_max};
+    ours.y = {paper.repose_deg, paper.repose_deg};
+  }
+  p.series.push_back(ours);
+  for (double a : {paper.repose_experiment_min_deg, paper.repose_experiment_max_deg}) {
+    PlotSeries range;
+    if (a == paper.repose_experiment_min_deg)
+      range.label = fmt::format("TJ-1 experiments: {:g}-{:g} deg", paper.repose_experiment_min_deg,
+                                paper.repose_experiment_max_deg);
+    range.colour = kExperimentColour;
+    range.dashed = true;
+    range.width = 1.0;
+    range.x = {0.0, x_max};
+    range.y = {a, a};
+    p.series.push_back(range);
+  }
+}
+
+// A y range over every series and its error bars, with room above and below, so that a
+// reference line at the extreme does not sit on the frame.
+void padYRange(ChartPanel& p, double pad) {
+  double lo = std::numeric_limits<double>::infinity(), hi = -lo;
+  for (const auto& ps : p.series)
+    for (std::size_t i = 0; i < ps.y.size(); ++i) {
+      const double e = i < ps.yerr.size() && ps.yerr[i] > 0 ? ps.yerr[i] : 0.0;
+      if (std::isfinite(ps.y[i])) lo = std::min(lo, ps.y[i] - e), hi = std::max(hi, ps.y[i] + e);
+    }
+  if (!(hi > lo)) return;
+  p.fixed_y = true;
+  p.y_min = lo - pad * (hi - lo);
+  p.y_max = hi + pad * (hi - lo);
+}
+
+// Against damping where the study sweeps it, else against gravity (e.g. the lunar study at 0.4).
+void reposeFigure(const StudyData& s, const std::string& out, const FigureOptions& o,
+                  std::vector<FigureFile>& written) {
+  const bool by_damping = distinctValues(s, kDampingAxis).size() > 1;
+  const auto groups = groupRuns(s, {kDampingAxis}, by_damping);
+  const PaperCalibration paper = readPaperCalibration(o.reference_dir);
+  ChartPanel p;
+  p.xlabel = by_damping ? "damping ratio xi" : "gravity (multiples of 9.8 m/s^2)";
+  p.ylabel = "angle of repose (deg)";
+  double x_max = by_damping ? paper.repose_damping : 0.0;
+  for (std::size_t i = 0; i < groups.size(); ++i) {
+    PlotSeries mean = settledMeans(groups[i].runs, by_damping);
+    PlotSeries loose = unsettledRuns(groups[i].runs, by_damping);
+    mean.label = groups[i].label;
+    loose.label = groups[i].label + ": not settled";
+    mean.colour = loose.colour = groupColour(groups, i);
+    for (const PlotSeries* ps : {&mean, &loose})
+      if (!ps->x.empty()) {
+        x_max = std::max(x_max, *std::max_element(ps->x.begin(), ps->x.end()));
+        p.series.push_back(*ps);
+      }
+  }
+  if (p.series.empty()) {
+    spdlog::warn("figures: no repose angle in the summary; repose figure skipped");
+    return;
+  }
+  p.title = fmt::format("angle of repose{}",
+                        s.seeds.size() > 1 ? " (mean of the settled seeds, bars +/- 1 sd)" : "");
+  x_max *= 1.08;
+  addReposeReferences(p, paper, by_damping, x_max);
+  padYRange(p, 0.08);
+  p.fixed_x = true;
+  p.x_min = 0;
+  p.x_max = x_max;
+  save(out, by_damping ? "repose_damping.png" : "repose_gravity.png",
+       drawCharts({p}, o.panel_width, o.panel_height, 1), written);
+}
+
 }  // namespace
 
 void meanOverSeries(const std::vector<std::vector<double>>& series, std::vector<double>& mean,
@@ -565,12 +965,19 @@ std::vector<FigureFile> writeFigures(const StudyData& s, const std::string& out_
       spdlog::warn("figures: {} skipped: {}", what, e.what());
     }
   };
-  guarded("evolution", [&] { evolutionFigures(s, out_dir, o, written); });
-  guarded("gravity", [&] { gravityFigures(s, out_dir, o, written); });
-  guarded("vdW share", [&] { vdwFigure(s, out_dir, o, written); });
-  guarded("initial stress", [&] { stressFigure(s, out_dir, o, written); });
-  guarded("heap", [&] { heapFigure(s, out_dir, o, written); });
-  if (o.fields) guarded("field maps", [&] { fieldFigures(s, out_dir, o, written); });
+  if (s.scenario == "biaxial") {
+    guarded("biaxial stress-strain", [&] { biaxialStressStrainFigure(s, out_dir, o, written); });
+    guarded("biaxial envelope", [&] { biaxialEnvelopeFigure(s, out_dir, o, written); });
+  } else if (s.scenario == "repose") {
+    guarded("repose", [&] { reposeFigure(s, out_dir, o, written); });
+  } else {  // cutting, and what the cutting figures may make of other studies
+    guarded("evolution", [&] { evolutionFigures(s, out_dir, o, written); });
+    guarded("gravity", [&] { gravityFigures(s, out_dir, o, written); });
+    guarded("vdW share", [&] { vdwFigure(s, out_dir, o, written); });
+    guarded("initial stress", [&] { stressFigure(s, out_dir, o, written); });
+    guarded("heap", [&] { heapFigure(s, out_dir, o, written); });
+    if (o.fields) guarded("field maps", [&] { fieldFigures(s, out_dir, o, written); });
+  }
   // Report order, not drawing order.
   std::vector<FigureFile> ordered;
   for (const auto& c : catalogue())
@@ -588,8 +995,9 @@ std::vector<FigureFile> listFigures(const std::string& figures_dir) {
 
 int runFigures(const std::string& dir, const std::string& out_dir, const FigureOptions& options) {
   const StudyData s = loadStudy(dir);
-  if (s.scenario != "cutting")
-    spdlog::warn("figures: scenario '{}': only the cutting study's figures are drawn", s.scenario);
+  if (s.scenario != "cutting" && s.scenario != "biaxial" && s.scenario != "repose")
+    spdlog::warn("figures: scenario '{}' has no figures of its own; the cutting study's are tried",
+                 s.scenario);
   const std::string out = out_dir.empty() ? (fs::path(s.dir) / "figures").string() : out_dir;
   const auto written = writeFigures(s, out, options);
   spdlog::info("{} figures in {}", written.size(), out);

@@ -1,6 +1,7 @@
 #pragma once
 // `regolith figures DIR`: the study's plots (VTK charts) and tiled field maps as PNG files in
-// DIR/figures, one figure a file; the report embeds them.
+// DIR/figures, one figure a file; the report embeds them. Cutting studies get the paper's
+// Figs. 7-23; the calibration studies (biaxial, repose) their own.
 #include <string>
 #include <vector>
 
@@ -17,6 +18,7 @@ struct FigureOptions {
   int panel_width = 800, panel_height = 520;
   int tile_width = 760, tile_height = 330;  // one field-map tile
   bool fields = true;                       // the tiled snapshot maps (the slowest part)
+  std::string reference_dir;                // the paper's values; empty: ../shared/reference
 };
 
 // Writes every figure the study's files allow into `out_dir`; returns them in report order.

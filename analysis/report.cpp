@@ -16,13 +16,10 @@
 #include <nlohmann/json.hpp>
 
 #include "figures.hpp"
+#include "paper_reference.hpp"
 #include "reductions.hpp"
 #include "results.hpp"
 #include "study_data.hpp"
-
-#ifndef REGOLITH_REFERENCE_DIR
-#define REGOLITH_REFERENCE_DIR "../shared/reference"
-#endif
 
 namespace fs = std::filesystem;
 
@@ -34,12 +31,6 @@ constexpr double kG = 9.8;  // m/s^2 per gravity factor, as in the paper
 std::string num(double v, int sig = 4) {
   if (!std::isfinite(v)) return "-";
   return fmt::format("{:.{}g}", v, sig);
-}
-
-double toNumber(const std::string& s) {
-  char* end = nullptr;
-  const double v = std::strtod(s.c_str(), &end);
-  return !s.empty() && end != nullptr && *end == '\0' ? v : kNaN;
 }
 
 std::string escapeHtml(const std::string& s) {
@@ -294,15 +285,9 @@ std::vector<ReportBlock> paperSection(const StudyData& s, const std::string& ref
   // Rankine band for the peak force.
   const fs::path pc = fs::path(ref) / "paper_calibration.csv";
   if (fs::exists(pc) && !s.runs.empty()) {
-    double phi_t = 38.8, phi_l = 42.6, c_l = 200.0;  // the paper's biaxial values
-    const CsvTable t = readCsv(pc.string());
-    for (const auto& row : t.rows) {
-      if (row.size() < 4 || row[0] != "biaxial") continue;
-      const double v = toNumber(row[3]);
-      if (row[1] == "terrestrial" && row[2] == "peak friction angle") phi_t = v;
-      if (row[1] == "lunar" && row[2] == "peak friction angle") phi_l = v;
-      if (row[1] == "lunar" && row[2] == "cohesion") c_l = 1e3 * v;
-    }
+    const PaperCalibration paper = readPaperCalibration(ref);
+    const double phi_t = paper.phi_terrestrial_deg, phi_l = paper.phi_lunar_deg;
+    const double c_l = 1e3 * paper.cohesion_lunar_kPa;  // Pa
     const double z = s.runs.front().parameter("cutting.depth", kNaN);
     const double rho = s.runs.front().parameter("material.density", 2600);
     std::vector<std::vector<std::string>> rows;
@@ -469,13 +454,14 @@ std::string toHtml(const std::vector<ReportBlock>& blocks, const std::string& ba
 
 int runReport(const std::string& dir, const ReportOptions& options) {
   const StudyData s = loadStudy(dir);
-  const std::string ref =
-      fs::path(options.reference_dir.empty() ? REGOLITH_REFERENCE_DIR : options.reference_dir)
-          .lexically_normal()
-          .string();
+  const std::string ref = referenceDir(options.reference_dir);
   const fs::path figdir = fs::path(s.dir) / "figures";
   auto figures = listFigures(figdir.string());
-  if (figures.empty() && options.draw_missing_figures) figures = writeFigures(s, figdir.string());
+  if (figures.empty() && options.draw_missing_figures) {
+    FigureOptions fo;
+    fo.reference_dir = ref;
+    figures = writeFigures(s, figdir.string(), fo);
+  }
 
   std::vector<ReportBlock> b;
   b.push_back(heading(fmt::format("Study `{}`", s.name), 1));

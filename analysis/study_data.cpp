@@ -20,6 +20,7 @@ namespace fs = std::filesystem;
 namespace regolith {
 namespace {
 const double kNaN = std::numeric_limits<double>::quiet_NaN();
+}  // namespace
 
 double toNumber(const std::string& s) {
   if (s.empty()) return kNaN;
@@ -27,7 +28,6 @@ double toNumber(const std::string& s) {
   const double v = std::strtod(s.c_str(), &end);
   return end != nullptr && *end == '\0' ? v : kNaN;
 }
-}  // namespace
 
 Columns readColumns(const std::string& path) {
   const CsvTable t = readCsv(path);
@@ -125,6 +125,8 @@ StudyData loadStudy(const std::string& dir_in) {
                    [&](const std::string& a, const std::string& b) { return rank(a) < rank(b); });
   if (fs::exists(dir / "vdw_fraction.csv")) s.vdw = readCsv((dir / "vdw_fraction.csv").string());
   if (fs::exists(dir / "fits.csv")) s.fits = readCsv((dir / "fits.csv").string());
+  if (fs::exists(dir / "mohr_coulomb.csv"))
+    s.mohr_coulomb = readCsv((dir / "mohr_coulomb.csv").string());
   if (fs::exists(dir / "manifest.toml")) {
     std::ifstream in(dir / "manifest.toml");
     std::stringstream ss;
@@ -136,8 +138,12 @@ StudyData loadStudy(const std::string& dir_in) {
 
 Stat seedStat(const StudyData& s, const std::string& environment, double gravity,
               const std::string& column) {
+  return runStat(s.select(environment, gravity), column);
+}
+
+Stat runStat(const std::vector<const StudyRun*>& runs, const std::string& column) {
   std::vector<double> v;
-  for (const StudyRun* r : s.select(environment, gravity)) {
+  for (const StudyRun* r : runs) {
     const double x = r->number(column);
     if (std::isfinite(x)) v.push_back(x);
   }

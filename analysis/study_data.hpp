@@ -10,6 +10,9 @@
 
 namespace regolith {
 
+// The number a CSV cell holds; NaN when it holds none.
+double toNumber(const std::string& s);
+
 // Numeric columns of a CSV file by name (non-numbers read as NaN).
 using Columns = std::map<std::string, std::vector<double>>;
 Columns readColumns(const std::string& path);
@@ -34,6 +37,7 @@ struct StudyData {
   std::vector<std::string> seeds;
   std::vector<std::string> extra_axes;  // summary columns of other swept parameters (dotted)
   std::optional<CsvTable> vdw, fits;
+  std::optional<CsvTable> mohr_coulomb;  // biaxial studies: the fitted peak envelopes
   std::string manifest_text;
   std::string cacheDir() const;  // DIR/../cache
   std::vector<const StudyRun*> select(const std::string& environment, double gravity) const;
@@ -49,6 +53,8 @@ struct Stat {
 };
 Stat seedStat(const StudyData& s, const std::string& environment, double gravity,
               const std::string& column);
+// The same over any runs (NaN values left out).
+Stat runStat(const std::vector<const StudyRun*>& runs, const std::string& column);
 
 // "0.1667" -> "1/6"; other gravities as they print.
 std::string gravityLabel(double g);

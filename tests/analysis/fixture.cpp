@@ -3,6 +3,7 @@
 #include <cmath>
 #include <cstdlib>
 #include <filesystem>
+#include <numbers>
 #include <random>
 #include <tuple>
 #include <vector>
@@ -201,6 +202,115 @@ std::string writeStudy(const std::string& out, bool two_seeds) {
     fits.row({env, "energy_J_per_m", fmtNumber(a * 0.01), fmtNumber(b * 0.01), "0.999", "6"});
   }
   fits.commit();
+  return study.string();
+}
+
+}  // namespace regolith::fixture
+
+namespace regolith::fixture {
+namespace {
+
+// run.json with what loadStudy reads: the run id, the status and the resolved parameters.
+void writeRunJson(const fs::path& run, const std::string& id, const std::string& parameters) {
+  fs::create_directories(run);
+  writeTextAtomically((run / "run.json").string(),
+                      fmt::format("{{\"run_id\": \"{}\", \"status\": \"done\", \"parameters\": "
+                                  "{{{}}}}}\n",
+                                  id, parameters));
+}
+
+// A biaxial test's curves: q rises to its peak at 2 % axial strain and softens to 40 % of it;
+// the sample compresses a little, then dilates, less under more confinement.
+void writeBiaxialSeries(const fs::path& run, double sigma3, double peak) {
+  const double dilation = 0.5 - sigma3 / 200;  // confinement holds dilation back
+  CsvWriter csv((run / "series.csv").string(),
+                {"step", "axial_strain", "sigma1_kPa", "sigma3_kPa", "deviator_kPa",
+                 "volumetric_strain", "deviator_smooth_kPa"});
+  for (int i = 0; i <= 75; ++i) {
+    const double ea = 0.002 * i, x = ea / 0.02;
+    const double q =
+        x < 1 ? peak * (1 - (1 - x) * (1 - x)) : peak * (0.4 + 0.6 * std::exp(-(ea - 0.02) / 0.02));
+    const double ev = ea < 0.01 ? 0.3 * ea : 0.003 - dilation * (ea - 0.01);
+    csv.row({std::to_string(1000 * i), fmtNumber(ea), fmtNumber(sigma3 + q), fmtNumber(sigma3),
+             fmtNumber(q), fmtNumber(ev), fmtNumber(q)});
+  }
+  csv.commit();
+}
+
+}  // namespace
+
+std::string writeBiaxialStudy(const std::string& out, bool stiffness_axis) {
+  const fs::path study = fs::path(out) / "biaxial";
+  fs::create_directories(study);
+  const std::vector<std::string> stiffness =
+      stiffness_axis ? std::vector<std::string>{"contact", "per_ball"} : std::vector<std::string>{};
+  std::vector<std::string> header{"run_id",      "scenario", "gravity",
+                                  "environment", "seed",     "biaxial.confining_kPa"};
+  if (stiffness_axis) header.push_back("material.stiffness_is");
+  header.insert(header.end(),
+                {"n_particles", "confining_kPa", "peak_deviator_kPa", "peak_axial_strain",
+                 "residual_deviator_kPa", "peak_volumetric_strain", "final_volumetric_strain",
+                 "max_sigma3_error", "inertial_number"});
+  CsvWriter summary((study / "summary.csv").string(), header);
+  std::vector<std::string> mc_header{"environment"};
+  if (stiffness_axis) mc_header.push_back("material.stiffness_is");
+  mc_header.insert(mc_header.end(), {"friction_angle_deg", "cohesion_kPa", "r2", "n"});
+  CsvWriter mc((study / "mohr_coulomb.csv").string(), mc_header);
+  int k = 0;
+  for (const std::string env : {"terrestrial", "lunar"})
+    for (const std::string& stiff : stiffness_axis ? stiffness : std::vector<std::string>{""}) {
+      // The peaks lie on t = s sin(phi) + c cos(phi): t = (sigma_3 sin(phi) + c cos(phi)) /
+      // (1 - sin(phi)).
+      const double phi = ((env == "lunar" ? 44.0 : 40.0) - (stiff == "per_ball" ? 4 : 0)) *
+                         std::numbers::pi / 180,
+                   c = env == "lunar" ? 1.0 : 0.0;
+      std::vector<std::string> key{env};
+      if (stiffness_axis) key.push_back(stiff);
+      key.insert(key.end(), {fmtNumber(phi * 180 / std::numbers::pi), fmtNumber(c), "1", "4"});
+      mc.row(key);
+      for (double sigma3 : {10.0, 40.0})
+        for (int seed : {1, 2}) {
+          const double t = (sigma3 * std::sin(phi) + c * std::cos(phi)) / (1 - std::sin(phi));
+          const double peak = 2 * t * (1 + 0.02 * (seed == 1 ? -1 : 1));
+          const std::string id = fmt::format("b{:011d}", ++k);
+          std::vector<std::string> row{
+              id, "biaxial", "1", env, std::to_string(seed), fmtNumber(sigma3)};
+          if (stiffness_axis) row.push_back(stiff);
+          row.insert(row.end(), {"600", fmtNumber(sigma3), fmtNumber(peak), "0.02",
+                                 fmtNumber(0.4 * peak), "0.003", "-0.06", "0.01", "5e-05"});
+          summary.row(row);
+          writeRunJson(study / id, id,
+                       fmt::format("\"biaxial.confining_kPa\": {}, \"specimen.length\": 0.075",
+                                   fmtNumber(sigma3)));
+          writeBiaxialSeries(study / id, sigma3, peak);
+        }
+    }
+  summary.commit();
+  mc.commit();
+  return study.string();
+}
+
+std::string writeReposeStudy(const std::string& out, const std::vector<double>& dampings,
+                             bool none_settled) {
+  const fs::path study = fs::path(out) / "repose";
+  fs::create_directories(study);
+  CsvWriter summary((study / "summary.csv").string(),
+                    {"run_id", "scenario", "gravity", "environment", "seed",
+                     "material.damping_ratio", "n_particles", "repose_angle_deg", "repose_fit_r2",
+                     "settle_time_s", "fit_points", "runout_m", "settled"});
+  int k = 0;
+  for (double g : {0.1667, 1.0})
+    for (double xi : dampings)
+      for (int seed : {1, 2}) {
+        const double angle = 24 + 15 * xi + (seed == 1 ? -0.5 : 0.5) + (g < 1 ? 0.8 : 0);
+        const bool settled = !none_settled && !(g == 1.0 && xi == dampings.back() && seed == 2);
+        const std::string id = fmt::format("r{:011d}", ++k);
+        summary.row({id, "repose", fmtNumber(g), "terrestrial", std::to_string(seed), fmtNumber(xi),
+                     "6800", fmtNumber(angle), "0.98", settled ? "1.5" : "3", "30", "0.24",
+                     settled ? "true" : "false"});
+        writeRunJson(study / id, id, fmt::format("\"material.damping_ratio\": {}", fmtNumber(xi)));
+      }
+  summary.commit();
   return study.string();
 }
 

@@ -1,7 +1,9 @@
 #pragma once
-// A small synthetic cutting study written with the project's own writers (snapshots.hpp,
-// CsvWriter), so the analysis tests need no simulation: 2 environments x 3 gravities x 2 seeds.
+// Small synthetic studies written with the project's own writers (snapshots.hpp, CsvWriter), so
+// the analysis tests need no simulation: a cutting study of 2 environments x 3 gravities x 2
+// seeds, and the calibration studies (biaxial, repose).
 #include <string>
+#include <vector>
 
 namespace regolith::fixture {
 
@@ -12,6 +14,17 @@ std::string freshDir(const std::string& tag);
 // displacement and speed grow towards the blade, a void ratio rising from 0.15 (left) to 0.27
 // (right) with the row above the ground empty (NaN).
 void writeSnapshotPair(const std::string& dir, double gravity);
+
+// OUT/biaxial: a biaxial study of 2 environments x sigma_3 {10, 40} kPa x 2 seeds with softening,
+// dilating curves: summary.csv, mohr_coulomb.csv, run.json and series.csv. With
+// `stiffness_axis`, material.stiffness_is = contact | per_ball is swept too. Returns OUT/biaxial.
+std::string writeBiaxialStudy(const std::string& out, bool stiffness_axis = false);
+
+// OUT/repose: a terrestrial repose study of gravities {1/6, 1} x `dampings` (swept as
+// material.damping_ratio) x 2 seeds, the angle rising with damping. The run at 1 g, the highest
+// damping and seed 2 has not settled; with `none_settled`, no run has. Returns OUT/repose.
+std::string writeReposeStudy(const std::string& out, const std::vector<double>& dampings,
+                             bool none_settled = false);
 
 // OUT/study with summary.csv, vdw_fraction.csv, fits.csv, manifest.toml, run folders (run.json,
 // series.csv, heap.csv, snapshots) and OUT/cache/consolidated-*/profile.csv. Returns OUT/study.

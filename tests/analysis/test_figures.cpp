@@ -1,18 +1,84 @@
-// `regolith figures` on the synthetic study: every expected PNG is written, at its size, and is
-// a drawing (not blank); the per-index seed statistics behind the error bars.
+// `regolith figures` on the synthetic studies: every expected PNG is written, at its size, and is
+// a drawing (not blank), with the colours of its series; the per-index seed statistics behind the
+// error bars.
 #include <gtest/gtest.h>
 
 #include <cmath>
 #include <filesystem>
+#include <functional>
 #include <map>
+#include <string>
+#include <vector>
 
+#include <fmt/format.h>
+
+#include "charts.hpp"
 #include "figures.hpp"
 #include "fixture.hpp"
 #include "image.hpp"
+#include "pixels.hpp"
 #include "study_data.hpp"
 
 namespace fs = std::filesystem;
 using namespace regolith;
+using pixels::countNear;
+
+namespace {
+
+// The PNG exists at its size and is a drawing: lines and text in colour, not a blank or black
+// frame. Returns it (blank when missing, so that colour checks fail too).
+RgbImage expectDrawing(const std::string& path, int width, int height) {
+  SCOPED_TRACE(path);
+  EXPECT_TRUE(fs::exists(path));
+  if (!fs::exists(path)) return blankImage(width, height);
+  const RgbImage im = readPng(path);
+  EXPECT_EQ(im.width, width);
+  EXPECT_EQ(im.height, height);
+  const RegionStats st = regionStats(im, 0, 0, im.width, im.height);
+  EXPECT_GT(st.non_white, 0.02);      // lines, text, disks
+  EXPECT_LT(st.non_white, 0.98);      // not a black or failed frame
+  EXPECT_GT(st.distinct_colours, 6);  // several series colours
+  EXPECT_GT(st.saturated, 0.001);     // coloured, not only black text
+  return im;
+}
+
+// Small panels keep the tests quick.
+FigureOptions smallPanels() {
+  FigureOptions o;
+  o.panel_width = 400;
+  o.panel_height = 260;
+  o.tile_width = 380;
+  o.tile_height = 170;
+  return o;
+}
+
+std::vector<std::string> names(const std::vector<FigureFile>& files) {
+  std::vector<std::string> n;
+  for (const auto& f : files) n.push_back(f.name);
+  return n;
+}
+
+// A line or a few markers of this colour are drawn (not only a stray antialiased pixel).
+constexpr int kDrawn = 15;
+
+// A synthetic study written by `write` into a fresh folder and drawn (small panels) into its
+// figures/ folder; the folder is removed with it.
+struct DrawnStudy {
+  DrawnStudy(const std::string& tag, const std::function<std::string(const std::string&)>& write)
+      : out(fixture::freshDir(tag)), study(loadStudy(write(out))), dir(out + "/figures") {
+    written = names(writeFigures(study, dir, smallPanels()));
+  }
+  ~DrawnStudy() { fs::remove_all(out); }
+  RgbImage expect(const std::string& name, int width, int height) const {
+    return expectDrawing(dir + "/" + name, width, height);
+  }
+  std::string out;
+  StudyData study;
+  std::string dir;
+  std::vector<std::string> written;
+};
+
+}  // namespace
 
 TEST(Figures, MeanOverSeriesPerIndex) {
   std::vector<double> m, sd;
@@ -48,13 +114,8 @@ TEST(Figures, StudyLoadsAxesSeedsAndStats) {
 TEST(Figures, EveryFigureIsWrittenAtItsSizeAndIsNotBlank) {
   const std::string out = fixture::freshDir("figures");
   const StudyData s = loadStudy(fixture::writeStudy(out));
-  FigureOptions o;
-  o.panel_width = 400;
-  o.panel_height = 260;
-  o.tile_width = 380;
-  o.tile_height = 170;
   const std::string dir = out + "/figures";
-  const auto written = writeFigures(s, dir, o);
+  const auto written = writeFigures(s, dir, smallPanels());
   // name -> expected size
   const std::map<std::string, std::pair<int, int>> expected{
       {"evolution_force.png", {800, 260}},
@@ -72,19 +133,84 @@ TEST(Figures, EveryFigureIsWrittenAtItsSizeAndIsNotBlank) {
       {"fields_void_ratio.png", {760, 510}},
       {"fields_velocity.png", {760, 510}}};
   EXPECT_EQ(written.size(), expected.size());
-  for (const auto& [name, size] : expected) {
-    SCOPED_TRACE(name);
-    const std::string path = dir + "/" + name;
-    ASSERT_TRUE(fs::exists(path));
-    const RgbImage im = readPng(path);
-    EXPECT_EQ(im.width, size.first);
-    EXPECT_EQ(im.height, size.second);
-    const RegionStats st = regionStats(im, 0, 0, im.width, im.height);
-    EXPECT_GT(st.non_white, 0.02);      // lines, text, disks
-    EXPECT_LT(st.non_white, 0.98);      // not a black or failed frame
-    EXPECT_GT(st.distinct_colours, 6);  // several series colours
-    EXPECT_GT(st.saturated, 0.001);     // coloured, not only black text
-  }
+  for (const auto& [name, size] : expected)
+    expectDrawing(dir + "/" + name, size.first, size.second);
   EXPECT_EQ(listFigures(dir).size(), expected.size());
+  fs::remove_all(out);
+}
+
+TEST(CalibrationFigures, BiaxialStressStrainAndEnvelope) {
+  const DrawnStudy d("biaxial",
+                     [](const std::string& out) { return fixture::writeBiaxialStudy(out); });
+  ASSERT_EQ(d.study.scenario, "biaxial");
+  EXPECT_EQ(d.written,
+            (std::vector<std::string>{"biaxial_stress_strain.png", "biaxial_envelope.png"}));
+  EXPECT_EQ(names(listFigures(d.dir)), d.written);
+  EXPECT_FALSE(fs::exists(d.dir + "/evolution_force.png"));  // no cutting figures
+
+  // A column per environment, deviator above volumetric strain.
+  const RgbImage curves = d.expect("biaxial_stress_strain.png", 800, 520);
+  for (int column = 0; column < 2; ++column)
+    for (int row = 0; row < 2; ++row)
+      for (int k = 0; k < 2; ++k) {  // both confining stresses in every panel
+        SCOPED_TRACE(fmt::format("panel ({}, {}), sigma_3 #{}", column, row, k));
+        EXPECT_GT(countNear(curves, seriesColour(k, 2), 400 * column, 260 * row, 400 * (column + 1),
+                            260 * (row + 1)),
+                  kDrawn);
+      }
+
+  const RgbImage envelope = d.expect("biaxial_envelope.png", 400, 260);
+  for (const std::string env : {"terrestrial", "lunar"}) {
+    SCOPED_TRACE(env);
+    EXPECT_GT(countNear(envelope, environmentColour(env)), kDrawn);  // peaks and fit
+    EXPECT_GT(countNear(envelope, paperColour(env)), kDrawn);        // the paper's dashed line
+  }
+}
+
+TEST(CalibrationFigures, BiaxialOtherSweptAxisIsDrawnApart) {
+  const DrawnStudy d("biaxial-axis",
+                     [](const std::string& out) { return fixture::writeBiaxialStudy(out, true); });
+  // environment x stiffness_is: four columns, not two averaged ones.
+  d.expect("biaxial_stress_strain.png", 1600, 520);
+  const RgbImage envelope = d.expect("biaxial_envelope.png", 400, 260);
+  for (int i = 0; i < 4; ++i) EXPECT_GT(countNear(envelope, seriesColour(i, 4)), kDrawn) << i;
+}
+
+TEST(CalibrationFigures, ReposeAgainstDamping) {
+  const DrawnStudy d("repose", [](const std::string& out) {
+    return fixture::writeReposeStudy(out, {0.2, 0.4, 0.6});
+  });
+  EXPECT_EQ(d.written, std::vector<std::string>{"repose_damping.png"});
+  const RgbImage im = d.expect("repose_damping.png", 400, 260);
+  for (int gi = 0; gi < 2; ++gi) EXPECT_GT(countNear(im, seriesColour(gi, 2)), kDrawn) << gi;
+  EXPECT_GT(countNear(im, paperColour("terrestrial")), kDrawn);  // the paper's 31.25 deg
+}
+
+TEST(CalibrationFigures, ReposeAgainstGravityWhenDampingIsNotSwept) {
+  const DrawnStudy d("repose-gravity",
+                     [](const std::string& out) { return fixture::writeReposeStudy(out, {0.4}); });
+  EXPECT_EQ(d.written, std::vector<std::string>{"repose_gravity.png"});
+  const RgbImage im = d.expect("repose_gravity.png", 400, 260);
+  EXPECT_GT(countNear(im, environmentColour("terrestrial")), kDrawn);
+  EXPECT_GT(countNear(im, paperColour("terrestrial")), kDrawn);
+}
+
+TEST(CalibrationFigures, UnsettledReposeRunsAreStillDrawn) {
+  const DrawnStudy d("repose-unsettled", [](const std::string& out) {
+    return fixture::writeReposeStudy(out, {0.2, 0.4, 0.6}, true);
+  });
+  // No means at all: every series colour comes from the crosses of the unsettled runs.
+  const RgbImage im = d.expect("repose_damping.png", 400, 260);
+  for (int gi = 0; gi < 2; ++gi) EXPECT_GT(countNear(im, seriesColour(gi, 2)), kDrawn) << gi;
+}
+
+TEST(CalibrationFigures, RunFiguresSucceedsForCalibrationStudies) {
+  const std::string out = fixture::freshDir("run-figures");
+  for (const std::string& study :
+       {fixture::writeBiaxialStudy(out), fixture::writeReposeStudy(out, {0.2, 0.4})}) {
+    SCOPED_TRACE(study);
+    EXPECT_EQ(runFigures(study, "", smallPanels()), 0);
+    EXPECT_FALSE(listFigures(study + "/figures").empty());
+  }
   fs::remove_all(out);
 }

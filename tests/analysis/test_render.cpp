@@ -11,6 +11,7 @@
 #include "fixture.hpp"
 #include "headless.hpp"
 #include "image.hpp"
+#include "pixels.hpp"
 #include "render.hpp"
 
 namespace fs = std::filesystem;
@@ -18,18 +19,7 @@ using namespace regolith;
 
 namespace {
 
-// Pixels of `im` in the rectangle within `tol` (per channel) of colour c.
-int countNear(const RgbImage& im, const Rgb& c, int x0, int y0, int x1, int y1, int tol = 10) {
-  int n = 0;
-  for (int y = std::max(0, y0); y < std::min(im.height, y1); ++y)
-    for (int x = std::max(0, x0); x < std::min(im.width, x1); ++x) {
-      const auto* p = im.at(x, y);
-      bool ok = true;
-      for (int k = 0; k < 3; ++k) ok = ok && std::abs(p[k] - c[k] * 255.0) <= tol;
-      n += ok;
-    }
-  return n;
-}
+using pixels::countNear;
 
 class RenderTest : public ::testing::Test {
  protected:

@@ -100,6 +100,26 @@ TEST(Manifest, SpecimenStageIsSharedByEveryRunOfASeed) {
   EXPECT_EQ(consolidated.size(), 16u);
 }
 
+TEST(Manifest, WorkEstimateFollowsEachScenariosTimeBound) {
+  // N disks x (time bound / dt): the biaxial test's bound is its isotropic stage plus the
+  // shear, max_strain / strain_rate, so four times the rate is nearly a quarter of the work.
+  auto work = [](const std::string& scenario, const std::string& extra) {
+    const std::string text = fmt::format(
+        "schema = 1\n[study]\nname = \"w\"\nscenario = \"{}\"\nroot_seed = 1\n{}", scenario, extra);
+    const auto runs = expand(parseManifest(text, "w.toml"));
+    return estimateWork(runs.at(0).params, scenario);
+  };
+  const std::string slow = "[biaxial]\nisotropic_max_time = 0.25\nstrain_rate = 0.05\nmax_strain = 0.15\n";
+  const std::string fast = "[biaxial]\nisotropic_max_time = 0.25\nstrain_rate = 0.2\nmax_strain = 0.15\n";
+  EXPECT_NEAR(work("biaxial", slow) / work("biaxial", fast), (0.25 + 3.0) / (0.25 + 0.75), 1e-12);
+  // The slump is counted on top of the consolidation bound, as the cut is.
+  const double consolidation = work("consolidation", "");
+  EXPECT_GT(consolidation, 0.0);
+  EXPECT_NEAR(work("repose", "[repose]\nmax_time = 10.0\n") / consolidation,
+              1.0 + 10.0 / getReal(expand(parseManifest(kGood, "test.toml"))[0].params, "consolidation.max_time"),
+              1e-12);
+}
+
 TEST(Manifest, ReplicateSeedDependsOnRootAndReplicateOnly) {
   EXPECT_EQ(replicateSeed(20170101, 1), replicateSeed(20170101, 1));
   EXPECT_NE(replicateSeed(20170101, 1), replicateSeed(20170101, 2));
