@@ -91,6 +91,8 @@ const std::vector<ParamSpec>& parameterTable() {
       {"walls.blade_vdw", T::Boolean, false, S::Run, {}, {}, false, {}, "vdW attraction at blade contacts (lunar runs)"},
       // angle of repose (PROCEDURES.md §4): the box is the specimen (length x height)
       {"repose.runout", T::Real, 3.0, S::Run, 0.0, kInf, true, {}, "run-out floor beyond the gate, in box heights"},
+      {"repose.floor_rolling", T::Boolean, true, S::Run, {}, {}, false, {},
+       "rolling resistance at the floor and run-out contacts (without it a lone disk rolls on)"},
       {"repose.lift_speed", T::Real, 0.0, S::Run, 0.0, kInf, false, {},
        "0: the gate (right wall) is removed at once; > 0: it is lifted at this speed, m/s"},
       {"repose.kinetic_ratio", T::Real, 1e-6, S::Run, 0.0, 1.0, true, {},

@@ -66,11 +66,14 @@ void runRepose(const ParamSet& p, const std::string& consolidated_h5, const JobC
     d_mean += 2 * q.r[i] / static_cast<double>(q.size());
     weight += q.m[i] * std::abs(w.gravity().y());
   }
-  // The run-out: a floor of the bin's roughness beyond the gate, closed by a stop (walls have
-  // no rolling resistance, so a lone disk would roll on forever); the domain widens with it.
-  w.addWall({.name = "runout", .a = {length, 0}, .b = {length + runout, 0},
-             .surface = {.friction = getReal(p, "walls.floor_friction")}});
-  w.addWall({.name = "stop", .a = {length + runout, 0}, .b = {length + runout, height}});
+  // The run-out: a floor of the bin's roughness beyond the gate, closed by a stop; the domain
+  // widens with it. Walls have no rolling resistance by default (MODEL.md §3), so a lone disk
+  // on the floor would roll on without loss and the slump would never come to rest:
+  // repose.floor_rolling gives the floors the disks' rolling resistance.
+  const WallSurface floor{.friction = getReal(p, "walls.floor_friction"), .rolling = getBool(p, "repose.floor_rolling")};
+  w.setWallSurface(w.wallIndex("floor"), floor);
+  w.addWall({.name = "runout", .a = {length, 0}, .b = {length + runout, 0}, .surface = floor});
+  w.addWall({.name = "stop", .a = {length + runout, 0}, .b = {length + runout, height}, .surface = {}});
   w.setDomain({-2 * d_mean, -2 * d_mean}, {length + runout + 2 * d_mean, 3.0 * height});
   const std::size_t gate = w.wallIndex("right");
   const double lift = getReal(p, "repose.lift_speed");

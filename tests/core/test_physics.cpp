@@ -252,6 +252,32 @@ TEST(Physics, SlidingDiskEndsRollingAtTwoThirdsSpeed) {
   EXPECT_NEAR(p.w[0] * kR, -p.vx[0], 0.002 * v0);  // rolling without slip
 }
 
+TEST(Physics, RollingResistanceAtAFloorStopsARollingDisk) {
+  // A disk rolling without slip on a floor whose contacts resist rolling: the plastic moment
+  // M = m g B / 6 (B = beta r) brakes it at a = -M / (1.5 m r) = -g beta / 9, so it stops after
+  // 9 v0^2 / (2 g beta). Without the resistance it rolls on at v0.
+  Material m;
+  const double g = 9.8, v0 = 0.05;
+  auto rollOn = [&](bool rolling) {
+    World w(m, kTerr);
+    w.particles().add(1, 0.0, kR - diskMass(kR) * g / m.kn, kR, m.density);
+    w.particles().vx[0] = v0;
+    w.particles().w[0] = -v0 / kR;
+    w.addWall({.name = "floor", .a = {-1, 0}, .b = {1, 0}, .surface = {.friction = 0.5, .rolling = rolling}});
+    w.setGravity({0, -g});
+    w.setSkin(1e-5);
+    w.setTimeStep(stableTimeStep(w.particles().minMass(), m.kn, 0.15));
+    double reach = 0;
+    w.addObserver(1, [&](const World& ww) { reach = std::max(reach, ww.particles().x[0]); });
+    w.run(static_cast<std::int64_t>(steps(w, 2.0 * 9.0 * v0 / (g * m.rolling_beta))));
+    return std::pair{reach, w.particles().vx[0]};
+  };
+  const auto [reach, v_end] = rollOn(true);
+  EXPECT_NEAR(reach, 9.0 * v0 * v0 / (2.0 * g * m.rolling_beta), 0.01 * reach);
+  EXPECT_LT(std::abs(v_end), 0.01 * v0);
+  EXPECT_NEAR(rollOn(false).second, v0, 1e-3 * v0);
+}
+
 namespace {
 // A disk hits a floor with a large tangential speed; returns (spin, measured e).
 std::pair<double, double> obliqueImpact(const Material& m, double mu, double vn, double vt,
