@@ -75,12 +75,42 @@ ConsolidationResult runConsolidation(const ParamSet& p, const std::string& speci
         return Progress{"consolidation", std::min(0.99, static_cast<double>(ww.stepCount()) / max_steps)};
       });
 
-  // The initial stress state, away from the side walls.
+  // The ground at equilibrium is what later stages start from.
   const double length = getReal(p, "specimen.length"), margin = getReal(p, "consolidation.wall_margin");
   const double x0 = std::min(margin, 0.25 * length), x1 = length - x0;
   r.n_particles = static_cast<int>(q.size());
   r.surface_m = surfaceHeight(q, x0, x1, 2.0 * d_mean);
-  r.profile = stressProfile(w, x0, x1, getReal(p, "consolidation.strip_height"), r.surface_m, 2.0 * d_mean);
+  r.void_ratio = stripVoidRatios(q, length, 0.0, r.surface_m, 1)[0];
+  r.coordination_number = coordinationNumber(w);
+  r.settle_time_s = w.time();
+  writeCheckpoint(w, ctx.path("consolidated.h5"), {{"stage", "consolidated"}});
+
+  // The initial stress state, away from the side walls, averaged over further cycling: the
+  // equilibrium criteria still let the ground ring vertically by ~2 % of its weight, which
+  // one snapshot of the contact forces would take for stress.
+  const double average_time = getReal(p, "consolidation.average_time");
+  const auto average_steps = static_cast<std::int64_t>(std::ceil(average_time / dt));
+  const double strip = getReal(p, "consolidation.strip_height");
+  r.profile = stressProfile(w, x0, x1, strip, r.surface_m, 2.0 * d_mean);
+  if (average_steps > 0) {
+    const std::int64_t every = std::max<std::int64_t>(1, average_steps / 200);
+    std::vector<StressStrip> sum(r.profile.size());
+    int samples = 0;
+    w.addObserver(every, [&](const World& ww) {
+      const auto now = stressProfile(ww, x0, x1, strip, r.surface_m, 2.0 * d_mean);
+      for (std::size_t k = 0; k < sum.size(); ++k) {
+        sum[k].sigma_v += now[k].sigma_v;
+        sum[k].sigma_h += now[k].sigma_h;
+      }
+      ++samples;
+    });
+    w.run(average_steps);
+    w.clearObservers();
+    for (std::size_t k = 0; k < sum.size(); ++k) {
+      r.profile[k].sigma_v = sum[k].sigma_v / samples;
+      r.profile[k].sigma_h = sum[k].sigma_h / samples;
+    }
+  }
   std::vector<double> depth, sv, sh;
   for (const auto& s : r.profile) {
     depth.push_back(s.depth);
@@ -90,11 +120,6 @@ ConsolidationResult runConsolidation(const ParamSet& p, const std::string& speci
   r.sigma_v_kPa_per_m = slopeThroughOrigin(depth, sv);
   r.sigma_h_kPa_per_m = slopeThroughOrigin(depth, sh);
   r.k0 = r.sigma_v_kPa_per_m != 0 ? r.sigma_h_kPa_per_m / r.sigma_v_kPa_per_m : 0;
-  r.void_ratio = stripVoidRatios(q, length, 0.0, r.surface_m, 1)[0];
-  r.coordination_number = coordinationNumber(w);
-  r.settle_time_s = w.time();
-
-  writeCheckpoint(w, ctx.path("consolidated.h5"), {{"stage", "consolidated"}});
   {
     CsvWriter csv(ctx.path("profile.csv"), {"depth_m", "sigma_v_kPa", "sigma_h_kPa", "k0", "void_ratio", "contacts"});
     for (const auto& s : r.profile)
@@ -113,7 +138,8 @@ ConsolidationResult runConsolidation(const ParamSet& p, const std::string& speci
                {"surface_m", fmtNumber(r.surface_m)},
                {"settle_time_s", fmtNumber(r.settle_time_s)},
                {"equilibrium", r.equilibrium ? "true" : "false"}},
-              loop.particleSteps(), loop.wallSeconds());
+              loop.particleSteps() + static_cast<double>(average_steps) * static_cast<double>(q.size()),
+              loop.wallSeconds());
   std::filesystem::remove(ctx.path("checkpoint.h5"));
   return r;
 }

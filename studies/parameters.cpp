@@ -64,6 +64,8 @@ const std::vector<ParamSpec>& parameterTable() {
        "... and kinetic energy below this times total weight times mean diameter"},
       {"consolidation.min_time", T::Real, 0.02, S::Consolidation, 0.0, kInf, false, {}, "cycle at least, s"},
       {"consolidation.max_time", T::Real, 3.0, S::Consolidation, 0.0, kInf, true, {}, "give up after, s"},
+      {"consolidation.average_time", T::Real, 0.01, S::Consolidation, 0.0, kInf, false, {},
+       "the stress profile is averaged over this much further cycling, s (0: one snapshot)"},
       {"consolidation.strip_height", T::Real, 0.01, S::Consolidation, 0.0, kInf, true, {}, "stress strips, m"},
       {"consolidation.wall_margin", T::Real, 0.05, S::Consolidation, 0.0, kInf, false, {}, "strips stay this far from the sides, m"},
       // cutting (PROCEDURES.md §3)
