@@ -391,3 +391,60 @@ isotropic_max_time = 1.0
   for (const auto& c : biaxialColumns()) EXPECT_TRUE(r.columns.count(c)) << c;
   fs::remove_all(dir);
 }
+
+// Consolidation: the initial stress, averaged over further cycling, is the weight above.
+#include <random>
+
+#include "measure.hpp"
+
+TEST(Consolidation, AveragedStressIsTheWeightAbove) {
+  // Frictionless side walls carry no weight, so across the full width the strip stress
+  // sigma_v at a depth must equal the weight of the disks above it per unit length (the
+  // paper-size ground needed consolidation.average_time for this: it still rang by ~2 %
+  // at equilibrium; this small one does not, so the test checks the stress estimator).
+  const fs::path dir = fs::temp_directory_path() / fmt::format("regolith-k0-{}", ::getpid());
+  fs::create_directories(dir / "run");
+  Material mat;
+  World w(mat, builtinEnvironment("terrestrial"));
+  const double pitch = 2.05e-3, length = 40 * pitch + 0.2 * pitch;
+  std::uint32_t id = 1;
+  // Random radii, so that the settled packing is not layered like its lattice (a layered one
+  // biases strip averages by where the strips cut the layers).
+  std::mt19937_64 rng(5);
+  std::uniform_real_distribution<double> radius(0.5e-3, 1.0e-3);
+  for (int row = 0; row < 30; ++row)
+    for (int col = 0; col < 40; ++col)
+      w.particles().add(id++, pitch * (0.5 + col) + (row % 2) * 0.2 * pitch, pitch * (0.55 + 1.01 * row),
+                        radius(rng), mat.density);
+  writeCheckpoint(w, (dir / "specimen.h5").string());
+  const ParamSet p = expand(parseManifest(fmt::format(R"(schema = 1
+[study]
+name = "k0"
+scenario = "consolidation"
+root_seed = 1
+[specimen]
+length = {}
+height = 0.065
+[consolidation]
+wall_margin = 0.0
+strip_height = 0.008
+)", length), "k0.toml"))[0].params;
+  JobContext ctx;
+  ctx.dir = (dir / "run").string();
+  const ConsolidationResult r = runConsolidation(p, (dir / "specimen.h5").string(), ctx);
+  ASSERT_TRUE(r.equilibrium);
+  const Particles q = readCheckpointParticles((dir / "run" / "consolidated.h5").string());
+  std::vector<double> depth, weight;
+  for (const auto& s : r.profile) {
+    double above = 0;  // disks cut by the line count with their area above it
+    for (std::size_t i = 0; i < q.size(); ++i)
+      above += mat.density * diskAreaInStrip(q.y[i], q.r[i], r.surface_m - s.depth, 1.0);
+    depth.push_back(s.depth);
+    weight.push_back(above * 9.8 / length);
+  }
+  ASSERT_GE(r.profile.size(), 4u);
+  for (std::size_t k = 0; k < r.profile.size(); ++k)
+    EXPECT_NEAR(r.profile[k].sigma_v / weight[k], 1.0, 0.03) << "strip at " << depth[k] << " m";
+  EXPECT_NEAR(r.sigma_v_kPa_per_m / (slopeThroughOrigin(depth, weight) / 1e3), 1.0, 0.01);
+  fs::remove_all(dir);
+}
