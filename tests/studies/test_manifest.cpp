@@ -1,6 +1,7 @@
 // Manifests: parsing, every error class (file:line: key), expansion and run identity.
 #include <gtest/gtest.h>
 
+#include <filesystem>
 #include <fstream>
 #include <set>
 #include <sstream>
@@ -183,4 +184,21 @@ TEST(ManifestDocs, ReadmeTableIsTheParameterTable) {
   ss << in.rdbuf();
   EXPECT_NE(ss.str().find(parameterTableMarkdown()), std::string::npos)
       << "regenerate the table: build/bin/regolith parameters";
+}
+
+TEST(ManifestDocs, EveryShippedManifestIsValid) {
+  // A shipped study that no longer parses (a renamed key, a value out of range) fails here,
+  // not in a user's first run.
+  int n = 0;
+  for (const auto& f : std::filesystem::directory_iterator(std::string(REGOLITH_SOURCE_DIR) + "/manifests")) {
+    if (f.path().extension() != ".toml") continue;
+    ++n;
+    try {
+      const Manifest m = loadManifest(f.path().string());
+      EXPECT_FALSE(expand(m).empty()) << f.path();
+    } catch (const std::exception& e) {
+      ADD_FAILURE() << e.what();
+    }
+  }
+  EXPECT_GE(n, 8);
 }
