@@ -713,11 +713,20 @@ void biaxialStressStrainFigure(const StudyData& s, const std::string& out, const
   }
   shareYScale(deviator);
   shareYScale(volumetric);
-  const int columns = static_cast<int>(deviator.size());
-  std::vector<ChartPanel> panels = deviator;  // top row, then the bottom row
-  panels.insert(panels.end(), volumetric.begin(), volumetric.end());
-  save(out, "biaxial_stress_strain.png", drawCharts(panels, o.panel_width, o.panel_height, columns),
-       written);
+  // A row of deviators above its row of volumetric strains, at most four groups wide (the
+  // choices study has eight), in whole rows.
+  std::size_t columns = deviator.size();
+  if (columns > 4) {
+    columns = 4;
+    while (deviator.size() % columns != 0) --columns;
+  }
+  std::vector<ChartPanel> panels;
+  for (std::size_t first = 0; first < deviator.size(); first += columns) {
+    panels.insert(panels.end(), deviator.begin() + first, deviator.begin() + first + columns);
+    panels.insert(panels.end(), volumetric.begin() + first, volumetric.begin() + first + columns);
+  }
+  save(out, "biaxial_stress_strain.png",
+       drawCharts(panels, o.panel_width, o.panel_height, static_cast<int>(columns)), written);
 }
 
 // The peak of a biaxial run in the s-t plane (kPa), with sigma_1 = sigma_3 + peak deviator.
