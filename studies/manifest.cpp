@@ -327,7 +327,8 @@ std::vector<RunSpec> expand(const Manifest& m) {
 
 double estimateWork(const ParamSet& p, const std::string& scenario) {
   // Disks in the bin times steps, to each scenario's time bound (an upper bound: the
-  // consolidation and the slump are counted to their time limits).
+  // consolidation and the slump are counted to their time limits; the biaxial sample is not
+  // consolidated under gravity).
   const double dmin = getReal(p, "specimen.d_min"), dmax = getReal(p, "specimen.d_max");
   const double mean_area = std::numbers::pi / 4.0 * (dmin * dmin + dmin * dmax + dmax * dmax) / 3.0;
   const double solid = getReal(p, "specimen.length") * getReal(p, "specimen.height") /
@@ -337,7 +338,6 @@ double estimateWork(const ParamSet& p, const std::string& scenario) {
                        getReal(p, "material.thickness");
   const double kn = getReal(p, "material.kn") * (getString(p, "material.stiffness_is") == "per_ball" ? 0.5 : 1.0);
   const double dt = getReal(p, "time.step_fraction") * std::sqrt(m_min / kn);
-  // Each scenario's time bound: the biaxial sample is not consolidated under gravity.
   double time = getReal(p, "consolidation.max_time");
   if (scenario == "cutting") time += cuttingDuration(p);
   if (scenario == "repose") time += getReal(p, "repose.max_time");
