@@ -13,6 +13,7 @@
 #include "charts.hpp"
 #include "colormap.hpp"
 #include "paper_reference.hpp"
+#include "run_groups.hpp"
 #include "reductions.hpp"
 #include "render.hpp"
 
@@ -570,78 +571,6 @@ void fieldFigures(const StudyData& s, const std::string& out, const FigureOption
 const char* const kConfiningAxis = "biaxial.confining_kPa";
 const char* const kDampingAxis = "material.damping_ratio";
 const Rgb kExperimentColour{0.45, 0.45, 0.45};  // measured ranges: grey, under our colours
-
-// The summary values of a column, each once, in the study's order.
-std::vector<std::string> distinctValues(const StudyData& s, const std::string& column) {
-  std::vector<std::string> out;
-  for (const auto& r : s.runs) {
-    auto it = r.summary.find(column);
-    if (it != r.summary.end() && std::find(out.begin(), out.end(), it->second) == out.end())
-      out.push_back(it->second);
-  }
-  return out;
-}
-
-// The swept axes besides those a figure plots along x that take more than one value: runs that
-// differ in them are drawn apart, never averaged like seeds.
-std::vector<std::string> otherAxes(const StudyData& s, const std::vector<std::string>& plotted) {
-  std::vector<std::string> out;
-  for (const auto& a : s.extra_axes)
-    if (std::find(plotted.begin(), plotted.end(), a) == plotted.end() &&
-        distinctValues(s, a).size() > 1)
-      out.push_back(a);
-  return out;
-}
-
-// "kappa 1" for a number; a word (stiffness_is = per_ball) speaks for itself.
-std::string axisLabel(const std::string& axis, const std::string& value) {
-  if (!std::isfinite(toNumber(value))) return value;
-  const std::string name = axis == "material.rolling_kappa"   ? "kappa"
-                           : axis == "material.damping_ratio" ? "xi"
-                                                              : axis.substr(axis.rfind('.') + 1);
-  return name + " " + value;
-}
-
-// The runs one panel or series of a calibration figure stands for.
-struct RunGroup {
-  std::string environment, label;           // label: "lunar, kappa 1" or "lunar, g = 1/6"
-  std::map<std::string, std::string> axes;  // the other axes' values
-  std::vector<const StudyRun*> runs;
-};
-
-// Runs grouped by environment (then gravity, when `by_gravity`) and the values of the other
-// axes, in the study's order of environments and gravities.
-std::vector<RunGroup> groupRuns(const StudyData& s, const std::vector<std::string>& plotted,
-                                bool by_gravity) {
-  const auto axes = otherAxes(s, plotted);
-  std::vector<RunGroup> groups;
-  auto add = [&](const StudyRun& r, double g) {
-    RunGroup key{r.environment, r.environment, {}, {}};
-    if (by_gravity) key.label += ", " + gLegend(g);
-    for (const auto& a : axes) {
-      key.axes[a] = r.summary.at(a);
-      key.label += ", " + axisLabel(a, key.axes[a]);
-    }
-    auto same = std::find_if(groups.begin(), groups.end(),
-                             [&](const RunGroup& grp) { return grp.label == key.label; });
-    if (same != groups.end()) {
-      same->runs.push_back(&r);
-      return;
-    }
-    key.runs.push_back(&r);
-    groups.push_back(std::move(key));
-  };
-  for (const auto& env : s.environments) {
-    if (by_gravity) {
-      for (double g : s.gravities)
-        for (const StudyRun* r : s.select(env, g)) add(*r, g);
-    } else {
-      for (const auto& r : s.runs)
-        if (r.environment == env) add(r, kNaN);
-    }
-  }
-  return groups;
-}
 
 // A group a colour: the environment's where each group is one environment, else viridis.
 Rgb groupColour(const std::vector<RunGroup>& groups, std::size_t i) {

@@ -15,6 +15,7 @@
 #include <spdlog/spdlog.h>
 #include <nlohmann/json.hpp>
 
+#include "calibration.hpp"
 #include "figures.hpp"
 #include "paper_reference.hpp"
 #include "reductions.hpp"
@@ -105,6 +106,14 @@ ReportBlock runsTable(const StudyData& s) {
                             {"coordination_number", "Z", 1},
                             {"heap_height_m", "heap (mm)", 1e3},
                             {"peak_found", "peak found", 0},
+                            {"confining_kPa", "sigma_3 (kPa)", 1},
+                            {"peak_deviator_kPa", "peak q (kPa)", 1},
+                            {"peak_axial_strain", "at strain (%)", 100},
+                            {"residual_deviator_kPa", "residual q (kPa)", 1},
+                            {"repose_angle_deg", "repose angle (deg)", 1},
+                            {"repose_fit_r2", "fit R^2", 1},
+                            {"settle_time_s", "settled at (s)", 1},
+                            {"settled", "settled", 0},
                             {"n_particles", "disks", 0},
                             {"wall_time_s", "wall (s)", 1}};
   std::vector<std::string> header{"run", "environment", "g", "seed"};
@@ -314,6 +323,70 @@ std::vector<ReportBlock> paperSection(const StudyData& s, const std::string& ref
   return out;
 }
 
+// Biaxial and repose studies: each choice of the swept model parameters beside the paper's
+// envelope and angle, and which comes closest.
+std::vector<ReportBlock> calibrationSection(const StudyData& s, const std::string& ref) {
+  std::vector<ReportBlock> out;
+  out.push_back(heading("Against the paper (Jiang et al. 2013, 2017)"));
+  const PaperCalibration paper = readPaperCalibration(ref);
+  const bool repose = s.scenario == "repose";
+  const auto scores = repose ? scoreRepose(s, paper) : scoreBiaxial(s, paper);
+  std::vector<std::vector<std::string>> rows;
+  for (const auto& c : scores) {
+    if (repose) {
+      rows.push_back({c.label, std::to_string(c.n), c.n ? num(c.angle_deg, 3) : "-",
+                      c.n > 1 ? num(c.angle_sd, 2) : "-",
+                      c.n ? fmt::format("{:+.1f}", c.angle_deg - paper.repose_deg) : "-",
+                      std::isfinite(c.min_deg) ? num(c.min_deg, 3) + " - " + num(c.max_deg, 3) : "-"});
+      continue;
+    }
+    std::vector<std::string> row{c.label, std::to_string(c.n)};
+    for (const auto& env : s.environments) {
+      auto it = c.rms_by_environment.find(env);
+      row.push_back(it == c.rms_by_environment.end() ? "-" : num(100 * it->second, 3) + " %");
+    }
+    row.push_back(c.n ? num(100 * c.rms, 3) + " %" : "-");
+    rows.push_back(std::move(row));
+  }
+  if (repose) {
+    out.push_back(para(fmt::format(
+        "Settled terrestrial runs at the paper's damping ratio xi = {} (every gravity together: "
+        "the paper found no dependence), against its {} deg; the range is over every damping "
+        "ratio of the study.",
+        num(paper.repose_damping), num(paper.repose_deg))));
+    out.push_back(table({"choice", "runs at xi", "angle (deg)", "sd", "- paper", "range (deg)"}, rows));
+  } else {
+    out.push_back(para(fmt::format(
+        "Each run's peak deviator against the paper's envelope at its confining stress, "
+        "(q - q_paper) / q_paper, root mean square over the runs: phi = {} deg, c = {} kPa "
+        "(terrestrial); phi = {} deg, c = {} kPa (lunar). The fitted envelopes are in "
+        "mohr_coulomb.csv.",
+        num(paper.phi_terrestrial_deg), num(paper.cohesion_terrestrial_kPa),
+        num(paper.phi_lunar_deg), num(paper.cohesion_lunar_kPa))));
+    std::vector<std::string> header{"choice", "runs"};
+    for (const auto& env : s.environments) header.push_back(env);
+    header.push_back("all");
+    out.push_back(table(header, rows));
+    if (s.mohr_coulomb) {
+      out.push_back(para("The peak envelopes fitted to this study's runs (mohr_coulomb.csv):"));
+      out.push_back(csvTable(*s.mohr_coulomb));
+    }
+  }
+  // The runner-up with it: with few seeds a margin of a point or two is within the scatter.
+  auto score = [&](const ChoiceScore& c) {
+    return repose ? fmt::format("{:+.1f} deg", c.angle_deg - paper.repose_deg) : num(100 * c.rms, 3) + " %";
+  };
+  const int best = closestChoice(scores, repose, paper);
+  if (best >= 0 && scores.size() > 1) {
+    auto rest = scores;
+    rest.erase(rest.begin() + best);
+    const int next = closestChoice(rest, repose, paper);
+    out.push_back(para(fmt::format("Closest to the paper: {} ({}){}.", scores[best].label, score(scores[best]),
+                                   next < 0 ? "" : fmt::format("; next {} ({})", rest[next].label, score(rest[next])))));
+  }
+  return out;
+}
+
 std::string nowUtc() {
   const std::time_t t = std::chrono::system_clock::to_time_t(std::chrono::system_clock::now());
   std::tm tm{};
@@ -476,7 +549,8 @@ int runReport(const std::string& dir, const ReportOptions& options) {
       s.seeds.size(),
       s.extra_axes.empty() ? "" : fmt::format(", other axes {}", fmt::join(s.extra_axes, ", ")),
       s.dir, nowUtc())));
-  if (!s.runs.empty()) {
+  const bool cutting = s.scenario == "cutting";
+  if (cutting && !s.runs.empty()) {
     const StudyRun& r = s.runs.front();
     b.push_back(para(fmt::format(
         "Cut: depth {} m, blade speed {} m/s, energy evaluated at s = {} m, bin {} m x {} m, disks "
@@ -495,7 +569,8 @@ int runReport(const std::string& dir, const ReportOptions& options) {
     b.push_back(c);
   }
   b.push_back(heading("Runs"));
-  b.push_back(para("From `summary.csv`; s is the blade displacement of the initial peak."));
+  b.push_back(para(cutting ? "From `summary.csv`; s is the blade displacement of the initial peak."
+                           : "From `summary.csv`."));
   b.push_back(runsTable(s));
   if (s.vdw) {
     b.push_back(heading("vdW share"));
@@ -518,7 +593,10 @@ int runReport(const std::string& dir, const ReportOptions& options) {
     im.text = f.caption;
     b.push_back(im);
   }
-  for (auto& blk : paperSection(s, ref)) b.push_back(std::move(blk));
+  if (cutting)
+    for (auto& blk : paperSection(s, ref)) b.push_back(std::move(blk));
+  else if (s.scenario == "biaxial" || s.scenario == "repose")
+    for (auto& blk : calibrationSection(s, ref)) b.push_back(std::move(blk));
   // The last `regolith excavator` check of this study, when one was run into DIR.
   const fs::path exc = fs::path(s.dir) / "excavator.txt";
   if (fs::exists(exc)) {

@@ -1,0 +1,111 @@
+#include "calibration.hpp"
+
+#include <cmath>
+#include <limits>
+#include <numbers>
+
+#include "reductions.hpp"
+#include "run_groups.hpp"
+
+namespace regolith {
+namespace {
+
+const char* const kConfiningAxis = "biaxial.confining_kPa";
+const char* const kDampingAxis = "material.damping_ratio";
+
+// The runs grouped by the choice they made, every environment and gravity together.
+std::vector<ChoiceScore> choices(const StudyData& s, const std::string& plotted,
+                                 std::map<std::string, std::vector<const StudyRun*>>& runs) {
+  const auto axes = otherAxes(s, {plotted});
+  std::vector<ChoiceScore> out;
+  for (const auto& r : s.runs) {
+    ChoiceScore key;
+    for (const auto& a : axes) {
+      key.axes[a] = r.summary.at(a);
+      key.label += (key.label.empty() ? "" : ", ") + axisLabel(a, key.axes[a]);
+    }
+    if (key.label.empty()) key.label = "as run";
+    if (!runs.contains(key.label)) out.push_back(key);
+    runs[key.label].push_back(&r);
+  }
+  return out;
+}
+
+double rootMeanSquare(const std::vector<double>& v) {
+  if (v.empty()) return std::numeric_limits<double>::quiet_NaN();
+  double sum = 0;
+  for (double x : v) sum += x * x;
+  return std::sqrt(sum / static_cast<double>(v.size()));
+}
+
+}  // namespace
+
+double envelopeDeviator(double phi_deg, double cohesion_kPa, double sigma3_kPa) {
+  const double t = std::tan((45.0 + 0.5 * phi_deg) * std::numbers::pi / 180.0);
+  return sigma3_kPa * (t * t - 1) + 2 * cohesion_kPa * t;
+}
+
+std::vector<ChoiceScore> scoreBiaxial(const StudyData& s, const PaperCalibration& paper) {
+  std::map<std::string, std::vector<const StudyRun*>> runs;
+  auto out = choices(s, kConfiningAxis, runs);
+  for (auto& c : out) {
+    std::map<std::string, std::vector<double>> errors;
+    std::vector<double> all;
+    for (const StudyRun* r : runs[c.label]) {
+      const double s3 = r->number("confining_kPa"), q = r->number("peak_deviator_kPa");
+      if (!std::isfinite(s3) || !std::isfinite(q)) continue;
+      const double qp = envelopeDeviator(paper.frictionAngle(r->environment),
+                                         paper.cohesion(r->environment), s3);
+      errors[r->environment].push_back((q - qp) / qp);
+      all.push_back((q - qp) / qp);
+    }
+    for (const auto& [env, e] : errors) c.rms_by_environment[env] = rootMeanSquare(e);
+    c.rms = rootMeanSquare(all);
+    c.n = all.size();
+  }
+  return out;
+}
+
+std::vector<ChoiceScore> scoreRepose(const StudyData& s, const PaperCalibration& paper) {
+  std::map<std::string, std::vector<const StudyRun*>> runs;
+  auto out = choices(s, kDampingAxis, runs);
+  for (auto& c : out) {
+    std::vector<double> at_paper;
+    c.min_deg = std::numeric_limits<double>::infinity();
+    c.max_deg = -c.min_deg;
+    for (const StudyRun* r : runs[c.label]) {
+      const double a = r->number("repose_angle_deg");
+      auto settled = r->summary.find("settled");
+      if (r->environment != "terrestrial" || !std::isfinite(a) ||
+          (settled != r->summary.end() && settled->second == "false"))
+        continue;
+      c.min_deg = std::min(c.min_deg, a);
+      c.max_deg = std::max(c.max_deg, a);
+      const double xi = r->parameter(kDampingAxis, std::numeric_limits<double>::quiet_NaN());
+      if (std::abs(xi - paper.repose_damping) < 1e-9) at_paper.push_back(a);
+    }
+    c.n = at_paper.size();
+    if (!at_paper.empty()) {
+      const auto m = meanSpread(at_paper);
+      c.angle_deg = m.mean;
+      c.angle_sd = m.sd;
+    }
+  }
+  return out;
+}
+
+int closestChoice(const std::vector<ChoiceScore>& scores, bool repose, const PaperCalibration& paper) {
+  int best = -1;
+  double best_score = std::numeric_limits<double>::infinity();
+  for (std::size_t i = 0; i < scores.size(); ++i) {
+    if (scores[i].n == 0) continue;
+    const double score = repose ? std::abs(scores[i].angle_deg - paper.repose_deg) : scores[i].rms;
+    if (score < best_score) {
+      best_score = score;
+      best = static_cast<int>(i);
+    }
+  }
+  return best;
+}
+
+}  // namespace regolith

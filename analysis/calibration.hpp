@@ -1,0 +1,43 @@
+#pragma once
+// How close a calibration study comes to the paper's values (paper_calibration.csv), for each
+// choice of the model's open parameters it sweeps (rolling kappa, stiffness reading, ...): the
+// scores the defaults are chosen by (issue 6).
+#include <map>
+#include <string>
+#include <vector>
+
+#include "paper_reference.hpp"
+#include "study_data.hpp"
+
+namespace regolith {
+
+// The deviator q = sigma_1 - sigma_3 at the peak that the Mohr-Coulomb envelope (phi, c) gives
+// at confining stress sigma_3: sigma_1 = sigma_3 N + 2 c sqrt(N), N = tan^2(45 deg + phi/2).
+double envelopeDeviator(double phi_deg, double cohesion_kPa, double sigma3_kPa);
+
+// One choice (a value of each swept axis besides sigma_3 or the damping ratio), over every
+// environment and seed the study has for it.
+struct ChoiceScore {
+  std::string label;                        // "kappa 0.5, per_ball"; "as run" when none swept
+  std::map<std::string, std::string> axes;  // the choice's axis values
+  // Biaxial: root mean square over runs of (q_peak - q_paper) / q_paper, each environment's
+  // runs against that environment's envelope; per environment and over all.
+  std::map<std::string, double> rms_by_environment;
+  double rms = 0;
+  // Repose: the mean angle of the settled terrestrial runs at the paper's damping ratio (all
+  // gravities: the paper found none matters), their spread, and the range over every damping.
+  double angle_deg = 0, angle_sd = 0, min_deg = 0, max_deg = 0;
+  std::size_t n = 0;  // runs scored
+};
+
+// Biaxial studies: from each run's confining_kPa and peak_deviator_kPa.
+std::vector<ChoiceScore> scoreBiaxial(const StudyData& s, const PaperCalibration& paper);
+
+// Repose studies: from each run's repose_angle_deg, material.damping_ratio and settled.
+std::vector<ChoiceScore> scoreRepose(const StudyData& s, const PaperCalibration& paper);
+
+// The index of the lowest score (rms for biaxial, |angle - paper| for repose) among those
+// with runs; -1 when none has.
+int closestChoice(const std::vector<ChoiceScore>& scores, bool repose, const PaperCalibration& paper);
+
+}  // namespace regolith

@@ -1,0 +1,35 @@
+#pragma once
+// A study's runs grouped by what they differ in besides seed: environment, gravity and the
+// other swept axes (the model's choices, say). Figures draw each group apart; the calibration
+// comparison scores each against the paper.
+#include <map>
+#include <string>
+#include <vector>
+
+#include "study_data.hpp"
+
+namespace regolith {
+
+// The summary values of a column, each once, in the study's order.
+std::vector<std::string> distinctValues(const StudyData& s, const std::string& column);
+
+// The swept axes besides those `plotted` that take more than one value: runs that differ in
+// them are kept apart, never averaged like seeds.
+std::vector<std::string> otherAxes(const StudyData& s, const std::vector<std::string>& plotted);
+
+// "kappa 1" for a number; a word (stiffness_is = per_ball) speaks for itself.
+std::string axisLabel(const std::string& axis, const std::string& value);
+
+// The runs one panel, series or table row stands for.
+struct RunGroup {
+  std::string environment, label;           // label: "lunar, kappa 1" or "lunar, g = 1/6"
+  std::map<std::string, std::string> axes;  // the other axes' values
+  std::vector<const StudyRun*> runs;
+};
+
+// Runs grouped by environment (then gravity, when `by_gravity`) and the values of the other
+// axes, in the study's order of environments and gravities.
+std::vector<RunGroup> groupRuns(const StudyData& s, const std::vector<std::string>& plotted,
+                                bool by_gravity);
+
+}  // namespace regolith

@@ -1,0 +1,93 @@
+// The calibration scores that choose the model's defaults: peak strengths against the paper's
+// Mohr-Coulomb envelope, repose angles against its 31.25 deg.
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <map>
+#include <string>
+
+#include <fmt/format.h>
+
+#include "calibration.hpp"
+
+using namespace regolith;
+
+namespace {
+
+StudyRun run(const std::string& env, const std::map<std::string, std::string>& summary,
+             const std::map<std::string, double>& parameters = {}) {
+  static int count = 0;
+  StudyRun r{.id = fmt::format("run{}", ++count), .environment = env, .seed = std::string(1, '1'),
+             .gravity = 1, .dir = {}, .consolidated = {}, .summary = summary, .parameters = parameters};
+  return r;
+}
+
+}  // namespace
+
+TEST(Calibration, EnvelopeDeviatorIsMohrCoulombsPeak) {
+  // phi = 30 deg: N = tan^2(60 deg) = 3, so sigma_1 = 3 sigma_3 + 2 c sqrt(3).
+  EXPECT_NEAR(envelopeDeviator(30, 0, 10), 20, 1e-9);
+  EXPECT_NEAR(envelopeDeviator(30, 1, 10), 20 + 2 * std::sqrt(3.0), 1e-9);
+  EXPECT_NEAR(envelopeDeviator(0, 5, 10), 10, 1e-9);  // phi = 0: q = 2 c
+}
+
+TEST(Calibration, BiaxialScoreIsThePeakStrengthsErrorAgainstThePaper) {
+  const PaperCalibration paper;  // 38.8 deg, c = 0 terrestrial; 42.6 deg, 0.2 kPa lunar
+  StudyData s;
+  s.scenario = "biaxial";
+  s.environments = {"terrestrial", "lunar"};
+  s.extra_axes = {"biaxial.confining_kPa", "material.stiffness_is"};
+  // "contact" sits on the paper's envelopes; "per_ball" is 10 % strong terrestrial, 20 % weak lunar.
+  for (const std::string env : {"terrestrial", "lunar"})
+    for (double s3 : {10.0, 40.0})
+      for (const std::string choice : {"contact", "per_ball"}) {
+        const double qp = envelopeDeviator(paper.frictionAngle(env), paper.cohesion(env), s3);
+        const double q = choice == "contact" ? qp : qp * (env == "lunar" ? 0.8 : 1.1);
+        s.runs.push_back(run(env, {{"confining_kPa", std::to_string(s3)},
+                                   {"peak_deviator_kPa", fmt::format("{:.17g}", q)},
+                                   {"biaxial.confining_kPa", std::to_string(s3)},
+                                   {"material.stiffness_is", choice}}));
+      }
+  const auto scores = scoreBiaxial(s, paper);
+  ASSERT_EQ(scores.size(), 2u);
+  EXPECT_EQ(scores[0].label, "contact");
+  EXPECT_EQ(scores[1].label, "per_ball");
+  EXPECT_EQ(scores[1].n, 4u);
+  EXPECT_NEAR(scores[0].rms, 0, 1e-12);
+  EXPECT_NEAR(scores[1].rms_by_environment.at("terrestrial"), 0.1, 1e-9);
+  EXPECT_NEAR(scores[1].rms_by_environment.at("lunar"), 0.2, 1e-9);
+  EXPECT_NEAR(scores[1].rms, std::sqrt((2 * 0.01 + 2 * 0.04) / 4), 1e-9);
+  EXPECT_EQ(closestChoice(scores, false, paper), 0);
+}
+
+TEST(Calibration, ReposeScoreIsTheSettledTerrestrialAngleAtThePapersDamping) {
+  const PaperCalibration paper;  // 31.25 deg at xi = 0.4
+  StudyData s;
+  s.scenario = "repose";
+  s.environments = {"terrestrial", "lunar"};
+  s.extra_axes = {"material.damping_ratio", "material.rolling_kappa"};
+  auto add = [&](const std::string& env, double xi, const std::string& kappa, double angle, bool settled) {
+    s.runs.push_back(run(env,
+                         {{"repose_angle_deg", std::to_string(angle)},
+                          {"settled", settled ? "true" : "false"},
+                          {"material.damping_ratio", std::to_string(xi)},
+                          {"material.rolling_kappa", kappa}},
+                         {{"material.damping_ratio", xi}}));
+  };
+  add("terrestrial", 0.4, "0.5", 24, true);
+  add("terrestrial", 0.4, "1", 30, true);
+  add("terrestrial", 0.4, "1", 34, true);
+  add("terrestrial", 0.4, "1", 10, false);  // not settled: left out
+  add("lunar", 0.4, "1", 60, true);         // the paper's angle is terrestrial
+  add("terrestrial", 0.1, "1", 28, true);   // in the range, not in the angle at xi = 0.4
+  const auto scores = scoreRepose(s, paper);
+  ASSERT_EQ(scores.size(), 2u);
+  EXPECT_EQ(scores[1].label, "kappa 1");
+  EXPECT_EQ(scores[1].n, 2u);
+  EXPECT_NEAR(scores[1].angle_deg, 32, 1e-9);
+  EXPECT_NEAR(scores[1].angle_sd, std::sqrt(8.0), 1e-9);
+  EXPECT_NEAR(scores[1].min_deg, 28, 1e-9);
+  EXPECT_NEAR(scores[1].max_deg, 34, 1e-9);
+  EXPECT_NEAR(scores[0].angle_deg, 24, 1e-9);
+  EXPECT_EQ(closestChoice(scores, true, paper), 1);
+}
