@@ -98,9 +98,22 @@ void runRepose(const ParamSet& p, const std::string& consolidated_h5, const JobC
   const auto min_steps = static_cast<std::int64_t>(std::ceil(getReal(p, "repose.min_time") / dt));
   const auto max_steps = static_cast<std::int64_t>(std::ceil(getReal(p, "repose.max_time") / dt));
   const double ke_limit = getReal(p, "repose.kinetic_ratio") * weight * d_mean;
+  // A lifted gate holds the heap back until its lower end has cleared the top disk. The slow
+  // drain under it can fall below the kinetic limit long before (at 5 g it did at 0.85 s,
+  // leaving 79 deg), and a heap leaning on the gate is not at repose.
+  auto gate_cleared = [&](const World& ww) {
+    if (lift <= 0) return true;
+    const Wall& g = ww.wall(gate);
+    const auto& pq = ww.particles();
+    double top = 0;
+    for (std::size_t i = 0; i < pq.size(); ++i) top = std::max(top, pq.y[i] + pq.r[i]);
+    return std::min(g.a.y(), g.b.y()) > top;
+  };
   const bool settled = loop.run(
       w, phase_start, max_steps, resumed,
-      [&](const World& ww) { return ww.stepCount() - phase_start >= min_steps && ww.energy().kinetic() < ke_limit; },
+      [&](const World& ww) {
+        return ww.stepCount() - phase_start >= min_steps && ww.energy().kinetic() < ke_limit && gate_cleared(ww);
+      },
       {{"stage", "repose"}, {"repose.start_step", std::to_string(phase_start)}},
       [&](const World& ww) {
         return Progress{"slump", std::min(0.99, static_cast<double>(ww.stepCount() - phase_start) / max_steps)};

@@ -334,6 +334,57 @@ TEST(Repose, FitReturnsTheSlopeOfASyntheticHeap) {
   EXPECT_TRUE(std::isnan(fitReposeAngle({{0, 1}, {1, 0}}, 0.1, 0.15).angle_deg));
 }
 
+TEST(Repose, LiftedGateSettlesOnlyOnceItHasClearedTheHeap) {
+  // ~170 disks in a 2 cm x 4 cm box at 5 g, the gate lifted at 0.1 m/s. The drain under the
+  // gate is slow enough to pass the kinetic limit while the gate still holds the heap; the
+  // slump may only end once the gate's lower end is above the top disk.
+  const fs::path dir = fs::temp_directory_path() / fmt::format("regolith-repose-{}", ::getpid());
+  fs::create_directories(dir / "ground");
+  Material mat;
+  World w(mat, builtinEnvironment("terrestrial"));
+  const double pitch = 2.05e-3, length = 9 * pitch + 0.1 * pitch;
+  std::uint32_t id = 1;
+  for (int row = 0; row < 19; ++row)
+    for (int col = 0; col < 9; ++col)
+      w.particles().add(id++, pitch * (0.5 + col) + (row % 2) * 0.1 * pitch, pitch * (0.55 + 1.01 * row),
+                        0.75e-3 + 0.25e-3 * ((col * 7 + row * 3) % 5) / 4.0, mat.density);
+  addBin(w, length, 0.05, 1.0, 0.0);
+  writeCheckpoint(w, (dir / "specimen.h5").string());
+  const double lift = 0.1;
+  const ParamSet p = expand(parseManifest(fmt::format(R"(schema = 1
+[study]
+name = "slump"
+scenario = "repose"
+root_seed = 1
+[sweep]
+gravity = [5.0]
+[specimen]
+length = {}
+height = 0.04
+[consolidation]
+wall_margin = 0.0
+[repose]
+lift_speed = {}
+min_time = 0.0
+)", length, lift), "slump.toml"))[0].params;
+  JobContext ground;
+  ground.dir = (dir / "ground").string();
+  runConsolidation(p, (dir / "specimen.h5").string(), ground);
+  JobContext ctx;
+  ctx.dir = dir.string();
+  runRepose(p, (dir / "ground" / "consolidated.h5").string(), ctx);
+  const JobResult r = readResult((dir / "result.json").string());
+  ASSERT_EQ(r.columns.at("settled"), "true");
+  const Particles q = readCheckpointParticles((dir / "final.h5").string());
+  double top = 0;
+  for (std::size_t i = 0; i < q.size(); ++i) top = std::max(top, q.y[i] + q.r[i]);
+  // The gate's lower end started on the floor.
+  EXPECT_GT(lift * std::stod(r.columns.at("settle_time_s")), top);
+  EXPECT_GT(std::stod(r.columns.at("repose_angle_deg")), 5.0);
+  EXPECT_LT(std::stod(r.columns.at("repose_angle_deg")), 60.0);
+  fs::remove_all(dir);
+}
+
 // Biaxial compression: the Mohr-Coulomb fit on synthetic peak states, and the servo holding
 // sigma_3 on a small sample.
 #include "biaxial.hpp"
