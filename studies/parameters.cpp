@@ -97,6 +97,8 @@ const std::vector<ParamSpec>& parameterTable() {
        "rolling resistance at the floor and run-out contacts (without it a lone disk rolls on)"},
       {"repose.lift_speed", T::Real, 0.0, S::Run, 0.0, kInf, false, {},
        "0: the gate (right wall) is removed at once; > 0: it is lifted at this speed, m/s"},
+      {"repose.lift_froude", T::Real, 0.0, S::Run, 0.0, kInf, false, {},
+       "> 0: the gate's speed as a Froude number v / sqrt(g H), H the box height, the same at every g (overrides lift_speed)"},
       {"repose.kinetic_ratio", T::Real, 1e-6, S::Run, 0.0, 1.0, true, {},
        "settled: kinetic energy below this times total weight times mean diameter"},
       {"repose.min_time", T::Real, 0.3, S::Run, 0.0, kInf, false, {}, "slump at least, s"},

@@ -55,6 +55,12 @@ ReposeFit fitReposeAngle(const std::vector<SurfacePoint>& profile, double d, dou
   return f;
 }
 
+double gateLiftSpeed(const ParamSet& p, double g) {
+  const double froude = getReal(p, "repose.lift_froude");
+  if (froude <= 0) return getReal(p, "repose.lift_speed");
+  return froude * std::sqrt(g * getReal(p, "specimen.height"));
+}
+
 void runRepose(const ParamSet& p, const std::string& consolidated_h5, const JobContext& ctx) {
   World w = consolidationWorld(p, consolidated_h5, ctx.threads);
   readCheckpoint(w, consolidated_h5);
@@ -76,7 +82,7 @@ void runRepose(const ParamSet& p, const std::string& consolidated_h5, const JobC
   w.addWall({.name = "stop", .a = {length + runout, 0}, .b = {length + runout, height}, .surface = {}});
   w.setDomain({-2 * d_mean, -2 * d_mean}, {length + runout + 2 * d_mean, 3.0 * height});
   const std::size_t gate = w.wallIndex("right");
-  const double lift = getReal(p, "repose.lift_speed");
+  const double lift = gateLiftSpeed(p, std::abs(w.gravity().y()));
   const double t0 = w.time();
 
   SteppingLoop loop(ctx, 2000);

@@ -25,6 +25,12 @@ struct ReposeFit {
 // less `discard` of that stretch at each end. NaN angle if fewer than 3 points remain.
 ReposeFit fitReposeAngle(const std::vector<SurfacePoint>& profile, double d, double discard);
 
+// The gate's lifting speed, m/s (0: removed at once). The heap forms as the disks drain under
+// the rising gate at a speed that scales as sqrt(g H), and a slower gate leaves it steeper
+// (1 g: 23.5 deg at 0.05 m/s, 28.5 deg at 0.025 m/s), so comparing gravities at one angle
+// of repose takes one Froude number v / sqrt(g H): repose.lift_froude. g in m/s^2.
+double gateLiftSpeed(const ParamSet& p, double g);
+
 void runRepose(const ParamSet& p, const std::string& consolidated_h5, const JobContext& ctx);
 
 const std::vector<std::string>& reposeColumns();

@@ -334,6 +334,22 @@ TEST(Repose, FitReturnsTheSlopeOfASyntheticHeap) {
   EXPECT_TRUE(std::isnan(fitReposeAngle({{0, 1}, {1, 0}}, 0.1, 0.15).angle_deg));
 }
 
+TEST(Repose, GateSpeedFollowsTheFroudeNumberAtEveryGravity) {
+  auto params = [](const std::string& repose) {
+    return expand(parseManifest("schema = 1\n[study]\nname = \"r\"\nscenario = \"repose\"\nroot_seed = 1\n"
+                                "[specimen]\nheight = 0.2\n[repose]\n" + repose, "r.toml"))[0].params;
+  };
+  // A set speed is the speed at every g.
+  EXPECT_DOUBLE_EQ(gateLiftSpeed(params("lift_speed = 0.05\n"), 9.8 / 6), 0.05);
+  // Fr = v / sqrt(g H): 0.05 m/s at 1 g in a 0.2 m box is Fr = 0.0357; at 5 g the same Fr
+  // lifts sqrt(5) times faster, and lift_froude overrides lift_speed.
+  const double fr = 0.05 / std::sqrt(9.8 * 0.2);
+  const ParamSet p = params(fmt::format("lift_speed = 1.0\nlift_froude = {:.17g}\n", fr));
+  EXPECT_NEAR(gateLiftSpeed(p, 9.8), 0.05, 1e-15);
+  EXPECT_NEAR(gateLiftSpeed(p, 5 * 9.8), 0.05 * std::sqrt(5.0), 1e-15);
+  EXPECT_NEAR(gateLiftSpeed(p, 9.8 / 6), 0.05 / std::sqrt(6.0), 1e-15);
+}
+
 TEST(Repose, LiftedGateSettlesOnlyOnceItHasClearedTheHeap) {
   // ~170 disks in a 2 cm x 4 cm box at 5 g, the gate lifted at 0.1 m/s. The drain under the
   // gate is slow enough to pass the kinetic limit while the gate still holds the heap; the
