@@ -10,9 +10,6 @@
 namespace regolith {
 namespace {
 
-const char* const kConfiningAxis = "biaxial.confining_kPa";
-const char* const kDampingAxis = "material.damping_ratio";
-
 // The runs grouped by the choice they made, every environment and gravity together.
 std::vector<ChoiceScore> choices(const StudyData& s, const std::string& plotted,
                                  std::map<std::string, std::vector<const StudyRun*>>& runs) {
@@ -75,10 +72,7 @@ std::vector<ChoiceScore> scoreRepose(const StudyData& s, const PaperCalibration&
     c.max_deg = -c.min_deg;
     for (const StudyRun* r : runs[c.label]) {
       const double a = r->number("repose_angle_deg");
-      auto settled = r->summary.find("settled");
-      if (r->environment != "terrestrial" || !std::isfinite(a) ||
-          (settled != r->summary.end() && settled->second == "false"))
-        continue;
+      if (r->environment != "terrestrial" || !std::isfinite(a) || !settled(*r)) continue;
       c.min_deg = std::min(c.min_deg, a);
       c.max_deg = std::max(c.max_deg, a);
       const double xi = r->parameter(kDampingAxis, std::numeric_limits<double>::quiet_NaN());

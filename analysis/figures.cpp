@@ -568,8 +568,6 @@ void fieldFigures(const StudyData& s, const std::string& out, const FigureOption
 
 // ---- Calibration studies: biaxial compression and angle of repose ----
 
-const char* const kConfiningAxis = "biaxial.confining_kPa";
-const char* const kDampingAxis = "material.damping_ratio";
 const Rgb kExperimentColour{0.45, 0.45, 0.45};  // measured ranges: grey, under our colours
 
 // A group a colour: the environment's where each group is one environment, else viridis.
@@ -744,11 +742,6 @@ void biaxialEnvelopeFigure(const StudyData& s, const std::string& out, const Fig
   p.x_min = 0;
   p.x_max = s_max;
   save(out, "biaxial_envelope.png", drawCharts({p}, o.panel_width, o.panel_height, 1), written);
-}
-
-bool settled(const StudyRun& r) {
-  auto it = r.summary.find("settled");
-  return it == r.summary.end() || it->second != "false";
 }
 
 // Where a run sits on the repose figure's x axis.

@@ -6,6 +6,11 @@
 
 namespace regolith {
 
+bool settled(const StudyRun& r) {
+  auto it = r.summary.find("settled");
+  return it == r.summary.end() || it->second != "false";
+}
+
 // The summary values of a column, each once, in the study's order.
 std::vector<std::string> distinctValues(const StudyData& s, const std::string& column) {
   std::vector<std::string> out;

@@ -10,6 +10,13 @@
 
 namespace regolith {
 
+// The swept axes the calibration figures and scores plot along.
+inline constexpr const char* kConfiningAxis = "biaxial.confining_kPa";
+inline constexpr const char* kDampingAxis = "material.damping_ratio";
+
+// A repose run that came to rest (runs of other scenarios, which have no such column, count).
+bool settled(const StudyRun& r);
+
 // The summary values of a column, each once, in the study's order.
 std::vector<std::string> distinctValues(const StudyData& s, const std::string& column);
 
