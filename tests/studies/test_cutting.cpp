@@ -9,6 +9,7 @@
 #include <cmath>
 #include <filesystem>
 #include <fstream>
+#include <functional>
 #include <numbers>
 #include <sstream>
 
@@ -31,6 +32,32 @@
 
 using namespace regolith;
 namespace fs = std::filesystem;
+
+namespace {
+
+// A loose staggered lattice of disks, the tests' stand-in for a specimen: rows x cols at
+// `pitch`, the first column x0 pitches in, odd rows shifted by `shift` pitches, rows `rise`
+// pitches apart from y0 pitches up. Ids run from 1, row by row.
+struct Lattice {
+  int rows = 0, cols = 0;
+  double pitch = 2.05e-3, x0 = 0.5, shift = 0.1, y0 = 0.55, rise = 1.01;
+};
+
+// The tests' usual radii: five sizes from 0.75 to 1 mm, mixed by position.
+double mixedRadius(int col, int row) {
+  return 0.75e-3 + 0.25e-3 * ((col * 7 + row * 3) % 5) / 4.0;
+}
+
+void addLattice(World& w, const Lattice& l, double density,
+                const std::function<double(int, int)>& radius = mixedRadius) {
+  std::uint32_t id = 1;
+  for (int row = 0; row < l.rows; ++row)
+    for (int col = 0; col < l.cols; ++col)
+      w.particles().add(id++, l.pitch * (l.x0 + col) + (row % 2) * l.shift * l.pitch,
+                        l.pitch * (l.y0 + l.rise * row), radius(col, row), density);
+}
+
+}  // namespace
 
 TEST(Blade, ForceOnPinnedDisksEqualsItsContactsAndTheSprings) {
   // No gravity: two disks at heights y1, y2, each held between the blade (x = 0, moving +x)
@@ -141,12 +168,8 @@ class CuttingRun : public ::testing::Test {
     // A loose lattice as the "specimen"; consolidation lets it settle under gravity.
     Material mat;
     World w(mat, builtinEnvironment("terrestrial"));
-    const double length = 0.03, d = 2.05e-3;
-    std::uint32_t id = 1;
-    for (int row = 0; row < 8; ++row)
-      for (int col = 0; col < 13; ++col)
-        w.particles().add(id++, d * (0.6 + col) + (row % 2) * 0.2 * d, d * (0.55 + 1.01 * row),
-                          (0.75e-3 + 0.25e-3 * ((col * 7 + row * 3) % 5) / 4.0), mat.density);
+    const double length = 0.03;
+    addLattice(w, {.rows = 8, .cols = 13, .x0 = 0.6, .shift = 0.2}, mat.density);
     addBin(w, length, 0.036, 1.0, 0.0);
     writeCheckpoint(w, (root_ / "specimen.h5").string());
     JobContext ctx;
@@ -358,12 +381,9 @@ TEST(Repose, LiftedGateSettlesOnlyOnceItHasClearedTheHeap) {
   fs::create_directories(dir / "ground");
   Material mat;
   World w(mat, builtinEnvironment("terrestrial"));
-  const double pitch = 2.05e-3, length = 9 * pitch + 0.1 * pitch;
-  std::uint32_t id = 1;
-  for (int row = 0; row < 19; ++row)
-    for (int col = 0; col < 9; ++col)
-      w.particles().add(id++, pitch * (0.5 + col) + (row % 2) * 0.1 * pitch, pitch * (0.55 + 1.01 * row),
-                        0.75e-3 + 0.25e-3 * ((col * 7 + row * 3) % 5) / 4.0, mat.density);
+  const Lattice lattice{.rows = 19, .cols = 9};
+  const double length = 9 * lattice.pitch + 0.1 * lattice.pitch;
+  addLattice(w, lattice, mat.density);
   addBin(w, length, 0.05, 1.0, 0.0);
   writeCheckpoint(w, (dir / "specimen.h5").string());
   const double lift = 0.1;
@@ -428,12 +448,7 @@ TEST(Biaxial, ServoHoldsTheConfiningStressWhileShearing) {
   // is sheared to 2 % axial strain.
   Material mat;
   World w(mat, builtinEnvironment("terrestrial"));
-  const double pitch = 2.05e-3;
-  std::uint32_t id = 1;
-  for (int row = 0; row < 19; ++row)
-    for (int col = 0; col < 9; ++col)
-      w.particles().add(id++, pitch * (0.5 + col) + (row % 2) * 0.1 * pitch, pitch * (0.5 + row),
-                        0.75e-3 + 0.25e-3 * ((col * 7 + row * 3) % 5) / 4.0, mat.density);
+  addLattice(w, {.rows = 19, .cols = 9, .y0 = 0.5, .rise = 1.0}, mat.density);
   writeCheckpoint(w, (dir / "specimen.h5").string());
   const ParamSet p = expand(parseManifest(R"(schema = 1
 [study]
@@ -473,16 +488,13 @@ TEST(Consolidation, AveragedStressIsTheWeightAbove) {
   fs::create_directories(dir / "run");
   Material mat;
   World w(mat, builtinEnvironment("terrestrial"));
-  const double pitch = 2.05e-3, length = 40 * pitch + 0.2 * pitch;
-  std::uint32_t id = 1;
+  const Lattice lattice{.rows = 30, .cols = 40, .shift = 0.2};
+  const double length = 40 * lattice.pitch + 0.2 * lattice.pitch;
   // Random radii, so that the settled packing is not layered like its lattice (a layered one
   // biases strip averages by where the strips cut the layers).
   std::mt19937_64 rng(5);
   std::uniform_real_distribution<double> radius(0.5e-3, 1.0e-3);
-  for (int row = 0; row < 30; ++row)
-    for (int col = 0; col < 40; ++col)
-      w.particles().add(id++, pitch * (0.5 + col) + (row % 2) * 0.2 * pitch, pitch * (0.55 + 1.01 * row),
-                        radius(rng), mat.density);
+  addLattice(w, lattice, mat.density, [&](int, int) { return radius(rng); });
   writeCheckpoint(w, (dir / "specimen.h5").string());
   const ParamSet p = expand(parseManifest(fmt::format(R"(schema = 1
 [study]
