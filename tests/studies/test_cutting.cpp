@@ -77,7 +77,7 @@ TEST(Blade, ForceOnPinnedDisksEqualsItsContactsAndTheSprings) {
                                       [&](const World&, std::size_t, double t) {
                                         return Vec2(t < t_stop ? bladeSpeed(v, ta, t) : 0.0, 0.0);
                                       });
-  const std::size_t right = w.addWall({.name = "right", .a = {2 * r, 0}, .b = {2 * r, 0.05}});
+  const std::size_t right = w.addWall({.name = "right", .a = {2 * r, 0}, .b = {2 * r, 0.05}, .surface = {}});
   w.setTimeStep(stableTimeStep(w.particles().minMass(), w.diskContactLaw().kn, 0.15));
   w.setSkin(0.1 * r);
   w.prepare();
