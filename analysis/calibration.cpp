@@ -65,7 +65,7 @@ std::vector<ChoiceScore> scoreBiaxial(const StudyData& s, const PaperCalibration
 
 std::vector<ChoiceScore> scoreRepose(const StudyData& s, const PaperCalibration& paper) {
   std::map<std::string, std::vector<const StudyRun*>> runs;
-  auto out = choices(s, kDampingAxis, runs);
+  auto out = choices(s, dampingAxis(s), runs);
   for (auto& c : out) {
     std::vector<double> at_paper;
     c.min_deg = std::numeric_limits<double>::infinity();
@@ -75,7 +75,7 @@ std::vector<ChoiceScore> scoreRepose(const StudyData& s, const PaperCalibration&
       if (r->environment != "terrestrial" || !std::isfinite(a) || !settled(*r)) continue;
       c.min_deg = std::min(c.min_deg, a);
       c.max_deg = std::max(c.max_deg, a);
-      const double xi = r->parameter(kDampingAxis, std::numeric_limits<double>::quiet_NaN());
+      const double xi = slumpDamping(*r);
       if (std::abs(xi - paper.repose_damping) < 1e-9) at_paper.push_back(a);
     }
     c.n = at_paper.size();

@@ -746,7 +746,7 @@ void biaxialEnvelopeFigure(const StudyData& s, const std::string& out, const Fig
 
 // Where a run sits on the repose figure's x axis.
 double reposeX(const StudyRun& r, bool by_damping) {
-  return by_damping ? r.number(kDampingAxis) : r.gravity;
+  return by_damping ? slumpDamping(r) : r.gravity;
 }
 
 // Mean and sd over the settled runs at each x.
@@ -827,8 +827,9 @@ void padYRange(ChartPanel& p, double pad) {
 // Against damping where the study sweeps it, else against gravity (e.g. the lunar study at 0.4).
 void reposeFigure(const StudyData& s, const std::string& out, const FigureOptions& o,
                   std::vector<FigureFile>& written) {
-  const bool by_damping = distinctValues(s, kDampingAxis).size() > 1;
-  const auto groups = groupRuns(s, {kDampingAxis}, by_damping);
+  const std::string damping = dampingAxis(s);
+  const bool by_damping = distinctValues(s, damping).size() > 1;
+  const auto groups = groupRuns(s, {damping}, by_damping);
   const PaperCalibration paper = readPaperCalibration(o.reference_dir);
   ChartPanel p;
   p.xlabel = by_damping ? "damping ratio xi" : "gravity (multiples of 9.8 m/s^2)";

@@ -33,11 +33,21 @@ std::vector<std::string> otherAxes(const StudyData& s, const std::vector<std::st
   return out;
 }
 
+std::string dampingAxis(const StudyData& s) {
+  return distinctValues(s, kSlumpDampingAxis).size() > 1 ? kSlumpDampingAxis : kDampingAxis;
+}
+
+double slumpDamping(const StudyRun& r) {
+  const double slump = r.parameter(kSlumpDampingAxis, -1.0);  // absent from older runs' run.json
+  return slump >= 0 ? slump : r.parameter(kDampingAxis, std::numeric_limits<double>::quiet_NaN());
+}
+
 // "kappa 1" for a number; a word (stiffness_is = per_ball) speaks for itself.
 std::string axisLabel(const std::string& axis, const std::string& value) {
   if (!std::isfinite(toNumber(value))) return value;
   const std::string name = axis == "material.rolling_kappa"   ? "kappa"
                            : axis == "material.damping_ratio" ? "xi"
+                           : axis == kSlumpDampingAxis        ? "slump xi"
                                                               : axis.substr(axis.rfind('.') + 1);
   return name + " " + value;
 }

@@ -13,6 +13,13 @@ namespace regolith {
 // The swept axes the calibration figures and scores plot along.
 inline constexpr const char* kConfiningAxis = "biaxial.confining_kPa";
 inline constexpr const char* kDampingAxis = "material.damping_ratio";
+inline constexpr const char* kSlumpDampingAxis = "repose.damping_ratio";
+
+// A repose study's damping axis: the slump's own (one packing for every value) where the study
+// sweeps it, else the material's.
+std::string dampingAxis(const StudyData& s);
+// The normal damping ratio a repose run slumped with.
+double slumpDamping(const StudyRun& r);
 
 // A repose run that came to rest (runs of other scenarios, which have no such column, count).
 bool settled(const StudyRun& r);

@@ -93,8 +93,8 @@ void runBiaxial(const ParamSet& p, const std::string& specimen_h5, const JobCont
   const double mu_p = getReal(p, "biaxial.platen_friction");
   w.addWall({.name = "bottom", .a = {-w0, 0}, .b = {2 * w0, 0}, .surface = {.friction = mu_p}});
   w.addWall({.name = "top", .a = {2 * w0, h0}, .b = {-w0, h0}, .surface = {.friction = mu_p}});
-  w.addWall({.name = "left", .a = {0, -0.2 * h0}, .b = {0, 1.2 * h0}});
-  w.addWall({.name = "right", .a = {w0, -0.2 * h0}, .b = {w0, 1.2 * h0}});
+  w.addWall({.name = "left", .a = {0, -0.2 * h0}, .b = {0, 1.2 * h0}, .surface = {}});
+  w.addWall({.name = "right", .a = {w0, -0.2 * h0}, .b = {w0, 1.2 * h0}, .surface = {}});
   w.setDomain({-w0, -0.5 * h0}, {2 * w0, 1.5 * h0});
 
   const double target = 1e3 * getReal(p, "biaxial.confining_kPa");

@@ -275,6 +275,15 @@ std::string canonicalJson(const ParamSet& p) {
   return j.dump();
 }
 
+bool sameIdentity(const nlohmann::json& stored, const ParamSet& p) {
+  nlohmann::json kept = stored;
+  for (const auto& spec : parameterTable())
+    if (spec.omit_at_default && kept.contains(spec.path) &&
+        kept[spec.path] == nlohmann::json::parse(canonicalJson({{spec.path, spec.default_value}}))[spec.path])
+      kept.erase(spec.path);
+  return kept == nlohmann::json::parse(canonicalJson(identityParameters(p)));
+}
+
 std::string shortHash(const std::string& text) {
   std::uint64_t h = 1469598103934665603ull;  // FNV-1a 64
   for (unsigned char c : text) {
@@ -291,7 +300,9 @@ ParamSet stageParameters(const ParamSet& params, Stage stage) {
   return sub;
 }
 
-std::string stageKey(const ParamSet& params, Stage stage) { return shortHash(canonicalJson(stageParameters(params, stage))); }
+std::string stageKey(const ParamSet& params, Stage stage) {
+  return shortHash(canonicalJson(identityParameters(stageParameters(params, stage))));
+}
 
 std::vector<RunSpec> expand(const Manifest& m) {
   std::vector<RunSpec> runs;
@@ -312,7 +323,7 @@ std::vector<RunSpec> expand(const Manifest& m) {
     for (const auto& [k, v] : m.environments.at(getString(r.params, "run.environment")))
       r.params["environment." + k] = v;
     checkConsistency(m, r.params);
-    r.id = shortHash(canonicalJson(r.params));
+    r.id = shortHash(canonicalJson(identityParameters(r.params)));
     runs.push_back(std::move(r));
     std::size_t a = m.sweep.size();
     while (a > 0) {

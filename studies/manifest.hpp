@@ -7,6 +7,8 @@
 #include <string>
 #include <vector>
 
+#include <nlohmann/json_fwd.hpp>
+
 #include "parameters.hpp"
 
 namespace regolith {
@@ -53,6 +55,9 @@ std::uint64_t replicateSeed(std::int64_t root_seed, std::int64_t replicate);
 // Canonical JSON of a parameter set (sorted keys, shortest round-trip numbers) and its hash.
 std::string canonicalJson(const ParamSet& p);
 std::string shortHash(const std::string& text);
+// Whether parameters stored as JSON (a run.json's, perhaps from before an omit_at_default
+// parameter existed) describe the same run as p.
+bool sameIdentity(const nlohmann::json& stored, const ParamSet& p);
 
 // The parameters a stage depends on (its own and earlier stages'), and the key of its cached
 // result: their hash.

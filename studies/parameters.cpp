@@ -98,7 +98,11 @@ const std::vector<ParamSpec>& parameterTable() {
       {"repose.lift_speed", T::Real, 0.0, S::Run, 0.0, kInf, false, {},
        "0: the gate (right wall) is removed at once; > 0: it is lifted at this speed, m/s"},
       {"repose.lift_froude", T::Real, 0.0, S::Run, 0.0, kInf, false, {},
-       "> 0: the gate's speed as a Froude number v / sqrt(g H), H the box height, the same at every g (overrides lift_speed)"},
+       "> 0: the gate's speed as a Froude number v / sqrt(g H), H the box height, the same at every g (overrides lift_speed)",
+       true},
+      {"repose.damping_ratio", T::Real, -1.0, S::Run, -1.0, 1.0, false, {},
+       "< 0: the slump keeps material.damping_ratio; >= 0: xi_n of the slump only, on the specimen made with the material's",
+       true},
       {"repose.kinetic_ratio", T::Real, 1e-6, S::Run, 0.0, 1.0, true, {},
        "settled: kinetic energy below this times total weight times mean diameter"},
       {"repose.min_time", T::Real, 0.3, S::Run, 0.0, kInf, false, {}, "slump at least, s"},
@@ -134,6 +138,15 @@ const std::vector<ParamSpec>& environmentParameterTable() {
   return table;
 }
 
+ParamSet identityParameters(const ParamSet& p) {
+  ParamSet kept;
+  for (const auto& [path, v] : p) {
+    const ParamSpec* s = findParameter(path);
+    if (!(s && s->omit_at_default && v == s->default_value)) kept.emplace(path, v);
+  }
+  return kept;
+}
+
 const ParamSpec* findParameter(const std::string& path) {
   for (const auto& p : parameterTable())
     if (p.path == path) return &p;
@@ -164,6 +177,7 @@ std::string parameterTableMarkdown() {
       for (std::size_t i = 0; i < p.choices.size(); ++i) doc += (i ? ", " : "") + p.choices[i];
       doc += ")";
     }
+    if (p.omit_at_default) doc += " [added later: not in the run id at its default]";
     std::string def = describe(p.default_value);
     if (p.type == T::Real && def.find_first_of(".e") == std::string::npos) def += ".0";
     return fmt::format("| `{}` | {} | `{}` | {} | {} |\n", key, kind(p.type), def, stage(p.stage), doc);

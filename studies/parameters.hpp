@@ -25,6 +25,10 @@ struct ParamSpec {
   bool min_exclusive = false;
   std::vector<std::string> choices;  // for strings
   std::string doc;
+  // Added after run ids were first issued: left out of run ids and stage keys while it holds
+  // its default, which must reproduce the behaviour from before it existed. Results made
+  // before it was added keep their ids. Every parameter added from now on sets it.
+  bool omit_at_default = false;
 };
 
 const std::vector<ParamSpec>& parameterTable();
@@ -40,6 +44,10 @@ std::string typeName(ParamType t);
 
 // Resolved parameters of one run: every parameter with a value, ordered by path.
 using ParamSet = std::map<std::string, Value>;
+
+// What a run's id and stage keys are made of: the set without the omit_at_default parameters
+// that hold their default.
+ParamSet identityParameters(const ParamSet& p);
 
 double getReal(const ParamSet& p, const std::string& path);
 std::int64_t getInt(const ParamSet& p, const std::string& path);

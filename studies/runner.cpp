@@ -194,8 +194,8 @@ int executeRun(const Study& s, const std::string& id, int threads) {
   if (!lock.locked()) return 4;
   if (s.runDone(*run)) return 0;
   // A folder of another run (same id, other parameters) is never reused.
-  if (const auto old = readJson(dir / "run.json"); !old.is_null() && old.contains("parameters") &&
-                                                   old["parameters"] != paramsJson(run->params))
+  if (const auto old = readJson(dir / "run.json");
+      !old.is_null() && old.contains("parameters") && !sameIdentity(old["parameters"], run->params))
     throw std::runtime_error(fmt::format("{}: holds a run with other parameters; refusing to touch it", dir.string()));
 
   const std::string key = s.specimenKey(*run);

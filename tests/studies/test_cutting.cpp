@@ -373,21 +373,27 @@ TEST(Repose, GateSpeedFollowsTheFroudeNumberAtEveryGravity) {
   EXPECT_NEAR(gateLiftSpeed(p, 9.8 / 6), 0.05 / std::sqrt(6.0), 1e-15);
 }
 
-TEST(Repose, LiftedGateSettlesOnlyOnceItHasClearedTheHeap) {
-  // ~170 disks in a 2 cm x 4 cm box at 5 g, the gate lifted at 0.1 m/s. The drain under the
-  // gate is slow enough to pass the kinetic limit while the gate still holds the heap; the
-  // slump may only end once the gate's lower end is above the top disk.
-  const fs::path dir = fs::temp_directory_path() / fmt::format("regolith-repose-{}", ::getpid());
-  fs::create_directories(dir / "ground");
-  Material mat;
-  World w(mat, builtinEnvironment("terrestrial"));
-  const Lattice lattice{.rows = 19, .cols = 9};
-  const double length = 9 * lattice.pitch + 0.1 * lattice.pitch;
-  addLattice(w, lattice, mat.density);
-  addBin(w, length, 0.05, 1.0, 0.0);
-  writeCheckpoint(w, (dir / "specimen.h5").string());
-  const double lift = 0.1;
-  const ParamSet p = expand(parseManifest(fmt::format(R"(schema = 1
+namespace {
+
+// ~170 disks on a lattice in a 2 cm x 4 cm box, consolidated at 5 g under the given manifest
+// lines, in a fresh temporary folder; each slump() runs a repose job on that one ground.
+struct SmallSlump {
+  fs::path dir = fs::temp_directory_path() / fmt::format("regolith-repose-{}", ::getpid());
+  double length = 0;
+  std::string header;
+  int jobs = 0;
+
+  explicit SmallSlump(const std::string& repose_lines) {
+    fs::remove_all(dir);
+    fs::create_directories(dir / "ground");
+    Material mat;
+    World w(mat, builtinEnvironment("terrestrial"));
+    const Lattice lattice{.rows = 19, .cols = 9};
+    length = 9 * lattice.pitch + 0.1 * lattice.pitch;
+    addLattice(w, lattice, mat.density);
+    addBin(w, length, 0.05, 1.0, 0.0);
+    writeCheckpoint(w, (dir / "specimen.h5").string());
+    header = fmt::format(R"(schema = 1
 [study]
 name = "slump"
 scenario = "repose"
@@ -399,26 +405,73 @@ length = {}
 height = 0.04
 [consolidation]
 wall_margin = 0.0
-[repose]
-lift_speed = {}
-min_time = 0.0
-)", length, lift), "slump.toml"))[0].params;
-  JobContext ground;
-  ground.dir = (dir / "ground").string();
-  runConsolidation(p, (dir / "specimen.h5").string(), ground);
-  JobContext ctx;
-  ctx.dir = dir.string();
-  runRepose(p, (dir / "ground" / "consolidated.h5").string(), ctx);
-  const JobResult r = readResult((dir / "result.json").string());
+)", length);
+    JobContext ground;
+    ground.dir = (dir / "ground").string();
+    runConsolidation(params(repose_lines), (dir / "specimen.h5").string(), ground);
+  }
+  ~SmallSlump() { fs::remove_all(dir); }
+
+  ParamSet params(const std::string& lines) const {
+    return expand(parseManifest(header + lines, "slump.toml"))[0].params;
+  }
+  // Runs the slump in its own folder; returns that folder.
+  fs::path slump(const ParamSet& p) {
+    JobContext ctx;
+    ctx.dir = (dir / fmt::format("run{}", jobs++)).string();
+    fs::create_directories(ctx.dir);
+    runRepose(p, (dir / "ground" / "consolidated.h5").string(), ctx);
+    return ctx.dir;
+  }
+};
+
+// Positions and spins of a slump's final state, bit for bit.
+std::vector<double> finalState(const fs::path& run) {
+  const Particles q = readCheckpointParticles((run / "final.h5").string());
+  std::vector<double> s;
+  for (std::size_t i = 0; i < q.size(); ++i) s.insert(s.end(), {q.x[i], q.y[i], q.theta[i]});
+  return s;
+}
+
+}  // namespace
+
+TEST(Repose, LiftedGateSettlesOnlyOnceItHasClearedTheHeap) {
+  // At 5 g the gate lifted at 0.1 m/s: the drain under the gate is slow enough to pass the
+  // kinetic limit while the gate still holds the heap; the slump may only end once the
+  // gate's lower end is above the top disk.
+  const double lift = 0.1;
+  const std::string lines = fmt::format("[repose]\nlift_speed = {}\nmin_time = 0.0\n", lift);
+  SmallSlump box(lines);
+  const fs::path run = box.slump(box.params(lines));
+  const JobResult r = readResult((run / "result.json").string());
   ASSERT_EQ(r.columns.at("settled"), "true");
-  const Particles q = readCheckpointParticles((dir / "final.h5").string());
+  const Particles q = readCheckpointParticles((run / "final.h5").string());
   double top = 0;
   for (std::size_t i = 0; i < q.size(); ++i) top = std::max(top, q.y[i] + q.r[i]);
   // The gate's lower end started on the floor.
   EXPECT_GT(lift * std::stod(r.columns.at("settle_time_s")), top);
   EXPECT_GT(std::stod(r.columns.at("repose_angle_deg")), 5.0);
   EXPECT_LT(std::stod(r.columns.at("repose_angle_deg")), 60.0);
-  fs::remove_all(dir);
+}
+
+TEST(Repose, SlumpDampingActsOnTheSlumpAloneOnOnePacking) {
+  // The first 0.15 s of a slump, gate removed at once, on one ground made with xi_n = 0.4.
+  const std::string slump = "[repose]\nmax_time = 0.15\n";
+  SmallSlump box(slump);
+  const ParamSet material = box.params(slump);
+  const ParamSet same = box.params(slump + "damping_ratio = 0.4\n");
+  const ParamSet low = box.params(slump + "damping_ratio = 0.05\n");
+  const ParamSet low_material = box.params("[material]\ndamping_ratio = 0.05\n" + slump);
+  // The slump's own ratio leaves the packing alone; the material's makes another.
+  EXPECT_EQ(stageKey(low, Stage::Consolidation), stageKey(material, Stage::Consolidation));
+  EXPECT_NE(stageKey(low_material, Stage::Consolidation), stageKey(material, Stage::Consolidation));
+  const auto base = finalState(box.slump(material));
+  // At the material's value: the same slump, bit for bit.
+  EXPECT_EQ(finalState(box.slump(same)), base);
+  // Lower: another slump, and the very one a material of that ratio slumps on this ground.
+  const auto lowered = finalState(box.slump(low));
+  EXPECT_NE(lowered, base);
+  EXPECT_EQ(finalState(box.slump(low_material)), lowered);
 }
 
 // Biaxial compression: the Mohr-Coulomb fit on synthetic peak states, and the servo holding

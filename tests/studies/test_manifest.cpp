@@ -7,6 +7,7 @@
 #include <sstream>
 
 #include <fmt/format.h>
+#include <nlohmann/json.hpp>
 
 #include "manifest.hpp"
 #include "parameters.hpp"
@@ -88,6 +89,33 @@ TEST(Manifest, IdentityIsContentDerived) {
   // Setting a parameter to its default changes nothing.
   const auto d = expand(parseManifest(std::string(kGood) + "[time]\nstep_fraction = 0.15\n", "d.toml"));
   for (std::size_t k = 0; k < a.size(); ++k) EXPECT_EQ(a[k].id, d[k].id);
+}
+
+TEST(Manifest, ParametersAddedLaterKeepEarlierIdsAtTheirDefault) {
+  const auto runs = expand(parseManifest(kGood, "test.toml"));
+  // The ids of kGood as builds before lift_froude issued them (579814d), and again now. A
+  // parameter added without omit_at_default, or a changed default, changes them all, and
+  // every study made before starts again: if this fails, that is what happened.
+  EXPECT_EQ(runs[0].id, "10745d0f4866");
+  EXPECT_EQ(stageKey(runs[0].params, Stage::Specimen), "39005c83c9fd");
+  // Added later, at its default: not in the identity, so the id is that of the set without it.
+  ParamSet before = runs[0].params;
+  for (const auto& spec : parameterTable())
+    if (spec.omit_at_default) {
+      EXPECT_EQ(before.at(spec.path), spec.default_value) << spec.path;
+      before.erase(spec.path);
+    }
+  EXPECT_EQ(shortHash(canonicalJson(before)), runs[0].id);
+  // Set to another value, it is in the identity.
+  const auto slow = expand(parseManifest(std::string(kGood) + "[repose]\nlift_froude = 0.01\n", "s.toml"));
+  EXPECT_NE(slow[0].id, runs[0].id);
+  // A run.json written before such a parameter existed, or with it at its default, is the same
+  // run; with another value, it is not.
+  const auto stored = [](const ParamSet& p) { return nlohmann::json::parse(canonicalJson(p)); };
+  EXPECT_TRUE(sameIdentity(stored(before), runs[0].params));
+  EXPECT_TRUE(sameIdentity(stored(runs[0].params), runs[0].params));
+  EXPECT_FALSE(sameIdentity(stored(slow[0].params), runs[0].params));
+  EXPECT_FALSE(sameIdentity(stored(runs[1].params), runs[0].params));
 }
 
 TEST(Manifest, SpecimenStageIsSharedByEveryRunOfASeed) {
