@@ -336,7 +336,7 @@ std::vector<RunSpec> expand(const Manifest& m) {
   }
 }
 
-double estimateWork(const ParamSet& p, const std::string& scenario) {
+JobWork estimateJobWork(const ParamSet& p, const std::string& scenario) {
   // Disks in the bin times steps, to each scenario's time bound (an upper bound: the
   // consolidation and the slump are counted to their time limits; the biaxial sample is not
   // consolidated under gravity).
@@ -349,13 +349,22 @@ double estimateWork(const ParamSet& p, const std::string& scenario) {
                        getReal(p, "material.thickness");
   const double kn = getReal(p, "material.kn") * (getString(p, "material.stiffness_is") == "per_ball" ? 0.5 : 1.0);
   const double dt = getReal(p, "time.step_fraction") * std::sqrt(m_min / kn);
-  double time = getReal(p, "consolidation.max_time");
-  if (scenario == "cutting") time += cuttingDuration(p);
-  if (scenario == "repose") time += getReal(p, "repose.max_time");
+  const double consolidation = getReal(p, "consolidation.max_time");
+  JobWork w;
+  w.specimen = 0.5 * n * static_cast<double>(getInt(p, "specimen.layers")) * getReal(p, "specimen.max_layer_time") / dt;
+  if (scenario == "cutting") w.run = cuttingDuration(p);
+  if (scenario == "repose") w.run = getReal(p, "repose.max_time");
+  if (scenario == "cutting" || scenario == "repose") w.consolidation = n * consolidation / dt;
+  if (scenario == "consolidation") w.run = consolidation;
   if (scenario == "biaxial")
-    time = getReal(p, "biaxial.isotropic_max_time") +
-           getReal(p, "biaxial.max_strain") / getReal(p, "biaxial.strain_rate");
-  return n * time / dt;
+    w.run = getReal(p, "biaxial.isotropic_max_time") + getReal(p, "biaxial.max_strain") / getReal(p, "biaxial.strain_rate");
+  w.run *= n / dt;
+  return w;
+}
+
+double estimateWork(const ParamSet& p, const std::string& scenario) {
+  const JobWork w = estimateJobWork(p, scenario);
+  return w.consolidation + w.run;
 }
 
 double cuttingDuration(const ParamSet& p) {

@@ -67,6 +67,13 @@ std::string stageKey(const ParamSet& params, Stage stage);
 // Particle-steps a run will take, for `expand`'s estimate (an upper bound: consolidation runs
 // to its time limit).
 double estimateWork(const ParamSet& params, const std::string& scenario);
+// The same bound per job: the specimen (every layer to its time limit, on half the disks on
+// average), the cached consolidated ground (cutting and repose; 0 for the others, whose run
+// does it) and the run. consolidation + run = estimateWork. The runner weighs its ETA by them.
+struct JobWork {
+  double specimen = 0, consolidation = 0, run = 0;
+};
+JobWork estimateJobWork(const ParamSet& params, const std::string& scenario);
 // Simulated seconds the blade needs for its travel.
 double cuttingDuration(const ParamSet& params);
 

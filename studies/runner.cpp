@@ -276,8 +276,9 @@ struct Job {
   enum State { Pending, Running, Done, Failed, Skipped, Interrupted } state = Pending;
   std::string reason{};
   double fraction = 0, rate = 0;
-  double first_fraction = -1;  // as first seen by this runner: a resumed job starts part done
+  double first_fraction = -1;  // as first seen by this runner (-1: not yet; counts as 0): a resumed job starts part done
   std::string phase{};
+  double work = 1;  // estimated particle-steps, the job's weight in the ETA
 };
 
 // Jobs run this very binary: /proc/self/exe stays valid even if the file is rebuilt meanwhile.
@@ -312,6 +313,17 @@ std::string duration(double s) {
 }
 
 }  // namespace
+
+double etaSeconds(const std::vector<JobShare>& jobs, double elapsed) {
+  double left = 0, done = 0;  // of what was left when this runner started
+  for (const auto& j : jobs) {
+    left += j.weight * (1.0 - j.first);
+    done += j.weight * std::max(0.0, j.now - j.first);
+  }
+  if (!(left > 0)) return 0.0;
+  const double f = done / left;
+  return f > 0.01 ? elapsed * (1 - f) / f : -1.0;
+}
 
 bool matchesFilter(const RunSpec& run, const std::string& filter) {
   if (filter.empty()) return true;
@@ -365,7 +377,8 @@ int runStudy(const RunOptions& o) {
   for (const RunSpec* r : selected) {
     const std::string key = s.specimenKey(*r);
     if (specimen_keys.insert(key).second) {
-      Job j{.name = "specimen:" + key, .dir = s.specimenDir(key), .label = "specimen " + key.substr(0, 6)};
+      Job j{.name = "specimen:" + key, .dir = s.specimenDir(key), .label = "specimen " + key.substr(0, 6),
+            .work = estimateJobWork(r->params, m.scenario).specimen};
       if (s.specimenDone(key)) j.state = Job::Done;
       jobs.push_back(j);
     }
@@ -379,14 +392,15 @@ int runStudy(const RunOptions& o) {
       for (const auto& [k, v] : r->swept)
         if (k == "gravity" || k == "environment" || k == "seed") label += fmt::format(" {}={}", k, plain(v));
       Job j{.name = "consolidation:" + key, .dir = s.consolidatedDir(key), .label = label,
-            .needs = "specimen:" + s.specimenKey(*r)};
+            .needs = "specimen:" + s.specimenKey(*r), .work = estimateJobWork(r->params, m.scenario).consolidation};
       if (s.consolidationDone(key)) j.state = Job::Done;
       jobs.push_back(j);
     }
   for (const RunSpec* r : selected) {
     std::string label = "run " + r->id.substr(0, 6);
     for (const auto& [k, v] : r->swept) label += fmt::format(" {}={}", k, plain(v));
-    Job j{.name = "run:" + r->id, .dir = s.runDir(*r), .label = label, .needs = s.prerequisite(*r)};
+    Job j{.name = "run:" + r->id, .dir = s.runDir(*r), .label = label, .needs = s.prerequisite(*r),
+          .work = estimateJobWork(r->params, m.scenario).run};
     if (s.runDone(*r)) j.state = Job::Done;
     jobs.push_back(j);
   }
@@ -394,6 +408,8 @@ int runStudy(const RunOptions& o) {
     return static_cast<int>(std::count_if(jobs.begin(), jobs.end(), [&](const Job& j) { return j.state == st; }));
   };
   const int total = static_cast<int>(jobs.size()), done_at_start = count(Job::Done);
+  for (auto& j : jobs)
+    if (j.state == Job::Done) j.first_fraction = 1.0;  // nothing of it is left to this runner
   const int ncpu = static_cast<int>(std::max(1u, std::thread::hardware_concurrency()));
   const int pending = total - done_at_start;
   int njobs = o.jobs > 0 ? o.jobs : (o.threads > 0 ? std::max(1, ncpu / o.threads) : std::clamp(pending, 1, ncpu));
@@ -475,28 +491,31 @@ int runStudy(const RunOptions& o) {
     if (count(Job::Running) == 0 && (stopping || count(Job::Pending) == 0)) break;
 
     // Progress.
-    double frac = 0, rate = 0;
+    double rate = 0;
     std::string current;
+    std::vector<JobShare> shares;
     for (auto& j : jobs) {
-      if (j.state != Job::Running) continue;
-      const auto pj = readJson(j.dir / "progress.json");
-      if (!pj.is_null()) {
-        j.fraction = pj.value("fraction", 0.0);
-        j.rate = pj.value("rate", 0.0);
-        j.phase = pj.value("phase", "");
-        if (j.first_fraction < 0) j.first_fraction = j.fraction;
+      if (j.state == Job::Running) {
+        const auto pj = readJson(j.dir / "progress.json");
+        if (!pj.is_null()) {
+          j.fraction = pj.value("fraction", 0.0);
+          j.rate = pj.value("rate", 0.0);
+          j.phase = pj.value("phase", "");
+          if (j.first_fraction < 0) j.first_fraction = j.fraction;
+        }
+        rate += j.rate;
+        current += fmt::format(" | {} {} {:.0f}%", j.label.substr(0, 28), j.phase, 100 * j.fraction);
       }
-      // Progress made in this session (for the ETA): a resumed job's earlier part is not.
-      frac += (j.fraction - std::max(0.0, j.first_fraction)) / std::max(1e-9, 1.0 - std::max(0.0, j.first_fraction));
-      rate += j.rate;
-      current += fmt::format(" | {} {} {:.0f}%", j.label.substr(0, 28), j.phase, 100 * j.fraction);
+      // Progress made by this runner (for the ETA): a resumed job's earlier part is not.
+      const bool finished = j.state != Job::Pending && j.state != Job::Running && j.state != Job::Interrupted;
+      shares.push_back({j.work, std::max(0.0, j.first_fraction), finished ? 1.0 : j.fraction});
     }
     const double elapsed = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
-    const double f = (count(Job::Done) - done_at_start + frac) / std::max(1, total - done_at_start);
+    const double eta = etaSeconds(shares, elapsed);
     const std::string line =
         fmt::format("{}/{} done, {} running, {} failed{} | {:.3g} particle-steps/s | ETA {}", count(Job::Done), total,
                     count(Job::Running), count(Job::Failed) + count(Job::Skipped), current, rate,
-                    f > 0.01 ? duration(elapsed * (1 - f) / f) : "?");
+                    eta >= 0 ? duration(eta) : "?");
     const auto now = std::chrono::steady_clock::now();
     if (tty) {
       fmt::print(stderr, "\r\033[K{}", line.substr(0, 200));

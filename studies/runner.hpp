@@ -32,6 +32,15 @@ int runJob(const std::string& study_dir, const std::string& job, int threads);
 int studyStatus(const std::string& study_dir);
 int summarizeStudy(const std::string& study_dir);
 
+// A job's share of the study's ETA: its estimated particle-steps (estimateJobWork), and how far
+// it was when this runner first saw it and is now (0..1; done, failed or skipped: 1).
+struct JobShare {
+  double weight = 0, first = 0, now = 0;
+};
+// Seconds left after `elapsed` seconds of this runner, from the weighted share of its work
+// done so far; negative while under 1 % is done (unknown).
+double etaSeconds(const std::vector<JobShare>& jobs, double elapsed);
+
 // Whether a run matches an --only filter.
 bool matchesFilter(const RunSpec& run, const std::string& filter);
 

@@ -147,6 +147,24 @@ TEST(Manifest, WorkEstimateFollowsEachScenariosTimeBound) {
   EXPECT_NEAR(work("repose", "[repose]\nmax_time = 10.0\n") / consolidation,
               1.0 + 10.0 / getReal(expand(parseManifest(kGood, "test.toml"))[0].params, "consolidation.max_time"),
               1e-12);
+
+  // Per job: the cached ground and the slump add up to the run's bound; the consolidation
+  // scenario's run is its ground. The specimen: every layer to its time limit on half the disks.
+  const auto jobs = [](const std::string& scenario, const std::string& extra) {
+    const auto runs = expand(parseManifest(
+        fmt::format("schema = 1\n[study]\nname = \"w\"\nscenario = \"{}\"\nroot_seed = 1\n{}", scenario, extra), "w.toml"));
+    return estimateJobWork(runs.at(0).params, scenario);
+  };
+  const JobWork repose = jobs("repose", "[repose]\nmax_time = 10.0\n");
+  EXPECT_DOUBLE_EQ(repose.consolidation + repose.run, work("repose", "[repose]\nmax_time = 10.0\n"));
+  EXPECT_DOUBLE_EQ(repose.consolidation, consolidation);
+  EXPECT_DOUBLE_EQ(jobs("consolidation", "").consolidation, 0.0);
+  EXPECT_DOUBLE_EQ(jobs("consolidation", "").run, consolidation);
+  const ParamSet p = expand(parseManifest(kGood, "test.toml"))[0].params;
+  EXPECT_NEAR(repose.specimen / consolidation,
+              0.5 * static_cast<double>(getInt(p, "specimen.layers")) * getReal(p, "specimen.max_layer_time") /
+                  getReal(p, "consolidation.max_time"),
+              1e-12);
 }
 
 TEST(Manifest, ReplicateSeedDependsOnRootAndReplicateOnly) {

@@ -1,0 +1,25 @@
+// The study runner's ETA: each job weighs its estimated particle-steps.
+#include <gtest/gtest.h>
+
+#include "runner.hpp"
+
+using namespace regolith;
+
+TEST(RunnerEta, WeighsEachJobByItsEstimatedWork) {
+  // A small job (1) done in 10 s, a large one (8) and another small one not begun: a tenth of
+  // the work in 10 s leaves 90 s. Counting jobs, a third done, it would say 20 s.
+  EXPECT_DOUBLE_EQ(etaSeconds({{1, 0, 1}, {8, 0, 0}, {1, 0, 0}}, 10.0), 90.0);
+  // Half of the large one too: 5 of 10 done in 10 s.
+  EXPECT_DOUBLE_EQ(etaSeconds({{1, 0, 1}, {8, 0, 0.5}, {1, 0, 0}}, 10.0), 10.0);
+}
+
+TEST(RunnerEta, CountsOnlyWhatThisRunnerDid) {
+  // Done before it started: not in the estimate. A resumed job found at 50 %, now at 75 %:
+  // half of what was left in 100 s, so 100 s to go.
+  EXPECT_DOUBLE_EQ(etaSeconds({{5, 1, 1}, {10, 0.5, 0.75}}, 100.0), 100.0);
+  // Restarted from a checkpoint behind its last progress: no negative work.
+  EXPECT_DOUBLE_EQ(etaSeconds({{10, 0.5, 0.4}, {10, 0, 0.5}}, 100.0), 100.0 * (1 - 1 / 3.0) / (1 / 3.0));
+  // Under 1 % done: unknown. Nothing left: none.
+  EXPECT_LT(etaSeconds({{100, 0, 0.005}}, 10.0), 0.0);
+  EXPECT_DOUBLE_EQ(etaSeconds({{1, 1, 1}}, 10.0), 0.0);
+}
