@@ -121,9 +121,9 @@ std::vector<SeriesRow> readPartialSeries(const std::string& path) {
 }
 
 std::string joinNumbers(const std::vector<double>& v) {
-  std::string s;
-  for (double x : v) s += (s.empty() ? "" : ";") + fmtNumber(x);
-  return s;
+  std::vector<std::string> parts;
+  for (double x : v) parts.push_back(fmtNumber(x));
+  return fmt::format("{}", fmt::join(parts, ";"));
 }
 std::vector<double> splitNumbers(const std::string& s) {
   std::vector<double> v;

@@ -269,19 +269,28 @@ std::uint64_t replicateSeed(std::int64_t root_seed, std::int64_t replicate) {
   return splitmix64(splitmix64(static_cast<std::uint64_t>(root_seed)) ^ static_cast<std::uint64_t>(replicate));
 }
 
-std::string canonicalJson(const ParamSet& p) {
+nlohmann::json toJson(const ParamSet& p) {
   nlohmann::json j = nlohmann::json::object();
   for (const auto& [k, v] : p) std::visit([&](const auto& x) { j[k] = x; }, v);
-  return j.dump();
+  return j;
 }
 
+ParamSet fromJson(const nlohmann::json& j) {
+  ParamSet p;
+  for (const auto& [k, v] : j.items()) {
+    if (v.is_boolean()) p[k] = v.get<bool>();
+    else if (v.is_number_integer()) p[k] = v.get<std::int64_t>();
+    else if (v.is_number()) p[k] = v.get<double>();
+    else if (v.is_string()) p[k] = v.get<std::string>();
+    else throw std::runtime_error(fmt::format("parameter {}: {} is not a parameter value", k, v.dump()));
+  }
+  return p;
+}
+
+std::string canonicalJson(const ParamSet& p) { return toJson(p).dump(); }
+
 bool sameIdentity(const nlohmann::json& stored, const ParamSet& p) {
-  nlohmann::json kept = stored;
-  for (const auto& spec : parameterTable())
-    if (spec.omit_at_default && kept.contains(spec.path) &&
-        kept[spec.path] == nlohmann::json::parse(canonicalJson({{spec.path, spec.default_value}}))[spec.path])
-      kept.erase(spec.path);
-  return kept == nlohmann::json::parse(canonicalJson(identityParameters(p)));
+  return identityParameters(fromJson(stored)) == identityParameters(p);
 }
 
 std::string shortHash(const std::string& text) {

@@ -52,6 +52,9 @@ std::vector<RunSpec> expand(const Manifest& m);
 // The replicate's RNG seed: a function of the root seed and the replicate index only.
 std::uint64_t replicateSeed(std::int64_t root_seed, std::int64_t replicate);
 
+// A parameter set as JSON (as run.json stores it) and back.
+nlohmann::json toJson(const ParamSet& p);
+ParamSet fromJson(const nlohmann::json& j);
 // Canonical JSON of a parameter set (sorted keys, shortest round-trip numbers) and its hash.
 std::string canonicalJson(const ParamSet& p);
 std::string shortHash(const std::string& text);

@@ -69,12 +69,6 @@ std::string hostName() {
   return buf;
 }
 
-nlohmann::json paramsJson(const ParamSet& params) {
-  nlohmann::json j = nlohmann::json::object();
-  for (const auto& [k, v] : params) std::visit([&](const auto& x) { j[k] = x; }, v);
-  return j;
-}
-
 std::string plain(const Value& v) {
   std::string s = describe(v);
   if (s.size() >= 2 && s.front() == '"') s = s.substr(1, s.size() - 2);
@@ -150,7 +144,7 @@ int executeStage(const Study& s, const std::string& kind, const std::string& key
   const Stage stage_id = specimen ? Stage::Specimen : Stage::Consolidation;
   nlohmann::json stage = {{"stage", kind}, {"key", key}, {"status", "running"}, {"started", nowIso()},
                           {"provenance", provenance(threads)}};
-  stage["parameters"] = paramsJson(stageParameters(run->params, stage_id));
+  stage["parameters"] = toJson(stageParameters(run->params, stage_id));
   writeJson(dir / "stage.json", stage);
   try {
     double wall = 0, steps = 0;
@@ -207,7 +201,7 @@ int executeRun(const Study& s, const std::string& id, int threads) {
                         {"specimen", key},
                         {"consolidated", s.cachesConsolidation() ? s.consolidationKey(*run) : ""},
                         {"provenance", provenance(threads)},
-                        {"parameters", paramsJson(run->params)}};
+                        {"parameters", toJson(run->params)}};
   nlohmann::json swept = nlohmann::json::object();
   for (const auto& [k, v] : run->swept) swept[k] = plain(v);
   rec["swept"] = swept;

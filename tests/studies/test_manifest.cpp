@@ -112,6 +112,7 @@ TEST(Manifest, ParametersAddedLaterKeepEarlierIdsAtTheirDefault) {
   // A run.json written before such a parameter existed, or with it at its default, is the same
   // run; with another value, it is not.
   const auto stored = [](const ParamSet& p) { return nlohmann::json::parse(canonicalJson(p)); };
+  EXPECT_EQ(fromJson(stored(runs[0].params)), runs[0].params);  // each type comes back as itself
   EXPECT_TRUE(sameIdentity(stored(before), runs[0].params));
   EXPECT_TRUE(sameIdentity(stored(runs[0].params), runs[0].params));
   EXPECT_FALSE(sameIdentity(stored(slow[0].params), runs[0].params));
