@@ -108,6 +108,10 @@ void checkConsistency(const Manifest& m, const ParamSet& p) {
          fmt::format("{} exceeds the stability guard 0.3 (set time.force_step = true to run anyway)", f));
   if (d_max > 0.25 * std::min(getReal(p, "specimen.length"), getReal(p, "specimen.height")))
     fail(m.file, where("specimen.d_max"), "specimen.d_max", "disks must be far smaller than the bin");
+  // One value means "the material's", so that every other negative cannot be a second id of it.
+  if (const double xi = getReal(p, "repose.damping_ratio"); xi < 0 && xi != -1.0)
+    fail(m.file, where("repose.damping_ratio"), "repose.damping_ratio",
+         fmt::format("{} is neither -1 (the material's) nor a ratio in [0, 1]", xi));
   if (m.scenario == "cutting") {
     const double depth = getReal(p, "cutting.depth"), height = getReal(p, "specimen.height");
     if (depth >= height - 2 * d_max)

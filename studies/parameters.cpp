@@ -101,7 +101,7 @@ const std::vector<ParamSpec>& parameterTable() {
        "> 0: the gate's speed as a Froude number v / sqrt(g H), H the box height, the same at every g (overrides lift_speed)",
        true},
       {"repose.damping_ratio", T::Real, -1.0, S::Run, -1.0, 1.0, false, {},
-       "< 0: the slump keeps material.damping_ratio; >= 0: xi_n of the slump only, on the specimen made with the material's",
+       "-1: the slump keeps material.damping_ratio; >= 0: xi_n of the slump only, on the specimen made with the material's",
        true},
       {"repose.kinetic_ratio", T::Real, 1e-6, S::Run, 0.0, 1.0, true, {},
        "settled: kinetic energy below this times total weight times mean diameter"},

@@ -211,6 +211,7 @@ TEST(Manifest, ErrorsNameFileLineAndKey) {
   // inconsistent combinations, reported at the key's line
   expectError(withLine("[specimen]\nd_min = 2.5e-3\n"), 12, "specimen.d_min", "exceeds d_max");
   expectError(withLine("[time]\nstep_fraction = 0.35\n"), 12, "time.step_fraction", "stability guard");
+  expectError(withLine("[repose]\ndamping_ratio = -0.5\n"), 12, "repose.damping_ratio", "neither -1");
   // sweeps
   expectError("schema = 1\n[study]\nname = \"x\"\nscenario = \"cutting\"\n[sweep]\nenvironment = [\"mars\"]\n", 6,
               "sweep.environment", "mars");
