@@ -92,6 +92,8 @@ ReportBlock table(std::vector<std::string> header, std::vector<std::vector<std::
 }
 
 // The runs table: the columns a reader judges a cutting study by.
+}  // namespace
+
 ReportBlock runsTable(const StudyData& s) {
   struct C {
     const char* column;
@@ -124,7 +126,7 @@ ReportBlock runsTable(const StudyData& s) {
       header.push_back(c.title);
       present.push_back(&c);
     }
-  for (const auto& a : s.extra_axes) header.insert(header.begin() + 4, a);
+  header.insert(header.begin() + 4, s.extra_axes.begin(), s.extra_axes.end());  // in row order
   std::vector<const StudyRun*> runs;
   for (const auto& r : s.runs) runs.push_back(&r);
   auto rank = [&](const std::string& e) {
@@ -146,6 +148,8 @@ ReportBlock runsTable(const StudyData& s) {
   }
   return table(header, rows);
 }
+
+namespace {
 
 ReportBlock csvTable(const CsvTable& t, double percent_from = -1) {
   std::vector<std::vector<std::string>> rows;

@@ -35,6 +35,11 @@ struct ReportOptions {
   bool draw_missing_figures = true;
 };
 
+struct StudyData;
+// The report's table of runs: id, environment, g, seed, the other swept axes in manifest
+// order, then the scenario's result columns.
+ReportBlock runsTable(const StudyData& s);
+
 int runReport(const std::string& dir, const ReportOptions& options);
 
 }  // namespace regolith

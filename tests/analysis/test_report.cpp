@@ -50,6 +50,30 @@ TEST(Report, Base64AndDifferences) {
   EXPECT_EQ(percentDifference(1, 0), "-");
 }
 
+TEST(Report, RunsTableNamesEachSweptAxisAboveItsValues) {
+  StudyData s;
+  s.summary.header = {"run_id", "peak_deviator_kPa"};
+  s.extra_axes = {"biaxial.confining_kPa", "material.rolling_kappa", "material.stiffness_is"};
+  StudyRun r;
+  r.id = "a1";
+  r.environment = "terrestrial";
+  r.seed = "2";
+  r.gravity = 1;
+  r.summary = {{"biaxial.confining_kPa", "10"}, {"material.rolling_kappa", "0.5"},
+               {"material.stiffness_is", "per_ball"}, {"peak_deviator_kPa", "43.5"}};
+  s.runs = {r};
+  const auto t = runsTable(s);
+  ASSERT_EQ(t.rows.size(), 1u);
+  ASSERT_EQ(t.header.size(), t.rows[0].size());
+  for (std::size_t c = 0; c < t.header.size(); ++c) {
+    if (r.summary.count(t.header[c])) {
+      EXPECT_EQ(t.rows[0][c], r.summary.at(t.header[c])) << t.header[c];
+    }
+  }
+  EXPECT_EQ(t.header[4], "biaxial.confining_kPa");
+  EXPECT_EQ(t.header[6], "material.stiffness_is");
+}
+
 TEST(Report, MarkdownAndHtmlHoldTablesFiguresAndThePaper) {
   const std::string out = fixture::freshDir("report");
   const std::string dir = fixture::writeStudy(out);
