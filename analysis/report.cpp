@@ -91,9 +91,9 @@ ReportBlock table(std::vector<std::string> header, std::vector<std::vector<std::
   return b;
 }
 
-// The runs table: the columns a reader judges a cutting study by.
 }  // namespace
 
+// The runs table: the columns a reader judges a cutting study by.
 ReportBlock runsTable(const StudyData& s) {
   struct C {
     const char* column;
