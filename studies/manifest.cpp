@@ -294,7 +294,11 @@ ParamSet fromJson(const nlohmann::json& j) {
 std::string canonicalJson(const ParamSet& p) { return toJson(p).dump(); }
 
 bool sameIdentity(const nlohmann::json& stored, const ParamSet& p) {
-  return identityParameters(fromJson(stored)) == identityParameters(p);
+  try {
+    return identityParameters(fromJson(stored)) == identityParameters(p);
+  } catch (const std::runtime_error&) {
+    return false;  // a value no parameter can hold: some other run's record, not this one
+  }
 }
 
 std::string shortHash(const std::string& text) {

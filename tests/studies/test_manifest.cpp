@@ -117,6 +117,7 @@ TEST(Manifest, ParametersAddedLaterKeepEarlierIdsAtTheirDefault) {
   EXPECT_TRUE(sameIdentity(stored(runs[0].params), runs[0].params));
   EXPECT_FALSE(sameIdentity(stored(slow[0].params), runs[0].params));
   EXPECT_FALSE(sameIdentity(stored(runs[1].params), runs[0].params));
+  EXPECT_FALSE(sameIdentity(nlohmann::json{{"seed", nullptr}}, runs[0].params));  // unreadable: not this run
 }
 
 TEST(Manifest, SpecimenStageIsSharedByEveryRunOfASeed) {
