@@ -13,9 +13,9 @@
 #include "charts.hpp"
 #include "colormap.hpp"
 #include "paper_reference.hpp"
-#include "run_groups.hpp"
 #include "reductions.hpp"
 #include "render.hpp"
+#include "run_groups.hpp"
 
 namespace fs = std::filesystem;
 
@@ -71,14 +71,19 @@ const std::vector<FigureFile>& catalogue() {
        "(terrestrial phi = 38.8 deg, c = 0; lunar phi = 42.6 deg, c = 0.2 kPa)."},
       {"repose_damping.png",
        "Angle of repose against the viscous damping ratio, a series per gravity and environment "
-       "(mean of the settled seeds, bars +/- 1 sd); runs that had not settled are crosses, kept "
-       "out of the means. The paper's 31.25 deg at xi = 0.4 (diamond) and the TJ-1 simulant's "
-       "experimental range, 30-33 deg (dashed)."},
+       "(mean of the settled seeds, bars +/- 1 sd; thin tinted lines: each seed, one packing); "
+       "runs that had not settled are crosses, kept out of the means. The paper's 31.25 deg at "
+       "xi = 0.4 (diamond) and the TJ-1 simulant's experimental range, 30-33 deg (dashed)."},
+      {"repose_froude.png",
+       "Angle of repose against the gate's Froude number v / sqrt(g H), a series per gravity and "
+       "environment (mean of the settled seeds, bars +/- 1 sd; thin tinted lines: each seed; "
+       "crosses: runs that had not settled), with the paper's 31.25 deg at xi = 0.4 (it gives no "
+       "gate speed) and the TJ-1 simulant's experimental range, 30-33 deg (dashed)."},
       {"repose_gravity.png",
        "Angle of repose against gravity at the study's one damping ratio (mean of the settled "
-       "seeds, bars +/- 1 sd; crosses: runs that had not settled), with the paper's 31.25 deg at "
-       "xi = 0.4, which it found not to depend on gravity, and the TJ-1 simulant's experimental "
-       "range, 30-33 deg (dashed)."},
+       "seeds, bars +/- 1 sd; thin tinted lines: each seed; crosses: runs that had not settled), "
+       "with the paper's 31.25 deg at xi = 0.4, which it found not to depend on gravity, and the "
+       "TJ-1 simulant's experimental range, 30-33 deg (dashed)."},
   };
   return c;
 }
@@ -744,16 +749,11 @@ void biaxialEnvelopeFigure(const StudyData& s, const std::string& out, const Fig
   save(out, "biaxial_envelope.png", drawCharts({p}, o.panel_width, o.panel_height, 1), written);
 }
 
-// Where a run sits on the repose figure's x axis.
-double reposeX(const StudyRun& r, bool by_damping) {
-  return by_damping ? slumpDamping(r) : r.gravity;
-}
-
 // Mean and sd over the settled runs at each x.
-PlotSeries settledMeans(const std::vector<const StudyRun*>& runs, bool by_damping) {
+PlotSeries settledMeans(const std::vector<const StudyRun*>& runs, const ReposeAxis& axis) {
   std::map<double, std::vector<const StudyRun*>> at;
   for (const StudyRun* r : runs)
-    if (settled(*r)) at[reposeX(*r, by_damping)].push_back(r);
+    if (settled(*r)) at[axis.at(*r)].push_back(r);
   PlotSeries m;
   m.markers = true;
   for (const auto& [x, rs] : at) addMean(m, x, runStat(rs, "repose_angle_deg"));
@@ -761,35 +761,55 @@ PlotSeries settledMeans(const std::vector<const StudyRun*>& runs, bool by_dampin
   return m;
 }
 
+// A thin line per seed through its settled runs, where a seed has more than one x: each seed is
+// one packing, so these show the pairing that the mean hides.
+std::vector<PlotSeries> seedLines(const std::vector<const StudyRun*>& runs,
+                                  const ReposeAxis& axis) {
+  std::map<std::string, std::map<double, double>> by_seed;
+  for (const StudyRun* r : runs)
+    if (settled(*r)) by_seed[r->seed][axis.at(*r)] = r->number("repose_angle_deg");
+  std::vector<PlotSeries> out;
+  if (by_seed.size() < 2) return out;  // one seed: its line is the mean's
+  for (const auto& [seed, points] : by_seed) {
+    if (points.size() < 2) continue;
+    PlotSeries line;
+    line.width = 1.0;
+    for (const auto& [x, y] : points) line.x.push_back(x), line.y.push_back(y);
+    out.push_back(std::move(line));
+  }
+  return out;
+}
+
 // The runs that had not settled, a cross each: shown, but kept out of the means.
-PlotSeries unsettledRuns(const std::vector<const StudyRun*>& runs, bool by_damping) {
+PlotSeries unsettledRuns(const std::vector<const StudyRun*>& runs, const ReposeAxis& axis) {
   PlotSeries u;
   u.line = false;
   u.marker = PlotSeries::Marker::cross;
   u.width = 2.5;
   for (const StudyRun* r : runs)
     if (!settled(*r)) {
-      u.x.push_back(reposeX(*r, by_damping));
+      u.x.push_back(axis.at(*r));
       u.y.push_back(r->number("repose_angle_deg"));
     }
   return u;
 }
 
-// The paper's angle (a diamond at its damping; against gravity a line, as it found no gravity
-// dependence) and the TJ-1 experiments' range, over x in [0, x_max].
-void addReposeReferences(ChartPanel& p, const PaperCalibration& paper, bool by_damping,
+// The paper's angle (a diamond at its damping; otherwise a line, as it found no gravity
+// dependence and gives no gate speed) and the TJ-1 experiments' range, over x in [0, x_max].
+void addReposeReferences(ChartPanel& p, const PaperCalibration& paper, const ReposeAxis& axis,
                          double x_max) {
   PlotSeries ours;
   ours.colour = paperColour("terrestrial");
   ours.label = fmt::format("paper: {:g} deg at xi = {:g}", paper.repose_deg, paper.repose_damping);
-  if (by_damping) {
+  if (axis.kind == ReposeAxis::Kind::damping) {
     ours.line = false;
     ours.marker = PlotSeries::Marker::diamond;
     ours.width = 3.5;
     ours.x = {paper.repose_damping};
     ours.y = {paper.repose_deg};
   } else {
-    ours.label += ", no gravity dependence";
+    ours.label += axis.kind == ReposeAxis::Kind::gravity ? ", no gravity dependence"
+                                                         : ", gate speed not given";
     ours.width = 1.5;
     ours.x = {0.0, x_max};
     ours.y = {paper.repose_deg, paper.repose_deg};
@@ -824,46 +844,85 @@ void padYRange(ChartPanel& p, double pad) {
   p.y_max = hi + pad * (hi - lo);
 }
 
-// Against damping where the study sweeps it, else against gravity (e.g. the lunar study at 0.4).
+// Half way from c to white: a seed's line under its group's mean.
+Rgb tint(const Rgb& c) {
+  return {0.5 + 0.5 * c[0], 0.5 + 0.5 * c[1], 0.5 + 0.5 * c[2]};
+}
+
 void reposeFigure(const StudyData& s, const std::string& out, const FigureOptions& o,
                   std::vector<FigureFile>& written) {
+  const ReposeAxis axis = reposeAxis(s);
+  const ChartPanel p = reposePanel(s, readPaperCalibration(o.reference_dir));
+  if (p.series.empty()) {
+    spdlog::warn("figures: no repose angle in the summary; repose figure skipped");
+    return;
+  }
+  save(out, axis.file, drawCharts({p}, o.panel_width, o.panel_height, 1), written);
+}
+
+}  // namespace
+
+ReposeAxis reposeAxis(const StudyData& s) {
   const std::string damping = dampingAxis(s);
-  const bool by_damping = distinctValues(s, damping).size() > 1;
-  const auto groups = groupRuns(s, {damping}, by_damping);
-  const PaperCalibration paper = readPaperCalibration(o.reference_dir);
+  if (distinctValues(s, damping).size() > 1)
+    return {ReposeAxis::Kind::damping, damping, "damping ratio xi", "repose_damping.png"};
+  if (distinctValues(s, kLiftFroudeAxis).size() > 1)
+    return {ReposeAxis::Kind::froude, kLiftFroudeAxis, "gate's Froude number v / sqrt(g H)",
+            "repose_froude.png"};
+  return {ReposeAxis::Kind::gravity, "", "gravity (multiples of 9.8 m/s^2)", "repose_gravity.png"};
+}
+
+double ReposeAxis::at(const StudyRun& r) const {
+  switch (kind) {
+    case Kind::damping:
+      return slumpDamping(r);
+    case Kind::froude:
+      return r.number(column);
+    case Kind::gravity:
+      break;
+  }
+  return r.gravity;
+}
+
+ChartPanel reposePanel(const StudyData& s, const PaperCalibration& paper) {
+  const ReposeAxis axis = reposeAxis(s);
+  const bool by_gravity = axis.kind != ReposeAxis::Kind::gravity;
+  const auto groups = groupRuns(s, {axis.column}, by_gravity);
   ChartPanel p;
-  p.xlabel = by_damping ? "damping ratio xi" : "gravity (multiples of 9.8 m/s^2)";
+  p.xlabel = axis.label;
   p.ylabel = "angle of repose (deg)";
-  double x_max = by_damping ? paper.repose_damping : 0.0;
+  double x_max = axis.kind == ReposeAxis::Kind::damping ? paper.repose_damping : 0.0;
+  bool seeds_drawn = false;
   for (std::size_t i = 0; i < groups.size(); ++i) {
-    PlotSeries mean = settledMeans(groups[i].runs, by_damping);
-    PlotSeries loose = unsettledRuns(groups[i].runs, by_damping);
+    const Rgb colour = groupColour(groups, i);
+    for (PlotSeries& line : seedLines(groups[i].runs, axis)) {
+      line.colour = tint(colour);
+      if (!seeds_drawn) line.label = "one seed (one packing)";
+      seeds_drawn = true;
+      p.series.push_back(std::move(line));
+    }
+    PlotSeries mean = settledMeans(groups[i].runs, axis);
+    PlotSeries loose = unsettledRuns(groups[i].runs, axis);
     mean.label = groups[i].label;
     loose.label = groups[i].label + ": not settled";
-    mean.colour = loose.colour = groupColour(groups, i);
+    mean.colour = loose.colour = colour;
     for (const PlotSeries* ps : {&mean, &loose})
       if (!ps->x.empty()) {
         x_max = std::max(x_max, *std::max_element(ps->x.begin(), ps->x.end()));
         p.series.push_back(*ps);
       }
   }
-  if (p.series.empty()) {
-    spdlog::warn("figures: no repose angle in the summary; repose figure skipped");
-    return;
-  }
+  if (p.series.empty()) return p;
   p.title = fmt::format("angle of repose{}",
                         s.seeds.size() > 1 ? " (mean of the settled seeds, bars +/- 1 sd)" : "");
   x_max *= 1.08;
-  addReposeReferences(p, paper, by_damping, x_max);
+  addReposeReferences(p, paper, axis, x_max);
   padYRange(p, 0.08);
   p.fixed_x = true;
   p.x_min = 0;
   p.x_max = x_max;
-  save(out, by_damping ? "repose_damping.png" : "repose_gravity.png",
-       drawCharts({p}, o.panel_width, o.panel_height, 1), written);
+  return p;
 }
-
-}  // namespace
 
 void meanOverSeries(const std::vector<std::vector<double>>& series, std::vector<double>& mean,
                     std::vector<double>& sd) {

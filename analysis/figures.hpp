@@ -5,6 +5,8 @@
 #include <string>
 #include <vector>
 
+#include "charts.hpp"
+#include "paper_reference.hpp"
 #include "study_data.hpp"
 
 namespace regolith {
@@ -32,6 +34,22 @@ std::vector<FigureFile> listFigures(const std::string& figures_dir);
 // Mean and sample sd over equally long series (per index); sd 0 for one series.
 void meanOverSeries(const std::vector<std::vector<double>>& series, std::vector<double>& mean,
                     std::vector<double>& sd);
+
+// What a repose study's figure is drawn against: the damping where the study sweeps it, else the
+// gate's Froude number where it sweeps that (repose_lift.toml), else gravity.
+struct ReposeAxis {
+  enum class Kind { damping, froude, gravity } kind;
+  std::string column;  // the summary column plotted along x; empty for gravity
+  std::string label;   // the x axis's title
+  std::string file;    // repose_damping.png, repose_froude.png or repose_gravity.png
+  double at(const StudyRun& r) const;  // where run r sits on it
+};
+ReposeAxis reposeAxis(const StudyData& s);
+
+// The repose figure's panel: per group (environment, gravity unless plotted, other axes) the
+// mean of the settled seeds with +/- 1 sd bars, a thin tinted line per seed where seeds are
+// paired across x, crosses for runs that had not settled, and the paper's values.
+ChartPanel reposePanel(const StudyData& s, const PaperCalibration& paper);
 
 int runFigures(const std::string& dir, const std::string& out_dir, const FigureOptions& options);
 

@@ -14,6 +14,7 @@ namespace regolith {
 inline constexpr const char* kConfiningAxis = "biaxial.confining_kPa";
 inline constexpr const char* kDampingAxis = "material.damping_ratio";
 inline constexpr const char* kSlumpDampingAxis = "repose.damping_ratio";
+inline constexpr const char* kLiftFroudeAxis = "repose.lift_froude";
 
 // A repose study's damping axis: the slump's own (one packing for every value) where the study
 // sweeps it, else the material's.

@@ -290,25 +290,27 @@ std::string writeBiaxialStudy(const std::string& out, bool stiffness_axis) {
   return study.string();
 }
 
-std::string writeReposeStudy(const std::string& out, const std::vector<double>& dampings,
-                             bool none_settled) {
+std::string writeReposeStudy(const std::string& out, const std::vector<double>& values,
+                             bool none_settled, const std::string& axis) {
   const fs::path study = fs::path(out) / "repose";
   fs::create_directories(study);
-  CsvWriter summary((study / "summary.csv").string(),
-                    {"run_id", "scenario", "gravity", "environment", "seed",
-                     "material.damping_ratio", "n_particles", "repose_angle_deg", "repose_fit_r2",
-                     "settle_time_s", "fit_points", "runout_m", "settled"});
+  CsvWriter summary(
+      (study / "summary.csv").string(),
+      {"run_id", "scenario", "gravity", "environment", "seed", axis, "n_particles",
+       "repose_angle_deg", "repose_fit_r2", "settle_time_s", "fit_points", "runout_m", "settled"});
+  const std::string damping =
+      axis == "material.damping_ratio" ? "" : ", \"material.damping_ratio\": 0.4";
   int k = 0;
   for (double g : {0.1667, 1.0})
-    for (double xi : dampings)
+    for (double v : values)
       for (int seed : {1, 2}) {
-        const double angle = 24 + 15 * xi + (seed == 1 ? -0.5 : 0.5) + (g < 1 ? 0.8 : 0);
-        const bool settled = !none_settled && !(g == 1.0 && xi == dampings.back() && seed == 2);
+        const double angle = 24 + 15 * v + (seed == 1 ? -0.5 : 0.5) + (g < 1 ? 0.8 : 0);
+        const bool settled = !none_settled && !(g == 1.0 && v == values.back() && seed == 2);
         const std::string id = fmt::format("r{:011d}", ++k);
-        summary.row({id, "repose", fmtNumber(g), "terrestrial", std::to_string(seed), fmtNumber(xi),
+        summary.row({id, "repose", fmtNumber(g), "terrestrial", std::to_string(seed), fmtNumber(v),
                      "6800", fmtNumber(angle), "0.98", settled ? "1.5" : "3", "30", "0.24",
                      settled ? "true" : "false"});
-        writeRunJson(study / id, id, fmt::format("\"material.damping_ratio\": {}", fmtNumber(xi)));
+        writeRunJson(study / id, id, fmt::format("\"{}\": {}{}", axis, fmtNumber(v), damping));
       }
   summary.commit();
   return study.string();

@@ -20,11 +20,14 @@ void writeSnapshotPair(const std::string& dir, double gravity);
 // `stiffness_axis`, material.stiffness_is = contact | per_ball is swept too. Returns OUT/biaxial.
 std::string writeBiaxialStudy(const std::string& out, bool stiffness_axis = false);
 
-// OUT/repose: a terrestrial repose study of gravities {1/6, 1} x `dampings` (swept as
-// material.damping_ratio) x 2 seeds, the angle rising with damping. The run at 1 g, the highest
-// damping and seed 2 has not settled; with `none_settled`, no run has. Returns OUT/repose.
-std::string writeReposeStudy(const std::string& out, const std::vector<double>& dampings,
-                             bool none_settled = false);
+// OUT/repose: a terrestrial repose study of gravities {1/6, 1} x `values` of `axis` (by default
+// the damping, material.damping_ratio; otherwise at a damping of 0.4) x 2 seeds, the angle
+// 24 + 15 x value, 0.5 deg lower on seed 1 and higher on seed 2, 0.8 deg higher at 1/6 g. The run
+// at 1 g, the highest value and seed 2 has not settled; with `none_settled`, no run has. Returns
+// OUT/repose.
+std::string writeReposeStudy(const std::string& out, const std::vector<double>& values,
+                             bool none_settled = false,
+                             const std::string& axis = "material.damping_ratio");
 
 // OUT/study with summary.csv, vdw_fraction.csv, fits.csv, manifest.toml, run folders (run.json,
 // series.csv, heap.csv, snapshots) and OUT/cache/consolidated-*/profile.csv. Returns OUT/study.

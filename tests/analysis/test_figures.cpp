@@ -3,6 +3,7 @@
 // error bars.
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 #include <filesystem>
 #include <functional>
@@ -16,6 +17,7 @@
 #include "figures.hpp"
 #include "fixture.hpp"
 #include "image.hpp"
+#include "paper_reference.hpp"
 #include "pixels.hpp"
 #include "study_data.hpp"
 
@@ -193,6 +195,79 @@ TEST(CalibrationFigures, ReposeAgainstGravityWhenDampingIsNotSwept) {
   const RgbImage im = d.expect("repose_gravity.png", 400, 260);
   EXPECT_GT(countNear(im, environmentColour("terrestrial")), kDrawn);
   EXPECT_GT(countNear(im, paperColour("terrestrial")), kDrawn);
+}
+
+// The thin, undashed lines of a repose panel: one per seed.
+std::vector<const PlotSeries*> seedLinesOf(const ChartPanel& p) {
+  std::vector<const PlotSeries*> out;
+  for (const auto& ps : p.series)
+    if (ps.line && !ps.dashed && !ps.markers && ps.width == 1.0) out.push_back(&ps);
+  return out;
+}
+
+TEST(CalibrationFigures, ReposePanelDrawsEachSeedUnderItsMean) {
+  const std::string out = fixture::freshDir("repose-seeds");
+  const StudyData s = loadStudy(fixture::writeReposeStudy(out, {0.2, 0.4, 0.6}));
+  const ChartPanel p = reposePanel(s, PaperCalibration{});
+  EXPECT_EQ(reposeAxis(s).file, "repose_damping.png");
+  // Two gravities x two seeds. The fixture's angle is 24 + 15 xi, seed 1 0.5 deg low and seed 2
+  // 0.5 high, 0.8 higher at 1/6 g; seed 2's run at 1 g and xi 0.6 has not settled.
+  const auto lines = seedLinesOf(p);
+  ASSERT_EQ(lines.size(), 4u);
+  std::vector<std::size_t> points;
+  for (const PlotSeries* l : lines) {
+    points.push_back(l->x.size());
+    for (std::size_t i = 0; i < l->x.size(); ++i) {
+      const double off = l->y[i] - (24 + 15 * l->x[i]);
+      EXPECT_TRUE(std::abs(off - 0.3) < 1e-9 || std::abs(off - 1.3) < 1e-9 ||
+                  std::abs(off + 0.5) < 1e-9 || std::abs(off - 0.5) < 1e-9)
+          << l->x[i] << " " << l->y[i];
+    }
+  }
+  EXPECT_EQ(points, (std::vector<std::size_t>{3, 3, 3, 2}));
+  EXPECT_EQ(lines.front()->label, "one seed (one packing)");  // one legend entry for them all
+  EXPECT_TRUE(lines.back()->label.empty());
+  // A line's colour is its group's, half way to white.
+  for (const PlotSeries* l : lines)
+    for (double c : l->colour) EXPECT_GE(c, 0.5);
+  // The means sit between their seeds: 24 + 15 xi at 1 g, where both seeds settled.
+  const auto mean = std::find_if(p.series.begin(), p.series.end(), [](const PlotSeries& ps) {
+    return ps.label == "terrestrial, g = 1";
+  });
+  ASSERT_NE(mean, p.series.end());
+  ASSERT_EQ(mean->x.size(), 3u);
+  EXPECT_NEAR(mean->y[0], 27, 1e-9);
+  EXPECT_NEAR(mean->y[2], 24 + 15 * 0.6 - 0.5, 1e-9);  // seed 1 alone
+  fs::remove_all(out);
+}
+
+TEST(CalibrationFigures, ReposePanelOfOneSeedHasNoSeedLines) {
+  // One seed per x: at a single gravity and damping the study has nothing to pair.
+  const std::string out = fixture::freshDir("repose-one-x");
+  const StudyData s = loadStudy(fixture::writeReposeStudy(out, {0.4, 0.6}));
+  StudyData one = s;
+  one.runs.erase(std::remove_if(one.runs.begin(), one.runs.end(),
+                                [](const StudyRun& r) { return r.seed != "1"; }),
+                 one.runs.end());
+  one.seeds = {"1"};
+  EXPECT_TRUE(seedLinesOf(reposePanel(one, PaperCalibration{})).empty());
+  fs::remove_all(out);
+}
+
+TEST(CalibrationFigures, ReposeAgainstTheGatesFroudeNumber) {
+  const DrawnStudy d("repose-froude", [](const std::string& out) {
+    return fixture::writeReposeStudy(out, {0.036, 0.018, 0.009}, false, "repose.lift_froude");
+  });
+  EXPECT_EQ(d.written, std::vector<std::string>{"repose_froude.png"});
+  d.expect("repose_froude.png", 400, 260);
+  const ChartPanel p = reposePanel(d.study, PaperCalibration{});
+  EXPECT_NE(p.xlabel.find("Froude"), std::string::npos);
+  const auto mean = std::find_if(p.series.begin(), p.series.end(), [](const PlotSeries& ps) {
+    return ps.label == "terrestrial, g = 1";
+  });
+  ASSERT_NE(mean, p.series.end());
+  EXPECT_EQ(mean->x, (std::vector<double>{0.009, 0.018, 0.036}));
+  EXPECT_NEAR(mean->y[1], 24 + 15 * 0.018, 1e-9);
 }
 
 TEST(CalibrationFigures, UnsettledReposeRunsAreStillDrawn) {
