@@ -9,6 +9,7 @@
 
 #include <atomic>
 #include <csignal>
+#include <cstdlib>
 #include <cstring>
 #include <chrono>
 #include <cmath>
@@ -357,6 +358,10 @@ int runJob(const std::string& study_dir, const std::string& job, int threads) {
   throw std::runtime_error(fmt::format("unknown job '{}'", job));
 }
 
+bool passiveWaitNeeded(int jobs, int threads, int cores, bool user_set) {
+  return !user_set && threads > 1 && jobs * threads > cores;
+}
+
 int runStudy(const RunOptions& o) {
   // The whole manifest is validated (by prepareStudyDir) before anything runs.
   const fs::path study_dir = prepareStudyDir(o.manifest, o.out);
@@ -414,6 +419,11 @@ int runStudy(const RunOptions& o) {
       m.name, s.runs.size(), selected.size(), specimen_keys.size(), consolidation_keys.size(), pending, njobs,
       threads, study_dir.string());
 
+  if (passiveWaitNeeded(njobs, threads, ncpu, std::getenv("OMP_WAIT_POLICY") != nullptr)) {
+    setenv("OMP_WAIT_POLICY", "PASSIVE", 1);  // the jobs inherit it
+    spdlog::info("{} jobs x {} threads exceed the {} cores: the jobs' threads sleep at barriers "
+                 "(OMP_WAIT_POLICY=PASSIVE) instead of spinning", njobs, threads, ncpu);
+  }
   installStopHandlers();
   const bool tty = isatty(STDERR_FILENO);
   const auto t0 = std::chrono::steady_clock::now();

@@ -41,6 +41,11 @@ struct JobShare {
 // done so far; negative while under 1 % is done (unknown).
 double etaSeconds(const std::vector<JobShare>& jobs, double elapsed);
 
+// Whether the jobs should run with OMP_WAIT_POLICY=PASSIVE: when jobs x threads exceed the
+// cores, a thread spinning at a barrier takes a core from another job's work. One thread a job
+// has no team to wait in, and a user's own OMP_WAIT_POLICY is kept.
+bool passiveWaitNeeded(int jobs, int threads, int cores, bool user_set);
+
 // Whether a run matches an --only filter.
 bool matchesFilter(const RunSpec& run, const std::string& filter);
 

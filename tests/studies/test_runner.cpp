@@ -1,4 +1,4 @@
-// The study runner's ETA: each job weighs its estimated particle-steps.
+// The study runner: its ETA (each job weighs its estimated particle-steps) and its thread policy.
 #include <gtest/gtest.h>
 
 #include "runner.hpp"
@@ -18,8 +18,16 @@ TEST(RunnerEta, CountsOnlyWhatThisRunnerDid) {
   // half of what was left in 100 s, so 100 s to go.
   EXPECT_DOUBLE_EQ(etaSeconds({{5, 1, 1}, {10, 0.5, 0.75}}, 100.0), 100.0);
   // Restarted from a checkpoint behind its last progress: no negative work.
-  EXPECT_DOUBLE_EQ(etaSeconds({{10, 0.5, 0.4}, {10, 0, 0.5}}, 100.0), 100.0 * (1 - 1 / 3.0) / (1 / 3.0));
+  EXPECT_DOUBLE_EQ(etaSeconds({{10, 0.5, 0.4}, {10, 0, 0.5}}, 100.0),
+                   100.0 * (1 - 1 / 3.0) / (1 / 3.0));
   // Under 1 % done: unknown. Nothing left: none.
   EXPECT_LT(etaSeconds({{100, 0, 0.005}}, 10.0), 0.0);
   EXPECT_DOUBLE_EQ(etaSeconds({{1, 1, 1}}, 10.0), 0.0);
+}
+
+TEST(RunnerThreads, OversubscribedTeamsSleepAtBarriers) {
+  EXPECT_TRUE(passiveWaitNeeded(2, 2, 2, false));   // 4 threads on 2 cores
+  EXPECT_FALSE(passiveWaitNeeded(1, 2, 2, false));  // fits
+  EXPECT_FALSE(passiveWaitNeeded(4, 1, 2, false));  // single-thread jobs: no barrier to spin at
+  EXPECT_FALSE(passiveWaitNeeded(2, 2, 2, true));   // the user's own setting stands
 }
