@@ -19,7 +19,7 @@ struct AnalysisCommands {
   std::string title;
 
   CLI::App* figures = nullptr;
-  std::string figures_dir, figures_out;
+  std::string figures_dir, figures_out, figures_only;
   bool no_fields = false;
 
   CLI::App* report = nullptr;
@@ -66,6 +66,9 @@ std::shared_ptr<AnalysisCommands> addAnalysisCommands(CLI::App& app) {
       ->check(CLI::ExistingDirectory);
   c->figures->add_option("--out", c->figures_out, "folder for the PNG files (default DIR/figures)");
   c->figures->add_flag("--no-fields", c->no_fields, "skip the tiled field maps (Figs. 10-12)");
+  c->figures->add_option("--only", c->figures_only,
+                         "draw only the runs matching this filter, as for run: run-id prefixes or "
+                         "column=value (gravity=5,repose.damping_ratio=0.4)");
 
   c->report = app.add_subcommand("report",
                                  "Write DIR/report.md and DIR/report.html: tables, figures, and "
@@ -119,6 +122,7 @@ int runAnalysisCommand(const AnalysisCommands& c) {
   if (*c.figures) {
     FigureOptions o;
     o.fields = !c.no_fields;
+    o.only = c.figures_only;
     return runFigures(c.figures_dir, c.figures_out, o);
   }
   if (*c.report) {

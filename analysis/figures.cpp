@@ -852,7 +852,7 @@ Rgb tint(const Rgb& c) {
 void reposeFigure(const StudyData& s, const std::string& out, const FigureOptions& o,
                   std::vector<FigureFile>& written) {
   const ReposeAxis axis = reposeAxis(s);
-  const ChartPanel p = reposePanel(s, readPaperCalibration(o.reference_dir));
+  const ChartPanel p = reposePanel(s, axis, readPaperCalibration(o.reference_dir));
   if (p.series.empty()) {
     spdlog::warn("figures: no repose angle in the summary; repose figure skipped");
     return;
@@ -884,8 +884,7 @@ double ReposeAxis::at(const StudyRun& r) const {
   return r.gravity;
 }
 
-ChartPanel reposePanel(const StudyData& s, const PaperCalibration& paper) {
-  const ReposeAxis axis = reposeAxis(s);
+ChartPanel reposePanel(const StudyData& s, const ReposeAxis& axis, const PaperCalibration& paper) {
   const bool by_gravity = axis.kind != ReposeAxis::Kind::gravity;
   const auto groups = groupRuns(s, {axis.column}, by_gravity);
   ChartPanel p;
@@ -985,7 +984,9 @@ std::vector<FigureFile> listFigures(const std::string& figures_dir) {
 }
 
 int runFigures(const std::string& dir, const std::string& out_dir, const FigureOptions& options) {
-  const StudyData s = loadStudy(dir);
+  const StudyData s = onlyRuns(loadStudy(dir), options.only);
+  if (!options.only.empty() && s.runs.empty())
+    throw std::runtime_error(fmt::format("{}: no finished run matches --only {}", dir, options.only));
   if (s.scenario != "cutting" && s.scenario != "biaxial" && s.scenario != "repose")
     spdlog::warn("figures: scenario '{}' has no figures of its own; the cutting study's are tried",
                  s.scenario);

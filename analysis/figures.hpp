@@ -21,6 +21,7 @@ struct FigureOptions {
   int tile_width = 760, tile_height = 330;  // one field-map tile
   bool fields = true;                       // the tiled snapshot maps (the slowest part)
   std::string reference_dir;                // the paper's values; empty: ../shared/reference
+  std::string only;                         // runFigures: draw these runs only (onlyRuns)
 };
 
 // Writes every figure the study's files allow into `out_dir`; returns them in report order.
@@ -48,8 +49,9 @@ ReposeAxis reposeAxis(const StudyData& s);
 
 // The repose figure's panel: per group (environment, gravity unless plotted, other axes) the
 // mean of the settled seeds with +/- 1 sd bars, a thin tinted line per seed where seeds are
-// paired across x, crosses for runs that had not settled, and the paper's values.
-ChartPanel reposePanel(const StudyData& s, const PaperCalibration& paper);
+// paired across x, crosses for runs that had not settled, and the paper's values; along `axis`
+// (reposeAxis(s), passed in so that the caller names the file from the same choice).
+ChartPanel reposePanel(const StudyData& s, const ReposeAxis& axis, const PaperCalibration& paper);
 
 int runFigures(const std::string& dir, const std::string& out_dir, const FigureOptions& options);
 

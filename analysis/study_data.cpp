@@ -14,12 +14,54 @@
 #include <nlohmann/json.hpp>
 
 #include "reductions.hpp"
+#include "run_filter.hpp"
 
 namespace fs = std::filesystem;
 
 namespace regolith {
 namespace {
 const double kNaN = std::numeric_limits<double>::quiet_NaN();
+
+// The gravities, environments and seeds that the runs hold.
+void indexAxes(StudyData& s) {
+  s.gravities.clear();
+  s.environments.clear();
+  s.seeds.clear();
+  for (const auto& r : s.runs) {
+    if (std::find(s.gravities.begin(), s.gravities.end(), r.gravity) == s.gravities.end())
+      s.gravities.push_back(r.gravity);
+    if (std::find(s.environments.begin(), s.environments.end(), r.environment) ==
+        s.environments.end())
+      s.environments.push_back(r.environment);
+    if (std::find(s.seeds.begin(), s.seeds.end(), r.seed) == s.seeds.end())
+      s.seeds.push_back(r.seed);
+  }
+  std::sort(s.gravities.begin(), s.gravities.end());
+  auto rank = [](const std::string& e) { return e == "terrestrial" ? 0 : e == "lunar" ? 1 : 2; };
+  std::stable_sort(s.environments.begin(), s.environments.end(),
+                   [&](const std::string& a, const std::string& b) { return rank(a) < rank(b); });
+}
+
+// An aggregate table (pooled over seeds) under --only terms: its rows on the filtered values
+// where it has every filtered axis as a column; dropped where it pools over one of them.
+std::optional<CsvTable> onlyRows(const std::optional<CsvTable>& t, const std::vector<OnlyTerm>& terms) {
+  if (!t) return t;
+  const auto& h = t->header;
+  for (const OnlyTerm& term : terms)
+    if (term.axis.empty() || std::find(h.begin(), h.end(), term.axis) == h.end()) {
+      spdlog::info("--only: {} pools over {}; left out", fs::path(t->path).filename().string(),
+                   term.axis.empty() ? "runs" : term.axis);
+      return std::nullopt;
+    }
+  CsvTable out{t->path, h, {}};
+  for (const auto& row : t->rows) {
+    const auto value_of = [&](const std::string& axis) -> std::optional<std::string> {
+      return row[std::find(h.begin(), h.end(), axis) - h.begin()];
+    };
+    if (matchesOnlyFilter("", value_of, terms)) out.rows.push_back(row);
+  }
+  return out;
+}
 }  // namespace
 
 double toNumber(const std::string& s) {
@@ -110,19 +152,7 @@ StudyData loadStudy(const std::string& dir_in) {
     }
     s.runs.push_back(std::move(r));
   }
-  for (const auto& r : s.runs) {
-    if (std::find(s.gravities.begin(), s.gravities.end(), r.gravity) == s.gravities.end())
-      s.gravities.push_back(r.gravity);
-    if (std::find(s.environments.begin(), s.environments.end(), r.environment) ==
-        s.environments.end())
-      s.environments.push_back(r.environment);
-    if (std::find(s.seeds.begin(), s.seeds.end(), r.seed) == s.seeds.end())
-      s.seeds.push_back(r.seed);
-  }
-  std::sort(s.gravities.begin(), s.gravities.end());
-  auto rank = [](const std::string& e) { return e == "terrestrial" ? 0 : e == "lunar" ? 1 : 2; };
-  std::stable_sort(s.environments.begin(), s.environments.end(),
-                   [&](const std::string& a, const std::string& b) { return rank(a) < rank(b); });
+  indexAxes(s);
   if (fs::exists(dir / "vdw_fraction.csv")) s.vdw = readCsv((dir / "vdw_fraction.csv").string());
   if (fs::exists(dir / "fits.csv")) s.fits = readCsv((dir / "fits.csv").string());
   if (fs::exists(dir / "mohr_coulomb.csv"))
@@ -134,6 +164,30 @@ StudyData loadStudy(const std::string& dir_in) {
     s.manifest_text = ss.str();
   }
   return s;
+}
+
+StudyData onlyRuns(const StudyData& s, const std::string& filter) {
+  const std::vector<OnlyTerm> terms = parseOnlyFilter(filter);
+  if (terms.empty()) return s;
+  const auto& h = s.summary.header;
+  StudyData out = s;
+  out.runs.clear();
+  out.summary.rows.clear();
+  for (std::size_t i = 0; i < s.runs.size(); ++i) {
+    const StudyRun& r = s.runs[i];
+    const auto value_of = [&](const std::string& axis) -> std::optional<std::string> {
+      if (std::find(h.begin(), h.end(), axis) == h.end()) return std::nullopt;
+      return r.summary.at(axis);
+    };
+    if (!matchesOnlyFilter(r.id, value_of, terms)) continue;
+    out.runs.push_back(r);
+    out.summary.rows.push_back(s.summary.rows[i]);
+  }
+  indexAxes(out);
+  out.vdw = onlyRows(s.vdw, terms);
+  out.fits = onlyRows(s.fits, terms);
+  out.mohr_coulomb = onlyRows(s.mohr_coulomb, terms);
+  return out;
 }
 
 Stat seedStat(const StudyData& s, const std::string& environment, double gravity,

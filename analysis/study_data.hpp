@@ -46,6 +46,11 @@ struct StudyData {
 // Throws std::runtime_error when DIR has no summary.csv.
 StudyData loadStudy(const std::string& dir);
 
+// The runs matching an --only filter (run-id prefixes or summary column=value terms, as for
+// `regolith run`); the pooled tables keep their rows on the filtered values, or are left out
+// where they pool over a filtered axis. A ManifestError names a column the summary lacks.
+StudyData onlyRuns(const StudyData& s, const std::string& filter);
+
 // Mean and sample standard deviation over seeds of a summary column at (environment, gravity).
 struct Stat {
   double mean = 0, sd = 0;

@@ -28,6 +28,7 @@
 
 #include "build_info.hpp"
 #include "consolidation.hpp"
+#include "run_filter.hpp"
 #include "biaxial.hpp"
 #include "cutting.hpp"
 #include "repose.hpp"
@@ -321,30 +322,14 @@ double etaSeconds(const std::vector<JobShare>& jobs, double elapsed) {
 }
 
 bool matchesFilter(const RunSpec& run, const std::string& filter) {
-  if (filter.empty()) return true;
-  std::stringstream ss(filter);
-  std::string term;
-  while (std::getline(ss, term, ',')) {
-    if (term.empty()) continue;
-    const auto eq = term.find('=');
-    if (eq == std::string::npos) {
-      if (run.id.rfind(term, 0) != 0) return false;
-      continue;
-    }
-    const std::string key = term.substr(0, eq), want = term.substr(eq + 1);
-    bool found = false, ok = false;
-    for (const auto& [k, v] : run.swept)
-      if (k == key) {
-        found = true;
-        const std::string have = plain(v);
-        char* end = nullptr;
-        const double a = std::strtod(have.c_str(), &end), b = std::strtod(want.c_str(), nullptr);
-        ok = have == want || (end && *end == 0 && !have.empty() && a == b);
-      }
-    if (!found) throw ManifestError(fmt::format("--only: '{}' is not a sweep axis", key));
-    if (!ok) return false;
-  }
-  return true;
+  return matchesOnlyFilter(
+      run.id,
+      [&](const std::string& axis) -> std::optional<std::string> {
+        for (const auto& [k, v] : run.swept)
+          if (k == axis) return plain(v);
+        return std::nullopt;
+      },
+      parseOnlyFilter(filter));
 }
 
 int runJob(const std::string& study_dir, const std::string& job, int threads) {

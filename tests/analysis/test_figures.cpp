@@ -17,6 +17,7 @@
 #include "figures.hpp"
 #include "fixture.hpp"
 #include "image.hpp"
+#include "manifest.hpp"
 #include "paper_reference.hpp"
 #include "pixels.hpp"
 #include "study_data.hpp"
@@ -208,7 +209,7 @@ std::vector<const PlotSeries*> seedLinesOf(const ChartPanel& p) {
 TEST(CalibrationFigures, ReposePanelDrawsEachSeedUnderItsMean) {
   const std::string out = fixture::freshDir("repose-seeds");
   const StudyData s = loadStudy(fixture::writeReposeStudy(out, {0.2, 0.4, 0.6}));
-  const ChartPanel p = reposePanel(s, PaperCalibration{});
+  const ChartPanel p = reposePanel(s, reposeAxis(s), PaperCalibration{});
   EXPECT_EQ(reposeAxis(s).file, "repose_damping.png");
   // Two gravities x two seeds. The fixture's angle is 24 + 15 xi, seed 1 0.5 deg low and seed 2
   // 0.5 high, 0.8 higher at 1/6 g; seed 2's run at 1 g and xi 0.6 has not settled.
@@ -250,7 +251,60 @@ TEST(CalibrationFigures, ReposePanelOfOneSeedHasNoSeedLines) {
                                 [](const StudyRun& r) { return r.seed != "1"; }),
                  one.runs.end());
   one.seeds = {"1"};
-  EXPECT_TRUE(seedLinesOf(reposePanel(one, PaperCalibration{})).empty());
+  EXPECT_TRUE(seedLinesOf(reposePanel(one, reposeAxis(one), PaperCalibration{})).empty());
+  fs::remove_all(out);
+}
+
+TEST(StudySlices, OnlyKeepsTheMatchingRunsAndTheirAxes) {
+  const std::string out = fixture::freshDir("repose-only");
+  const StudyData s = loadStudy(fixture::writeReposeStudy(out, {0.2, 0.4, 0.6}));
+  ASSERT_EQ(s.runs.size(), 12u);  // 2 gravities x 3 dampings x 2 seeds
+  const StudyData one_g = onlyRuns(s, "gravity=1.0,material.damping_ratio=0.4");
+  ASSERT_EQ(one_g.runs.size(), 2u);
+  EXPECT_EQ(one_g.summary.rows.size(), 2u);
+  EXPECT_EQ(one_g.gravities, std::vector<double>{1.0});
+  EXPECT_EQ(one_g.seeds, (std::vector<std::string>{"1", "2"}));
+  for (const StudyRun& r : one_g.runs) {
+    EXPECT_EQ(r.gravity, 1.0);
+    EXPECT_EQ(r.number("material.damping_ratio"), 0.4);
+  }
+  const StudyData seed2 = onlyRuns(s, "seed=2");
+  EXPECT_EQ(seed2.runs.size(), 6u);
+  EXPECT_EQ(seed2.seeds, std::vector<std::string>{"2"});
+  EXPECT_EQ(seed2.gravities, (std::vector<double>{0.1667, 1.0}));
+  const StudyData by_id = onlyRuns(s, s.runs[3].id);
+  ASSERT_EQ(by_id.runs.size(), 1u);
+  EXPECT_EQ(by_id.runs[0].id, s.runs[3].id);
+  EXPECT_EQ(onlyRuns(s, "").runs.size(), 12u);
+  EXPECT_TRUE(onlyRuns(s, "gravity=5").runs.empty());
+  EXPECT_THROW(onlyRuns(s, "repose.lift_froude=0.018"), ManifestError);  // not a column here
+  fs::remove_all(out);
+}
+
+TEST(StudySlices, PooledTablesKeepTheirRowsOrAreLeftOut) {
+  const std::string out = fixture::freshDir("repose-only-pooled");
+  StudyData s = loadStudy(fixture::writeReposeStudy(out, {0.4}));
+  s.fits = CsvTable{"fits.csv", {"environment", "gravity", "slope"},
+                    {{"terrestrial", "0.1667", "1"}, {"terrestrial", "1", "2"}}};
+  const StudyData one_g = onlyRuns(s, "gravity=1");
+  ASSERT_TRUE(one_g.fits.has_value());
+  ASSERT_EQ(one_g.fits->rows.size(), 1u);
+  EXPECT_EQ(one_g.fits->rows[0][2], "2");
+  EXPECT_FALSE(onlyRuns(s, "seed=1").fits.has_value());           // fits.csv pools the seeds
+  EXPECT_FALSE(onlyRuns(s, s.runs[0].id).fits.has_value());       // and the runs
+  fs::remove_all(out);
+}
+
+TEST(StudySlices, FiguresOfASliceDrawOnlyItsRuns) {
+  const std::string out = fixture::freshDir("repose-only-figures");
+  const std::string dir = fixture::writeReposeStudy(out, {0.2, 0.4, 0.6});
+  FigureOptions o;
+  o.only = "gravity=0.1667";
+  const std::string figs = (fs::path(out) / "slice").string();
+  ASSERT_EQ(runFigures(dir, figs, o), 0);
+  EXPECT_TRUE(fs::exists(fs::path(figs) / "repose_damping.png"));
+  o.only = "gravity=3";
+  EXPECT_THROW(runFigures(dir, figs, o), std::runtime_error);
   fs::remove_all(out);
 }
 
@@ -260,7 +314,7 @@ TEST(CalibrationFigures, ReposeAgainstTheGatesFroudeNumber) {
   });
   EXPECT_EQ(d.written, std::vector<std::string>{"repose_froude.png"});
   d.expect("repose_froude.png", 400, 260);
-  const ChartPanel p = reposePanel(d.study, PaperCalibration{});
+  const ChartPanel p = reposePanel(d.study, reposeAxis(d.study), PaperCalibration{});
   EXPECT_NE(p.xlabel.find("Froude"), std::string::npos);
   const auto mean = std::find_if(p.series.begin(), p.series.end(), [](const PlotSeries& ps) {
     return ps.label == "terrestrial, g = 1";

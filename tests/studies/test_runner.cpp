@@ -1,6 +1,13 @@
-// The study runner: its ETA (each job weighs its estimated particle-steps) and its thread policy.
+// The study runner: its ETA (each job weighs its estimated particle-steps), its thread policy and
+// its --only filter.
 #include <gtest/gtest.h>
 
+#include <map>
+#include <optional>
+#include <string>
+
+#include "manifest.hpp"
+#include "run_filter.hpp"
 #include "runner.hpp"
 
 using namespace regolith;
@@ -30,4 +37,29 @@ TEST(RunnerThreads, OversubscribedTeamsSleepAtBarriers) {
   EXPECT_FALSE(passiveWaitNeeded(1, 2, 2, false));  // fits
   EXPECT_FALSE(passiveWaitNeeded(4, 1, 2, false));  // single-thread jobs: no barrier to spin at
   EXPECT_FALSE(passiveWaitNeeded(2, 2, 2, true));   // the user's own setting stands
+}
+
+TEST(RunFilter, TermsAreRunIdPrefixesOrAxisValues) {
+  const auto terms = parseOnlyFilter("ab12,gravity=1,,repose.damping_ratio=0.40");
+  ASSERT_EQ(terms.size(), 3u);
+  EXPECT_EQ(terms[0].axis, "");
+  EXPECT_EQ(terms[0].value, "ab12");
+  EXPECT_EQ(terms[1].axis, "gravity");
+  EXPECT_EQ(terms[2].value, "0.40");
+}
+
+TEST(RunFilter, ARunMatchesEveryTermAndNumbersByValue) {
+  const std::map<std::string, std::string> run = {{"gravity", "1.0"}, {"environment", "lunar"}};
+  const auto value_of = [&](const std::string& axis) -> std::optional<std::string> {
+    const auto it = run.find(axis);
+    return it == run.end() ? std::nullopt : std::optional<std::string>(it->second);
+  };
+  EXPECT_TRUE(matchesOnlyFilter("ab12cd", value_of, parseOnlyFilter("")));
+  EXPECT_TRUE(matchesOnlyFilter("ab12cd", value_of, parseOnlyFilter("gravity=1,environment=lunar")));
+  EXPECT_TRUE(matchesOnlyFilter("ab12cd", value_of, parseOnlyFilter("ab1,gravity=1.00")));
+  EXPECT_FALSE(matchesOnlyFilter("ab12cd", value_of, parseOnlyFilter("gravity=5")));
+  EXPECT_FALSE(matchesOnlyFilter("ab12cd", value_of, parseOnlyFilter("b12")));  // a prefix, not a substring
+  EXPECT_FALSE(matchesOnlyFilter("ab12cd", value_of, parseOnlyFilter("gravity=1,environment=terrestrial")));
+  EXPECT_FALSE(matchesOnlyFilter("ab12cd", value_of, parseOnlyFilter("environment=lunar2")));
+  EXPECT_THROW(matchesOnlyFilter("ab12cd", value_of, parseOnlyFilter("seed=1")), ManifestError);
 }
