@@ -13,6 +13,8 @@
 
 namespace regolith {
 
+double gravityAcceleration(const ParamSet& p) { return 9.8 * getReal(p, "run.gravity"); }
+
 World consolidationWorld(const ParamSet& p, const std::string& specimen_h5, int threads) {
   const Material m = materialFrom(p);
   World w(m, environmentFrom(p));
@@ -21,7 +23,7 @@ World consolidationWorld(const ParamSet& p, const std::string& specimen_h5, int 
   q.reserve(stored.size());
   for (std::size_t i = 0; i < stored.size(); ++i) q.add(stored.id[i], stored.x[i], stored.y[i], stored.r[i], m.density, m.thickness);
   w.setThreads(threads);
-  w.setGravity({0.0, -9.8 * getReal(p, "run.gravity")});
+  w.setGravity({0.0, -gravityAcceleration(p)});
   w.setTimeStep(timeStepFrom(p, q.minMass(), w.diskContactLaw().kn));
   w.setSkin(0.1 * q.minRadius());
   const double length = getReal(p, "specimen.length");

@@ -18,6 +18,9 @@ struct ConsolidationResult {
   std::vector<StressStrip> profile;
 };
 
+// The run's gravity, m/s^2: run.gravity in multiples of 9.8.
+double gravityAcceleration(const ParamSet& p);
+
 // The world a cutting or consolidation run starts from: the specimen's disks at rest in the
 // bin, with the run's model, gravity and time step.
 World consolidationWorld(const ParamSet& p, const std::string& specimen_h5, int threads);

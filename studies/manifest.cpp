@@ -14,6 +14,7 @@
 
 #include "contact_law.hpp"
 #include "counter_rng.hpp"
+#include "repose.hpp"
 #include "world.hpp"
 
 namespace regolith {
@@ -354,8 +355,8 @@ std::vector<RunSpec> expand(const Manifest& m) {
 }
 
 JobWork estimateJobWork(const ParamSet& p, const std::string& scenario) {
-  // Disks in the bin times steps, to each scenario's time bound (an upper bound: the
-  // consolidation and the slump are counted to their time limits; the biaxial sample is not
+  // Disks in the bin times steps, to each scenario's time bound (the consolidation to its time
+  // limit, an upper bound; the slump to its expected duration; the biaxial sample is not
   // consolidated under gravity).
   const double dmin = getReal(p, "specimen.d_min"), dmax = getReal(p, "specimen.d_max");
   const double mean_area = std::numbers::pi / 4.0 * (dmin * dmin + dmin * dmax + dmax * dmax) / 3.0;
@@ -370,7 +371,7 @@ JobWork estimateJobWork(const ParamSet& p, const std::string& scenario) {
   JobWork w;
   w.specimen = 0.5 * n * static_cast<double>(getInt(p, "specimen.layers")) * getReal(p, "specimen.max_layer_time") / dt;
   if (scenario == "cutting") w.run = cuttingDuration(p);
-  if (scenario == "repose") w.run = getReal(p, "repose.max_time");
+  if (scenario == "repose") w.run = slumpDuration(p);
   if (scenario == "cutting" || scenario == "repose") w.consolidation = n * consolidation / dt;
   if (scenario == "consolidation") w.run = consolidation;
   if (scenario == "biaxial")

@@ -67,8 +67,8 @@ bool sameIdentity(const nlohmann::json& stored, const ParamSet& p);
 ParamSet stageParameters(const ParamSet& params, Stage stage);
 std::string stageKey(const ParamSet& params, Stage stage);
 
-// Particle-steps a run will take, for `expand`'s estimate (an upper bound: consolidation runs
-// to its time limit).
+// Particle-steps a run will take, for `expand`'s estimate (consolidation counted to its time
+// limit, an upper bound; a slump to its expected duration, slumpDuration).
 double estimateWork(const ParamSet& params, const std::string& scenario);
 // The same bound per job: the specimen (every layer to its time limit, on half the disks on
 // average), the cached consolidated ground (cutting and repose; 0 for the others, whose run

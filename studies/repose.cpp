@@ -61,6 +61,12 @@ double gateLiftSpeed(const ParamSet& p, double g) {
   return froude * std::sqrt(g * getReal(p, "specimen.height"));
 }
 
+double slumpDuration(const ParamSet& p) {
+  const double v = gateLiftSpeed(p, gravityAcceleration(p)), max_time = getReal(p, "repose.max_time");
+  if (v <= 0) return max_time;
+  return std::min(max_time, std::max(getReal(p, "repose.min_time"), getReal(p, "specimen.height") / v));
+}
+
 void runRepose(const ParamSet& p, const std::string& consolidated_h5, const JobContext& ctx) {
   // repose.damping_ratio damps the slump alone: one packing per seed, made with the material's
   // xi_n, slumps at each value (a paired comparison; material.damping_ratio changes the packing).
@@ -107,6 +113,7 @@ void runRepose(const ParamSet& p, const std::string& consolidated_h5, const JobC
   const double dt = w.timeStep();
   const auto min_steps = static_cast<std::int64_t>(std::ceil(getReal(p, "repose.min_time") / dt));
   const auto max_steps = static_cast<std::int64_t>(std::ceil(getReal(p, "repose.max_time") / dt));
+  const double expected_steps = slumpDuration(p) / dt;
   const double ke_limit = getReal(p, "repose.kinetic_ratio") * weight * d_mean;
   // A lifted gate holds the heap back until its lower end has cleared the top disk. The slow
   // drain under it can fall below the kinetic limit long before (at 5 g it did at 0.85 s,
@@ -126,7 +133,7 @@ void runRepose(const ParamSet& p, const std::string& consolidated_h5, const JobC
       },
       {{"stage", "repose"}, {"repose.start_step", std::to_string(phase_start)}},
       [&](const World& ww) {
-        return Progress{"slump", std::min(0.99, static_cast<double>(ww.stepCount() - phase_start) / max_steps)};
+        return Progress{"slump", std::min(0.99, static_cast<double>(ww.stepCount() - phase_start) / expected_steps)};
       });
 
   const auto profile = surfaceProfile(q, 0.0, length + runout, 2 * d_mean);

@@ -31,6 +31,11 @@ ReposeFit fitReposeAngle(const std::vector<SurfacePoint>& profile, double d, dou
 // of repose takes one Froude number v / sqrt(g H): repose.lift_froude. g in m/s^2.
 double gateLiftSpeed(const ParamSet& p, double g);
 
+// How long the slump is expected to last, s, for the ETA and the work estimate: a lifted gate
+// holds the heap back until it has risen about the box's height H (its runs settled at 0.7-0.8
+// of H / v), so H / v within [min_time, max_time]; a gate removed at once, to max_time.
+double slumpDuration(const ParamSet& p);
+
 void runRepose(const ParamSet& p, const std::string& consolidated_h5, const JobContext& ctx);
 
 const std::vector<std::string>& reposeColumns();

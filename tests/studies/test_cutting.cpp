@@ -373,6 +373,28 @@ TEST(Repose, GateSpeedFollowsTheFroudeNumberAtEveryGravity) {
   EXPECT_NEAR(gateLiftSpeed(p, 9.8 / 6), 0.05 / std::sqrt(6.0), 1e-15);
 }
 
+TEST(Repose, SlumpIsExpectedToLastUntilTheGateHasRisenTheBoxHeight) {
+  auto params = [](const std::string& run, const std::string& repose) {
+    return expand(parseManifest("schema = 1\n[study]\nname = \"r\"\nscenario = \"repose\"\nroot_seed = 1\n"
+                                "[sweep]\ngravity = [" + run + "]\n[specimen]\nheight = 0.2\n[repose]\n" + repose,
+                                "r.toml"))[0].params;
+  };
+  // Fr 0.018 in a 0.2 m box: v = 0.018 sqrt(9.8 x 0.2) at 1 g, sqrt(5) times that at 5 g.
+  const std::string fr = "lift_froude = 0.018\nmax_time = 30.0\n";
+  const double v1 = 0.018 * std::sqrt(9.8 * 0.2);
+  EXPECT_NEAR(slumpDuration(params("1.0", fr)), 0.2 / v1, 1e-12);  // 7.94 s; its runs settled at 5.9-6.1 s
+  EXPECT_NEAR(slumpDuration(params("5.0", fr)), 0.2 / (v1 * std::sqrt(5.0)), 1e-12);
+  // Bounded by max_time (a gate too slow for it) and min_time (one too fast); a gate removed at
+  // once is counted to max_time.
+  EXPECT_DOUBLE_EQ(slumpDuration(params("1.0", "lift_speed = 0.001\nmax_time = 30.0\n")), 30.0);
+  EXPECT_DOUBLE_EQ(slumpDuration(params("1.0", "lift_speed = 100.0\nmin_time = 0.5\n")), 0.5);
+  EXPECT_DOUBLE_EQ(slumpDuration(params("1.0", "lift_speed = 0.0\nmax_time = 12.0\n")), 12.0);
+  // The work estimate follows it: at one Froude number a 5 g slump is sqrt(5) times shorter.
+  const double w1 = estimateJobWork(params("1.0", fr), "repose").run;
+  const double w5 = estimateJobWork(params("5.0", fr), "repose").run;
+  EXPECT_NEAR(w1 / w5, std::sqrt(5.0), 1e-9);
+}
+
 namespace {
 
 // ~170 disks on a lattice in a 2 cm x 4 cm box, consolidated at 5 g under the given manifest
