@@ -4,6 +4,7 @@
 #  - the tables are bit-identical for another thread count;
 #  - after kill -9 at a random moment, and after Ctrl-C (SIGINT), a re-run finishes only what
 #    is missing and gives bit-identical tables;
+#  - a study copied with its records alone (no HDF5, no stage cache) resumes to the same tables;
 #  - bad manifests fail before anything runs, naming file:line: key;
 #  - a run that goes unstable is reported failed with its cause.
 set -euo pipefail
@@ -74,6 +75,17 @@ fi
 "$regolith" run "$manifest" --out "$work/c" --jobs 2 --threads 1 > "$work/c2.log" 2>&1 || fail "resume after SIGINT"
 diff <(tables "$work/a") <(tables "$work/c") || fail "tables differ after SIGINT and resume"
 [ -z "$(find "$work/c" -name '*.tmp')" ] || fail "temporary files left behind"
+
+echo "-- a study moved with its records alone resumes (what git keeps of docs/calibration/studies)"
+mkdir -p "$work/m"
+cp -a "$work/a/$study" "$work/m/"
+find "$work/m" \( -name '*.h5' -o -name .lock -o -name progress.json \) -delete  # and no cache/
+ls -d "$work/m/$study"/*/ | tail -n 2 | xargs rm -rf  # two runs had not finished
+kept=$(stat -c '%.9Y %n' "$work/m/$study"/*/result.json)
+"$regolith" run "$manifest" --out "$work/m" --jobs 2 --threads 1 > "$work/m.log" 2>&1 || { cat "$work/m.log"; fail "resume from records"; }
+[ "$kept" = "$(echo "$kept" | awk '{print $2}' | xargs stat -c '%.9Y %n')" ] || fail "finished runs were rewritten"
+[ "$(ls "$work/m/$study"/*/result.json | wc -l)" = 4 ] || fail "the two missing runs were made"
+diff <(tables "$work/a") <(tables "$work/m") || fail "tables differ after resuming from records alone"
 
 echo "-- bad manifests fail before anything runs"
 sed 's/^length = 0.06/length = "wide"/' "$manifest" > "$work/bad.toml"
