@@ -94,6 +94,24 @@ ReportBlock table(std::vector<std::string> header, std::vector<std::vector<std::
 }  // namespace
 
 // The runs table: the columns a reader judges a cutting study by.
+namespace {
+
+// Which binaries made the runs. Run ids leave out the code version, so runs of several
+// binaries belong in one table only if those share the physics: the report says so.
+std::string madeBy(const StudyData& s) {
+  const auto binaries = runBinaries(s);
+  std::vector<std::string> parts;
+  for (const auto& [commit, n] : binaries)
+    parts.push_back(fmt::format("{} ({} run{})", commit == "unknown" ? "not recorded" : "`" + commit.substr(0, 7) + "`", n,
+                                n == 1 ? "" : "s"));
+  std::string line = fmt::format("Made by regolith at commit {}.", fmt::join(parts, ", "));
+  if (binaries.size() > 1)
+    line += " Run ids leave out the code version: these runs belong together only if those binaries share the physics.";
+  return line;
+}
+
+}  // namespace
+
 ReportBlock runsTable(const StudyData& s) {
   struct C {
     const char* column;
@@ -553,6 +571,7 @@ int runReport(const std::string& dir, const ReportOptions& options) {
       s.seeds.size(),
       s.extra_axes.empty() ? "" : fmt::format(", other axes {}", fmt::join(s.extra_axes, ", ")),
       s.dir, nowUtc())));
+  b.push_back(para(madeBy(s)));
   const bool cutting = s.scenario == "cutting";
   if (cutting && !s.runs.empty()) {
     const StudyRun& r = s.runs.front();

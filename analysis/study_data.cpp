@@ -143,6 +143,7 @@ StudyData loadStudy(const std::string& dir_in) {
         std::ifstream in(rj);
         const auto j = nlohmann::json::parse(in);
         r.consolidated = j.value("consolidated", "");
+        if (j.contains("provenance")) r.binary = j["provenance"].value("git_commit", "");
         if (j.contains("parameters"))
           for (const auto& [k, v] : j["parameters"].items())
             if (v.is_number()) r.parameters[k] = v.get<double>();
@@ -164,6 +165,19 @@ StudyData loadStudy(const std::string& dir_in) {
     s.manifest_text = ss.str();
   }
   return s;
+}
+
+std::vector<std::pair<std::string, int>> runBinaries(const StudyData& s) {
+  std::vector<std::pair<std::string, int>> out;
+  for (const auto& r : s.runs) {
+    const std::string b = r.binary.empty() ? "unknown" : r.binary;
+    auto it = std::find_if(out.begin(), out.end(), [&](const auto& e) { return e.first == b; });
+    if (it == out.end())
+      out.emplace_back(b, 1);
+    else
+      ++it->second;
+  }
+  return out;
 }
 
 StudyData onlyRuns(const StudyData& s, const std::string& filter) {

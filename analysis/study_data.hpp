@@ -24,6 +24,7 @@ struct StudyRun {
   std::string consolidated;                        // key of its consolidated ground in OUT/cache
   std::map<std::string, std::string> summary;      // its summary.csv row
   std::map<std::string, double> parameters;        // numeric resolved parameters from run.json
+  std::string binary;                              // git commit of the regolith that made it
   double number(const std::string& column) const;  // summary value, NaN when absent
   double parameter(const std::string& name, double fallback) const;
 };
@@ -50,6 +51,10 @@ StudyData loadStudy(const std::string& dir);
 // `regolith run`); the pooled tables keep their rows on the filtered values, or are left out
 // where they pool over a filtered axis. A ManifestError names a column the summary lacks.
 StudyData onlyRuns(const StudyData& s, const std::string& filter);
+
+// How many runs each binary (git commit, from run.json) made, in the order first met. Run ids
+// leave out the code version, so a study can hold runs of several binaries.
+std::vector<std::pair<std::string, int>> runBinaries(const StudyData& s);
 
 // Mean and sample standard deviation over seeds of a summary column at (environment, gravity).
 struct Stat {

@@ -404,6 +404,11 @@ int runStudy(const RunOptions& o) {
       m.name, s.runs.size(), selected.size(), specimen_keys.size(), consolidation_keys.size(), pending, njobs,
       threads, study_dir.string());
 
+  for (const auto& [commit, n] : finishedRunBinaries(s))
+    if (commit != buildInfo().git_commit)
+      spdlog::warn("{} finished run(s) were made by binary {}, not this one ({}): run ids leave out the code "
+                   "version, so they belong with this binary's runs only if the physics is the same",
+                   n, commit.substr(0, 7), buildInfo().git_commit.substr(0, 7));
   if (passiveWaitNeeded(njobs, threads, ncpu, std::getenv("OMP_WAIT_POLICY") != nullptr)) {
     setenv("OMP_WAIT_POLICY", "PASSIVE", 1);  // the jobs inherit it
     spdlog::info("{} jobs x {} threads exceed the {} cores: the jobs' threads sleep at barriers "
@@ -580,6 +585,9 @@ int studyStatus(const std::string& study_dir_s) {
     fmt::print("{:<14} {:<12} {}{}{}\n", r.id, st, sweep, why, scheduler("run:" + r.id));
     ++tally["run " + st];
   }
+  std::string made_by;
+  for (const auto& [commit, n] : finishedRunBinaries(s)) made_by += fmt::format(" {} ({})", commit.substr(0, 7), n);
+  if (!made_by.empty()) fmt::print("finished runs by binary:{}\n", made_by);
   std::string line;
   for (const auto& [k, n] : tally) line += fmt::format("{}: {}  ", k, n);
   fmt::print("{}\n", line);

@@ -2,6 +2,7 @@
 // A study folder (OUT/<study>) as the runner and the Slurm submitter see it: its manifest, its
 // runs, where each stage and run keeps its files, and what is finished.
 #include <filesystem>
+#include <map>
 #include <string>
 #include <vector>
 
@@ -63,5 +64,9 @@ struct PendingWork {
   std::vector<std::string> specimens, consolidations, runs;
 };
 PendingWork pendingWork(const Study& s);
+
+// How many finished runs each binary (run.json's git commit; "unknown" where none) made. Run
+// ids leave out the code version, so a resumed study can mix binaries.
+std::map<std::string, int> finishedRunBinaries(const Study& s);
 
 }  // namespace regolith

@@ -133,10 +133,11 @@ std::string writeStudy(const std::string& out, bool two_seeds) {
             (run / "run.json").string(),
             fmt::format(
                 "{{\"run_id\": \"{}\", \"consolidated\": \"{}\", \"status\": \"done\", "
+                "\"provenance\": {{\"git_commit\": \"{}\"}}, "
                 "\"swept\": {{\"gravity\": \"{}\", \"environment\": \"{}\", \"seed\": \"{}\"}}, "
                 "\"parameters\": {{\"cutting.depth\": 0.02, \"cutting.energy_at\": 0.0165, "
                 "\"cutting.speed\": 0.05, \"material.density\": 2600.0}}}}\n",
-                id, key, fmtNumber(g), env, seed));
+                id, key, kFixtureBinary, fmtNumber(g), env, seed));
         CsvWriter series((run / "series.csv").string(),
                          {"step", "time_s", "displacement_m", "fx_N_per_m", "fx_smooth_N_per_m",
                           "moment_tip_smooth_Nm_per_m", "moment_arm_smooth_m", "energy_J_per_m"});
@@ -211,12 +212,13 @@ namespace regolith::fixture {
 namespace {
 
 // run.json with what loadStudy reads: the run id, the status and the resolved parameters.
-void writeRunJson(const fs::path& run, const std::string& id, const std::string& parameters) {
+void writeRunJson(const fs::path& run, const std::string& id, const std::string& parameters,
+                  const std::string& binary = kFixtureBinary) {
   fs::create_directories(run);
   writeTextAtomically((run / "run.json").string(),
-                      fmt::format("{{\"run_id\": \"{}\", \"status\": \"done\", \"parameters\": "
-                                  "{{{}}}}}\n",
-                                  id, parameters));
+                      fmt::format("{{\"run_id\": \"{}\", \"status\": \"done\", \"provenance\": "
+                                  "{{\"git_commit\": \"{}\"}}, \"parameters\": {{{}}}}}\n",
+                                  id, binary, parameters));
 }
 
 // A biaxial test's curves: q rises to its peak at 2 % axial strain and softens to 40 % of it;
@@ -310,7 +312,9 @@ std::string writeReposeStudy(const std::string& out, const std::vector<double>& 
         summary.row({id, "repose", fmtNumber(g), "terrestrial", std::to_string(seed), fmtNumber(v),
                      "6800", fmtNumber(angle), "0.98", settled ? "1.5" : "3", "30", "0.24",
                      settled ? "true" : "false"});
-        writeRunJson(study / id, id, fmt::format("\"{}\": {}{}", axis, fmtNumber(v), damping));
+        // Seed 2's runs were made by a second binary.
+        writeRunJson(study / id, id, fmt::format("\"{}\": {}{}", axis, fmtNumber(v), damping),
+                     seed == 1 ? kFixtureBinary : kFixtureSecondBinary);
       }
   summary.commit();
   return study.string();

@@ -18,7 +18,7 @@ StudyRun run(const std::string& env, const std::map<std::string, std::string>& s
              const std::map<std::string, double>& parameters = {}) {
   static int count = 0;
   StudyRun r{.id = fmt::format("run{}", ++count), .environment = env, .seed = std::string(1, '1'),
-             .gravity = 1, .dir = {}, .consolidated = {}, .summary = summary, .parameters = parameters};
+             .gravity = 1, .dir = {}, .consolidated = {}, .summary = summary, .parameters = parameters, .binary = {}};
   return r;
 }
 

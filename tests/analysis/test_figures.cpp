@@ -281,6 +281,15 @@ TEST(StudySlices, OnlyKeepsTheMatchingRunsAndTheirAxes) {
   fs::remove_all(out);
 }
 
+TEST(StudySlices, EachRunNamesTheBinaryThatMadeIt) {
+  const std::string out = fixture::freshDir("repose-binaries");
+  const StudyData s = loadStudy(fixture::writeReposeStudy(out, {0.2, 0.4}));
+  using Count = std::vector<std::pair<std::string, int>>;
+  EXPECT_EQ(runBinaries(s), (Count{{fixture::kFixtureBinary, 4}, {fixture::kFixtureSecondBinary, 4}}));
+  EXPECT_EQ(runBinaries(onlyRuns(s, "seed=2")), (Count{{fixture::kFixtureSecondBinary, 4}}));
+  fs::remove_all(out);
+}
+
 TEST(StudySlices, PooledTablesKeepTheirRowsOrAreLeftOut) {
   const std::string out = fixture::freshDir("repose-only-pooled");
   StudyData s = loadStudy(fixture::writeReposeStudy(out, {0.4}));

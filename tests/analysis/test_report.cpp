@@ -104,6 +104,8 @@ TEST(Report, MarkdownAndHtmlHoldTablesFiguresAndThePaper) {
   EXPECT_NE(md.find("```toml"), std::string::npos);  // the manifest
   EXPECT_NE(md.find("## Runs"), std::string::npos);
   EXPECT_EQ(count(md, "| f000000000"), 12);  // one row a run
+  EXPECT_NE(md.find("Made by regolith at commit `0123456` (12 runs)."), std::string::npos);
+  EXPECT_EQ(md.find("share the physics"), std::string::npos);  // one binary: nothing to warn of
   EXPECT_NE(md.find("## vdW share"), std::string::npos);
   EXPECT_NE(md.find("## Linear fits against gravity"), std::string::npos);
   for (const auto& f : figures)
@@ -166,5 +168,17 @@ TEST(Excavator, CommandWritesTableAndPlot) {
   }
   EXPECT_TRUE(fs::exists(o.out_dir + "/excavator.png"));
   EXPECT_THROW(runExcavator(out + "/nowhere", o), std::runtime_error);
+  fs::remove_all(out);
+}
+
+TEST(Report, SaysWhenRunsOfSeveralBinariesShareATable) {
+  const std::string out = fixture::freshDir("report-binaries");
+  const std::string dir = fixture::writeReposeStudy(out, {0.4});
+  ASSERT_EQ(runReport(dir, ReportOptions{}), 0);
+  const std::string md = slurp(dir + "/report.md");
+  EXPECT_NE(md.find("Made by regolith at commit `0123456` (2 runs), `fedcba9` (2 runs). Run ids leave out "
+                    "the code version"),
+            std::string::npos)
+      << md.substr(0, 800);
   fs::remove_all(out);
 }

@@ -5,6 +5,7 @@
 #  - after kill -9 at a random moment, and after Ctrl-C (SIGINT), a re-run finishes only what
 #    is missing and gives bit-identical tables;
 #  - a study copied with its records alone (no HDF5, no stage cache) resumes to the same tables;
+#    status and run name the binaries that made its runs;
 #  - bad manifests fail before anything runs, naming file:line: key;
 #  - a run that goes unstable is reported failed with its cause.
 set -euo pipefail
@@ -86,6 +87,15 @@ kept=$(stat -c '%.9Y %n' "$work/m/$study"/*/result.json)
 [ "$kept" = "$(echo "$kept" | awk '{print $2}' | xargs stat -c '%.9Y %n')" ] || fail "finished runs were rewritten"
 [ "$(ls "$work/m/$study"/*/result.json | wc -l)" = 4 ] || fail "the two missing runs were made"
 diff <(tables "$work/a") <(tables "$work/m") || fail "tables differ after resuming from records alone"
+
+echo "-- status names the binaries that made the runs; run warns of runs by another binary"
+"$regolith" status "$work/m/$study" > "$work/m-status.txt"
+grep -Eq "^finished runs by binary: [0-9a-z]+ \(4\)$" "$work/m-status.txt" || { cat "$work/m-status.txt"; fail "status names the one binary"; }
+one=$(ls "$work/m/$study"/*/run.json | head -n 1)
+sed -i 's/"git_commit": "[^"]*"/"git_commit": "feedface0000"/' "$one"
+"$regolith" run "$manifest" --out "$work/m" > "$work/m2.log" 2>&1 || { cat "$work/m2.log"; fail "re-run"; }
+grep -q "1 finished run(s) were made by binary feedfac" "$work/m2.log" || { cat "$work/m2.log"; fail "a run of another binary is named"; }
+"$regolith" status "$work/m/$study" | grep -Eq "^finished runs by binary: .*feedfac \(1\)" || fail "status counts it"
 
 echo "-- bad manifests fail before anything runs"
 sed 's/^length = 0.06/length = "wide"/' "$manifest" > "$work/bad.toml"
