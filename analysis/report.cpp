@@ -93,7 +93,6 @@ ReportBlock table(std::vector<std::string> header, std::vector<std::vector<std::
 
 }  // namespace
 
-// The runs table: the columns a reader judges a cutting study by.
 namespace {
 
 // Which binaries made the runs. Run ids leave out the code version, so runs of several
@@ -112,6 +111,7 @@ std::string madeBy(const StudyData& s) {
 
 }  // namespace
 
+// The runs table: the columns a reader judges a cutting study by.
 ReportBlock runsTable(const StudyData& s) {
   struct C {
     const char* column;
