@@ -380,11 +380,6 @@ JobWork estimateJobWork(const ParamSet& p, const std::string& scenario) {
   return w;
 }
 
-double estimateWork(const ParamSet& p, const std::string& scenario) {
-  const JobWork w = estimateJobWork(p, scenario);
-  return w.consolidation + w.run;
-}
-
 double cuttingDuration(const ParamSet& p) {
   // Uniform acceleration over t_a covers v t_a / 2, then constant speed.
   const double v = getReal(p, "cutting.speed"), ta = getReal(p, "cutting.acceleration_time");

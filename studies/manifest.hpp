@@ -67,12 +67,10 @@ bool sameIdentity(const nlohmann::json& stored, const ParamSet& p);
 ParamSet stageParameters(const ParamSet& params, Stage stage);
 std::string stageKey(const ParamSet& params, Stage stage);
 
-// Particle-steps a run will take, for `expand`'s estimate (consolidation counted to its time
-// limit, an upper bound; a slump to its expected duration, slumpDuration).
-double estimateWork(const ParamSet& params, const std::string& scenario);
-// The same bound per job: the specimen (every layer to its time limit, on half the disks on
-// average), the cached consolidated ground (cutting and repose; 0 for the others, whose run
-// does it) and the run. consolidation + run = estimateWork. The runner weighs its ETA by them.
+// Particle-steps a job will take, for `expand`'s estimate and the runner's ETA: the specimen
+// (every layer to its time limit, on half the disks on average), the cached consolidated ground
+// (cutting and repose, to its time limit; 0 for the others, whose run does it) and the run (a
+// slump to its expected duration, slumpDuration). Upper bounds, except the slump's.
 struct JobWork {
   double specimen = 0, consolidation = 0, run = 0;
 };

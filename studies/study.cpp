@@ -52,8 +52,8 @@ PendingWork pendingWork(const Study& s) {
 std::map<std::string, int> finishedRunBinaries(const Study& s) {
   std::map<std::string, int> out;
   for (const auto& r : s.runs) {
-    if (!s.runDone(r)) continue;
-    const auto j = readJson(s.runDir(r) / "run.json");
+    const auto j = s.doneRecord(r);
+    if (j.is_null()) continue;
     std::string commit = "unknown";
     if (j.contains("provenance") && j["provenance"].is_object()) commit = j["provenance"].value("git_commit", commit);
     ++out[commit];

@@ -47,10 +47,13 @@ struct Study {
   fs::path runDir(const RunSpec& r) const { return dir / r.id; }
   std::string specimenKey(const RunSpec& r) const { return stageKey(r.params, Stage::Specimen); }
   bool specimenDone(const std::string& key) const { return fs::exists(specimenDir(key) / "specimen.json"); }
-  bool runDone(const RunSpec& r) const {
-    const auto j = readJson(runDir(r) / "run.json");
-    return !j.is_null() && j.value("status", "") == "done" && fs::exists(runDir(r) / "result.json");
+  // A finished run's run.json; null while it is not finished.
+  nlohmann::json doneRecord(const RunSpec& r) const {
+    auto j = readJson(runDir(r) / "run.json");
+    if (j.is_null() || j.value("status", "") != "done" || !fs::exists(runDir(r) / "result.json")) return nullptr;
+    return j;
   }
+  bool runDone(const RunSpec& r) const { return !doneRecord(r).is_null(); }
   const RunSpec* findRun(const std::string& id) const {
     for (const auto& r : runs)
       if (r.id == id) return &r;

@@ -138,7 +138,8 @@ TEST(Manifest, WorkEstimateFollowsEachScenariosTimeBound) {
     const std::string text = fmt::format(
         "schema = 1\n[study]\nname = \"w\"\nscenario = \"{}\"\nroot_seed = 1\n{}", scenario, extra);
     const auto runs = expand(parseManifest(text, "w.toml"));
-    return estimateWork(runs.at(0).params, scenario);
+    const JobWork w = estimateJobWork(runs.at(0).params, scenario);
+    return w.consolidation + w.run;
   };
   const std::string slow = "[biaxial]\nisotropic_max_time = 0.25\nstrain_rate = 0.05\nmax_strain = 0.15\n";
   const std::string fast = "[biaxial]\nisotropic_max_time = 0.25\nstrain_rate = 0.2\nmax_strain = 0.15\n";
@@ -150,15 +151,14 @@ TEST(Manifest, WorkEstimateFollowsEachScenariosTimeBound) {
               1.0 + 10.0 / getReal(expand(parseManifest(kGood, "test.toml"))[0].params, "consolidation.max_time"),
               1e-12);
 
-  // Per job: the cached ground and the slump add up to the run's bound; the consolidation
-  // scenario's run is its ground. The specimen: every layer to its time limit on half the disks.
+  // Per job: the consolidation scenario's run is its ground. The specimen: every layer to its
+  // time limit on half the disks.
   const auto jobs = [](const std::string& scenario, const std::string& extra) {
     const auto runs = expand(parseManifest(
         fmt::format("schema = 1\n[study]\nname = \"w\"\nscenario = \"{}\"\nroot_seed = 1\n{}", scenario, extra), "w.toml"));
     return estimateJobWork(runs.at(0).params, scenario);
   };
   const JobWork repose = jobs("repose", "[repose]\nmax_time = 10.0\n");
-  EXPECT_DOUBLE_EQ(repose.consolidation + repose.run, work("repose", "[repose]\nmax_time = 10.0\n"));
   EXPECT_DOUBLE_EQ(repose.consolidation, consolidation);
   EXPECT_DOUBLE_EQ(jobs("consolidation", "").consolidation, 0.0);
   EXPECT_DOUBLE_EQ(jobs("consolidation", "").run, consolidation);
