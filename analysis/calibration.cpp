@@ -1,5 +1,6 @@
 #include "calibration.hpp"
 
+#include <algorithm>
 #include <cmath>
 #include <limits>
 #include <numbers>
@@ -84,6 +85,48 @@ std::vector<ChoiceScore> scoreRepose(const StudyData& s, const PaperCalibration&
       c.angle_deg = m.mean;
       c.angle_sd = m.sd;
     }
+  }
+  return out;
+}
+
+bool DampingTrend::rises() const {
+  return slope.n >= 2 && slope.mean > 2.0 * slope.sd / std::sqrt(static_cast<double>(slope.n));
+}
+
+std::vector<DampingTrend> dampingTrends(const StudyData& s) {
+  std::vector<DampingTrend> out;
+  for (const RunGroup& g : groupRuns(s, {dampingAxis(s)}, true)) {
+    DampingTrend t;
+    t.label = g.label;
+    for (const auto& seed : s.seeds) {
+      SeedTrend st{.seed = seed, .angle_by_damping = {}, .fit = {}};
+      for (const StudyRun* r : g.runs) {
+        const double a = r->number("repose_angle_deg"), xi = slumpDamping(*r);
+        if (r->seed == seed && settled(*r) && std::isfinite(a) && std::isfinite(xi)) st.angle_by_damping[xi] = a;
+      }
+      if (st.angle_by_damping.empty()) continue;
+      std::vector<double> x, y;
+      for (const auto& [xi, a] : st.angle_by_damping) {
+        x.push_back(xi);
+        y.push_back(a);
+        if (std::find(t.dampings.begin(), t.dampings.end(), xi) == t.dampings.end()) t.dampings.push_back(xi);
+      }
+      if (x.size() >= SeedTrend::kMinDampings) st.fit = linearFit(x, y);
+      t.seeds.push_back(std::move(st));
+    }
+    if (t.seeds.empty()) continue;
+    std::sort(t.dampings.begin(), t.dampings.end());
+    std::vector<double> slopes;
+    for (const auto& st : t.seeds)
+      if (st.has_fit()) slopes.push_back(st.fit.slope);
+    if (!slopes.empty()) t.slope = meanSpread(slopes);
+    for (double xi : t.dampings) {
+      std::vector<double> a;
+      for (const auto& st : t.seeds)
+        if (auto it = st.angle_by_damping.find(xi); it != st.angle_by_damping.end()) a.push_back(it->second);
+      t.angle_by_damping[xi] = meanSpread(a);
+    }
+    out.push_back(std::move(t));
   }
   return out;
 }

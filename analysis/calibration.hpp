@@ -7,6 +7,7 @@
 #include <vector>
 
 #include "paper_reference.hpp"
+#include "reductions.hpp"
 #include "study_data.hpp"
 
 namespace regolith {
@@ -35,6 +36,28 @@ std::vector<ChoiceScore> scoreBiaxial(const StudyData& s, const PaperCalibration
 
 // Repose studies: from each run's repose_angle_deg, material.damping_ratio and settled.
 std::vector<ChoiceScore> scoreRepose(const StudyData& s, const PaperCalibration& paper);
+
+// Whether a repose study's angle rises with damping, as the paper's does, seed by seed: the
+// slump is chaotic, so a trend counts only against the scatter between seeds. Where the study
+// sweeps the slump's own damping each seed's angles come from one packing (a paired comparison).
+struct SeedTrend {
+  std::string seed;
+  std::map<double, double> angle_by_damping;  // settled runs only
+  LinearFit fit;                              // angle (deg) against the damping ratio
+  bool has_fit() const { return fit.n >= kMinDampings; }
+  static constexpr std::size_t kMinDampings = 3;
+};
+struct DampingTrend {
+  std::string label;              // "terrestrial, g = 5" and any other axes
+  std::vector<double> dampings;   // every damping a seed has, ascending
+  std::vector<SeedTrend> seeds;   // in the study's order of seeds
+  MeanSpread slope;               // of the seeds' fitted slopes (deg per unit damping)
+  std::map<double, MeanSpread> angle_by_damping;  // over seeds
+  // The mean slope is over twice its standard error (sd / sqrt(n)), with at least 2 seeds.
+  bool rises() const;
+};
+// One trend per environment, gravity and other swept axes.
+std::vector<DampingTrend> dampingTrends(const StudyData& s);
 
 // The index of the lowest score (rms for biaxial, |angle - paper| for repose) among those
 // with runs; -1 when none has.

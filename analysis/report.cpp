@@ -20,6 +20,7 @@
 #include "paper_reference.hpp"
 #include "reductions.hpp"
 #include "results.hpp"
+#include "run_groups.hpp"
 #include "study_data.hpp"
 
 namespace fs = std::filesystem;
@@ -409,6 +410,65 @@ std::vector<ReportBlock> calibrationSection(const StudyData& s, const std::strin
   return out;
 }
 
+std::string meanSd(const MeanSpread& m, int decimals) {
+  if (m.n == 0) return "";
+  if (m.n == 1) return fmt::format("{:.{}f}", m.mean, decimals);
+  return fmt::format("{:.{}f} +/- {:.{}f}", m.mean, decimals, m.sd, decimals);
+}
+
+}  // namespace
+
+std::vector<ReportBlock> dampingTrendSection(const StudyData& s) {
+  std::vector<ReportBlock> out;
+  const auto trends = dampingTrends(s);
+  if (std::none_of(trends.begin(), trends.end(), [](const DampingTrend& t) { return t.dampings.size() > 1; }))
+    return out;
+  out.push_back(heading("Angle against damping, seed by seed"));
+  out.push_back(para(fmt::format(
+      "Settled runs' angles (deg) against `{}`; the slope is the least-squares line through a "
+      "seed's angles (at least {} dampings), in degrees per 0.1 of the damping ratio. The slump "
+      "is chaotic, so a trend counts only against the scatter between seeds: it rises where the "
+      "seeds' mean slope is over twice its standard error.",
+      dampingAxis(s), SeedTrend::kMinDampings)));
+  for (const auto& t : trends) {
+    if (t.dampings.size() < 2) continue;
+    std::vector<std::string> header{"seed"};
+    for (double xi : t.dampings) header.push_back(fmt::format("xi {:g}", xi));
+    for (const char* h : {"mean +/- sd over dampings", "slope per 0.1", "fit R^2"}) header.push_back(h);
+    std::vector<std::vector<std::string>> rows;
+    for (const auto& st : t.seeds) {
+      std::vector<std::string> row{st.seed};
+      std::vector<double> angles;
+      for (double xi : t.dampings) {
+        auto it = st.angle_by_damping.find(xi);
+        row.push_back(it == st.angle_by_damping.end() ? "" : fmt::format("{:.1f}", it->second));
+        if (it != st.angle_by_damping.end()) angles.push_back(it->second);
+      }
+      row.push_back(meanSd(meanSpread(angles), 1));
+      row.push_back(st.has_fit() ? fmt::format("{:+.2f}", 0.1 * st.fit.slope) : "");
+      row.push_back(st.has_fit() ? fmt::format("{:.2f}", st.fit.r2) : "");
+      rows.push_back(std::move(row));
+    }
+    std::vector<std::string> across{"mean +/- sd"};
+    for (double xi : t.dampings) across.push_back(meanSd(t.angle_by_damping.at(xi), 1));
+    MeanSpread slope = t.slope;
+    slope.mean *= 0.1;
+    slope.sd *= 0.1;
+    across.insert(across.end(), {"", meanSd(slope, 2), ""});
+    rows.push_back(std::move(across));
+    out.push_back(heading(t.label, 3));
+    out.push_back(table(header, rows));
+    if (t.slope.n >= 2)
+      out.push_back(para(fmt::format(
+          "Mean slope {:+.2f} +/- {:.2f} deg per 0.1 of damping over {} seeds (standard error {:.2f}): {}.",
+          slope.mean, slope.sd, slope.n, slope.sd / std::sqrt(static_cast<double>(slope.n)),
+          t.rises() ? "it rises with damping" : "no rise beyond twice the standard error")));
+  }
+  return out;
+}
+
+namespace {
+
 std::string nowUtc() {
   const std::time_t t = std::chrono::system_clock::to_time_t(std::chrono::system_clock::now());
   std::tm tm{};
@@ -620,6 +680,8 @@ int runReport(const std::string& dir, const ReportOptions& options) {
     for (auto& blk : paperSection(s, ref)) b.push_back(std::move(blk));
   else if (s.scenario == "biaxial" || s.scenario == "repose")
     for (auto& blk : calibrationSection(s, ref)) b.push_back(std::move(blk));
+  if (s.scenario == "repose")
+    for (auto& blk : dampingTrendSection(s)) b.push_back(std::move(blk));
   // The last `regolith excavator` check of this study, when one was run into DIR.
   const fs::path exc = fs::path(s.dir) / "excavator.txt";
   if (fs::exists(exc)) {

@@ -40,6 +40,11 @@ struct StudyData;
 // order, then the scenario's result columns.
 ReportBlock runsTable(const StudyData& s);
 
+// Repose studies that sweep a damping ratio: each environment and gravity's angles seed by seed,
+// with each seed's slope against damping and whether the seeds' mean slope shows a rise
+// (calibration.hpp's dampingTrends). Empty when no damping axis has two values.
+std::vector<ReportBlock> dampingTrendSection(const StudyData& s);
+
 int runReport(const std::string& dir, const ReportOptions& options);
 
 }  // namespace regolith

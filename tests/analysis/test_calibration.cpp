@@ -2,13 +2,16 @@
 // Mohr-Coulomb envelope, repose angles against its 31.25 deg.
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 #include <map>
 #include <string>
+#include <vector>
 
 #include <fmt/format.h>
 
 #include "calibration.hpp"
+#include "report.hpp"
 
 using namespace regolith;
 
@@ -90,4 +93,77 @@ TEST(Calibration, ReposeScoreIsTheSettledTerrestrialAngleAtThePapersDamping) {
   EXPECT_NEAR(scores[1].max_deg, 34, 1e-9);
   EXPECT_NEAR(scores[0].angle_deg, 24, 1e-9);
   EXPECT_EQ(closestChoice(scores, true, paper), 1);
+}
+
+TEST(Calibration, DampingTrendIsEachSeedsSlopeWeighedAgainstTheScatterBetweenSeeds) {
+  StudyData s;
+  s.scenario = "repose";
+  s.environments = {"terrestrial", "lunar"};
+  s.gravities = {1};
+  s.seeds = {"1", "2", "3"};
+  s.extra_axes = {"repose.damping_ratio"};
+  auto add = [&](const std::string& env, const std::string& seed, double xi, double angle, bool settled = true) {
+    StudyRun r = run(env,
+                     {{"repose_angle_deg", fmt::format("{:.17g}", angle)},
+                      {"settled", settled ? "true" : "false"},
+                      {"repose.damping_ratio", fmt::format("{:g}", xi)}},
+                     {{"repose.damping_ratio", xi}});
+    r.seed = seed;
+    s.runs.push_back(r);
+  };
+  // Terrestrial: every seed rises by 10 deg per unit damping from its own level.
+  for (const std::string seed : {"1", "2", "3"})
+    for (double xi : {0.1, 0.4, 0.7}) add("terrestrial", seed, xi, 20 + 2 * std::stoi(seed) + 10 * xi);
+  add("terrestrial", "1", 0.5, 5, false);  // not settled: left out
+  // Lunar: slopes +10, -10 and 0 deg per unit damping; seed 3 has two dampings, too few to fit.
+  for (double xi : {0.1, 0.4, 0.7}) {
+    add("lunar", "1", xi, 30 + 10 * xi);
+    add("lunar", "2", xi, 30 - 10 * xi);
+  }
+  add("lunar", "3", 0.1, 31);
+  add("lunar", "3", 0.7, 29);
+
+  const auto trends = dampingTrends(s);
+  ASSERT_EQ(trends.size(), 2u);
+  const DampingTrend& t = trends[0];
+  EXPECT_EQ(t.label, "terrestrial, g = 1");
+  EXPECT_EQ(t.dampings, (std::vector<double>{0.1, 0.4, 0.7}));
+  ASSERT_EQ(t.seeds.size(), 3u);
+  EXPECT_EQ(t.seeds[0].angle_by_damping.size(), 3u);
+  for (const auto& st : t.seeds) {
+    ASSERT_TRUE(st.has_fit());
+    EXPECT_NEAR(st.fit.slope, 10, 1e-9);
+    EXPECT_NEAR(st.fit.r2, 1, 1e-12);
+  }
+  EXPECT_EQ(t.slope.n, 3u);
+  EXPECT_NEAR(t.slope.mean, 10, 1e-9);
+  EXPECT_NEAR(t.angle_by_damping.at(0.4).mean, 28, 1e-9);  // 20 + 2 x (1 + 2 + 3) / 3 + 4
+  EXPECT_NEAR(t.angle_by_damping.at(0.4).sd, 2, 1e-9);
+  EXPECT_TRUE(t.rises());
+
+  const DampingTrend& l = trends[1];
+  EXPECT_EQ(l.label, "lunar, g = 1");
+  ASSERT_EQ(l.seeds.size(), 3u);
+  EXPECT_FALSE(l.seeds[2].has_fit());
+  EXPECT_EQ(l.slope.n, 2u);
+  EXPECT_NEAR(l.slope.mean, 0, 1e-9);
+  EXPECT_NEAR(l.slope.sd, std::sqrt(200.0), 1e-9);
+  EXPECT_EQ(l.angle_by_damping.at(0.1).n, 3u);
+  EXPECT_FALSE(l.rises());
+
+  // The report shows both, in degrees per 0.1 of damping.
+  std::string md = toMarkdown(dampingTrendSection(s));
+  EXPECT_NE(md.find("### terrestrial, g = 1"), std::string::npos) << md;
+  EXPECT_NE(md.find("| seed | xi 0.1 | xi 0.4 | xi 0.7 | mean +/- sd over dampings |"), std::string::npos) << md;
+  EXPECT_NE(md.find("| 1 | 23.0 | 26.0 | 29.0 | 26.0 +/- 3.0 | +1.00 | 1.00 |"), std::string::npos) << md;
+  EXPECT_NE(md.find("Mean slope +1.00 +/- 0.00 deg per 0.1 of damping over 3 seeds"), std::string::npos) << md;
+  EXPECT_NE(md.find("it rises with damping"), std::string::npos) << md;
+  EXPECT_NE(md.find("no rise beyond twice the standard error"), std::string::npos) << md;
+
+  // One damping per group: nothing to show.
+  StudyData one = s;
+  one.runs.erase(std::remove_if(one.runs.begin(), one.runs.end(),
+                                [](const StudyRun& r) { return r.parameters.at("repose.damping_ratio") != 0.1; }),
+                 one.runs.end());
+  EXPECT_TRUE(dampingTrendSection(one).empty());
 }
