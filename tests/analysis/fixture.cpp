@@ -293,7 +293,7 @@ std::string writeBiaxialStudy(const std::string& out, bool stiffness_axis) {
 }
 
 std::string writeReposeStudy(const std::string& out, const std::vector<double>& values,
-                             bool none_settled, const std::string& axis) {
+                             bool none_settled, const std::string& axis, const std::string& environment) {
   const fs::path study = fs::path(out) / "repose";
   fs::create_directories(study);
   CsvWriter summary(
@@ -309,7 +309,7 @@ std::string writeReposeStudy(const std::string& out, const std::vector<double>& 
         const double angle = 24 + 15 * v + (seed == 1 ? -0.5 : 0.5) + (g < 1 ? 0.8 : 0);
         const bool settled = !none_settled && !(g == 1.0 && v == values.back() && seed == 2);
         const std::string id = fmt::format("r{:011d}", ++k);
-        summary.row({id, "repose", fmtNumber(g), "terrestrial", std::to_string(seed), fmtNumber(v),
+        summary.row({id, "repose", fmtNumber(g), environment, std::to_string(seed), fmtNumber(v),
                      "6800", fmtNumber(angle), "0.98", settled ? "1.5" : "3", "30", "0.24",
                      settled ? "true" : "false"});
         // Seed 2's runs were made by a second binary.

@@ -24,14 +24,16 @@ std::string writeBiaxialStudy(const std::string& out, bool stiffness_axis = fals
 inline constexpr const char* kFixtureBinary = "0123456789abcdef0123456789abcdef01234567";
 inline constexpr const char* kFixtureSecondBinary = "fedcba9876543210fedcba9876543210fedcba98";
 
-// OUT/repose: a terrestrial repose study of gravities {1/6, 1} x `values` of `axis` (by default
+// OUT/repose: a repose study of gravities {1/6, 1} x `values` of `axis` (by default
 // the damping, material.damping_ratio; otherwise at a damping of 0.4) x 2 seeds, the angle
 // 24 + 15 x value, 0.5 deg lower on seed 1 and higher on seed 2, 0.8 deg higher at 1/6 g. The run
 // at 1 g, the highest value and seed 2 has not settled; with `none_settled`, no run has. Seed 1's
-// runs name kFixtureBinary, seed 2's kFixtureSecondBinary. Returns OUT/repose.
+// runs name kFixtureBinary, seed 2's kFixtureSecondBinary. `environment` names every run's.
+// Returns OUT/repose.
 std::string writeReposeStudy(const std::string& out, const std::vector<double>& values,
                              bool none_settled = false,
-                             const std::string& axis = "material.damping_ratio");
+                             const std::string& axis = "material.damping_ratio",
+                             const std::string& environment = "terrestrial");
 
 // OUT/study with summary.csv, vdw_fraction.csv, fits.csv, manifest.toml, run folders (run.json,
 // series.csv, heap.csv, snapshots) and OUT/cache/consolidated-*/profile.csv. Returns OUT/study.

@@ -182,3 +182,33 @@ TEST(Report, SaysWhenRunsOfSeveralBinariesShareATable) {
       << md.substr(0, 800);
   fs::remove_all(out);
 }
+
+TEST(Report, ReposeStudyShowsTheAngleAgainstDampingSeedBySeed) {
+  const std::string out = fixture::freshDir("report-damping");
+  // 15 deg per unit damping on every seed: +1.50 per 0.1. At 1 g seed 2's last run has not
+  // settled, which leaves it two dampings: too few for a slope, so 1 g has no verdict.
+  const std::string dir = fixture::writeReposeStudy(out, {0.1, 0.4, 0.7});
+  ReportOptions o;
+  o.draw_missing_figures = false;
+  ASSERT_EQ(runReport(dir, o), 0);
+  const std::string md = slurp(dir + "/report.md");
+  const auto at = md.find("## Angle against damping, seed by seed");
+  ASSERT_NE(at, std::string::npos) << md;
+  const std::string section = md.substr(at);
+  EXPECT_NE(section.find("### terrestrial, g = 1/6"), std::string::npos) << section;
+  EXPECT_NE(section.find("| 1 | 25.8 | 30.3 | 34.8 | 30.3 +/- 4.5 | +1.50 | 1.00 |"), std::string::npos) << section;
+  EXPECT_NE(section.find("Mean slope +1.50 +/- 0.00 deg per 0.1 of damping over 2 seeds"), std::string::npos)
+      << section;
+  EXPECT_NE(section.find("| 2 | 26.0 | 30.5 |  | "), std::string::npos) << section;
+  EXPECT_EQ(section.find("over 1 seeds"), std::string::npos) << section;
+  fs::remove_all(out);
+
+  // A lunar-only study is not scored against the paper's terrestrial angle.
+  const std::string lunar = fixture::writeReposeStudy(out, {0.4}, false, "material.damping_ratio", "lunar");
+  ASSERT_EQ(runReport(lunar, o), 0);
+  const std::string lmd = slurp(lunar + "/report.md");
+  EXPECT_NE(lmd.find("This study has no terrestrial runs."), std::string::npos) << lmd;
+  EXPECT_EQ(lmd.find("Closest to the paper"), std::string::npos) << lmd;
+  EXPECT_EQ(lmd.find("## Angle against damping"), std::string::npos) << lmd;
+  fs::remove_all(out);
+}
