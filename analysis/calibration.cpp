@@ -4,6 +4,7 @@
 #include <cmath>
 #include <limits>
 #include <numbers>
+#include <set>
 
 #include "reductions.hpp"
 #include "run_groups.hpp"
@@ -98,6 +99,7 @@ std::vector<DampingTrend> dampingTrends(const StudyData& s) {
   for (const RunGroup& g : groupRuns(s, {dampingAxis(s)}, true)) {
     DampingTrend t;
     t.label = g.label;
+    std::set<double> dampings;
     for (const auto& seed : s.seeds) {
       SeedTrend st{.seed = seed, .angle_by_damping = {}, .fit = {}};
       for (const StudyRun* r : g.runs) {
@@ -109,13 +111,13 @@ std::vector<DampingTrend> dampingTrends(const StudyData& s) {
       for (const auto& [xi, a] : st.angle_by_damping) {
         x.push_back(xi);
         y.push_back(a);
-        if (std::find(t.dampings.begin(), t.dampings.end(), xi) == t.dampings.end()) t.dampings.push_back(xi);
+        dampings.insert(xi);
       }
       if (x.size() >= SeedTrend::kMinDampings) st.fit = linearFit(x, y);
       t.seeds.push_back(std::move(st));
     }
     if (t.seeds.empty()) continue;
-    std::sort(t.dampings.begin(), t.dampings.end());
+    t.dampings.assign(dampings.begin(), dampings.end());
     std::vector<double> slopes;
     for (const auto& st : t.seeds)
       if (st.has_fit()) slopes.push_back(st.fit.slope);

@@ -353,6 +353,14 @@ std::vector<ReportBlock> calibrationSection(const StudyData& s, const std::strin
   out.push_back(heading("Against the paper (Jiang et al. 2013, 2017)"));
   const PaperCalibration paper = readPaperCalibration(ref);
   const bool repose = s.scenario == "repose";
+  if (repose && std::find(s.environments.begin(), s.environments.end(), "terrestrial") == s.environments.end()) {
+    out.push_back(para(fmt::format(
+        "This study has no terrestrial runs. The paper's {} deg at xi = {} is terrestrial, and it "
+        "gives no angle of repose in vacuum; compare with a terrestrial study on the same "
+        "specimens.",
+        num(paper.repose_deg), num(paper.repose_damping))));
+    return out;
+  }
   const auto scores = repose ? scoreRepose(s, paper) : scoreBiaxial(s, paper);
   std::vector<std::vector<std::string>> rows;
   for (const auto& c : scores) {
@@ -370,14 +378,6 @@ std::vector<ReportBlock> calibrationSection(const StudyData& s, const std::strin
     }
     row.push_back(c.n ? num(100 * c.rms, 3) + " %" : "-");
     rows.push_back(std::move(row));
-  }
-  if (repose && std::find(s.environments.begin(), s.environments.end(), "terrestrial") == s.environments.end()) {
-    out.push_back(para(fmt::format(
-        "This study has no terrestrial runs. The paper's {} deg at xi = {} is terrestrial, and it "
-        "gives no angle of repose in vacuum; compare with a terrestrial study on the same "
-        "specimens.",
-        num(paper.repose_deg), num(paper.repose_damping))));
-    return out;
   }
   if (repose) {
     out.push_back(para(fmt::format(

@@ -1,7 +1,7 @@
 #!/usr/bin/env bash
 # The calibration records committed in docs/calibration/studies stand behind the README's
 # tables: each study's summary.csv must be what `regolith summarize` makes of its run records
-# today (bit for bit), every row's run must have finished, and `status` must read the study.
+# today (bit for bit), so every row's run must have finished, and `status` must read the study.
 # A change to the result files' schema that old records can no longer be read by fails here.
 set -euo pipefail
 regolith=$1
@@ -18,9 +18,8 @@ for dir in "$records"/*/; do
   echo "-- $name"
   copy="$work/$name"
   # The records only: no checkpoints, final states or stage cache (as a fresh clone has them).
-  mkdir -p "$copy"
-  (cd "$dir" && find . -name '*.h5' -prune -o -name progress.json -prune -o -name .lock -prune -o -type f -print |
-     while read -r f; do mkdir -p "$copy/$(dirname "$f")"; cp "$f" "$copy/$f"; done)
+  cp -r "$dir" "$copy"
+  find "$copy" \( -name '*.h5' -o -name progress.json -o -name .lock \) -delete
   [ -f "$copy/summary.csv" ] || fail "$name has no summary.csv"
   mv "$copy/summary.csv" "$work/$name.committed.csv"
   "$regolith" summarize "$copy" > "$work/$name.log" 2>&1 || { cat "$work/$name.log"; fail "summarize $name"; }
@@ -28,12 +27,10 @@ for dir in "$records"/*/; do
     diff "$work/$name.committed.csv" "$copy/summary.csv" | head -20
     fail "$name/summary.csv is not what its records give"
   }
+  # summarize lists finished runs only (run.json done, result.json there), so a committed row
+  # whose run is not finished has already failed the comparison.
   rows=$(($(wc -l < "$copy/summary.csv") - 1))
   [ "$rows" -gt 0 ] || fail "$name has no finished runs"
-  tail -n +2 "$copy/summary.csv" | cut -d, -f1 | while read -r id; do
-    grep -q '"status": "done"' "$copy/$id/run.json" || fail "$name/$id is in the summary but not done"
-    [ -f "$copy/$id/result.json" ] || fail "$name/$id has no result.json"
-  done
   "$regolith" status "$copy" > "$work/$name.status" 2>&1 || { cat "$work/$name.status"; fail "status $name"; }
   grep -q "finished runs by binary" "$work/$name.status" || { cat "$work/$name.status"; fail "status $name names no binary"; }
   echo "   $rows runs: summary.csv matches its records"
