@@ -102,16 +102,35 @@ struct ContactForces {
   bool sliding;  // the tangential spring sits on the Coulomb limit
 };
 
+// What the law needs of a contact that stays the same while its two bodies touch: worked out
+// once per contact, not once per step. Each is the very product the step would form, so the
+// forces are the same bits either way.
+struct ContactConstants {
+  double cn;        // normal dashpot c_n = cn_coef sqrt(m_eff)
+  double cs;        // shear dashpot c_s = cs_coef sqrt(m_eff)
+  double b;         // contact width B = beta rbar
+  double kr_kappa;  // K_r kappa, K_r = kn B^2/12
+  double cr;        // rolling dashpot 2 xi_r sqrt(I_eff K_r), I_eff = m_eff rbar^2 / 2
+};
+
+inline ContactConstants contactConstants(const ContactLaw& law, double rbar, double m_eff) {
+  const double sqrt_m = std::sqrt(m_eff);
+  const double b = law.beta * rbar;
+  const double kr = law.kn * b * b / 12.0;
+  const double i_eff = 0.5 * m_eff * rbar * rbar;
+  return {law.cn_coef * sqrt_m, law.cs_coef * sqrt_m, b, kr * law.kappa,
+          2.0 * law.xi_r * std::sqrt(i_eff * kr)};
+}
+
 // Evaluates the law for one step of length dt; dt = 0 reads forces without advancing history.
+// Of k it reads the overlap and the velocities: rbar and m_eff are in c.
 inline ContactForces evaluate(const ContactLaw& law, const ContactKinematics& k,
-                              ContactHistory& h, double dt) {
+                              const ContactConstants& c, ContactHistory& h, double dt) {
   const double f_elastic = law.kn * k.overlap;
-  const double sqrt_m = std::sqrt(k.m_eff);
-  const double b = law.beta * k.rbar;
-  const double f_vdw = law.vdw_pressure * b;
+  const double f_vdw = law.vdw_pressure * c.b;
 
   // Normal: spring minus the constant vdW attraction plus the dashpot, net pull <= F_v.
-  double fn = f_elastic - f_vdw - law.cn_coef * sqrt_m * k.vn;
+  double fn = f_elastic - f_vdw - c.cn * k.vn;
   if (law.clamp && fn < -f_vdw) fn = -f_vdw;
 
   // Tangential: incremental spring, strength from the overlap (mu kn u_n = mu (F_n + F_v)).
@@ -124,16 +143,15 @@ inline ContactForces evaluate(const ContactLaw& law, const ContactKinematics& k,
     sliding = true;
     fs_total = fs;  // PFC "slip" mode: no shear dashpot while sliding
   } else {
-    fs_total = fs - law.cs_coef * sqrt_m * k.vt;
+    fs_total = fs - c.cs * k.vt;
   }
   h.fs = fs;
 
   // Rolling: elastic-perfectly plastic moment, K_r = kn B^2/12, cap kn u_n B/6.
   double mr_total = 0.0;
   if (law.rolling) {
-    const double kr = law.kn * b * b / 12.0;
-    double mr = h.mr + kr * law.kappa * k.dw * dt;
-    const double mr_max = f_elastic * b / 6.0;
+    double mr = h.mr + c.kr_kappa * k.dw * dt;
+    const double mr_max = f_elastic * c.b / 6.0;
     bool rolling_plastic = false;
     if (std::abs(mr) > mr_max) {
       mr = std::copysign(mr_max, mr);
@@ -141,12 +159,14 @@ inline ContactForces evaluate(const ContactLaw& law, const ContactKinematics& k,
     }
     h.mr = mr;
     mr_total = mr;
-    if (law.xi_r > 0.0 && !rolling_plastic) {
-      const double i_eff = 0.5 * k.m_eff * k.rbar * k.rbar;
-      mr_total += 2.0 * law.xi_r * std::sqrt(i_eff * kr) * law.kappa * k.dw;
-    }
+    if (law.xi_r > 0.0 && !rolling_plastic) mr_total += c.cr * law.kappa * k.dw;
   }
   return {fn, fs_total, mr_total, sliding};
+}
+
+inline ContactForces evaluate(const ContactLaw& law, const ContactKinematics& k,
+                              ContactHistory& h, double dt) {
+  return evaluate(law, k, contactConstants(law, k.rbar, k.m_eff), h, dt);
 }
 
 }  // namespace regolith

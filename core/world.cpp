@@ -60,6 +60,7 @@ void World::setModel(const Material& material, const Environment& environment) {
   environment_ = environment;
   disk_law_ = diskLaw(material, environment);
   updateWallLaws();
+  updatePairConstants();  // the common radius may have changed
   forces_valid_ = false;
 }
 
@@ -209,6 +210,7 @@ void World::rebuild(bool resort) {
   s_ti_.assign(ns, 0.0);
   s_tj_.assign(ns, 0.0);
   s_touch_.assign(ns, 0);
+  updatePairConstants();
   if (!ph.empty()) {
 #pragma omp parallel for schedule(static) num_threads(threads_) if (n > kSerialBelow)
     for (std::size_t s = 0; s < ns; ++s) {
@@ -267,6 +269,17 @@ void World::rebuild(bool resort) {
   ++rebuilds_;
 }
 
+void World::updatePairConstants() {
+  const std::size_t ns = pairs_.size();
+  s_const_.resize(ns);
+#pragma omp parallel for schedule(static) num_threads(threads_) if (p_.size() > kSerialBelow)
+  for (std::size_t s = 0; s < ns; ++s) {
+    const std::uint32_t i = pairs_.first[s], j = pairs_.second[s];
+    s_const_[s] = contactConstants(disk_law_, disk_law_.commonRadius(p_.r[i], p_.r[j]),
+                                   p_.m[i] * p_.m[j] / (p_.m[i] + p_.m[j]));
+  }
+}
+
 void World::computeForces(double dt_h, double kick) {
   const std::size_t n = p_.size();
   const std::size_t ns = pairs_.size();
@@ -291,15 +304,13 @@ void World::computeForces(double dt_h, double kick) {
     const double nx = dx / d, ny = dy / d;
     const double tx = -ny, ty = nx;
     const double dvx = p_.vx[j] - p_.vx[i], dvy = p_.vy[j] - p_.vy[i];
-    ContactKinematics k;
+    ContactKinematics k{};  // rbar and m_eff are in the slot's constants
     k.overlap = rsum - d;
-    k.rbar = law.commonRadius(p_.r[i], p_.r[j]);
-    k.m_eff = p_.m[i] * p_.m[j] / (p_.m[i] + p_.m[j]);
     k.vn = dvx * nx + dvy * ny;
     k.vt = dvx * tx + dvy * ty - (p_.w[i] * p_.r[i] + p_.w[j] * p_.r[j]);
     k.dw = p_.w[i] - p_.w[j];
     ContactHistory h{h_fs_[s], h_mr_[s]};
-    const ContactForces f = evaluate(law, k, h, dt_h);
+    const ContactForces f = evaluate(law, k, s_const_[s], h, dt_h);
     h_fs_[s] = h.fs;
     h_mr_[s] = h.mr;
     s_fx_[s] = f.fn * nx + f.fs * tx;

@@ -135,6 +135,7 @@ class World {
   void rebuild(bool resort);
   void computeForces(double dt_history, double kick);
   void updateWallLaws();
+  void updatePairConstants();
 
   Material material_;
   Environment environment_;
@@ -168,6 +169,9 @@ class World {
   // Disk–disk slots: the pair list, each pair's history and its last forces.
   PairList pairs_;
   std::vector<double> h_fs_, h_mr_;
+  // Each pair's constants, worked out once per list build: the same values the contact law
+  // would compute every step (masses and radii do not change), so the results are the same bits.
+  std::vector<ContactConstants> s_const_;
   std::vector<double> s_fx_, s_fy_, s_ti_, s_tj_;  // force on second; torques on first, second
   std::vector<std::uint8_t> s_touch_;
   std::vector<std::uint32_t> tr_start_, tr_slot_;  // slots where each disk is the second body

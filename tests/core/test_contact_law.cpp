@@ -155,3 +155,29 @@ TEST(ContactLaw, WallLawTakesPerWallSwitches) {
   EXPECT_GT(v.vdw_pressure, 0.0);
   EXPECT_TRUE(v.rolling);
 }
+
+// The engine works these out once per contact; each must be MODEL.md's value.
+TEST(ContactLaw, ContactConstantsAreTheDashpotsWidthAndRollingStiffness) {
+  Material m = kTable1;
+  m.rolling_damping = 0.3;
+  const ContactLaw law = diskLaw(m, kTerrestrial);
+  const double m_eff = 3e-3, rbar = kR;
+  const ContactConstants c = contactConstants(law, rbar, m_eff);
+  const double b = m.rolling_beta * rbar;
+  const double kr = m.kn * b * b / 12.0;
+  EXPECT_NEAR(c.cn, 2.0 * m.damping_ratio * std::sqrt(m.kn * m_eff), 1e-12 * c.cn);
+  EXPECT_NEAR(c.cs, 2.0 * m.shear_damping_ratio * std::sqrt(m.ks * m_eff), 1e-12 * c.cs);
+  EXPECT_NEAR(c.b, b, 1e-15);
+  EXPECT_NEAR(c.kr_kappa, kr * m.rolling_kappa, 1e-12 * c.kr_kappa);
+  EXPECT_NEAR(c.cr, 2.0 * 0.3 * std::sqrt(0.5 * m_eff * rbar * rbar * kr), 1e-12 * c.cr);
+  // Evaluating with them is evaluating from rbar and m_eff, to the bit.
+  ContactKinematics k{2e-7, rbar, m_eff, -1e-3, 2e-3, 0.5};
+  ContactHistory h1{1e-3, 1e-7}, h2 = h1;
+  const ContactForces a = evaluate(law, k, h1, 1e-6);
+  const ContactForces d = evaluate(law, {k.overlap, 0.0, 0.0, k.vn, k.vt, k.dw}, c, h2, 1e-6);
+  EXPECT_EQ(a.fn, d.fn);
+  EXPECT_EQ(a.fs, d.fs);
+  EXPECT_EQ(a.mr, d.mr);
+  EXPECT_EQ(h1.fs, h2.fs);
+  EXPECT_EQ(h1.mr, h2.mr);
+}
