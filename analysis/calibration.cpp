@@ -101,7 +101,7 @@ std::vector<DampingTrend> dampingTrends(const StudyData& s) {
     t.label = g.label;
     std::set<double> dampings;
     for (const auto& seed : s.seeds) {
-      SeedTrend st{.seed = seed, .angle_by_damping = {}, .fit = {}};
+      SeedTrend st{.seed = seed, .angle_by_damping = {}, .angle = {}, .fit = {}};
       for (const StudyRun* r : g.runs) {
         const double a = r->number("repose_angle_deg"), xi = slumpDamping(*r);
         if (r->seed == seed && settled(*r) && std::isfinite(a) && std::isfinite(xi)) st.angle_by_damping[xi] = a;
@@ -113,6 +113,7 @@ std::vector<DampingTrend> dampingTrends(const StudyData& s) {
         y.push_back(a);
         dampings.insert(xi);
       }
+      st.angle = meanSpread(y);
       if (x.size() >= SeedTrend::kMinDampings) st.fit = linearFit(x, y);
       t.seeds.push_back(std::move(st));
     }

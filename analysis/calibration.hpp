@@ -43,6 +43,7 @@ std::vector<ChoiceScore> scoreRepose(const StudyData& s, const PaperCalibration&
 struct SeedTrend {
   std::string seed;
   std::map<double, double> angle_by_damping;  // settled runs only
+  MeanSpread angle;                           // over its dampings
   LinearFit fit;                              // angle (deg) against the damping ratio
   bool has_fit() const { return fit.n >= kMinDampings; }
   static constexpr std::size_t kMinDampings = 3;

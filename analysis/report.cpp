@@ -446,13 +446,11 @@ std::vector<ReportBlock> dampingTrendSection(const StudyData& s) {
     std::vector<std::vector<std::string>> rows;
     for (const auto& st : t.seeds) {
       std::vector<std::string> row{st.seed};
-      std::vector<double> angles;
       for (double xi : t.dampings) {
         auto it = st.angle_by_damping.find(xi);
         row.push_back(it == st.angle_by_damping.end() ? "" : fmt::format("{:.1f}", it->second));
-        if (it != st.angle_by_damping.end()) angles.push_back(it->second);
       }
-      row.push_back(meanSd(meanSpread(angles), 1));
+      row.push_back(meanSd(st.angle, 1));
       row.push_back(st.has_fit() ? fmt::format("{:+.2f}", 0.1 * st.fit.slope) : "");
       row.push_back(st.has_fit() ? fmt::format("{:.2f}", st.fit.r2) : "");
       rows.push_back(std::move(row));

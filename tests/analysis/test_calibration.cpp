@@ -130,6 +130,8 @@ TEST(Calibration, DampingTrendIsEachSeedsSlopeWeighedAgainstTheScatterBetweenSee
   EXPECT_EQ(t.dampings, (std::vector<double>{0.1, 0.4, 0.7}));
   ASSERT_EQ(t.seeds.size(), 3u);
   EXPECT_EQ(t.seeds[0].angle_by_damping.size(), 3u);
+  EXPECT_NEAR(t.seeds[0].angle.mean, 26, 1e-9);  // 22 + 10 x 0.4; the unsettled run is left out
+  EXPECT_NEAR(t.seeds[0].angle.sd, 3, 1e-9);
   for (const auto& st : t.seeds) {
     ASSERT_TRUE(st.has_fit());
     EXPECT_NEAR(st.fit.slope, 10, 1e-9);
@@ -145,6 +147,8 @@ TEST(Calibration, DampingTrendIsEachSeedsSlopeWeighedAgainstTheScatterBetweenSee
   EXPECT_EQ(l.label, "lunar, g = 1");
   ASSERT_EQ(l.seeds.size(), 3u);
   EXPECT_FALSE(l.seeds[2].has_fit());
+  EXPECT_NEAR(l.seeds[2].angle.mean, 30, 1e-9);  // (31 + 29) / 2, unfitted but still shown
+  EXPECT_NEAR(l.seeds[2].angle.sd, std::sqrt(2.0), 1e-9);
   EXPECT_EQ(l.slope.n, 2u);
   EXPECT_NEAR(l.slope.mean, 0, 1e-9);
   EXPECT_NEAR(l.slope.sd, std::sqrt(200.0), 1e-9);
