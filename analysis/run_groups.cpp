@@ -4,6 +4,8 @@
 #include <cmath>
 #include <limits>
 
+#include "repose.hpp"
+
 namespace regolith {
 
 bool settled(const StudyRun& r) {
@@ -38,8 +40,9 @@ std::string dampingAxis(const StudyData& s) {
 }
 
 double slumpDamping(const StudyRun& r) {
-  const double slump = r.parameter(kSlumpDampingAxis, -1.0);  // absent from older runs' run.json
-  return slump >= 0 ? slump : r.parameter(kDampingAxis, std::numeric_limits<double>::quiet_NaN());
+  // repose.damping_ratio is absent from older runs' run.json: the material's, then.
+  return slumpDampingRatio(r.parameter(kSlumpDampingAxis, -1.0),
+                           r.parameter(kDampingAxis, std::numeric_limits<double>::quiet_NaN()));
 }
 
 // "kappa 1" for a number; a word (stiffness_is = per_ball) speaks for itself.

@@ -71,7 +71,8 @@ void runRepose(const ParamSet& p, const std::string& consolidated_h5, const JobC
   // repose.damping_ratio damps the slump alone: one packing per seed, made with the material's
   // xi_n, slumps at each value (a paired comparison; material.damping_ratio changes the packing).
   ParamSet slump = p;
-  if (const double xi = getReal(p, "repose.damping_ratio"); xi >= 0) slump["material.damping_ratio"] = xi;
+  slump["material.damping_ratio"] =
+      slumpDampingRatio(getReal(p, "repose.damping_ratio"), getReal(p, "material.damping_ratio"));
   World w = consolidationWorld(slump, consolidated_h5, ctx.threads);
   readCheckpoint(w, consolidated_h5);
   const double length = getReal(p, "specimen.length"), height = getReal(p, "specimen.height");

@@ -36,6 +36,12 @@ double gateLiftSpeed(const ParamSet& p, double g);
 // of H / v), so H / v within [min_time, max_time]; a gate removed at once, to max_time.
 double slumpDuration(const ParamSet& p);
 
+// The slump's viscous damping ratio: repose.damping_ratio where it is set (>= 0), else (-1, the
+// default) the material's. The packing is made at the material's either way.
+inline double slumpDampingRatio(double repose_xi, double material_xi) {
+  return repose_xi >= 0 ? repose_xi : material_xi;
+}
+
 void runRepose(const ParamSet& p, const std::string& consolidated_h5, const JobContext& ctx);
 
 const std::vector<std::string>& reposeColumns();

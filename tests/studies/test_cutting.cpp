@@ -373,6 +373,12 @@ TEST(Repose, GateSpeedFollowsTheFroudeNumberAtEveryGravity) {
   EXPECT_NEAR(gateLiftSpeed(p, 9.8 / 6), 0.05 / std::sqrt(6.0), 1e-15);
 }
 
+TEST(Repose, SlumpDampingIsTheSweptValueElseTheMaterials) {
+  EXPECT_EQ(slumpDampingRatio(0.2, 0.4), 0.2);
+  EXPECT_EQ(slumpDampingRatio(0.0, 0.4), 0.0);  // undamped is a value, not "unset"
+  EXPECT_EQ(slumpDampingRatio(-1.0, 0.4), 0.4);  // the default: the material's
+}
+
 TEST(Repose, SlumpIsExpectedToLastUntilTheGateHasRisenTheBoxHeight) {
   auto params = [](const std::string& run, const std::string& repose) {
     return expand(parseManifest("schema = 1\n[study]\nname = \"r\"\nscenario = \"repose\"\nroot_seed = 1\n"
