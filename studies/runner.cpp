@@ -100,12 +100,23 @@ bool isLockedByOther(const fs::path& dir) {
   return !probe.locked();
 }
 
-
 nlohmann::json provenance(int threads) {
   const auto& b = buildInfo();
   return {{"program", "regolith"},         {"version", b.version}, {"git_commit", b.git_commit},
           {"git_dirty", b.git_dirty},      {"compiler", b.compiler}, {"flags", b.flags},
           {"host", hostName()},            {"threads", threads}};
+}
+
+// One attempt at a run, from its run.json record: when, by which binary, how it ended.
+nlohmann::json attemptOf(const nlohmann::json& rec) {
+  nlohmann::json a = {{"started", rec.value("started", "")}, {"status", rec.value("status", "")}};
+  if (rec.contains("ended")) a["ended"] = rec["ended"];
+  if (rec.contains("provenance") && rec["provenance"].is_object()) {
+    a["git_commit"] = rec["provenance"].value("git_commit", "unknown");
+    a["git_dirty"] = rec["provenance"].value("git_dirty", false);
+    a["host"] = rec["provenance"].value("host", "");
+  }
+  return a;
 }
 
 // Throttled progress file the runner reads.
@@ -207,8 +218,29 @@ int executeRun(const Study& s, const std::string& id, int threads) {
   nlohmann::json swept = nlohmann::json::object();
   for (const auto& [k, v] : run->swept) swept[k] = plain(v);
   rec["swept"] = swept;
-  if (const auto old = readJson(dir / "run.json"); !old.is_null() && old.contains("started"))
+  // Every attempt at the run, oldest first: a resumed run's provenance names only the binary that
+  // finished it, so each attempt keeps its own binary, times and outcome.
+  nlohmann::json attempts = nlohmann::json::array();
+  if (const auto old = readJson(dir / "run.json"); !old.is_null() && old.contains("started")) {
     rec["first_started"] = old.value("first_started", old["started"].get<std::string>());
+    const bool listed = old.contains("attempts") && old["attempts"].is_array();
+    if (listed) attempts = old["attempts"];
+    if (old.value("status", "") == "running") {  // its process died without a word
+      nlohmann::json cut = attemptOf(old);
+      cut["status"] = "cut off";
+      attempts.push_back(cut);
+    } else if (!listed) {  // written before run.json listed attempts
+      attempts.push_back(attemptOf(old));
+    }
+  }
+  const auto finish = [&](const std::string& status) {
+    rec["status"] = status;
+    rec["ended"] = nowIso();
+    rec["attempts"] = attempts;
+    rec["attempts"].push_back(attemptOf(rec));
+    writeJson(dir / "run.json", rec);
+  };
+  rec["attempts"] = attempts;
   writeJson(dir / "run.json", rec);
 
   JobContext ctx = jobContext(dir, run->params, threads);
@@ -239,23 +271,17 @@ int executeRun(const Study& s, const std::string& id, int threads) {
       throw std::runtime_error(fmt::format("scenario '{}' is not implemented yet", s.manifest.scenario));
     }
     const JobResult res = readResult(ctx.path("result.json"));
-    rec["status"] = "done";
-    rec["ended"] = nowIso();
     rec["wall_time_s"] = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
     rec["particle_steps"] = res.particle_steps;
     rec["particle_steps_per_s"] = res.particle_steps / std::max(1e-9, res.wall_seconds);
-    writeJson(dir / "run.json", rec);
+    finish("done");
     return 0;
   } catch (const Interrupted&) {
-    rec["status"] = "interrupted";
-    rec["ended"] = nowIso();
-    writeJson(dir / "run.json", rec);
+    finish("interrupted");
     return 3;
   } catch (const std::exception& e) {
-    rec["status"] = "failed";
     rec["reason"] = e.what();
-    rec["ended"] = nowIso();
-    writeJson(dir / "run.json", rec);
+    finish("failed");
     spdlog::error("run {}: {}", id, e.what());
     return 1;
   }

@@ -6,6 +6,7 @@
 #    is missing and gives bit-identical tables;
 #  - a study copied with its records alone (no HDF5, no stage cache) resumes to the same tables;
 #    status and run name the binaries that made its runs;
+#  - run.json lists every attempt at a run (binary, times, outcome), a cut-off one included;
 #  - bad manifests fail before anything runs, naming file:line: key;
 #  - a run that goes unstable is reported failed with its cause.
 set -euo pipefail
@@ -96,6 +97,21 @@ sed -i 's/"git_commit": "[^"]*"/"git_commit": "feedface0000"/' "$one"
 "$regolith" run "$manifest" --out "$work/m" > "$work/m2.log" 2>&1 || { cat "$work/m2.log"; fail "re-run"; }
 grep -q "1 finished run(s) were made by binary feedfac" "$work/m2.log" || { cat "$work/m2.log"; fail "a run of another binary is named"; }
 "$regolith" status "$work/m/$study" | grep -Eq "^finished runs by binary: .*feedfac \(1\)" || fail "status counts it"
+
+echo "-- each run lists its attempts; one whose process died is kept, as cut off, with its binary"
+last=$(ls "$work/m/$study"/*/run.json | tail -n 1)
+[ "$(grep -c '"status": "done"' "$last")" = 2 ] || { cat "$last"; fail "a run done at once has one attempt, done"; }
+# As a run.json is left when its process is killed mid-run by another binary (top level only).
+sed -i -e 's/^  "status": "done"/  "status": "running"/' \
+  -e 's/^    "git_commit": "[^"]*"/    "git_commit": "0ldb1nary000"/' "$last"
+rm "$(dirname "$last")/result.json"
+"$regolith" run "$manifest" --out "$work/m" > "$work/m3.log" 2>&1 || { cat "$work/m3.log"; fail "re-run after a cut-off attempt"; }
+[ "$(grep -c '"status": "cut off"' "$last")" = 1 ] || { cat "$last"; fail "the cut-off attempt is listed"; }
+grep -B4 '"status": "cut off"' "$last" | grep -q '"git_commit": "0ldb1nary000"' || { cat "$last"; fail "with the binary that ran it"; }
+[ "$(grep '"status": ' "$last" | tail -n 2 | head -n 1 | tr -d ' ,')" = '"status":"done"' ] ||
+  { cat "$last"; fail "the last attempt is the one that finished it"; }
+grep -q '^  "status": "done"' "$last" || fail "the run is done"
+diff <(tables "$work/a") <(tables "$work/m") || fail "tables differ after the cut-off run was made again"
 
 echo "-- bad manifests fail before anything runs"
 sed 's/^length = 0.06/length = "wide"/' "$manifest" > "$work/bad.toml"
