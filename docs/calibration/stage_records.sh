@@ -15,7 +15,7 @@ for dir in "$records"/*/; do
   "$regolith" summarize "$dir" > /dev/null
   git add -- "$dir/manifest.toml" "$dir"*.csv
   for run in "$dir"*/; do
-    [ -f "$run/result.json" ] && grep -q '"status": "done"' "$run/run.json" 2>/dev/null && git add -- "$run"
+    [ -f "$run/result.json" ] && grep -q '^  "status": "done"' "$run/run.json" 2>/dev/null && git add -- "$run"
   done
 done
 git status --short -- "$records" | grep -v '^??' || true

@@ -119,7 +119,9 @@ grep -q "submitted runs: job array" "$work/submit.txt" || fail "no runs array su
 "$regolith" status "$work/s/smoke" > "$work/status.txt"
 grep -q "\[slurm \(PENDING\|RUNNING\) [0-9]*_[0-9]*\]" "$work/status.txt" || { cat "$work/status.txt"; fail "status shows no Slurm state"; }
 drain
-[ "$(grep -c '"status": "done"' "$work"/s/smoke/*/run.json | awk -F: '{s+=$2} END {print s}')" = 6 ] || fail "not every run is done"
+# Done as the runner reads it (run.json's own status, not its list of attempts).
+runs_done() { "$regolith" status "$1" | sed -n 's/.*run done: \([0-9]*\).*/\1/p'; }
+[ "$(runs_done "$work/s/smoke")" = 6 ] || { "$regolith" status "$work/s/smoke"; fail "not every run is done"; }
 same_tables "$work/local/smoke" "$work/s/smoke" "Slurm vs local"
 
 echo "-- one task cancelled mid-run, then resubmitted"
@@ -137,7 +139,8 @@ echo "cancelled task $victim"
 drain
 "$regolith" status "$work/k/smoke" > "$work/status-k.txt"
 grep -q "\[slurm \(CANCELLED\|FAILED\) ${victim}\]" "$work/status-k.txt" || { cat "$work/status-k.txt"; fail "status does not show the cancelled task"; }
-done_runs=$(grep -l '"status": "done"' "$work"/k/smoke/*/run.json | wc -l)
+done_runs=$(runs_done "$work/k/smoke")
+done_runs=${done_runs:-0}
 [ "$done_runs" -lt 6 ] || fail "the cancelled task finished anyway (it ran too fast to interrupt)"
 "$regolith" submit "$manifest" --slurm --out "$work/k" --cpus-per-run 1 --max-parallel 2 | tee "$work/k2.txt"
 grep -q "6 runs, $((6 - done_runs)) to do" "$work/k2.txt" || fail "resubmission did not pick only the unfinished run(s)"
