@@ -159,6 +159,8 @@ int executeStage(const Study& s, const std::string& kind, const std::string& key
                           {"provenance", provenance(threads)}};
   stage["parameters"] = toJson(stageParameters(run->params, stage_id));
   writeJson(dir / "stage.json", stage);
+  spdlog::info("{} {} started by regolith {} on {}, {} thread(s)", kind, key, buildInfo().git_commit.substr(0, 7),
+               hostName(), threads);
   try {
     double wall = 0, steps = 0;
     if (specimen) {
@@ -178,10 +180,12 @@ int executeStage(const Study& s, const std::string& kind, const std::string& key
     stage["wall_time_s"] = wall;
     stage["particle_steps_per_s"] = steps / std::max(1e-9, wall);
     writeJson(dir / "stage.json", stage);
+    spdlog::info("{} {} done: {:.3g} particle-steps in {:.0f} s", kind, key, steps, wall);
     return 0;
   } catch (const Interrupted&) {
     stage["status"] = "interrupted";
     writeJson(dir / "stage.json", stage);
+    spdlog::info("{} {} interrupted", kind, key);
     return 3;
   } catch (const std::exception& e) {
     stage["status"] = "failed";
@@ -200,9 +204,9 @@ int executeRun(const Study& s, const std::string& id, int threads) {
   JobLock lock(dir);
   if (!lock.locked()) return 4;
   if (s.runDone(*run)) return 0;
+  const nlohmann::json old = readJson(dir / "run.json");  // an earlier attempt's record, if any
   // A folder of another run (same id, other parameters) is never reused.
-  if (const auto old = readJson(dir / "run.json");
-      !old.is_null() && old.contains("parameters") && !sameIdentity(old["parameters"], run->params))
+  if (!old.is_null() && old.contains("parameters") && !sameIdentity(old["parameters"], run->params))
     throw std::runtime_error(fmt::format("{}: holds a run with other parameters; refusing to touch it", dir.string()));
 
   const std::string key = s.specimenKey(*run);
@@ -221,7 +225,7 @@ int executeRun(const Study& s, const std::string& id, int threads) {
   // Every attempt at the run, oldest first: a resumed run's provenance names only the binary that
   // finished it, so each attempt keeps its own binary, times and outcome.
   nlohmann::json attempts = nlohmann::json::array();
-  if (const auto old = readJson(dir / "run.json"); !old.is_null() && old.contains("started")) {
+  if (!old.is_null() && old.contains("started")) {
     rec["first_started"] = old.value("first_started", old["started"].get<std::string>());
     const bool listed = old.contains("attempts") && old["attempts"].is_array();
     if (listed) attempts = old["attempts"];
@@ -239,9 +243,12 @@ int executeRun(const Study& s, const std::string& id, int threads) {
     rec["attempts"] = attempts;
     rec["attempts"].push_back(attemptOf(rec));
     writeJson(dir / "run.json", rec);
+    spdlog::info("run {} {} (attempt {})", run->id, status, attempts.size() + 1);
   };
   rec["attempts"] = attempts;
   writeJson(dir / "run.json", rec);
+  spdlog::info("run {} started (attempt {}) by regolith {} on {}, {} thread(s): {}", run->id, attempts.size() + 1,
+               buildInfo().git_commit.substr(0, 7), hostName(), threads, swept.dump());
 
   JobContext ctx = jobContext(dir, run->params, threads);
   ctx.stamp = {{"program", "regolith"},
@@ -274,6 +281,8 @@ int executeRun(const Study& s, const std::string& id, int threads) {
     rec["wall_time_s"] = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
     rec["particle_steps"] = res.particle_steps;
     rec["particle_steps_per_s"] = res.particle_steps / std::max(1e-9, res.wall_seconds);
+    spdlog::info("run {}: {:.3g} particle-steps at {:.3g} per s over all its attempts; this one took {:.0f} s", run->id,
+                 res.particle_steps, rec["particle_steps_per_s"].get<double>(), rec["wall_time_s"].get<double>());
     finish("done");
     return 0;
   } catch (const Interrupted&) {
@@ -360,6 +369,7 @@ bool matchesFilter(const RunSpec& run, const std::string& filter) {
 
 int runJob(const std::string& study_dir, const std::string& job, int threads) {
   installStopHandlers();
+  spdlog::set_pattern("[%Y-%m-%d %H:%M:%S] %l %v");  // the job's log.txt spans days, so each line has its date
   const Study s{fs::path(study_dir)};
   omp_set_num_threads(threads);
   const auto colon = job.find(':');

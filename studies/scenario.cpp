@@ -3,6 +3,7 @@
 #include <algorithm>
 
 #include <fmt/format.h>
+#include <spdlog/spdlog.h>
 
 #include "checkpoint.hpp"
 
@@ -60,11 +61,15 @@ void SteppingLoop::checkpoint(const World& w, const std::map<std::string, std::s
   all["loop.wall_seconds"] = fmt::format("{}", wallSeconds());
   writeCheckpoint(w, ctx_.path("checkpoint.h5"), all);
   last_checkpoint_ = std::chrono::steady_clock::now();
+  spdlog::info("checkpoint at step {} ({:.3g} particle-steps, {:.0f} s so far)", w.stepCount(), particle_steps_,
+               wallSeconds());
 }
 
 void SteppingLoop::resume(const std::map<std::string, std::string>& a) {
   if (a.count("loop.particle_steps")) particle_steps_ = std::stod(a.at("loop.particle_steps"));
   if (a.count("loop.wall_seconds")) earlier_wall_seconds_ = std::stod(a.at("loop.wall_seconds"));
+  spdlog::info("resumed from checkpoint.h5 ({:.3g} particle-steps, {:.0f} s done before)", particle_steps_,
+               earlier_wall_seconds_);
 }
 
 bool SteppingLoop::run(World& w, std::int64_t phase_start_step, std::int64_t max_steps, bool resumed,

@@ -75,8 +75,26 @@ else
   echo "   (the SIGINT fell between two jobs: none to interrupt)"
 fi
 "$regolith" run "$manifest" --out "$work/c" --jobs 2 --threads 1 > "$work/c2.log" 2>&1 || fail "resume after SIGINT"
+for log in $(grep -l " interrupted" "$work/c"/cache/*/log.txt "$work/c/$study"/*/log.txt); do
+  for line in "resumed from checkpoint.h5" " done"; do
+    grep -q "$line" "$log" || { cat "$log"; fail "an interrupted job's log.txt says '$line'"; }
+  done
+done
+for rj in $(grep -l '"status": "interrupted"' "$work/c/$study"/*/run.json); do
+  grep -q "started (attempt 2)" "$(dirname "$rj")/log.txt" || fail "an interrupted run's second attempt is logged"
+done
 diff <(tables "$work/a") <(tables "$work/c") || fail "tables differ after SIGINT and resume"
 [ -z "$(find "$work/c" -name '*.tmp')" ] || fail "temporary files left behind"
+
+echo "-- each job's log.txt says, with dates, when it started, on what, and how it ended"
+for d in "$work/a/$study"/*/; do
+  grep -Eq "^\[20[0-9]{2}-[0-9]{2}-[0-9]{2} [0-9:]{8}\] info run [0-9a-f]+ started \(attempt 1\) by regolith [0-9a-z]+ on .+, [0-9]+ thread\(s\): \{" "$d/log.txt" ||
+    { cat "$d/log.txt"; fail "$d: the start is logged"; }
+  grep -Eq "info run [0-9a-f]+ done \(attempt 1\)$" "$d/log.txt" || { cat "$d/log.txt"; fail "$d: the end is logged"; }
+done
+for d in "$work/a"/cache/specimen-*/; do
+  grep -q "info specimen [0-9a-f]* done: " "$d/log.txt" || { cat "$d/log.txt"; fail "$d: the stage's end is logged"; }
+done
 
 echo "-- a study moved with its records alone resumes (what git keeps of docs/calibration/studies)"
 mkdir -p "$work/m"
@@ -111,6 +129,7 @@ grep -B4 '"status": "cut off"' "$last" | grep -q '"git_commit": "0ldb1nary000"' 
 [ "$(grep '"status": ' "$last" | tail -n 2 | head -n 1 | tr -d ' ,')" = '"status":"done"' ] ||
   { cat "$last"; fail "the last attempt is the one that finished it"; }
 grep -q '^  "status": "done"' "$last" || fail "the run is done"
+grep -q "started (attempt 3)" "$(dirname "$last")/log.txt" || { cat "$(dirname "$last")/log.txt"; fail "the log counts the attempts"; }
 diff <(tables "$work/a") <(tables "$work/m") || fail "tables differ after the cut-off run was made again"
 
 echo "-- bad manifests fail before anything runs"
