@@ -15,6 +15,7 @@
 
 #include "reductions.hpp"
 #include "run_filter.hpp"
+#include "study.hpp"
 
 namespace fs = std::filesystem;
 
@@ -143,7 +144,7 @@ StudyData loadStudy(const std::string& dir_in) {
         std::ifstream in(rj);
         const auto j = nlohmann::json::parse(in);
         r.consolidated = j.value("consolidated", "");
-        if (j.contains("provenance")) r.binary = j["provenance"].value("git_commit", "");
+        r.binary = recordedBinary(j);
         if (j.contains("parameters"))
           for (const auto& [k, v] : j["parameters"].items())
             if (v.is_number()) r.parameters[k] = v.get<double>();
@@ -170,7 +171,7 @@ StudyData loadStudy(const std::string& dir_in) {
 std::vector<std::pair<std::string, int>> runBinaries(const StudyData& s) {
   std::vector<std::pair<std::string, int>> out;
   for (const auto& r : s.runs) {
-    const std::string b = r.binary.empty() ? "unknown" : r.binary;
+    const std::string b = r.binary.empty() ? "unknown" : r.binary;  // no run.json at all
     auto it = std::find_if(out.begin(), out.end(), [&](const auto& e) { return e.first == b; });
     if (it == out.end())
       out.emplace_back(b, 1);

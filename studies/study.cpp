@@ -49,15 +49,18 @@ PendingWork pendingWork(const Study& s) {
   return w;
 }
 
+std::string recordedBinary(const nlohmann::json& run_record) {
+  const std::string unknown = "unknown";
+  if (!run_record.is_object() || !run_record.contains("provenance") || !run_record["provenance"].is_object())
+    return unknown;
+  const std::string commit = run_record["provenance"].value("git_commit", unknown);
+  return commit.empty() ? unknown : commit;
+}
+
 std::map<std::string, int> finishedRunBinaries(const Study& s) {
   std::map<std::string, int> out;
-  for (const auto& r : s.runs) {
-    const auto j = s.doneRecord(r);
-    if (j.is_null()) continue;
-    std::string commit = "unknown";
-    if (j.contains("provenance") && j["provenance"].is_object()) commit = j["provenance"].value("git_commit", commit);
-    ++out[commit];
-  }
+  for (const auto& r : s.runs)
+    if (const auto j = s.doneRecord(r); !j.is_null()) ++out[recordedBinary(j)];
   return out;
 }
 

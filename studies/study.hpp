@@ -68,8 +68,11 @@ struct PendingWork {
 };
 PendingWork pendingWork(const Study& s);
 
-// How many finished runs each binary (run.json's git commit; "unknown" where none) made. Run
-// ids leave out the code version, so a resumed study can mix binaries.
+// The binary that made a run: its run.json's git commit, "unknown" where the record has none.
+std::string recordedBinary(const nlohmann::json& run_record);
+
+// How many finished runs each binary (recordedBinary) made. Run ids leave out the code
+// version, so a resumed study can mix binaries.
 std::map<std::string, int> finishedRunBinaries(const Study& s);
 
 }  // namespace regolith

@@ -9,6 +9,7 @@
 #include "manifest.hpp"
 #include "run_filter.hpp"
 #include "runner.hpp"
+#include "study.hpp"
 
 using namespace regolith;
 
@@ -62,4 +63,13 @@ TEST(RunFilter, ARunMatchesEveryTermAndNumbersByValue) {
   EXPECT_FALSE(matchesOnlyFilter("ab12cd", value_of, parseOnlyFilter("gravity=1,environment=terrestrial")));
   EXPECT_FALSE(matchesOnlyFilter("ab12cd", value_of, parseOnlyFilter("environment=lunar2")));
   EXPECT_THROW(matchesOnlyFilter("ab12cd", value_of, parseOnlyFilter("seed=1")), ManifestError);
+}
+
+TEST(RunRecord, TheBinaryIsTheProvenancesCommitElseUnknown) {
+  EXPECT_EQ(recordedBinary({{"provenance", {{"git_commit", "5fb37ed"}}}}), "5fb37ed");
+  EXPECT_EQ(recordedBinary({{"provenance", {{"git_commit", ""}}}}), "unknown");
+  EXPECT_EQ(recordedBinary({{"provenance", {{"host", "vm"}}}}), "unknown");
+  EXPECT_EQ(recordedBinary({{"provenance", "5fb37ed"}}), "unknown");
+  EXPECT_EQ(recordedBinary({{"status", "done"}}), "unknown");
+  EXPECT_EQ(recordedBinary(nlohmann::json()), "unknown");
 }
