@@ -6,6 +6,8 @@
 #include <numbers>
 #include <set>
 
+#include <boost/math/distributions/students_t.hpp>
+
 #include "reductions.hpp"
 #include "run_groups.hpp"
 
@@ -90,9 +92,20 @@ std::vector<ChoiceScore> scoreRepose(const StudyData& s, const PaperCalibration&
   return out;
 }
 
-bool DampingTrend::rises() const {
-  return slope.n >= 2 && slope.mean > 2.0 * slope.sd / std::sqrt(static_cast<double>(slope.n));
+double slopeTCritical(std::size_t seeds) {
+  if (seeds < 2) return std::numeric_limits<double>::infinity();
+  const boost::math::students_t t(static_cast<double>(seeds - 1));
+  return boost::math::quantile(t, DampingTrend::kConfidence);
 }
+
+double DampingTrend::slopeT() const {
+  if (slope.n < 2) return std::numeric_limits<double>::quiet_NaN();
+  const double se = slope.sd / std::sqrt(static_cast<double>(slope.n));
+  if (se > 0) return slope.mean / se;
+  return slope.mean > 0 ? std::numeric_limits<double>::infinity() : slope.mean < 0 ? -std::numeric_limits<double>::infinity() : 0.0;
+}
+
+bool DampingTrend::rises() const { return slope.n >= 2 && slopeT() > slopeTCritical(slope.n); }
 
 std::vector<DampingTrend> dampingTrends(const StudyData& s) {
   std::vector<DampingTrend> out;

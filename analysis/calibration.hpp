@@ -54,9 +54,16 @@ struct DampingTrend {
   std::vector<SeedTrend> seeds;   // in the study's order of seeds
   MeanSpread slope;               // of the seeds' fitted slopes (deg per unit damping)
   std::map<double, MeanSpread> angle_by_damping;  // over seeds
-  // The mean slope is over twice its standard error (sd / sqrt(n)), with at least 2 seeds.
+  // Student's t of the mean slope over the seeds: mean / (sd / sqrt(n)).
+  double slopeT() const;
+  // The mean slope is above zero at one-sided 95 % confidence: slopeT() over the t
+  // distribution's 95th percentile with n - 1 degrees of freedom; at least 2 seeds.
   bool rises() const;
+  static constexpr double kConfidence = 0.95;
 };
+// The one-sided critical t for `seeds` values' mean at DampingTrend::kConfidence (n - 1
+// degrees of freedom); infinite for fewer than 2.
+double slopeTCritical(std::size_t seeds);
 // One trend per environment, gravity and other swept axes.
 std::vector<DampingTrend> dampingTrends(const StudyData& s);
 

@@ -436,8 +436,9 @@ std::vector<ReportBlock> dampingTrendSection(const StudyData& s) {
       "Settled runs' angles (deg) against `{}`; the slope is the least-squares line through a "
       "seed's angles (at least {} dampings), in degrees per 0.1 of the damping ratio. The slump "
       "is chaotic, so a trend counts only against the scatter between seeds: it rises where the "
-      "seeds' mean slope is over twice its standard error.",
-      dampingAxis(s), SeedTrend::kMinDampings)));
+      "seeds' mean slope is above zero at one-sided {:.0f} % confidence (Student's t over the "
+      "seeds, n - 1 degrees of freedom).",
+      dampingAxis(s), SeedTrend::kMinDampings, 100 * DampingTrend::kConfidence)));
   for (const auto& t : trends) {
     if (t.dampings.size() < 2) continue;
     std::vector<std::string> header{"seed"};
@@ -466,9 +467,12 @@ std::vector<ReportBlock> dampingTrendSection(const StudyData& s) {
     out.push_back(table(header, rows));
     if (t.slope.n >= 2)
       out.push_back(para(fmt::format(
-          "Mean slope {:+.2f} +/- {:.2f} deg per 0.1 of damping over {} seeds (standard error {:.2f}): {}.",
-          slope.mean, slope.sd, slope.n, slope.sd / std::sqrt(static_cast<double>(slope.n)),
-          t.rises() ? "it rises with damping" : "no rise beyond twice the standard error")));
+          "Mean slope {:+.2f} +/- {:.2f} deg per 0.1 of damping over {} seeds (standard error {:.2f}; "
+          "t = {:.2f} against {:.2f}): {}.",
+          slope.mean, slope.sd, slope.n, slope.sd / std::sqrt(static_cast<double>(slope.n)), t.slopeT(),
+          slopeTCritical(t.slope.n),
+          t.rises() ? "it rises with damping"
+                    : fmt::format("no rise at {:.0f} % confidence", 100 * DampingTrend::kConfidence))));
   }
   return out;
 }

@@ -162,7 +162,8 @@ TEST(Calibration, DampingTrendIsEachSeedsSlopeWeighedAgainstTheScatterBetweenSee
   EXPECT_NE(md.find("| 1 | 23.0 | 26.0 | 29.0 | 26.0 +/- 3.0 | +1.00 | 1.00 |"), std::string::npos) << md;
   EXPECT_NE(md.find("Mean slope +1.00 +/- 0.00 deg per 0.1 of damping over 3 seeds"), std::string::npos) << md;
   EXPECT_NE(md.find("it rises with damping"), std::string::npos) << md;
-  EXPECT_NE(md.find("no rise beyond twice the standard error"), std::string::npos) << md;
+  EXPECT_NE(md.find("(standard error 0.00; t = inf against 2.92): it rises with damping"), std::string::npos) << md;
+  EXPECT_NE(md.find("(standard error 1.00; t = 0.00 against 6.31): no rise at 95 % confidence"), std::string::npos) << md;
 
   // One damping per group: nothing to show.
   StudyData one = s;
@@ -170,4 +171,24 @@ TEST(Calibration, DampingTrendIsEachSeedsSlopeWeighedAgainstTheScatterBetweenSee
                                 [](const StudyRun& r) { return r.parameters.at("repose.damping_ratio") != 0.1; }),
                  one.runs.end());
   EXPECT_TRUE(dampingTrendSection(one).empty());
+}
+
+TEST(Calibration, ARiseNeedsTheMeanSlopeAboveZeroAtOneSided95PercentConfidence) {
+  // Student's t, 95th percentile (tables): 6.314 for 1 degree of freedom, 2.920 for 2, 2.132 for 4.
+  EXPECT_NEAR(slopeTCritical(2), 6.313752, 1e-6);
+  EXPECT_NEAR(slopeTCritical(3), 2.919986, 1e-6);
+  EXPECT_NEAR(slopeTCritical(5), 2.131847, 1e-6);
+  EXPECT_TRUE(std::isinf(slopeTCritical(1)));
+  DampingTrend d;
+  // Three seeds, mean slope 10, sd 7: t = 10 sqrt(3) / 7 = 2.47, over twice the standard
+  // error but short of 2.92, so no rise established.
+  d.slope = {.mean = 10, .sd = 7, .n = 3};
+  EXPECT_NEAR(d.slopeT(), 10 * std::sqrt(3.0) / 7, 1e-12);
+  EXPECT_FALSE(d.rises());
+  d.slope.sd = 5.9;  // t = 2.94
+  EXPECT_TRUE(d.rises());
+  d.slope = {.mean = -10, .sd = 1, .n = 3};  // a clear fall is no rise
+  EXPECT_FALSE(d.rises());
+  d.slope = {.mean = 10, .sd = 0, .n = 1};  // one seed: no scatter to weigh it against
+  EXPECT_FALSE(d.rises());
 }
