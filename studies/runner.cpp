@@ -126,8 +126,11 @@ std::function<void(const Progress&)> progressWriter(const fs::path& dir) {
     const auto now = std::chrono::steady_clock::now();
     if (now - *last < std::chrono::milliseconds(500)) return;
     *last = now;
-    writeJson(dir / "progress.json",
-              {{"phase", p.phase}, {"fraction", p.fraction}, {"particle_steps", p.particle_steps}, {"rate", p.rate}});
+    writeJson(dir / "progress.json", {{"phase", p.phase},
+                                      {"fraction", p.fraction},
+                                      {"particle_steps", p.particle_steps},
+                                      {"rate", p.rate},
+                                      {"pid", static_cast<long>(getpid())}});
   };
 }
 
@@ -345,6 +348,11 @@ std::string duration(double s) {
 
 }  // namespace
 
+bool progressIsFrom(const nlohmann::json& progress, long pid) {
+  return progress.is_object() && progress.contains("pid") && progress["pid"].is_number_integer() &&
+         progress["pid"].get<long>() == pid;
+}
+
 double etaSeconds(const std::vector<JobShare>& jobs, double elapsed) {
   double left = 0, done = 0;  // of what was left when this runner started
   for (const auto& j : jobs) {
@@ -527,7 +535,7 @@ int runStudy(const RunOptions& o) {
     for (auto& j : jobs) {
       if (j.state == Job::Running) {
         const auto pj = readJson(j.dir / "progress.json");
-        if (!pj.is_null()) {
+        if (progressIsFrom(pj, j.pid)) {
           j.fraction = pj.value("fraction", 0.0);
           j.rate = pj.value("rate", 0.0);
           j.phase = pj.value("phase", "");

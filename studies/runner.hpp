@@ -11,6 +11,8 @@
 #include <string>
 #include <vector>
 
+#include <nlohmann/json.hpp>
+
 #include "manifest.hpp"
 
 namespace regolith {
@@ -37,6 +39,11 @@ int summarizeStudy(const std::string& study_dir);
 struct JobShare {
   double weight = 0, first = 0, now = 0;
 };
+// Whether a job's progress.json was written by the job process `pid`. A resumed job's folder
+// still holds the last report of the process before it, which is ahead of the checkpoint the
+// job resumes from: taken as where the job started, it would hide its progress from the ETA.
+bool progressIsFrom(const nlohmann::json& progress, long pid);
+
 // Seconds left after `elapsed` seconds of this runner, from the weighted share of its work
 // done so far; negative while under 1 % is done (unknown).
 double etaSeconds(const std::vector<JobShare>& jobs, double elapsed);

@@ -33,6 +33,14 @@ TEST(RunnerEta, CountsOnlyWhatThisRunnerDid) {
   EXPECT_DOUBLE_EQ(etaSeconds({{1, 1, 1}}, 10.0), 0.0);
 }
 
+TEST(RunnerEta, ReadsOnlyTheProgressOfTheJobProcessItStarted) {
+  const nlohmann::json fresh = {{"phase", "slump"}, {"fraction", 0.47}, {"pid", 4242}};
+  EXPECT_TRUE(progressIsFrom(fresh, 4242));
+  EXPECT_FALSE(progressIsFrom(fresh, 4243));  // the last report of the attempt before
+  EXPECT_FALSE(progressIsFrom({{"phase", "slump"}, {"fraction", 0.54}}, 4242));  // written before reports had a pid
+  EXPECT_FALSE(progressIsFrom(nlohmann::json(), 4242));  // none yet
+}
+
 TEST(RunnerThreads, OversubscribedTeamsSleepAtBarriers) {
   EXPECT_TRUE(passiveWaitNeeded(2, 2, 2, false));   // 4 threads on 2 cores
   EXPECT_FALSE(passiveWaitNeeded(1, 2, 2, false));  // fits
