@@ -92,20 +92,84 @@ std::vector<ChoiceScore> scoreRepose(const StudyData& s, const PaperCalibration&
   return out;
 }
 
-double slopeTCritical(std::size_t seeds) {
-  if (seeds < 2) return std::numeric_limits<double>::infinity();
-  const boost::math::students_t t(static_cast<double>(seeds - 1));
-  return boost::math::quantile(t, DampingTrend::kConfidence);
+namespace {
+
+// Student's t of a mean over seeds: mean / (sd / sqrt(n)); NaN under 2 values.
+double meanT(const MeanSpread& m) {
+  if (m.n < 2) return std::numeric_limits<double>::quiet_NaN();
+  const double se = m.sd / std::sqrt(static_cast<double>(m.n));
+  if (se > 0) return m.mean / se;
+  constexpr double inf = std::numeric_limits<double>::infinity();
+  return m.mean > 0 ? inf : m.mean < 0 ? -inf : 0.0;
 }
 
-double DampingTrend::slopeT() const {
-  if (slope.n < 2) return std::numeric_limits<double>::quiet_NaN();
-  const double se = slope.sd / std::sqrt(static_cast<double>(slope.n));
-  if (se > 0) return slope.mean / se;
-  return slope.mean > 0 ? std::numeric_limits<double>::infinity() : slope.mean < 0 ? -std::numeric_limits<double>::infinity() : 0.0;
+}  // namespace
+
+double studentTQuantile(double p, std::size_t dof) {
+  if (dof < 1) return std::numeric_limits<double>::infinity();
+  return boost::math::quantile(boost::math::students_t(static_cast<double>(dof)), p);
 }
+
+double slopeTCritical(std::size_t seeds) {
+  return seeds < 2 ? std::numeric_limits<double>::infinity() : studentTQuantile(DampingTrend::kConfidence, seeds - 1);
+}
+
+double DampingTrend::slopeT() const { return meanT(slope); }
 
 bool DampingTrend::rises() const { return slope.n >= 2 && slopeT() > slopeTCritical(slope.n); }
+
+double GravityTrend::slopeT() const { return meanT(slope); }
+
+bool GravityTrend::depends() const {
+  return slope.n >= 2 && std::abs(slopeT()) > studentTQuantile(0.975, slope.n - 1);
+}
+
+std::vector<GravityTrend> gravityTrends(const StudyData& s) {
+  std::vector<GravityTrend> out;
+  for (const RunGroup& g : groupRuns(s, {dampingAxis(s)}, false)) {
+    GravityTrend t;
+    t.label = g.label;
+    std::set<double> gravities;
+    for (const auto& seed : s.seeds) {
+      std::map<double, std::map<double, double>> angle;  // gravity -> damping -> angle
+      for (const StudyRun* r : g.runs) {
+        const double a = r->number("repose_angle_deg"), xi = slumpDamping(*r);
+        if (r->seed == seed && settled(*r) && std::isfinite(a) && std::isfinite(xi)) angle[r->gravity][xi] = a;
+      }
+      if (angle.size() < 2) continue;
+      SeedGravityTrend st{.seed = seed, .dampings = {}, .angle_by_gravity = {}, .fit = {}};
+      for (const auto& [xi, a] : angle.begin()->second) {
+        const bool everywhere = std::all_of(angle.begin(), angle.end(), [&](const auto& e) { return e.second.count(xi); });
+        if (everywhere) st.dampings.push_back(xi);
+      }
+      if (st.dampings.empty()) continue;
+      std::vector<double> x, y;
+      for (const auto& [grav, by_xi] : angle) {
+        double sum = 0;
+        for (double xi : st.dampings) sum += by_xi.at(xi);
+        st.angle_by_gravity[grav] = sum / static_cast<double>(st.dampings.size());
+        x.push_back(std::log10(grav));
+        y.push_back(st.angle_by_gravity[grav]);
+        gravities.insert(grav);
+      }
+      st.fit = linearFit(x, y);
+      t.seeds.push_back(std::move(st));
+    }
+    if (t.seeds.empty()) continue;
+    t.gravities.assign(gravities.begin(), gravities.end());
+    std::vector<double> slopes;
+    for (const auto& st : t.seeds) slopes.push_back(st.fit.slope);
+    t.slope = meanSpread(slopes);
+    for (double grav : t.gravities) {
+      std::vector<double> a;
+      for (const auto& st : t.seeds)
+        if (auto it = st.angle_by_gravity.find(grav); it != st.angle_by_gravity.end()) a.push_back(it->second);
+      t.angle_by_gravity[grav] = meanSpread(a);
+    }
+    out.push_back(std::move(t));
+  }
+  return out;
+}
 
 std::vector<DampingTrend> dampingTrends(const StudyData& s) {
   std::vector<DampingTrend> out;

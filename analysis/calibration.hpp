@@ -67,6 +67,33 @@ double slopeTCritical(std::size_t seeds);
 // One trend per environment, gravity and other swept axes.
 std::vector<DampingTrend> dampingTrends(const StudyData& s);
 
+// Whether a repose study's angle depends on gravity (the paper: no significant change from 1/6
+// to 5 g), seed by seed: each seed's mean angle at each gravity over the dampings it has at
+// every gravity (so each comparison is on the same packing and dampings), its least-squares
+// slope against log10 g, and the seeds' mean slope weighed against their scatter.
+struct SeedGravityTrend {
+  std::string seed;
+  std::vector<double> dampings;            // those averaged: the seed has each at every gravity
+  std::map<double, double> angle_by_gravity;  // mean over `dampings`
+  LinearFit fit;                           // angle (deg) against log10 g
+};
+struct GravityTrend {
+  std::string label;               // "terrestrial" and any other axes
+  std::vector<double> gravities;   // every gravity a seed has, ascending
+  std::vector<SeedGravityTrend> seeds;  // seeds with at least 2 gravities, in the study's order
+  MeanSpread slope;                // of the seeds' slopes (deg per decade of g)
+  std::map<double, MeanSpread> angle_by_gravity;  // over seeds
+  // Student's t of the mean slope over the seeds: mean / (sd / sqrt(n)).
+  double slopeT() const;
+  // The mean slope differs from zero at two-sided 95 % confidence (n - 1 degrees of freedom);
+  // at least 2 seeds. Not detecting a dependence bounds it only as far as the scatter allows.
+  bool depends() const;
+};
+std::vector<GravityTrend> gravityTrends(const StudyData& s);
+// Student's t quantile: the value a t with `dof` degrees of freedom stays under with
+// probability p; infinite for dof < 1.
+double studentTQuantile(double p, std::size_t dof);
+
 // The index of the lowest score (rms for biaxial, |angle - paper| for repose) among those
 // with runs; -1 when none has.
 int closestChoice(const std::vector<ChoiceScore>& scores, bool repose, const PaperCalibration& paper);

@@ -617,6 +617,53 @@ std::string toHtml(const std::vector<ReportBlock>& blocks, const std::string& ba
   return o + "</body></html>\n";
 }
 
+std::vector<ReportBlock> gravityTrendSection(const StudyData& s) {
+  std::vector<ReportBlock> out;
+  const auto trends = gravityTrends(s);
+  if (trends.empty()) return out;
+  out.push_back(heading("Angle against gravity, seed by seed"));
+  out.push_back(para(
+      "Each seed's settled angle (deg) at each gravity, averaged over the dampings it has at every "
+      "one of its gravities (the same packing and dampings at each), and the least-squares slope "
+      "of that against log10 g, in degrees per decade of g. The paper found no significant change "
+      "from 1/6 to 5 g; the angle depends on gravity where the seeds' mean slope differs from zero "
+      "at two-sided 95 % confidence (Student's t over the seeds, n - 1 degrees of freedom)."));
+  for (const auto& t : trends) {
+    std::vector<std::string> header{"seed"};
+    for (double g : t.gravities) header.push_back("g = " + gravityLabel(g));
+    for (const char* h : {"dampings averaged", "slope per decade of g"}) header.push_back(h);
+    std::vector<std::vector<std::string>> rows;
+    for (const auto& st : t.seeds) {
+      std::vector<std::string> row{st.seed};
+      for (double g : t.gravities) {
+        auto it = st.angle_by_gravity.find(g);
+        row.push_back(it == st.angle_by_gravity.end() ? "" : fmt::format("{:.1f}", it->second));
+      }
+      std::string xs;
+      for (double xi : st.dampings) xs += (xs.empty() ? "" : ", ") + fmt::format("{:g}", xi);
+      row.push_back(xs);
+      row.push_back(fmt::format("{:+.2f}", st.fit.slope));
+      rows.push_back(std::move(row));
+    }
+    std::vector<std::string> across{"mean +/- sd"};
+    for (double g : t.gravities) across.push_back(meanSd(t.angle_by_gravity.at(g), 1));
+    across.insert(across.end(), {"", meanSd(t.slope, 2)});
+    rows.push_back(std::move(across));
+    out.push_back(heading(t.label, 3));
+    out.push_back(table(header, rows));
+    if (t.slope.n >= 2)
+      out.push_back(para(fmt::format(
+          "Mean slope {:+.2f} +/- {:.2f} deg per decade of g over {} seeds (standard error {:.2f}; |t| = {:.2f} "
+          "against {:.2f}): {}.",
+          t.slope.mean, t.slope.sd, t.slope.n, t.slope.sd / std::sqrt(static_cast<double>(t.slope.n)),
+          std::abs(t.slopeT()), studentTQuantile(0.975, t.slope.n - 1),
+          t.depends() ? "the angle depends on gravity" : "no dependence on gravity at 95 % confidence")));
+    else
+      out.push_back(para("One seed has two or more gravities: no scatter between seeds to weigh its slope against."));
+  }
+  return out;
+}
+
 int runReport(const std::string& dir, const ReportOptions& options) {
   const StudyData s = loadStudy(dir);
   const std::string ref = referenceDir(options.reference_dir);
@@ -690,8 +737,10 @@ int runReport(const std::string& dir, const ReportOptions& options) {
     for (auto& blk : paperSection(s, ref)) b.push_back(std::move(blk));
   else if (s.scenario == "biaxial" || s.scenario == "repose")
     for (auto& blk : calibrationSection(s, ref)) b.push_back(std::move(blk));
-  if (s.scenario == "repose")
+  if (s.scenario == "repose") {
     for (auto& blk : dampingTrendSection(s)) b.push_back(std::move(blk));
+    for (auto& blk : gravityTrendSection(s)) b.push_back(std::move(blk));
+  }
   // The last `regolith excavator` check of this study, when one was run into DIR.
   const fs::path exc = fs::path(s.dir) / "excavator.txt";
   if (fs::exists(exc)) {

@@ -45,6 +45,11 @@ ReportBlock runsTable(const StudyData& s);
 // (calibration.hpp's dampingTrends). Empty when no damping axis has two values.
 std::vector<ReportBlock> dampingTrendSection(const StudyData& s);
 
+// Repose studies at two or more gravities: each seed's angle at each gravity (averaged over the
+// dampings it has at all of them), its slope against log10 g, and whether the seeds' mean
+// slope shows a dependence on gravity (calibration.hpp's gravityTrends). Empty otherwise.
+std::vector<ReportBlock> gravityTrendSection(const StudyData& s);
+
 int runReport(const std::string& dir, const ReportOptions& options);
 
 }  // namespace regolith

@@ -192,3 +192,80 @@ TEST(Calibration, ARiseNeedsTheMeanSlopeAboveZeroAtOneSided95PercentConfidence) 
   d.slope = {.mean = 10, .sd = 0, .n = 1};  // one seed: no scatter to weigh it against
   EXPECT_FALSE(d.rises());
 }
+
+TEST(Calibration, GravityTrendIsEachSeedsSlopeAgainstLogGOnTheDampingsItHasEverywhere) {
+  StudyData s;
+  s.scenario = "repose";
+  s.environments = {"terrestrial", "lunar"};
+  s.gravities = {0.1, 1, 10};  // log10 g = -1, 0, 1
+  s.seeds = {"1", "2", "3", "4"};
+  s.extra_axes = {"repose.damping_ratio"};
+  auto add = [&](const std::string& env, const std::string& seed, double g, double xi, double angle,
+                 bool settled = true) {
+    StudyRun r = run(env,
+                     {{"repose_angle_deg", fmt::format("{:.17g}", angle)},
+                      {"settled", settled ? "true" : "false"},
+                      {"repose.damping_ratio", fmt::format("{:g}", xi)}},
+                     {{"repose.damping_ratio", xi}});
+    r.seed = seed;
+    r.gravity = g;
+    s.runs.push_back(r);
+  };
+  // Terrestrial: every seed gains 2 deg per decade of g from its own level; the damping adds
+  // 10 deg per unit. Seed 1 lacks xi = 0.7 at 10 g, so its means are over 0.1 and 0.4 alone.
+  for (const std::string seed : {"1", "2", "3"})
+    for (double g : {0.1, 1.0, 10.0})
+      for (double xi : {0.1, 0.4, 0.7})
+        if (!(seed == "1" && g == 10.0 && xi == 0.7))
+          add("terrestrial", seed, g, xi, 20 + std::stoi(seed) + 2 * std::log10(g) + 10 * xi);
+  add("terrestrial", "2", 1.0, 0.2, 5, false);  // not settled: left out
+  add("terrestrial", "4", 1.0, 0.4, 40);        // one gravity only: no trend, left out
+  // Lunar: slopes +1, -1 and 0 deg per decade of g; no dependence.
+  for (double g : {0.1, 1.0, 10.0}) {
+    add("lunar", "1", g, 0.4, 30 + std::log10(g));
+    add("lunar", "2", g, 0.4, 30 - std::log10(g));
+    add("lunar", "3", g, 0.4, 30);
+  }
+
+  const auto trends = gravityTrends(s);
+  ASSERT_EQ(trends.size(), 2u);
+  const GravityTrend& t = trends[0];
+  EXPECT_EQ(t.label, "terrestrial");
+  EXPECT_EQ(t.gravities, (std::vector<double>{0.1, 1, 10}));
+  ASSERT_EQ(t.seeds.size(), 3u);
+  EXPECT_EQ(t.seeds[0].dampings, (std::vector<double>{0.1, 0.4}));
+  EXPECT_EQ(t.seeds[1].dampings, (std::vector<double>{0.1, 0.4, 0.7}));
+  EXPECT_NEAR(t.seeds[0].angle_by_gravity.at(10), 21 + 2 + 2.5, 1e-9);  // 21 + 2 log10 10 + 10 x 0.25
+  EXPECT_NEAR(t.seeds[1].angle_by_gravity.at(1), 22 + 4, 1e-9);         // 22 + 10 x 0.4
+  for (const auto& st : t.seeds) {
+    EXPECT_NEAR(st.fit.slope, 2, 1e-9) << st.seed;
+    EXPECT_NEAR(st.fit.r2, 1, 1e-12);
+  }
+  EXPECT_EQ(t.slope.n, 3u);
+  EXPECT_NEAR(t.slope.mean, 2, 1e-9);
+  EXPECT_NEAR(t.angle_by_gravity.at(0.1).mean, (21.5 + 24 + 25) / 3, 1e-9);  // 21 + 2 x -1 + 10 x 0.25 for seed 1
+  EXPECT_TRUE(t.depends());
+
+  const GravityTrend& l = trends[1];
+  EXPECT_EQ(l.label, "lunar");
+  EXPECT_EQ(l.slope.n, 3u);
+  EXPECT_NEAR(l.slope.mean, 0, 1e-9);
+  EXPECT_NEAR(l.slope.sd, 1, 1e-9);
+  EXPECT_FALSE(l.depends());
+  // Two-sided: a fall counts as much as a rise. Three seeds of mean -2, sd 1: |t| = 3.46 over
+  // 4.30 (t's 97.5th percentile, 2 degrees of freedom) is no dependence; sd 0.5 (|t| = 6.9) is.
+  EXPECT_NEAR(studentTQuantile(0.975, 2), 4.302653, 1e-6);
+  GravityTrend fall;
+  fall.slope = {.mean = -2, .sd = 1, .n = 3};
+  EXPECT_FALSE(fall.depends());
+  fall.slope.sd = 0.5;
+  EXPECT_TRUE(fall.depends());
+
+  const std::string md = toMarkdown(gravityTrendSection(s));
+  EXPECT_NE(md.find("| seed | g = 0.1 | g = 1 | g = 10 | dampings averaged | slope per decade of g |"), std::string::npos) << md;
+  EXPECT_NE(md.find("| 1 | 21.5 | 23.5 | 25.5 | 0.1, 0.4 | +2.00 |"), std::string::npos) << md;
+  EXPECT_NE(md.find("over 3 seeds (standard error 0.00; |t| = inf against 4.30): the angle depends on gravity."),
+            std::string::npos) << md;
+  EXPECT_NE(md.find("(standard error 0.58; |t| = 0.00 against 4.30): no dependence on gravity at 95 % confidence."),
+            std::string::npos) << md;
+}
