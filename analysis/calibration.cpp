@@ -103,6 +103,26 @@ double meanT(const MeanSpread& m) {
   return m.mean > 0 ? inf : m.mean < 0 ? -inf : 0.0;
 }
 
+// A run's angle where it counts for a trend (settled, finite, with a known damping), else NaN.
+double trendAngle(const StudyRun& r) {
+  const double a = r.number("repose_angle_deg");
+  return settled(r) && std::isfinite(a) && std::isfinite(slumpDamping(r)) ? a : std::numeric_limits<double>::quiet_NaN();
+}
+
+// The mean and sd over seeds at each of `xs`, from each seed's own map (x -> angle).
+template <class Seed>
+std::map<double, MeanSpread> overSeeds(const std::vector<double>& xs, const std::vector<Seed>& seeds,
+                                       std::map<double, double> Seed::*by_x) {
+  std::map<double, MeanSpread> out;
+  for (double x : xs) {
+    std::vector<double> a;
+    for (const auto& st : seeds)
+      if (auto it = (st.*by_x).find(x); it != (st.*by_x).end()) a.push_back(it->second);
+    out[x] = meanSpread(a);
+  }
+  return out;
+}
+
 }  // namespace
 
 double studentTQuantile(double p, std::size_t dof) {
@@ -132,10 +152,8 @@ std::vector<GravityTrend> gravityTrends(const StudyData& s) {
     std::set<double> gravities;
     for (const auto& seed : s.seeds) {
       std::map<double, std::map<double, double>> angle;  // gravity -> damping -> angle
-      for (const StudyRun* r : g.runs) {
-        const double a = r->number("repose_angle_deg"), xi = slumpDamping(*r);
-        if (r->seed == seed && settled(*r) && std::isfinite(a) && std::isfinite(xi)) angle[r->gravity][xi] = a;
-      }
+      for (const StudyRun* r : g.runs)
+        if (const double a = trendAngle(*r); r->seed == seed && std::isfinite(a)) angle[r->gravity][slumpDamping(*r)] = a;
       if (angle.size() < 2) continue;
       SeedGravityTrend st{.seed = seed, .dampings = {}, .angle_by_gravity = {}, .fit = {}};
       for (const auto& [xi, a] : angle.begin()->second) {
@@ -160,12 +178,7 @@ std::vector<GravityTrend> gravityTrends(const StudyData& s) {
     std::vector<double> slopes;
     for (const auto& st : t.seeds) slopes.push_back(st.fit.slope);
     t.slope = meanSpread(slopes);
-    for (double grav : t.gravities) {
-      std::vector<double> a;
-      for (const auto& st : t.seeds)
-        if (auto it = st.angle_by_gravity.find(grav); it != st.angle_by_gravity.end()) a.push_back(it->second);
-      t.angle_by_gravity[grav] = meanSpread(a);
-    }
+    t.angle_by_gravity = overSeeds(t.gravities, t.seeds, &SeedGravityTrend::angle_by_gravity);
     out.push_back(std::move(t));
   }
   return out;
@@ -179,10 +192,8 @@ std::vector<DampingTrend> dampingTrends(const StudyData& s) {
     std::set<double> dampings;
     for (const auto& seed : s.seeds) {
       SeedTrend st{.seed = seed, .angle_by_damping = {}, .angle = {}, .fit = {}};
-      for (const StudyRun* r : g.runs) {
-        const double a = r->number("repose_angle_deg"), xi = slumpDamping(*r);
-        if (r->seed == seed && settled(*r) && std::isfinite(a) && std::isfinite(xi)) st.angle_by_damping[xi] = a;
-      }
+      for (const StudyRun* r : g.runs)
+        if (const double a = trendAngle(*r); r->seed == seed && std::isfinite(a)) st.angle_by_damping[slumpDamping(*r)] = a;
       if (st.angle_by_damping.empty()) continue;
       std::vector<double> x, y;
       for (const auto& [xi, a] : st.angle_by_damping) {
@@ -200,12 +211,7 @@ std::vector<DampingTrend> dampingTrends(const StudyData& s) {
     for (const auto& st : t.seeds)
       if (st.has_fit()) slopes.push_back(st.fit.slope);
     if (!slopes.empty()) t.slope = meanSpread(slopes);
-    for (double xi : t.dampings) {
-      std::vector<double> a;
-      for (const auto& st : t.seeds)
-        if (auto it = st.angle_by_damping.find(xi); it != st.angle_by_damping.end()) a.push_back(it->second);
-      t.angle_by_damping[xi] = meanSpread(a);
-    }
+    t.angle_by_damping = overSeeds(t.dampings, t.seeds, &SeedTrend::angle_by_damping);
     out.push_back(std::move(t));
   }
   return out;

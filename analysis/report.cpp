@@ -424,6 +424,27 @@ std::string meanSd(const MeanSpread& m, int decimals) {
   return fmt::format("{:.{}f} +/- {:.{}f}", m.mean, decimals, m.sd, decimals);
 }
 
+// A seed's angle at x, to 0.1 deg; blank where it has none.
+std::string angleCell(const std::map<double, double>& angle_by_x, double x) {
+  const auto it = angle_by_x.find(x);
+  return it == angle_by_x.end() ? "" : fmt::format("{:.1f}", it->second);
+}
+
+// A trend's table under its heading, then the seeds' mean slope (in `slope`'s unit) with its
+// t test and verdict; with one seed, a line saying there is no scatter to weigh it against.
+void trendBlocks(std::vector<ReportBlock>& out, const std::string& label, const std::vector<std::string>& header,
+                 const std::vector<std::vector<std::string>>& rows, const MeanSpread& slope, const std::string& unit,
+                 const std::string& test, const std::string& verdict) {
+  out.push_back(heading(label, 3));
+  out.push_back(table(header, rows));
+  if (slope.n >= 2)
+    out.push_back(para(fmt::format("Mean slope {:+.2f} +/- {:.2f} {} over {} seeds (standard error {:.2f}; {}): {}.",
+                                   slope.mean, slope.sd, unit, slope.n,
+                                   slope.sd / std::sqrt(static_cast<double>(slope.n)), test, verdict)));
+  else if (slope.n == 1)
+    out.push_back(para("One seed has a slope: no scatter between seeds to weigh it against."));
+}
+
 }  // namespace
 
 std::vector<ReportBlock> dampingTrendSection(const StudyData& s) {
@@ -447,10 +468,7 @@ std::vector<ReportBlock> dampingTrendSection(const StudyData& s) {
     std::vector<std::vector<std::string>> rows;
     for (const auto& st : t.seeds) {
       std::vector<std::string> row{st.seed};
-      for (double xi : t.dampings) {
-        auto it = st.angle_by_damping.find(xi);
-        row.push_back(it == st.angle_by_damping.end() ? "" : fmt::format("{:.1f}", it->second));
-      }
+      for (double xi : t.dampings) row.push_back(angleCell(st.angle_by_damping, xi));
       row.push_back(meanSd(st.angle, 1));
       row.push_back(st.has_fit() ? fmt::format("{:+.2f}", 0.1 * st.fit.slope) : "");
       row.push_back(st.has_fit() ? fmt::format("{:.2f}", st.fit.r2) : "");
@@ -463,16 +481,10 @@ std::vector<ReportBlock> dampingTrendSection(const StudyData& s) {
     slope.sd *= 0.1;
     across.insert(across.end(), {"", meanSd(slope, 2), ""});
     rows.push_back(std::move(across));
-    out.push_back(heading(t.label, 3));
-    out.push_back(table(header, rows));
-    if (t.slope.n >= 2)
-      out.push_back(para(fmt::format(
-          "Mean slope {:+.2f} +/- {:.2f} deg per 0.1 of damping over {} seeds (standard error {:.2f}; "
-          "t = {:.2f} against {:.2f}): {}.",
-          slope.mean, slope.sd, slope.n, slope.sd / std::sqrt(static_cast<double>(slope.n)), t.slopeT(),
-          slopeTCritical(t.slope.n),
-          t.rises() ? "it rises with damping"
-                    : fmt::format("no rise at {:.0f} % confidence", 100 * DampingTrend::kConfidence))));
+    const std::string verdict = t.rises() ? "it rises with damping"
+                                          : fmt::format("no rise at {:.0f} % confidence", 100 * DampingTrend::kConfidence);
+    trendBlocks(out, t.label, header, rows, slope, "deg per 0.1 of damping",
+                fmt::format("t = {:.2f} against {:.2f}", t.slopeT(), slopeTCritical(t.slope.n)), verdict);
   }
   return out;
 }
@@ -635,10 +647,7 @@ std::vector<ReportBlock> gravityTrendSection(const StudyData& s) {
     std::vector<std::vector<std::string>> rows;
     for (const auto& st : t.seeds) {
       std::vector<std::string> row{st.seed};
-      for (double g : t.gravities) {
-        auto it = st.angle_by_gravity.find(g);
-        row.push_back(it == st.angle_by_gravity.end() ? "" : fmt::format("{:.1f}", it->second));
-      }
+      for (double g : t.gravities) row.push_back(angleCell(st.angle_by_gravity, g));
       std::string xs;
       for (double xi : st.dampings) xs += (xs.empty() ? "" : ", ") + fmt::format("{:g}", xi);
       row.push_back(xs);
@@ -649,17 +658,11 @@ std::vector<ReportBlock> gravityTrendSection(const StudyData& s) {
     for (double g : t.gravities) across.push_back(meanSd(t.angle_by_gravity.at(g), 1));
     across.insert(across.end(), {"", meanSd(t.slope, 2)});
     rows.push_back(std::move(across));
-    out.push_back(heading(t.label, 3));
-    out.push_back(table(header, rows));
-    if (t.slope.n >= 2)
-      out.push_back(para(fmt::format(
-          "Mean slope {:+.2f} +/- {:.2f} deg per decade of g over {} seeds (standard error {:.2f}; |t| = {:.2f} "
-          "against {:.2f}): {}.",
-          t.slope.mean, t.slope.sd, t.slope.n, t.slope.sd / std::sqrt(static_cast<double>(t.slope.n)),
-          std::abs(t.slopeT()), studentTQuantile(0.975, t.slope.n - 1),
-          t.depends() ? "the angle depends on gravity" : "no dependence on gravity at 95 % confidence")));
-    else
-      out.push_back(para("One seed has two or more gravities: no scatter between seeds to weigh its slope against."));
+    trendBlocks(out, t.label, header, rows, t.slope, "deg per decade of g",
+                t.slope.n >= 2 ? fmt::format("|t| = {:.2f} against {:.2f}", std::abs(t.slopeT()),
+                                             studentTQuantile(0.975, t.slope.n - 1))
+                               : "",
+                t.depends() ? "the angle depends on gravity" : "no dependence on gravity at 95 % confidence");
   }
   return out;
 }

@@ -25,6 +25,19 @@ StudyRun run(const std::string& env, const std::map<std::string, std::string>& s
   return r;
 }
 
+// A repose run of a damping trend: its angle at slump damping xi, seed and gravity.
+StudyRun reposeRun(const std::string& env, const std::string& seed, double g, double xi, double angle,
+                   bool settled = true) {
+  StudyRun r = run(env,
+                   {{"repose_angle_deg", fmt::format("{:.17g}", angle)},
+                    {"settled", settled ? "true" : "false"},
+                    {"repose.damping_ratio", fmt::format("{:g}", xi)}},
+                   {{"repose.damping_ratio", xi}});
+  r.seed = seed;
+  r.gravity = g;
+  return r;
+}
+
 }  // namespace
 
 TEST(Calibration, EnvelopeDeviatorIsMohrCoulombsPeak) {
@@ -103,13 +116,7 @@ TEST(Calibration, DampingTrendIsEachSeedsSlopeWeighedAgainstTheScatterBetweenSee
   s.seeds = {"1", "2", "3"};
   s.extra_axes = {"repose.damping_ratio"};
   auto add = [&](const std::string& env, const std::string& seed, double xi, double angle, bool settled = true) {
-    StudyRun r = run(env,
-                     {{"repose_angle_deg", fmt::format("{:.17g}", angle)},
-                      {"settled", settled ? "true" : "false"},
-                      {"repose.damping_ratio", fmt::format("{:g}", xi)}},
-                     {{"repose.damping_ratio", xi}});
-    r.seed = seed;
-    s.runs.push_back(r);
+    s.runs.push_back(reposeRun(env, seed, 1, xi, angle, settled));
   };
   // Terrestrial: every seed rises by 10 deg per unit damping from its own level.
   for (const std::string seed : {"1", "2", "3"})
@@ -201,16 +208,7 @@ TEST(Calibration, GravityTrendIsEachSeedsSlopeAgainstLogGOnTheDampingsItHasEvery
   s.seeds = {"1", "2", "3", "4"};
   s.extra_axes = {"repose.damping_ratio"};
   auto add = [&](const std::string& env, const std::string& seed, double g, double xi, double angle,
-                 bool settled = true) {
-    StudyRun r = run(env,
-                     {{"repose_angle_deg", fmt::format("{:.17g}", angle)},
-                      {"settled", settled ? "true" : "false"},
-                      {"repose.damping_ratio", fmt::format("{:g}", xi)}},
-                     {{"repose.damping_ratio", xi}});
-    r.seed = seed;
-    r.gravity = g;
-    s.runs.push_back(r);
-  };
+                 bool settled = true) { s.runs.push_back(reposeRun(env, seed, g, xi, angle, settled)); };
   // Terrestrial: every seed gains 2 deg per decade of g from its own level; the damping adds
   // 10 deg per unit. Seed 1 lacks xi = 0.7 at 10 g, so its means are over 0.1 and 0.4 alone.
   for (const std::string seed : {"1", "2", "3"})
