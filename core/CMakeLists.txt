@@ -7,6 +7,7 @@ add_library(regolith_core
   checkpoint.cpp
   bed_io.cpp
   state_hash.cpp
+  engine_fingerprint.cpp
   ${CMAKE_BINARY_DIR}/generated/build_info_static.cpp)
 add_dependencies(regolith_core git_describe)
 target_include_directories(regolith_core PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}

@@ -27,6 +27,8 @@
 #include <spdlog/spdlog.h>
 
 #include "build_info.hpp"
+#include "engine_fingerprint.hpp"
+#include "state_hash.hpp"
 #include "consolidation.hpp"
 #include "run_filter.hpp"
 #include "biaxial.hpp"
@@ -100,10 +102,17 @@ bool isLockedByOther(const fs::path& dir) {
   return !probe.locked();
 }
 
+// This binary's engine fingerprint, worked out once (a few tens of ms).
+const std::string& thisEngine() {
+  static const std::string f = hexHash(engineFingerprint());
+  return f;
+}
+
 nlohmann::json provenance(int threads) {
   const auto& b = buildInfo();
   return {{"program", "regolith"},         {"version", b.version}, {"git_commit", b.git_commit},
           {"git_dirty", b.git_dirty},      {"compiler", b.compiler}, {"flags", b.flags},
+          {"engine_fingerprint", thisEngine()},
           {"host", hostName()},            {"threads", threads}};
 }
 
@@ -448,11 +457,24 @@ int runStudy(const RunOptions& o) {
       m.name, s.runs.size(), selected.size(), specimen_keys.size(), consolidation_keys.size(), pending, njobs,
       threads, study_dir.string());
 
-  for (const auto& [commit, n] : finishedRunBinaries(s))
-    if (commit != buildInfo().git_commit)
-      spdlog::warn("{} finished run(s) were made by binary {}, not this one ({}): run ids leave out the code "
-                   "version, so they belong with this binary's runs only if the physics is the same",
-                   n, commit.substr(0, 7), buildInfo().git_commit.substr(0, 7));
+  for (const auto& [maker, n] : finishedRunMakers(s)) {
+    const std::string other = maker.binary.substr(0, 7), mine = buildInfo().git_commit.substr(0, 7);
+    if (maker.engine == "unknown" && maker.binary != buildInfo().git_commit)
+      spdlog::warn("{} finished run(s) were made by binary {}, not this one ({}), before records carried an "
+                   "engine fingerprint: run ids leave out the code version, so they belong with this binary's "
+                   "runs only if the physics is the same",
+                   n, other, mine);
+    else if (maker.engine != "unknown" && maker.engine != thisEngine())
+      spdlog::warn("{} finished run(s) were made by binary {}, whose engine fingerprint {} is not this binary's "
+                   "({}, {}): its engine steps to other bits, so keep this binary's runs apart (another --out) "
+                   "or make those again",
+                   n, other, maker.engine, mine, thisEngine());
+    else if (maker.binary != buildInfo().git_commit)
+      spdlog::info("{} finished run(s) were made by binary {}, not this one ({}), with this binary's engine "
+                   "fingerprint {}: the engine steps them to the same bits (the scenarios' own code is not "
+                   "covered by it)",
+                   n, other, mine, thisEngine());
+  }
   if (passiveWaitNeeded(njobs, threads, ncpu, std::getenv("OMP_WAIT_POLICY") != nullptr)) {
     setenv("OMP_WAIT_POLICY", "PASSIVE", 1);  // the jobs inherit it
     spdlog::info("{} jobs x {} threads exceed the {} cores: the jobs' threads sleep at barriers "
@@ -629,9 +651,20 @@ int studyStatus(const std::string& study_dir_s) {
     fmt::print("{:<14} {:<12} {}{}{}\n", r.id, st, sweep, why, scheduler("run:" + r.id));
     ++tally["run " + st];
   }
-  std::string made_by;
-  for (const auto& [commit, n] : finishedRunBinaries(s)) made_by += fmt::format(" {} ({})", commit.substr(0, 7), n);
-  if (!made_by.empty()) fmt::print("finished runs by binary:{}\n", made_by);
+  std::map<std::string, int> by_binary, by_engine;
+  for (const auto& [maker, n] : finishedRunMakers(s)) {
+    by_binary[maker.binary.substr(0, 7)] += n;
+    by_engine[maker.engine] += n;
+  }
+  const auto counts = [](const std::map<std::string, int>& m) {
+    std::string out;
+    for (const auto& [k, n] : m) out += fmt::format(" {} ({})", k, n);
+    return out;
+  };
+  if (!by_binary.empty()) {
+    fmt::print("finished runs by binary:{}\n", counts(by_binary));
+    fmt::print("finished runs by engine fingerprint:{} (this binary: {})\n", counts(by_engine), thisEngine());
+  }
   std::string line;
   for (const auto& [k, n] : tally) line += fmt::format("{}: {}  ", k, n);
   fmt::print("{}\n", line);

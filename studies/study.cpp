@@ -49,18 +49,30 @@ PendingWork pendingWork(const Study& s) {
   return w;
 }
 
-std::string recordedBinary(const nlohmann::json& run_record) {
+namespace {
+
+// A string of a run record's provenance; "unknown" where it has none.
+std::string provenanceField(const nlohmann::json& run_record, const char* key) {
   const std::string unknown = "unknown";
   if (!run_record.is_object() || !run_record.contains("provenance") || !run_record["provenance"].is_object())
     return unknown;
-  const std::string commit = run_record["provenance"].value("git_commit", unknown);
-  return commit.empty() ? unknown : commit;
+  const auto& p = run_record["provenance"];
+  const std::string v = p.contains(key) && p[key].is_string() ? p[key].get<std::string>() : "";
+  return v.empty() ? unknown : v;
 }
 
-std::map<std::string, int> finishedRunBinaries(const Study& s) {
-  std::map<std::string, int> out;
+}  // namespace
+
+std::string recordedBinary(const nlohmann::json& run_record) { return provenanceField(run_record, "git_commit"); }
+
+std::string recordedEngine(const nlohmann::json& run_record) {
+  return provenanceField(run_record, "engine_fingerprint");
+}
+
+std::map<RunMaker, int> finishedRunMakers(const Study& s) {
+  std::map<RunMaker, int> out;
   for (const auto& r : s.runs)
-    if (const auto j = s.doneRecord(r); !j.is_null()) ++out[recordedBinary(j)];
+    if (const auto j = s.doneRecord(r); !j.is_null()) ++out[{recordedBinary(j), recordedEngine(j)}];
   return out;
 }
 

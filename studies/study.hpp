@@ -70,9 +70,17 @@ PendingWork pendingWork(const Study& s);
 
 // The binary that made a run: its run.json's git commit, "unknown" where the record has none.
 std::string recordedBinary(const nlohmann::json& run_record);
+// The engine fingerprint (core/engine_fingerprint.hpp) of the binary that made a run, as hex;
+// "unknown" for records written before run.json carried it.
+std::string recordedEngine(const nlohmann::json& run_record);
 
-// How many finished runs each binary (recordedBinary) made. Run ids leave out the code
-// version, so a resumed study can mix binaries.
-std::map<std::string, int> finishedRunBinaries(const Study& s);
+// How many finished runs each binary and engine fingerprint (recordedBinary, recordedEngine)
+// made. Run ids leave out the code version, so a resumed study can mix binaries; the
+// fingerprint tells whether their engines step to the same bits.
+struct RunMaker {
+  std::string binary, engine;
+  auto operator<=>(const RunMaker&) const = default;
+};
+std::map<RunMaker, int> finishedRunMakers(const Study& s);
 
 }  // namespace regolith

@@ -9,6 +9,7 @@
 #include <unistd.h>
 
 #include "checkpoint.hpp"
+#include "engine_fingerprint.hpp"
 #include "fixtures.hpp"
 #include "state_hash.hpp"
 #include "world.hpp"
@@ -147,4 +148,35 @@ TEST(Determinism, ObserversRunAtTheirIntervals) {
   w.addObserver(7, [&](const World& ww) { seen.push_back(ww.stepCount()); });
   w.run(30);
   EXPECT_EQ(seen, (std::vector<std::int64_t>{7, 14, 21, 28}));
+}
+
+TEST(EngineFingerprint, IsFixedAndMovesWithEveryPartOfTheLawItStepsThrough) {
+  const std::uint64_t f = engineFingerprint();
+  EXPECT_EQ(engineFingerprint(), f);  // a pure function of the engine
+  // Each of these changes the fingerprint only if the workload reaches the branch it acts in:
+  // the sliding cap, the normal dashpot, its clamp against the vdW pull, the rolling spring's
+  // increment and its width, the shear spring, and the reading of the stiffness.
+  std::vector<std::pair<const char*, Material>> changed;
+  Material m;
+  m.friction = 0.9;
+  changed.emplace_back("friction", m);
+  m = {};
+  m.damping_ratio = 0.3;
+  changed.emplace_back("damping_ratio", m);
+  m = {};
+  m.damping_clamp = false;
+  changed.emplace_back("damping_clamp", m);
+  m = {};
+  m.rolling_kappa = 1.0;
+  changed.emplace_back("rolling_kappa", m);
+  m = {};
+  m.rolling_beta = 1.2;
+  changed.emplace_back("rolling_beta", m);
+  m = {};
+  m.ks = 4.0e7;
+  changed.emplace_back("ks", m);
+  m = {};
+  m.stiffness_is = StiffnessReading::PerBall;
+  changed.emplace_back("stiffness_is", m);
+  for (const auto& [what, material] : changed) EXPECT_NE(engineFingerprint(material), f) << what;
 }

@@ -113,8 +113,24 @@ grep -Eq "^finished runs by binary: [0-9a-z]+ \(4\)$" "$work/m-status.txt" || { 
 one=$(ls "$work/m/$study"/*/run.json | head -n 1)
 sed -i 's/"git_commit": "[^"]*"/"git_commit": "feedface0000"/' "$one"
 "$regolith" run "$manifest" --out "$work/m" > "$work/m2.log" 2>&1 || { cat "$work/m2.log"; fail "re-run"; }
-grep -q "1 finished run(s) were made by binary feedfac" "$work/m2.log" || { cat "$work/m2.log"; fail "a run of another binary is named"; }
+grep -q "1 finished run(s) were made by binary feedfac, not this one ([0-9a-z]*), with this binary's engine fingerprint" "$work/m2.log" ||
+  { cat "$work/m2.log"; fail "a run of another binary is named, and its engine found the same"; }
 "$regolith" status "$work/m/$study" | grep -Eq "^finished runs by binary: .*feedfac \(1\)" || fail "status counts it"
+
+echo "-- a run whose engine fingerprint differs is named as such; so is one made before records had one"
+mine=$("$regolith" --version | grep -o 'engine fingerprint [0-9a-f]*' | cut -d' ' -f3)
+grep -q "\"engine_fingerprint\": \"$mine\"" "$one" || { cat "$one"; fail "run.json carries this binary's engine fingerprint $mine"; }
+two=$(ls "$work/m/$study"/*/run.json | sed -n 2p)
+three=$(ls "$work/m/$study"/*/run.json | sed -n 3p)
+sed -i -e 's/"git_commit": "[^"]*"/"git_commit": "0ther0000000"/' -e 's/"engine_fingerprint": "[^"]*"/"engine_fingerprint": "00000000000000ff"/' "$two"
+sed -i -e 's/"git_commit": "[^"]*"/"git_commit": "01d000000000"/' -e '/"engine_fingerprint"/d' "$three"
+"$regolith" run "$manifest" --out "$work/m" > "$work/m4.log" 2>&1 || { cat "$work/m4.log"; fail "re-run"; }
+grep -q "warning 1 finished run(s) were made by binary 0ther00, whose engine fingerprint 00000000000000ff is not this binary's" "$work/m4.log" ||
+  { cat "$work/m4.log"; fail "another engine is named"; }
+grep -q "warning 1 finished run(s) were made by binary 01d0000, not this one ([0-9a-z]*), before records carried an engine fingerprint" "$work/m4.log" ||
+  { cat "$work/m4.log"; fail "a record without a fingerprint is named"; }
+"$regolith" status "$work/m/$study" | grep -Eq "^finished runs by engine fingerprint: 00000000000000ff \(1\) $mine \(2\) unknown \(1\) \(this binary: $mine\)$" ||
+  { "$regolith" status "$work/m/$study"; fail "status counts the runs by engine"; }
 
 echo "-- each run lists its attempts; one whose process died is kept, as cut off, with its binary"
 last=$(ls "$work/m/$study"/*/run.json | tail -n 1)

@@ -1,0 +1,18 @@
+#pragma once
+// A fingerprint of the engine's arithmetic: the state hash of a small fixed workload that goes
+// through the contact law's branches (touching and apart, the vdW attraction, the dashpot's
+// clamp, sticking and sliding, the rolling spring and its cap), fixed and moving walls, list
+// rebuilds and re-sorts, and the integrator, in both built-in environments. Two binaries with
+// the same fingerprint step this workload to the same bits. Run ids leave out the code version,
+// so a run's record carries it: a study resumed by another binary can tell whether its engine
+// still computes the same. The scenarios' own code (studies/) is not covered.
+#include <cstdint>
+
+#include "contact_law.hpp"
+
+namespace regolith {
+
+// Of the given material (Table 1 by default); about 1e6 particle-steps, a few tens of ms.
+std::uint64_t engineFingerprint(const Material& material = Material{});
+
+}  // namespace regolith
