@@ -156,27 +156,19 @@ TEST(EngineFingerprint, IsFixedAndMovesWithEveryPartOfTheLawItStepsThrough) {
   // Each of these changes the fingerprint only if the workload reaches the branch it acts in:
   // the sliding cap, the normal dashpot, its clamp against the vdW pull, the rolling spring's
   // increment and its width, the shear spring, and the reading of the stiffness.
-  std::vector<std::pair<const char*, Material>> changed;
-  Material m;
-  m.friction = 0.9;
-  changed.emplace_back("friction", m);
-  m = {};
-  m.damping_ratio = 0.3;
-  changed.emplace_back("damping_ratio", m);
-  m = {};
-  m.damping_clamp = false;
-  changed.emplace_back("damping_clamp", m);
-  m = {};
-  m.rolling_kappa = 1.0;
-  changed.emplace_back("rolling_kappa", m);
-  m = {};
-  m.rolling_beta = 1.2;
-  changed.emplace_back("rolling_beta", m);
-  m = {};
-  m.ks = 4.0e7;
-  changed.emplace_back("ks", m);
-  m = {};
-  m.stiffness_is = StiffnessReading::PerBall;
-  changed.emplace_back("stiffness_is", m);
+  const auto with = [](auto set) {
+    Material m;
+    set(m);
+    return m;
+  };
+  const std::vector<std::pair<const char*, Material>> changed = {
+      {"friction", with([](Material& m) { m.friction = 0.9; })},
+      {"damping_ratio", with([](Material& m) { m.damping_ratio = 0.3; })},
+      {"damping_clamp", with([](Material& m) { m.damping_clamp = false; })},
+      {"rolling_kappa", with([](Material& m) { m.rolling_kappa = 1.0; })},
+      {"rolling_beta", with([](Material& m) { m.rolling_beta = 1.2; })},
+      {"ks", with([](Material& m) { m.ks = 4.0e7; })},
+      {"stiffness_is", with([](Material& m) { m.stiffness_is = StiffnessReading::PerBall; })},
+  };
   for (const auto& [what, material] : changed) EXPECT_NE(engineFingerprint(material), f) << what;
 }
