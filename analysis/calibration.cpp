@@ -140,9 +140,11 @@ bool DampingTrend::rises() const { return slope.n >= 2 && slopeT() > slopeTCriti
 
 double GravityTrend::slopeT() const { return meanT(slope); }
 
-bool GravityTrend::depends() const {
-  return slope.n >= 2 && std::abs(slopeT()) > studentTQuantile(0.975, slope.n - 1);
+double GravityTrend::slopeTCritical() const {
+  return slope.n < 2 ? std::numeric_limits<double>::infinity() : studentTQuantile(0.975, slope.n - 1);
 }
+
+bool GravityTrend::depends() const { return slope.n >= 2 && std::abs(slopeT()) > slopeTCritical(); }
 
 std::vector<GravityTrend> gravityTrends(const StudyData& s) {
   std::vector<GravityTrend> out;

@@ -85,8 +85,10 @@ struct GravityTrend {
   std::map<double, MeanSpread> angle_by_gravity;  // over seeds
   // Student's t of the mean slope over the seeds: mean / (sd / sqrt(n)).
   double slopeT() const;
-  // The mean slope differs from zero at two-sided 95 % confidence (n - 1 degrees of freedom);
-  // at least 2 seeds. Not detecting a dependence bounds it only as far as the scatter allows.
+  // The |t| a dependence must pass: two-sided 95 % (n - 1 degrees of freedom); infinite under 2 seeds.
+  double slopeTCritical() const;
+  // The mean slope differs from zero at two-sided 95 % confidence; at least 2 seeds. Not
+  // detecting a dependence bounds it only as far as the scatter allows.
   bool depends() const;
 };
 std::vector<GravityTrend> gravityTrends(const StudyData& s);

@@ -659,8 +659,7 @@ std::vector<ReportBlock> gravityTrendSection(const StudyData& s) {
     across.insert(across.end(), {"", meanSd(t.slope, 2)});
     rows.push_back(std::move(across));
     trendBlocks(out, t.label, header, rows, t.slope, "deg per decade of g",
-                t.slope.n >= 2 ? fmt::format("|t| = {:.2f} against {:.2f}", std::abs(t.slopeT()),
-                                             studentTQuantile(0.975, t.slope.n - 1))
+                t.slope.n >= 2 ? fmt::format("|t| = {:.2f} against {:.2f}", std::abs(t.slopeT()), t.slopeTCritical())
                                : "",
                 t.depends() ? "the angle depends on gravity" : "no dependence on gravity at 95 % confidence");
   }

@@ -108,6 +108,11 @@ const std::string& thisEngine() {
   return f;
 }
 
+// "regolith 40a2291 on vm, 1 thread(s)": who runs a job, for its log.txt.
+std::string jobOrigin(int threads) {
+  return fmt::format("regolith {} on {}, {} thread(s)", buildInfo().git_commit.substr(0, 7), hostName(), threads);
+}
+
 nlohmann::json provenance(int threads) {
   const auto& b = buildInfo();
   return {{"program", "regolith"},         {"version", b.version}, {"git_commit", b.git_commit},
@@ -121,7 +126,7 @@ nlohmann::json attemptOf(const nlohmann::json& rec) {
   nlohmann::json a = {{"started", rec.value("started", "")}, {"status", rec.value("status", "")}};
   if (rec.contains("ended")) a["ended"] = rec["ended"];
   if (rec.contains("provenance") && rec["provenance"].is_object()) {
-    a["git_commit"] = rec["provenance"].value("git_commit", "unknown");
+    a["git_commit"] = recordedBinary(rec);
     a["git_dirty"] = rec["provenance"].value("git_dirty", false);
     a["host"] = rec["provenance"].value("host", "");
   }
@@ -171,8 +176,7 @@ int executeStage(const Study& s, const std::string& kind, const std::string& key
                           {"provenance", provenance(threads)}};
   stage["parameters"] = toJson(stageParameters(run->params, stage_id));
   writeJson(dir / "stage.json", stage);
-  spdlog::info("{} {} started by regolith {} on {}, {} thread(s)", kind, key, buildInfo().git_commit.substr(0, 7),
-               hostName(), threads);
+  spdlog::info("{} {} started by {}", kind, key, jobOrigin(threads));
   try {
     double wall = 0, steps = 0;
     if (specimen) {
@@ -259,8 +263,7 @@ int executeRun(const Study& s, const std::string& id, int threads) {
   };
   rec["attempts"] = attempts;
   writeJson(dir / "run.json", rec);
-  spdlog::info("run {} started (attempt {}) by regolith {} on {}, {} thread(s): {}", run->id, attempts.size() + 1,
-               buildInfo().git_commit.substr(0, 7), hostName(), threads, swept.dump());
+  spdlog::info("run {} started (attempt {}) by {}: {}", run->id, attempts.size() + 1, jobOrigin(threads), swept.dump());
 
   JobContext ctx = jobContext(dir, run->params, threads);
   ctx.stamp = {{"program", "regolith"},
@@ -459,12 +462,13 @@ int runStudy(const RunOptions& o) {
 
   for (const auto& [maker, n] : finishedRunMakers(s)) {
     const std::string other = maker.binary.substr(0, 7), mine = buildInfo().git_commit.substr(0, 7);
-    if (maker.engine == "unknown" && maker.binary != buildInfo().git_commit)
+    const bool fingerprinted = maker.engine != kUnknownMaker;
+    if (!fingerprinted && maker.binary != buildInfo().git_commit)
       spdlog::warn("{} finished run(s) were made by binary {}, not this one ({}), before records carried an "
                    "engine fingerprint: run ids leave out the code version, so they belong with this binary's "
                    "runs only if the physics is the same",
                    n, other, mine);
-    else if (maker.engine != "unknown" && maker.engine != thisEngine())
+    else if (fingerprinted && maker.engine != thisEngine())
       spdlog::warn("{} finished run(s) were made by binary {}, whose engine fingerprint {} is not this binary's "
                    "({}, {}): its engine steps to other bits, so keep this binary's runs apart (another --out) "
                    "or make those again",

@@ -53,7 +53,7 @@ namespace {
 
 // A string of a run record's provenance; "unknown" where it has none.
 std::string provenanceField(const nlohmann::json& run_record, const char* key) {
-  const std::string unknown = "unknown";
+  const std::string unknown = kUnknownMaker;
   if (!run_record.is_object() || !run_record.contains("provenance") || !run_record["provenance"].is_object())
     return unknown;
   const auto& p = run_record["provenance"];

@@ -68,6 +68,9 @@ struct PendingWork {
 };
 PendingWork pendingWork(const Study& s);
 
+// What recordedBinary and recordedEngine give where a record does not say.
+inline constexpr const char* kUnknownMaker = "unknown";
+
 // The binary that made a run: its run.json's git commit, "unknown" where the record has none.
 std::string recordedBinary(const nlohmann::json& run_record);
 // The engine fingerprint (core/engine_fingerprint.hpp) of the binary that made a run, as hex;
