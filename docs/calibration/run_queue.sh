@@ -1,7 +1,7 @@
 #!/usr/bin/env bash
-# Runs what is left of the calibration studies in place, one study after another, in the order
-# that lands issue 6 soonest: repose at 1 g, then the rest of repose (1/6 g), repose-lunar, the
-# repose choices, biaxial and the biaxial choices. Each `regolith run` resumes where its study
+# Runs what is left of the calibration studies in place, one study after another, shortest
+# answer first: the repose choices (~2-3 h), then the rest of repose (1/6 g, ~11 h), repose-lunar,
+# biaxial and the biaxial choices (their earlier records were made on another machine). Each `regolith run` resumes where its study
 # stopped and does nothing for a finished one, so the queue can be started again at any time.
 # Runs nice, two jobs of one thread (the machine's 2 cores). Records are committed apart
 # (watch_records.sh, or stage_records.sh by hand).
@@ -18,10 +18,9 @@ step() {
   [ "$rc" = 130 ] && { echo "queue: interrupted"; exit 130; }
   [ "$rc" = 0 ] || echo "queue: $1 ended with exit $rc (see its status); going on"
 }
-step manifests/repose.toml --only gravity=1
+step manifests/repose_choices.toml
 step manifests/repose.toml
 step manifests/repose_lunar.toml
-step manifests/repose_choices.toml
 step manifests/biaxial.toml
 step manifests/biaxial_choices.toml
 echo "$(date -u +%FT%TZ) queue: all studies done"
