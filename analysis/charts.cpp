@@ -110,9 +110,11 @@ RgbImage drawPanel(const ChartPanel& p, int width, int height) {
     if (p.bars) {
       plot = chart->AddPlot(vtkChart::BAR);
     } else {
-      plot = chart->AddPlot(s.line ? vtkChart::LINE : vtkChart::POINTS);
+      // One point makes no line (VTK reports an error painting one): it is drawn as a marker.
+      const bool line = s.line && table->GetNumberOfRows() > 1;
+      plot = chart->AddPlot(line ? vtkChart::LINE : vtkChart::POINTS);
       auto* pts = vtkPlotPoints::SafeDownCast(plot);
-      if (pts != nullptr && (s.markers || !s.line)) {
+      if (pts != nullptr && (s.markers || !line)) {
         pts->SetMarkerStyle(markerStyle(s.marker));
         pts->SetMarkerSize(static_cast<float>(3 * s.width + 3));
       }

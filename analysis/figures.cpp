@@ -84,6 +84,12 @@ const std::vector<FigureFile>& catalogue() {
        "seeds, bars +/- 1 sd; thin tinted lines: each seed; crosses: runs that had not settled), "
        "with the paper's 31.25 deg at xi = 0.4, which it found not to depend on gravity, and the "
        "TJ-1 simulant's experimental range, 30-33 deg (dashed)."},
+      {"repose_choices.png",
+       "Angle of repose against a numeric model choice (the x axis names it) at the study's one "
+       "gravity and damping, a series per value of the other choices (mean of the settled seeds, "
+       "bars +/- 1 sd; thin tinted lines: each seed, one packing; crosses: runs that had not "
+       "settled), with the paper's 31.25 deg at xi = 0.4 and the TJ-1 simulant's experimental "
+       "range, 30-33 deg (dashed)."},
   };
   return c;
 }
@@ -808,8 +814,8 @@ void addReposeReferences(ChartPanel& p, const PaperCalibration& paper, const Rep
     ours.x = {paper.repose_damping};
     ours.y = {paper.repose_deg};
   } else {
-    ours.label += axis.kind == ReposeAxis::Kind::gravity ? ", no gravity dependence"
-                                                         : ", gate speed not given";
+    if (axis.kind == ReposeAxis::Kind::gravity) ours.label += ", no gravity dependence";
+    if (axis.kind == ReposeAxis::Kind::froude) ours.label += ", gate speed not given";
     ours.width = 1.5;
     ours.x = {0.0, x_max};
     ours.y = {paper.repose_deg, paper.repose_deg};
@@ -869,6 +875,12 @@ ReposeAxis reposeAxis(const StudyData& s) {
   if (distinctValues(s, kLiftFroudeAxis).size() > 1)
     return {ReposeAxis::Kind::froude, kLiftFroudeAxis, "gate's Froude number v / sqrt(g H)",
             "repose_froude.png"};
+  if (s.gravities.size() < 2)
+    for (const auto& a : otherAxes(s, {damping, kLiftFroudeAxis})) {
+      const auto values = distinctValues(s, a);
+      if (std::all_of(values.begin(), values.end(), [](const std::string& v) { return std::isfinite(toNumber(v)); }))
+        return {ReposeAxis::Kind::choice, a, a, "repose_choices.png"};
+    }
   return {ReposeAxis::Kind::gravity, "", "gravity (multiples of 9.8 m/s^2)", "repose_gravity.png"};
 }
 
@@ -877,6 +889,7 @@ double ReposeAxis::at(const StudyRun& r) const {
     case Kind::damping:
       return slumpDamping(r);
     case Kind::froude:
+    case Kind::choice:
       return r.number(column);
     case Kind::gravity:
       break;

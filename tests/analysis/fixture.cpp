@@ -293,7 +293,8 @@ std::string writeBiaxialStudy(const std::string& out, bool stiffness_axis) {
 }
 
 std::string writeReposeStudy(const std::string& out, const std::vector<double>& values,
-                             bool none_settled, const std::string& axis, const std::string& environment) {
+                             bool none_settled, const std::string& axis, const std::string& environment,
+                             const std::vector<double>& gravities) {
   const fs::path study = fs::path(out) / "repose";
   fs::create_directories(study);
   CsvWriter summary(
@@ -303,7 +304,7 @@ std::string writeReposeStudy(const std::string& out, const std::vector<double>& 
   const std::string damping =
       axis == "material.damping_ratio" ? "" : ", \"material.damping_ratio\": 0.4";
   int k = 0;
-  for (double g : {0.1667, 1.0})
+  for (double g : gravities)
     for (double v : values)
       for (int seed : {1, 2}) {
         const double angle = 24 + 15 * v + (seed == 1 ? -0.5 : 0.5) + (g < 1 ? 0.8 : 0);

@@ -317,6 +317,56 @@ TEST(StudySlices, FiguresOfASliceDrawOnlyItsRuns) {
   fs::remove_all(out);
 }
 
+TEST(CalibrationFigures, ReposeAgainstAModelChoiceAtOneGravityAndDamping) {
+  // repose_choices.toml's shape: one gravity, one damping, kappa swept.
+  const DrawnStudy d("repose-choices", [](const std::string& out) {
+    return fixture::writeReposeStudy(out, {0.5, 1.0}, false, "material.rolling_kappa", "terrestrial", {5.0});
+  });
+  EXPECT_EQ(d.written, std::vector<std::string>{"repose_choices.png"});
+  d.expect("repose_choices.png", 400, 260);
+  const ReposeAxis axis = reposeAxis(d.study);
+  EXPECT_EQ(axis.kind, ReposeAxis::Kind::choice);
+  EXPECT_EQ(axis.column, "material.rolling_kappa");
+  const ChartPanel p = reposePanel(d.study, axis, PaperCalibration{});
+  EXPECT_EQ(p.xlabel, "material.rolling_kappa");
+  const auto mean = std::find_if(p.series.begin(), p.series.end(), [](const PlotSeries& ps) {
+    return ps.label == "terrestrial, g = 5";
+  });
+  ASSERT_NE(mean, p.series.end());
+  EXPECT_EQ(mean->x, (std::vector<double>{0.5, 1.0}));
+  EXPECT_NEAR(mean->y[0], 24 + 15 * 0.5, 1e-9);
+  EXPECT_NEAR(mean->y[1], 24 + 15 * 1.0, 1e-9);
+  EXPECT_EQ(seedLinesOf(p).size(), 2u);  // each seed's packing at both kappas
+  const auto paper = std::find_if(p.series.begin(), p.series.end(), [](const PlotSeries& ps) {
+    return ps.label.rfind("paper", 0) == 0;
+  });
+  ASSERT_NE(paper, p.series.end());
+  EXPECT_EQ(paper->label, "paper: 31.25 deg at xi = 0.4");  // at the study's damping; no caveat
+}
+
+TEST(CalibrationFigures, ReposeAgainstGravityAtOneGravityWhenNoModelChoiceIsSwept) {
+  // One gravity, one damping and nothing else swept: along gravity, one point a series.
+  const DrawnStudy d("repose-one-g", [](const std::string& out) {
+    return fixture::writeReposeStudy(out, {0.4}, false, "material.damping_ratio", "terrestrial", {5.0});
+  });
+  EXPECT_EQ(d.written, std::vector<std::string>{"repose_gravity.png"});
+  EXPECT_EQ(reposeAxis(d.study).kind, ReposeAxis::Kind::gravity);
+}
+
+TEST(Charts, ALonePointOfALineSeriesIsDrawnAsAMarker) {
+  // VTK draws no line through one point; the chart draws the point instead.
+  ChartPanel p;
+  PlotSeries one;
+  one.colour = {0.9, 0.1, 0.1};
+  one.x = {1.0};
+  one.y = {2.0};
+  p.series = {one};
+  p.fixed_x = p.fixed_y = true;
+  p.x_min = p.y_min = 0;
+  p.x_max = p.y_max = 4;
+  EXPECT_GT(countNear(drawCharts({p}, 400, 260, 1), one.colour), kDrawn);
+}
+
 TEST(CalibrationFigures, ReposeAgainstTheGatesFroudeNumber) {
   const DrawnStudy d("repose-froude", [](const std::string& out) {
     return fixture::writeReposeStudy(out, {0.036, 0.018, 0.009}, false, "repose.lift_froude");
