@@ -7,6 +7,7 @@
 #include <set>
 
 #include <boost/math/distributions/students_t.hpp>
+#include <fmt/format.h>
 
 #include "reductions.hpp"
 #include "run_groups.hpp"
@@ -138,13 +139,23 @@ double DampingTrend::slopeT() const { return meanT(slope); }
 
 bool DampingTrend::rises() const { return slope.n >= 2 && slopeT() > slopeTCritical(slope.n); }
 
-double GravityTrend::slopeT() const { return meanT(slope); }
+namespace {
 
-double GravityTrend::slopeTCritical() const {
-  return slope.n < 2 ? std::numeric_limits<double>::infinity() : studentTQuantile(0.975, slope.n - 1);
+// The |t| a mean of n values must pass to differ from zero at two-sided 95 % (n - 1 degrees of
+// freedom); infinite under 2 values.
+double twoSidedTCritical(std::size_t n) {
+  return n < 2 ? std::numeric_limits<double>::infinity() : studentTQuantile(0.975, n - 1);
 }
 
-bool GravityTrend::depends() const { return slope.n >= 2 && std::abs(slopeT()) > slopeTCritical(); }
+bool differsFromZero(const MeanSpread& m) { return m.n >= 2 && std::abs(meanT(m)) > twoSidedTCritical(m.n); }
+
+}  // namespace
+
+double GravityTrend::slopeT() const { return meanT(slope); }
+
+double GravityTrend::slopeTCritical() const { return twoSidedTCritical(slope.n); }
+
+bool GravityTrend::depends() const { return differsFromZero(slope); }
 
 std::vector<GravityTrend> gravityTrends(const StudyData& s) {
   std::vector<GravityTrend> out;
@@ -215,6 +226,48 @@ std::vector<DampingTrend> dampingTrends(const StudyData& s) {
     if (!slopes.empty()) t.slope = meanSpread(slopes);
     t.angle_by_damping = overSeeds(t.dampings, t.seeds, &SeedTrend::angle_by_damping);
     out.push_back(std::move(t));
+  }
+  return out;
+}
+
+double ChoiceEffect::t() const { return meanT(difference); }
+
+double ChoiceEffect::tCritical() const { return twoSidedTCritical(difference.n); }
+
+bool ChoiceEffect::differs() const { return differsFromZero(difference); }
+
+std::vector<ChoiceEffect> choiceEffects(const StudyData& s) {
+  std::vector<ChoiceEffect> out;
+  for (const auto& axis : otherAxes(s, {dampingAxis(s), kLiftFroudeAxis})) {
+    // What a run shares with its partner: everything but `axis`.
+    const auto key = [&](const StudyRun& r) {
+      std::string k = fmt::format("{}|{:.17g}|{}|{:.17g}", r.environment, r.gravity, r.seed, slumpDamping(r));
+      for (const auto& a : s.extra_axes)
+        if (a != axis) k += "|" + r.summary.at(a);
+      return k;
+    };
+    const auto values = distinctValues(s, axis);
+    std::map<std::string, const StudyRun*> at_reference;
+    for (const auto& r : s.runs)
+      if (r.summary.at(axis) == values.front() && std::isfinite(trendAngle(r))) at_reference[key(r)] = &r;
+    for (std::size_t i = 1; i < values.size(); ++i) {
+      ChoiceEffect e{.axis = axis, .reference = values.front(), .value = values[i], .pairs = {}, .difference = {}};
+      std::vector<double> d;
+      for (const auto& r : s.runs) {
+        if (r.summary.at(axis) != values[i] || !std::isfinite(trendAngle(r))) continue;
+        const auto partner = at_reference.find(key(r));
+        if (partner == at_reference.end()) continue;
+        std::string context = r.environment + ", g = " + gravityLabel(r.gravity);
+        for (const auto& a : otherAxes(s, {axis}))
+          context += ", " + (a == dampingAxis(s) ? fmt::format("xi {:g}", slumpDamping(r)) : axisLabel(a, r.summary.at(a)));
+        const double ref = partner->second->number("repose_angle_deg"), a = r.number("repose_angle_deg");
+        e.pairs.push_back({.context = context, .seed = r.seed, .reference_deg = ref, .angle_deg = a});
+        d.push_back(a - ref);
+      }
+      if (d.empty()) continue;
+      e.difference = meanSpread(d);
+      out.push_back(std::move(e));
+    }
   }
   return out;
 }

@@ -92,6 +92,27 @@ struct GravityTrend {
   bool depends() const;
 };
 std::vector<GravityTrend> gravityTrends(const StudyData& s);
+// How much one of a repose study's model choices (κ, the stiffness reading: any other swept
+// axis) moves the angle: each settled run at `value` beside the settled run at `reference`
+// (the axis's first value in the study) that matches it in everything else (environment,
+// gravity, seed, damping, the other axes). The slump is chaotic, so a difference counts only
+// against the scatter of the pairs: Student's t of their mean, two-sided 95 %.
+struct ChoicePair {
+  std::string context, seed;  // "terrestrial, g = 5, per_ball" and the seed
+  double reference_deg = 0, angle_deg = 0;
+};
+struct ChoiceEffect {
+  std::string axis, reference, value;
+  std::vector<ChoicePair> pairs;  // in the study's order of runs
+  MeanSpread difference;          // angle at value - at reference (deg), over the pairs
+  double t() const;               // mean / (sd / sqrt(n)); NaN under 2 pairs
+  double tCritical() const;       // two-sided 95 %, n - 1 degrees of freedom; infinite under 2
+  bool differs() const;           // |t| over tCritical(), at least 2 pairs
+};
+// One effect per other value of each swept axis besides the damping and the gate's Froude
+// number; none where no run pairs.
+std::vector<ChoiceEffect> choiceEffects(const StudyData& s);
+
 // Student's t quantile: the value a t with `dof` degrees of freedom stays under with
 // probability p; infinite for dof < 1.
 double studentTQuantile(double p, std::size_t dof);

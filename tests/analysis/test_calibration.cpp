@@ -267,3 +267,70 @@ TEST(Calibration, GravityTrendIsEachSeedsSlopeAgainstLogGOnTheDampingsItHasEvery
   EXPECT_NE(md.find("(standard error 0.58; |t| = 0.00 against 4.30): no dependence on gravity at 95 % confidence."),
             std::string::npos) << md;
 }
+
+TEST(Calibration, ChoiceEffectPairsEachRunWithItsPartnerAtTheAxissFirstValue) {
+  StudyData s;
+  s.scenario = "repose";
+  s.environments = {"terrestrial"};
+  s.gravities = {5};
+  s.seeds = {"1", "2", "3"};
+  s.extra_axes = {"material.rolling_kappa", "material.stiffness_is"};
+  // kappa 1 adds 1.0, 1.5 and 2.0 deg on seeds 1-3 in both readings (a clear effect); per ball
+  // takes 3 deg off seeds 1 and 2 but adds 3 to seed 3 (a scatter that hides its mean).
+  // Seed 3 at kappa 1 per ball has not settled, so it pairs with nothing.
+  const std::map<std::string, double> level{{"1", 26}, {"2", 27}, {"3", 25}}, kappa_gain{{"1", 1}, {"2", 1.5}, {"3", 2}};
+  for (const std::string kappa : {"0.5", "1"})
+    for (const std::string stiffness : {"contact", "per_ball"})
+      for (const std::string seed : {"1", "2", "3"}) {
+        const double angle = level.at(seed) + (kappa == "1" ? kappa_gain.at(seed) : 0) +
+                             (stiffness == "per_ball" ? (seed == "3" ? 3 : -3) : 0);
+        StudyRun r = reposeRun("terrestrial", seed, 5, 0.4, angle, !(kappa == "1" && stiffness == "per_ball" && seed == "3"));
+        r.summary["material.rolling_kappa"] = kappa;
+        r.summary["material.stiffness_is"] = stiffness;
+        s.runs.push_back(r);
+      }
+
+  const auto effects = choiceEffects(s);
+  ASSERT_EQ(effects.size(), 2u);
+  const ChoiceEffect& k = effects[0];
+  EXPECT_EQ(k.axis, "material.rolling_kappa");
+  EXPECT_EQ(k.reference, "0.5");
+  EXPECT_EQ(k.value, "1");
+  ASSERT_EQ(k.pairs.size(), 5u);
+  EXPECT_EQ(k.pairs[3].context, "terrestrial, g = 5, per_ball");
+  EXPECT_EQ(k.pairs[3].seed, "1");
+  EXPECT_NEAR(k.pairs[3].reference_deg, 23, 1e-12);
+  EXPECT_NEAR(k.pairs[3].angle_deg, 24, 1e-12);
+  EXPECT_NEAR(k.difference.mean, 1.4, 1e-12);           // 1, 1.5, 2, 1, 1.5
+  EXPECT_NEAR(k.difference.sd, std::sqrt(0.175), 1e-12);
+  EXPECT_NEAR(k.t(), 1.4 / (std::sqrt(0.175) / std::sqrt(5.0)), 1e-9);  // 7.48
+  EXPECT_NEAR(k.tCritical(), 2.776445, 1e-6);           // two-sided 95 %, 4 degrees of freedom
+  EXPECT_TRUE(k.differs());
+
+  const ChoiceEffect& b = effects[1];
+  EXPECT_EQ(b.axis, "material.stiffness_is");
+  EXPECT_EQ(b.value, "per_ball");
+  ASSERT_EQ(b.pairs.size(), 5u);
+  EXPECT_EQ(b.pairs[0].context, "terrestrial, g = 5, kappa 0.5");
+  EXPECT_NEAR(b.difference.mean, -1.8, 1e-12);  // -3, -3, +3, -3, -3
+  EXPECT_NEAR(b.difference.sd, std::sqrt(7.2), 1e-12);
+  EXPECT_FALSE(b.differs());  // |t| = 1.50
+  // The same differences with a tenth of the scatter would count.
+  ChoiceEffect tight = b;
+  tight.difference.sd /= 10;
+  EXPECT_TRUE(tight.differs());
+
+  const std::string md = toMarkdown(choiceEffectSection(s));
+  EXPECT_NE(md.find("| runs | seed | kappa 0.5 (deg) | kappa 1 (deg) | difference (deg) |"), std::string::npos) << md;
+  EXPECT_NE(md.find("| terrestrial, g = 5, per_ball | 2 | 24.0 | 25.5 | +1.5 |"), std::string::npos) << md;
+  EXPECT_NE(md.find("Mean difference +1.40 +/- 0.42 deg over 5 pairs (standard error 0.19; |t| = 7.48 against 2.78): "
+                    "the choice moves the angle."),
+            std::string::npos) << md;
+  EXPECT_NE(md.find("|t| = 1.50 against 2.78): no effect on the angle detected at 95 % confidence."), std::string::npos) << md;
+
+  // A study without another swept axis has no such section.
+  StudyData plain = s;
+  plain.extra_axes.clear();
+  EXPECT_TRUE(choiceEffects(plain).empty());
+  EXPECT_TRUE(choiceEffectSection(plain).empty());
+}
