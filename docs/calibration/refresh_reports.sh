@@ -19,6 +19,8 @@ for dir in "$records"/*/; do
   for run in "$tmp/$name"/*/; do [ -f "$run/result.json" ] || rm -rf "$run"; done
   rm -rf "$tmp/$name/figures"
   "$regolith" report "$tmp/$name"
+  # The report names the folder it read: name the records' folder, not the copy.
+  sed -i "s|$tmp/$name|$records/$name|g" "$tmp/$name/report.md"
   # Replace the old report whole, only once the new one is complete.
   mkdir -p "$out/$name.new"
   cp "$tmp/$name/report.md" "$out/$name.new/"
