@@ -238,7 +238,11 @@ bool ChoiceEffect::differs() const { return differsFromZero(difference); }
 
 std::vector<ChoiceEffect> choiceEffects(const StudyData& s) {
   std::vector<ChoiceEffect> out;
-  for (const auto& axis : otherAxes(s, {dampingAxis(s), kLiftFroudeAxis})) {
+  const bool biaxial = s.scenario == "biaxial";
+  if (!biaxial && s.scenario != "repose") return out;
+  // What a choice is judged on; NaN where a run has none (a repose run that did not settle).
+  const auto judged = [&](const StudyRun& r) { return biaxial ? r.number("peak_deviator_kPa") : trendAngle(r); };
+  for (const auto& axis : otherAxes(s, {dampingAxis(s), kLiftFroudeAxis, kConfiningAxis})) {
     // What a run shares with its partner: everything but `axis`.
     const auto key = [&](const StudyRun& r) {
       std::string k = fmt::format("{}|{:.17g}|{}|{:.17g}", r.environment, r.gravity, r.seed, slumpDamping(r));
@@ -249,20 +253,21 @@ std::vector<ChoiceEffect> choiceEffects(const StudyData& s) {
     const auto values = distinctValues(s, axis);
     std::map<std::string, const StudyRun*> at_reference;
     for (const auto& r : s.runs)
-      if (r.summary.at(axis) == values.front() && std::isfinite(trendAngle(r))) at_reference[key(r)] = &r;
+      if (r.summary.at(axis) == values.front() && std::isfinite(judged(r))) at_reference[key(r)] = &r;
     for (std::size_t i = 1; i < values.size(); ++i) {
-      ChoiceEffect e{.axis = axis, .reference = values.front(), .value = values[i], .pairs = {}, .difference = {}};
+      ChoiceEffect e{.axis = axis, .reference = values.front(), .value = values[i], .relative = biaxial,
+                     .pairs = {}, .difference = {}};
       std::vector<double> d;
       for (const auto& r : s.runs) {
-        if (r.summary.at(axis) != values[i] || !std::isfinite(trendAngle(r))) continue;
+        if (r.summary.at(axis) != values[i] || !std::isfinite(judged(r))) continue;
         const auto partner = at_reference.find(key(r));
         if (partner == at_reference.end()) continue;
         std::string context = r.environment + ", g = " + gravityLabel(r.gravity);
-        for (const auto& a : otherAxes(s, {axis}))
-          context += ", " + (a == dampingAxis(s) ? fmt::format("xi {:g}", slumpDamping(r)) : axisLabel(a, r.summary.at(a)));
-        const double ref = partner->second->number("repose_angle_deg"), a = r.number("repose_angle_deg");
-        e.pairs.push_back({.context = context, .seed = r.seed, .reference_deg = ref, .angle_deg = a});
-        d.push_back(a - ref);
+        for (const auto& a : otherAxes(s, {axis})) context += ", " + axisLabel(a, r.summary.at(a));
+        ChoicePair p{.context = context, .seed = r.seed, .at_reference = judged(*partner->second), .at_value = judged(r)};
+        p.difference = biaxial ? 100 * (p.at_value - p.at_reference) / p.at_reference : p.at_value - p.at_reference;
+        d.push_back(p.difference);
+        e.pairs.push_back(std::move(p));
       }
       if (d.empty()) continue;
       e.difference = meanSpread(d);

@@ -92,25 +92,29 @@ struct GravityTrend {
   bool depends() const;
 };
 std::vector<GravityTrend> gravityTrends(const StudyData& s);
-// How much one of a repose study's model choices (κ, the stiffness reading: any other swept
-// axis) moves the angle: each settled run at `value` beside the settled run at `reference`
-// (the axis's first value in the study) that matches it in everything else (environment,
-// gravity, seed, damping, the other axes). The slump is chaotic, so a difference counts only
-// against the scatter of the pairs: Student's t of their mean, two-sided 95 %.
+// How much one of a calibration study's model choices (κ, the stiffness reading: any other
+// swept axis) moves its result: each run at `value` beside the run at `reference` (the axis's
+// first value in the study) that matches it in everything else (environment, gravity, seed,
+// damping, confining stress, the other axes). Repose: the settled angle, the difference in
+// degrees. Biaxial: the peak deviator, the difference in % of the reference's (it scales with
+// sigma_3). Seeds scatter (a slump is chaotic), so a difference counts only against the
+// scatter of the pairs: Student's t of their mean, two-sided 95 %.
 struct ChoicePair {
   std::string context, seed;  // "terrestrial, g = 5, per_ball" and the seed
-  double reference_deg = 0, angle_deg = 0;
+  double at_reference = 0, at_value = 0;  // deg (repose) or kPa (biaxial)
+  double difference = 0;                  // deg, or % of at_reference
 };
 struct ChoiceEffect {
   std::string axis, reference, value;
+  bool relative = false;          // differences in % (biaxial), else in degrees
   std::vector<ChoicePair> pairs;  // in the study's order of runs
-  MeanSpread difference;          // angle at value - at reference (deg), over the pairs
+  MeanSpread difference;          // of the pairs' differences
   double t() const;               // mean / (sd / sqrt(n)); NaN under 2 pairs
   double tCritical() const;       // two-sided 95 %, n - 1 degrees of freedom; infinite under 2
   bool differs() const;           // |t| over tCritical(), at least 2 pairs
 };
-// One effect per other value of each swept axis besides the damping and the gate's Froude
-// number; none where no run pairs.
+// One effect per other value of each swept axis besides the damping, the gate's Froude number
+// and the confining stress; none where no run pairs (or for another scenario).
 std::vector<ChoiceEffect> choiceEffects(const StudyData& s);
 
 // Student's t quantile: the value a t with `dof` degrees of freedom stays under with

@@ -670,27 +670,33 @@ std::vector<ReportBlock> choiceEffectSection(const StudyData& s) {
   std::vector<ReportBlock> out;
   const auto effects = choiceEffects(s);
   if (effects.empty()) return out;
+  const bool biaxial = s.scenario == "biaxial";
+  const std::string what = biaxial ? "peak deviator" : "angle", unit = biaxial ? "kPa" : "deg", du = biaxial ? "%" : "deg";
   out.push_back(heading("Model choices, run by run"));
-  out.push_back(para(
-      "Each settled run beside the settled run at the axis's first value that matches it in "
-      "everything else (environment, gravity, seed, damping and the other axes): the same "
-      "specimen where the choice acts after the specimen stage. The choice moves the angle where "
-      "the pairs' mean difference differs from zero at two-sided 95 % confidence (Student's t "
-      "over the pairs, n - 1 degrees of freedom)."));
+  out.push_back(para(fmt::format(
+      "Each {} beside the {} at the axis's first value that matches it in everything else "
+      "(environment, gravity, seed, damping, confining stress and the other axes): the same "
+      "specimen where the choice acts after the specimen stage. The difference is in {}. The "
+      "choice moves the {} where the pairs' mean difference differs from zero at two-sided "
+      "95 % confidence (Student's t over the pairs, n - 1 degrees of freedom).",
+      biaxial ? "run's peak deviator" : "settled run's angle", biaxial ? "run's" : "settled run's",
+      biaxial ? "% of the reference's peak (it scales with the confining stress)" : "degrees", what)));
   for (const auto& e : effects) {
     const std::string ref = axisLabel(e.axis, e.reference), val = axisLabel(e.axis, e.value);
     std::vector<std::vector<std::string>> rows;
     for (const auto& p : e.pairs)
-      rows.push_back({p.context, p.seed, fmt::format("{:.1f}", p.reference_deg), fmt::format("{:.1f}", p.angle_deg),
-                      fmt::format("{:+.1f}", p.angle_deg - p.reference_deg)});
+      rows.push_back({p.context, p.seed, fmt::format("{:.1f}", p.at_reference), fmt::format("{:.1f}", p.at_value),
+                      fmt::format("{:+.1f}", p.difference)});
     out.push_back(heading(fmt::format("{} against {}", val, ref), 3));
-    out.push_back(table({"runs", "seed", ref + " (deg)", val + " (deg)", "difference (deg)"}, rows));
+    out.push_back(table({"runs", "seed", fmt::format("{} ({})", ref, unit), fmt::format("{} ({})", val, unit),
+                         fmt::format("difference ({})", du)},
+                        rows));
     const MeanSpread& d = e.difference;
     if (d.n >= 2)
       out.push_back(para(fmt::format(
-          "Mean difference {:+.2f} +/- {:.2f} deg over {} pairs (standard error {:.2f}; |t| = {:.2f} against {:.2f}): {}.",
-          d.mean, d.sd, d.n, d.sd / std::sqrt(static_cast<double>(d.n)), std::abs(e.t()), e.tCritical(),
-          e.differs() ? "the choice moves the angle" : "no effect on the angle detected at 95 % confidence")));
+          "Mean difference {:+.2f} +/- {:.2f} {} over {} pairs (standard error {:.2f}; |t| = {:.2f} against {:.2f}): {}.",
+          d.mean, d.sd, du, d.n, d.sd / std::sqrt(static_cast<double>(d.n)), std::abs(e.t()), e.tCritical(),
+          e.differs() ? "the choice moves the " + what : "no effect on the " + what + " detected at 95 % confidence")));
     else
       out.push_back(para("One pair: no scatter to weigh its difference against."));
   }
@@ -773,8 +779,8 @@ int runReport(const std::string& dir, const ReportOptions& options) {
   if (s.scenario == "repose") {
     for (auto& blk : dampingTrendSection(s)) b.push_back(std::move(blk));
     for (auto& blk : gravityTrendSection(s)) b.push_back(std::move(blk));
-    for (auto& blk : choiceEffectSection(s)) b.push_back(std::move(blk));
   }
+  for (auto& blk : choiceEffectSection(s)) b.push_back(std::move(blk));
   // The last `regolith excavator` check of this study, when one was run into DIR.
   const fs::path exc = fs::path(s.dir) / "excavator.txt";
   if (fs::exists(exc)) {

@@ -50,7 +50,7 @@ std::vector<ReportBlock> dampingTrendSection(const StudyData& s);
 // slope shows a dependence on gravity (calibration.hpp's gravityTrends). Empty otherwise.
 std::vector<ReportBlock> gravityTrendSection(const StudyData& s);
 
-// Repose studies that sweep a model choice: "Model choices, run by run", each choice's runs
+// Repose and biaxial studies that sweep a model choice: "Model choices, run by run", each choice's runs
 // beside the runs at the axis's first value that match them in all else, the mean difference
 // and its t test (calibration.hpp's choiceEffects). Empty otherwise.
 std::vector<ReportBlock> choiceEffectSection(const StudyData& s);

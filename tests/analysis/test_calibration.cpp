@@ -299,8 +299,10 @@ TEST(Calibration, ChoiceEffectPairsEachRunWithItsPartnerAtTheAxissFirstValue) {
   ASSERT_EQ(k.pairs.size(), 5u);
   EXPECT_EQ(k.pairs[3].context, "terrestrial, g = 5, per_ball");
   EXPECT_EQ(k.pairs[3].seed, "1");
-  EXPECT_NEAR(k.pairs[3].reference_deg, 23, 1e-12);
-  EXPECT_NEAR(k.pairs[3].angle_deg, 24, 1e-12);
+  EXPECT_NEAR(k.pairs[3].at_reference, 23, 1e-12);
+  EXPECT_NEAR(k.pairs[3].at_value, 24, 1e-12);
+  EXPECT_NEAR(k.pairs[3].difference, 1, 1e-12);
+  EXPECT_FALSE(k.relative);
   EXPECT_NEAR(k.difference.mean, 1.4, 1e-12);           // 1, 1.5, 2, 1, 1.5
   EXPECT_NEAR(k.difference.sd, std::sqrt(0.175), 1e-12);
   EXPECT_NEAR(k.t(), 1.4 / (std::sqrt(0.175) / std::sqrt(5.0)), 1e-9);  // 7.48
@@ -333,4 +335,46 @@ TEST(Calibration, ChoiceEffectPairsEachRunWithItsPartnerAtTheAxissFirstValue) {
   plain.extra_axes.clear();
   EXPECT_TRUE(choiceEffects(plain).empty());
   EXPECT_TRUE(choiceEffectSection(plain).empty());
+}
+
+TEST(Calibration, BiaxialChoiceEffectIsTheRelativeChangeOfThePeakOnTheSameSeedAndConfinement) {
+  StudyData s;
+  s.scenario = "biaxial";
+  s.environments = {"terrestrial"};
+  s.gravities = {1};
+  s.seeds = {"1", "2", "3"};
+  s.extra_axes = {"biaxial.confining_kPa", "material.rolling_kappa"};
+  // kappa 1 raises the peak by 8, 10 and 12 % on seeds 1-3 at both confining stresses.
+  const std::map<std::string, double> gain{{"1", 1.08}, {"2", 1.10}, {"3", 1.12}};
+  for (const std::string kappa : {"0.5", "1"})
+    for (double s3 : {10.0, 40.0})
+      for (const std::string seed : {"1", "2", "3"}) {
+        const double q = 3.5 * s3 * (1 + 0.05 * std::stoi(seed)) * (kappa == "1" ? gain.at(seed) : 1.0);
+        StudyRun r = run("terrestrial", {{"confining_kPa", fmt::format("{:g}", s3)},
+                                         {"peak_deviator_kPa", fmt::format("{:.17g}", q)},
+                                         {"biaxial.confining_kPa", fmt::format("{:g}", s3)},
+                                         {"material.rolling_kappa", kappa}});
+        r.seed = seed;
+        s.runs.push_back(r);
+      }
+  const auto effects = choiceEffects(s);
+  ASSERT_EQ(effects.size(), 1u);  // the confining stress is a condition, not a choice
+  const ChoiceEffect& k = effects[0];
+  EXPECT_EQ(k.axis, "material.rolling_kappa");
+  EXPECT_TRUE(k.relative);
+  ASSERT_EQ(k.pairs.size(), 6u);
+  EXPECT_EQ(k.pairs[0].context, "terrestrial, g = 1, confining_kPa 10");
+  EXPECT_NEAR(k.pairs[0].at_reference, 35 * 1.05, 1e-9);
+  EXPECT_NEAR(k.pairs[0].difference, 8, 1e-9);
+  EXPECT_NEAR(k.difference.mean, 10, 1e-9);
+  EXPECT_NEAR(k.difference.sd, std::sqrt(3.2), 1e-9);
+  EXPECT_TRUE(k.differs());
+  const std::string md = toMarkdown(choiceEffectSection(s));
+  EXPECT_NE(md.find("| runs | seed | kappa 0.5 (kPa) | kappa 1 (kPa) | difference (%) |"), std::string::npos) << md;
+  EXPECT_NE(md.find("Mean difference +10.00 +/- 1.79 % over 6 pairs"), std::string::npos) << md;
+  EXPECT_NE(md.find("the choice moves the peak deviator."), std::string::npos) << md;
+  // A cutting study has no choices section.
+  StudyData cutting = s;
+  cutting.scenario = "cutting";
+  EXPECT_TRUE(choiceEffects(cutting).empty());
 }
