@@ -251,6 +251,7 @@ std::vector<ChoiceEffect> choiceEffects(const StudyData& s) {
       return k;
     };
     const auto values = distinctValues(s, axis);
+    const auto context_axes = otherAxes(s, {axis});  // what a pair's row names
     std::map<std::string, const StudyRun*> at_reference;
     for (const auto& r : s.runs)
       if (r.summary.at(axis) == values.front() && std::isfinite(judged(r))) at_reference[key(r)] = &r;
@@ -263,7 +264,7 @@ std::vector<ChoiceEffect> choiceEffects(const StudyData& s) {
         const auto partner = at_reference.find(key(r));
         if (partner == at_reference.end()) continue;
         std::string context = r.environment + ", g = " + gravityLabel(r.gravity);
-        for (const auto& a : otherAxes(s, {axis})) context += ", " + axisLabel(a, r.summary.at(a));
+        for (const auto& a : context_axes) context += ", " + axisLabel(a, r.summary.at(a));
         ChoicePair p{.context = context, .seed = r.seed, .at_reference = judged(*partner->second), .at_value = judged(r)};
         p.difference = biaxial ? 100 * (p.at_value - p.at_reference) / p.at_reference : p.at_value - p.at_reference;
         d.push_back(p.difference);
