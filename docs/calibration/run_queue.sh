@@ -1,7 +1,8 @@
 #!/usr/bin/env bash
 # Runs what is left of the calibration studies in place, one study after another, shortest
-# answer first: the repose choices (~2-3 h), then the rest of repose (1/6 g, ~11 h), repose-lunar,
-# biaxial and the biaxial choices (their earlier records were made on another machine). Each `regolith run` resumes where its study
+# first: biaxial (~1.6 h; its earlier records were made on a machine since handed back), the
+# biaxial choices (~3.6 h), then the rest of repose (1/6 g, 21 runs of ~1-3 h each) and
+# repose-lunar (the repose choices are done). Each `regolith run` resumes where its study
 # stopped and does nothing for a finished one, so the queue can be started again at any time.
 # Runs nice, two jobs of one thread (the machine's 2 cores). Records are committed apart
 # (watch_records.sh, or stage_records.sh by hand).
@@ -18,9 +19,9 @@ step() {
   [ "$rc" = 130 ] && { echo "queue: interrupted"; exit 130; }
   [ "$rc" = 0 ] || echo "queue: $1 ended with exit $rc (see its status); going on"
 }
-step manifests/repose_choices.toml
-step manifests/repose.toml
-step manifests/repose_lunar.toml
 step manifests/biaxial.toml
 step manifests/biaxial_choices.toml
+step manifests/repose.toml
+step manifests/repose_lunar.toml
+step manifests/repose_choices.toml
 echo "$(date -u +%FT%TZ) queue: all studies done"
