@@ -205,10 +205,7 @@ void World::rebuild(bool resort) {
   const std::size_t ns = pairs_.size();
   h_fs_.assign(ns, 0.0);
   h_mr_.assign(ns, 0.0);
-  s_fx_.assign(ns, 0.0);
-  s_fy_.assign(ns, 0.0);
-  s_ti_.assign(ns, 0.0);
-  s_tj_.assign(ns, 0.0);
+  s_out_.assign(ns, SlotForces{});
   s_touch_.assign(ns, 0);
   updatePairConstants();
   if (!ph.empty()) {
@@ -296,7 +293,7 @@ void World::computeForces(double dt_h, double kick) {
       // No contact: no force of any kind, and the history is gone.
       h_fs_[s] = 0.0;
       h_mr_[s] = 0.0;
-      s_fx_[s] = s_fy_[s] = s_ti_[s] = s_tj_[s] = 0.0;
+      s_out_[s] = SlotForces{};
       s_touch_[s] = 0;
       continue;
     }
@@ -313,10 +310,8 @@ void World::computeForces(double dt_h, double kick) {
     const ContactForces f = evaluate(law, k, s_const_[s], h, dt_h);
     h_fs_[s] = h.fs;
     h_mr_[s] = h.mr;
-    s_fx_[s] = f.fn * nx + f.fs * tx;
-    s_fy_[s] = f.fn * ny + f.fs * ty;
-    s_ti_[s] = -p_.r[i] * f.fs - f.mr;
-    s_tj_[s] = -p_.r[j] * f.fs + f.mr;
+    s_out_[s] = {f.fn * nx + f.fs * tx, f.fn * ny + f.fs * ty, -p_.r[i] * f.fs - f.mr,
+                 -p_.r[j] * f.fs + f.mr};
     s_touch_[s] = 1;
   }
 
@@ -367,15 +362,16 @@ void World::computeForces(double dt_h, double kick) {
   for (std::size_t i = 0; i < n; ++i) {
     double fx = p_.m[i] * gx, fy = p_.m[i] * gy, tq = 0.0;
     for (std::uint32_t k = tr_start_[i]; k < tr_start_[i + 1]; ++k) {
-      const std::uint32_t s = tr_slot_[k];
-      fx += s_fx_[s];
-      fy += s_fy_[s];
-      tq += s_tj_[s];
+      const SlotForces& o = s_out_[tr_slot_[k]];
+      fx += o.fx;
+      fy += o.fy;
+      tq += o.tj;
     }
     for (std::uint32_t s = pairs_.row_start[i]; s < pairs_.row_start[i + 1]; ++s) {
-      fx -= s_fx_[s];
-      fy -= s_fy_[s];
-      tq += s_ti_[s];
+      const SlotForces& o = s_out_[s];
+      fx -= o.fx;
+      fy -= o.fy;
+      tq += o.ti;
     }
     for (std::uint32_t s = w_row_start_[i]; s < w_row_start_[i + 1]; ++s) {
       fx += ws_fx_[s];
@@ -447,7 +443,7 @@ std::vector<ContactRecord> World::contacts() const {
     const double d = (xj - xi).norm();
     const Vec2 nrm = (xj - xi) / d;
     out.push_back({i, j, false, xi + (p_.r[i] - 0.5 * (p_.r[i] + p_.r[j] - d)) * nrm, nrm,
-                   Vec2(s_fx_[s], s_fy_[s]), p_.r[i] + p_.r[j] - d});
+                   Vec2(s_out_[s].fx, s_out_[s].fy), p_.r[i] + p_.r[j] - d});
   }
   for (std::size_t s = 0; s < w_particle_.size(); ++s) {
     if (!ws_touch_[s]) continue;
@@ -486,7 +482,7 @@ double World::maxUnbalancedForceRatio() const {
   }
   for (std::size_t s = 0; s < pairs_.size(); ++s)
     if (s_touch_[s]) {
-      contact += std::hypot(s_fx_[s], s_fy_[s]);
+      contact += std::hypot(s_out_[s].fx, s_out_[s].fy);
       ++nc;
     }
   for (std::size_t s = 0; s < w_particle_.size(); ++s)

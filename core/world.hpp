@@ -172,7 +172,12 @@ class World {
   // Each pair's constants, worked out once per list build: the same values the contact law
   // would compute every step (masses and radii do not change), so the results are the same bits.
   std::vector<ContactConstants> s_const_;
-  std::vector<double> s_fx_, s_fy_, s_ti_, s_tj_;  // force on second; torques on first, second
+  // Force on the second body, torques on the first and the second: side by side, so the
+  // gather's scattered reads of a slot touch one cache line, not four.
+  struct alignas(32) SlotForces {
+    double fx = 0, fy = 0, ti = 0, tj = 0;
+  };
+  std::vector<SlotForces> s_out_;
   std::vector<std::uint8_t> s_touch_;
   std::vector<std::uint32_t> tr_start_, tr_slot_;  // slots where each disk is the second body
 
