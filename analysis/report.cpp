@@ -137,7 +137,9 @@ ReportBlock runsTable(const StudyData& s) {
                             {"settled", "settled", 0},
                             {"n_particles", "disks", 0},
                             {"wall_time_s", "wall (s)", 1}};
+  const bool gravity = scenarioFeelsGravity(s.scenario);
   std::vector<std::string> header{"run", "environment", "g", "seed"};
+  if (!gravity) header.erase(header.begin() + 2);
   std::vector<const C*> present;
   for (const auto& c : cols)
     if (std::find(s.summary.header.begin(), s.summary.header.end(), c.column) !=
@@ -145,7 +147,7 @@ ReportBlock runsTable(const StudyData& s) {
       header.push_back(c.title);
       present.push_back(&c);
     }
-  header.insert(header.begin() + 4, s.extra_axes.begin(), s.extra_axes.end());  // in row order
+  header.insert(header.begin() + (gravity ? 4 : 3), s.extra_axes.begin(), s.extra_axes.end());  // in row order
   std::vector<const StudyRun*> runs;
   for (const auto& r : s.runs) runs.push_back(&r);
   auto rank = [&](const std::string& e) {
@@ -159,6 +161,7 @@ ReportBlock runsTable(const StudyData& s) {
   std::vector<std::vector<std::string>> rows;
   for (const StudyRun* r : runs) {
     std::vector<std::string> row{r->id, r->environment, gravityLabel(r->gravity), r->seed};
+    if (!gravity) row.erase(row.begin() + 2);
     for (const auto& a : s.extra_axes) row.push_back(r->summary.at(a));
     for (const C* c : present)
       row.push_back(c->scale == 0 ? r->summary.at(c->column)
@@ -719,11 +722,15 @@ int runReport(const std::string& dir, const ReportOptions& options) {
   std::vector<std::string> gl;
   for (double g : s.gravities) gl.push_back(gravityLabel(g));
   b.push_back(para(fmt::format(
-      "Scenario `{}`, {} runs: gravity {} (multiples of 9.8 m/s^2) x environment {} x {} "
+      "Scenario `{}`, {} runs: {} x environment {} x {} "
       "seed(s){}. "
       "Folder `{}`; report written {} by `regolith report`. Error bars in the figures are +/- one "
       "sample standard deviation over the seeds (none with one seed).",
-      s.scenario, s.runs.size(), fmt::join(gl, ", "), fmt::join(s.environments, ", "),
+      s.scenario, s.runs.size(),
+      scenarioFeelsGravity(s.scenario)
+          ? fmt::format("gravity {} (multiples of 9.8 m/s^2)", fmt::join(gl, ", "))
+          : std::string("no gravity (the walls hold the sample)"),
+      fmt::join(s.environments, ", "),
       s.seeds.size(),
       s.extra_axes.empty() ? "" : fmt::format(", other axes {}", fmt::join(s.extra_axes, ", ")),
       s.dir, nowUtc())));

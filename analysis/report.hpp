@@ -36,8 +36,8 @@ struct ReportOptions {
 };
 
 struct StudyData;
-// The report's table of runs: id, environment, g, seed, the other swept axes in manifest
-// order, then the scenario's result columns.
+// The report's table of runs: id, environment, g (where the scenario feels gravity), seed, the
+// other swept axes in manifest order, then the scenario's result columns.
 ReportBlock runsTable(const StudyData& s);
 
 // Repose studies that sweep a damping ratio: each environment and gravity's angles seed by seed,

@@ -74,6 +74,28 @@ TEST(Report, RunsTableNamesEachSweptAxisAboveItsValues) {
   EXPECT_EQ(t.header[6], "material.stiffness_is");
 }
 
+TEST(Report, BiaxialStudyClaimsNoGravity) {
+  // The biaxial sample is held by its walls; its records carry the default gravity of 1.
+  const std::string out = fixture::freshDir("report-biaxial-gravity");
+  ReportOptions o;
+  o.draw_missing_figures = false;
+  const std::string biaxial = fixture::writeBiaxialStudy(out, false);
+  ASSERT_EQ(runReport(biaxial, o), 0);
+  const std::string md = slurp(biaxial + "/report.md");
+  EXPECT_NE(md.find("runs: no gravity (the walls hold the sample) x environment"), std::string::npos) << md;
+  EXPECT_EQ(md.find("multiples of 9.8"), std::string::npos) << md;
+  EXPECT_NE(md.find("| run | environment | seed | biaxial.confining_kPa | sigma_3 (kPa) |"), std::string::npos)
+      << md;
+  fs::remove_all(out);
+
+  const std::string repose = fixture::writeReposeStudy(out, {0.4});
+  ASSERT_EQ(runReport(repose, o), 0);
+  const std::string rmd = slurp(repose + "/report.md");
+  EXPECT_NE(rmd.find("runs: gravity 1/6, 1 (multiples of 9.8 m/s^2) x environment"), std::string::npos) << rmd;
+  EXPECT_NE(rmd.find("| run | environment | g | seed |"), std::string::npos) << rmd;
+  fs::remove_all(out);
+}
+
 TEST(Report, MarkdownAndHtmlHoldTablesFiguresAndThePaper) {
   const std::string out = fixture::freshDir("report");
   const std::string dir = fixture::writeStudy(out);
