@@ -803,7 +803,7 @@ PlotSeries unsettledRuns(const std::vector<const StudyRun*>& runs, const ReposeA
 // The paper's angle (a diamond at its damping; otherwise a line, as it found no gravity
 // dependence and gives no gate speed) and the TJ-1 experiments' range, over x in [0, x_max].
 void addReposeReferences(ChartPanel& p, const PaperCalibration& paper, const ReposeAxis& axis,
-                         double x_max) {
+                         double x_min, double x_max) {
   PlotSeries ours;
   ours.colour = paperColour("terrestrial");
   ours.label = fmt::format("paper: {:g} deg at xi = {:g}", paper.repose_deg, paper.repose_damping);
@@ -817,7 +817,7 @@ void addReposeReferences(ChartPanel& p, const PaperCalibration& paper, const Rep
     if (axis.kind == ReposeAxis::Kind::gravity) ours.label += ", no gravity dependence";
     if (axis.kind == ReposeAxis::Kind::froude) ours.label += ", gate speed not given";
     ours.width = 1.5;
-    ours.x = {0.0, x_max};
+    ours.x = {x_min, x_max};
     ours.y = {paper.repose_deg, paper.repose_deg};
   }
   p.series.push_back(ours);
@@ -829,7 +829,7 @@ void addReposeReferences(ChartPanel& p, const PaperCalibration& paper, const Rep
     range.colour = kExperimentColour;
     range.dashed = true;
     range.width = 1.0;
-    range.x = {0.0, x_max};
+    range.x = {x_min, x_max};
     range.y = {a, a};
     p.series.push_back(range);
   }
@@ -904,6 +904,7 @@ ChartPanel reposePanel(const StudyData& s, const ReposeAxis& axis, const PaperCa
   p.xlabel = axis.label;
   p.ylabel = "angle of repose (deg)";
   double x_max = axis.kind == ReposeAxis::Kind::damping ? paper.repose_damping : 0.0;
+  double x_lo = std::numeric_limits<double>::infinity();
   bool seeds_drawn = false;
   for (std::size_t i = 0; i < groups.size(); ++i) {
     const Rgb colour = groupColour(groups, i);
@@ -921,17 +922,27 @@ ChartPanel reposePanel(const StudyData& s, const ReposeAxis& axis, const PaperCa
     for (const PlotSeries* ps : {&mean, &loose})
       if (!ps->x.empty()) {
         x_max = std::max(x_max, *std::max_element(ps->x.begin(), ps->x.end()));
+        x_lo = std::min(x_lo, *std::min_element(ps->x.begin(), ps->x.end()));
         p.series.push_back(*ps);
       }
   }
   if (p.series.empty()) return p;
   p.title = fmt::format("angle of repose{}",
                         s.seeds.size() > 1 ? " (mean of the settled seeds, bars +/- 1 sd)" : "");
-  x_max *= 1.08;
-  addReposeReferences(p, paper, axis, x_max);
+  // Damping, gravity and the Froude number from 0; a model choice (kappa: 0.5 and 1) spans its
+  // values, which 0 would crowd into the right half.
+  double x_min = 0;
+  if (axis.kind == ReposeAxis::Kind::choice) {
+    const double pad = 0.1 * (x_max > x_lo ? x_max - x_lo : std::abs(x_max));
+    x_min = x_lo - pad;
+    x_max += pad;
+  } else {
+    x_max *= 1.08;
+  }
+  addReposeReferences(p, paper, axis, x_min, x_max);
   padYRange(p, 0.08);
   p.fixed_x = true;
-  p.x_min = 0;
+  p.x_min = x_min;
   p.x_max = x_max;
   return p;
 }

@@ -342,6 +342,11 @@ TEST(CalibrationFigures, ReposeAgainstAModelChoiceAtOneGravityAndDamping) {
   });
   ASSERT_NE(paper, p.series.end());
   EXPECT_EQ(paper->label, "paper: 31.25 deg at xi = 0.4");  // at the study's damping; no caveat
+  // The axis spans the choice's values with a tenth of their range either side, not from 0.
+  EXPECT_TRUE(p.fixed_x);
+  EXPECT_NEAR(p.x_min, 0.45, 1e-12);
+  EXPECT_NEAR(p.x_max, 1.05, 1e-12);
+  EXPECT_EQ(paper->x, (std::vector<double>{p.x_min, p.x_max}));
 }
 
 TEST(CalibrationFigures, ReposeAgainstGravityAtOneGravityWhenNoModelChoiceIsSwept) {
