@@ -17,6 +17,7 @@
 #include <filesystem>
 #include <fstream>
 #include <map>
+#include <algorithm>
 #include <set>
 #include <sstream>
 #include <thread>
@@ -315,7 +316,8 @@ int executeRun(const Study& s, const std::string& id, int threads) {
 struct Job {
   std::string name{};  // "specimen:<key>" or "run:<id>"
   fs::path dir{};
-  std::string label{};
+  std::string label{};  // every axis, for the log
+  std::string short_label{};  // the progress line's (progressLabel); the label where empty
   std::string needs{};  // name of the job this one waits for ("" for none)
   pid_t pid = 0;
   int threads = 1;
@@ -374,6 +376,20 @@ double etaSeconds(const std::vector<JobShare>& jobs, double elapsed) {
   if (!(left > 0)) return 0.0;
   const double f = done / left;
   return f > 0.01 ? elapsed * (1 - f) / f : -1.0;
+}
+
+std::string progressLabel(const RunSpec& run, const std::vector<std::string>& varying) {
+  std::string label = "run " + run.id.substr(0, 6);
+  for (const auto& [k, v] : run.swept) {
+    if (std::find(varying.begin(), varying.end(), k) == varying.end()) continue;
+    if (k == "environment")
+      label += " " + plain(v);
+    else if (k == "seed")
+      label += " s" + plain(v);
+    else
+      label += fmt::format(" {}={}", k.substr(k.rfind('.') + 1), plain(v));
+  }
+  return label;
 }
 
 bool matchesFilter(const RunSpec& run, const std::string& filter) {
@@ -436,11 +452,20 @@ int runStudy(const RunOptions& o) {
       if (s.consolidationDone(key)) j.state = Job::Done;
       jobs.push_back(j);
     }
+  std::vector<std::string> varying;
+  if (!selected.empty())
+    for (const auto& [k, v0] : selected.front()->swept) {
+      std::set<std::string> values;
+      for (const RunSpec* r : selected)
+        for (const auto& [k2, v] : r->swept)
+          if (k2 == k) values.insert(plain(v));
+      if (values.size() > 1) varying.push_back(k);
+    }
   for (const RunSpec* r : selected) {
     std::string label = "run " + r->id.substr(0, 6);
     for (const auto& [k, v] : r->swept) label += fmt::format(" {}={}", k, plain(v));
-    Job j{.name = "run:" + r->id, .dir = s.runDir(*r), .label = label, .needs = s.prerequisite(*r),
-          .work = estimateJobWork(r->params, m.scenario).run};
+    Job j{.name = "run:" + r->id, .dir = s.runDir(*r), .label = label, .short_label = progressLabel(*r, varying),
+          .needs = s.prerequisite(*r), .work = estimateJobWork(r->params, m.scenario).run};
     if (s.runDone(*r)) j.state = Job::Done;
     jobs.push_back(j);
   }
@@ -568,7 +593,8 @@ int runStudy(const RunOptions& o) {
           if (j.first_fraction < 0) j.first_fraction = j.fraction;
         }
         rate += j.rate;
-        current += fmt::format(" | {} {} {:.0f}%", j.label.substr(0, 28), j.phase, 100 * j.fraction);
+        current += fmt::format(" | {} {} {:.0f}%", (j.short_label.empty() ? j.label : j.short_label).substr(0, 44),
+                               j.phase, 100 * j.fraction);
       }
       // Progress made by this runner (for the ETA): a resumed job's earlier part is not.
       const bool finished = j.state != Job::Pending && j.state != Job::Running && j.state != Job::Interrupted;

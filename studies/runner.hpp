@@ -53,6 +53,12 @@ double etaSeconds(const std::vector<JobShare>& jobs, double elapsed);
 // has no team to wait in, and a user's own OMP_WAIT_POLICY is kept.
 bool passiveWaitNeeded(int jobs, int threads, int cores, bool user_set);
 
+// A run's name on the progress line: "run " and its id's first 6 characters, then its value of
+// each axis in `varying` (those with more than one value among the runs being run), the
+// environment bare, the seed as "s2", others by the last part of their name ("confining_kPa=20").
+// The full label, every axis, stays for the log.
+std::string progressLabel(const RunSpec& run, const std::vector<std::string>& varying);
+
 // Whether a run matches an --only filter.
 bool matchesFilter(const RunSpec& run, const std::string& filter);
 

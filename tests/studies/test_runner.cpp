@@ -13,6 +13,19 @@
 
 using namespace regolith;
 
+TEST(RunnerProgress, NamesARunByTheAxesThatVaryAmongTheRuns) {
+  // biaxial.toml: gravity is not swept (every run has 1), so the line shows what tells runs apart.
+  RunSpec r;
+  r.id = "1225ff0a9b3c";
+  r.swept = {{"gravity", Value{1.0}},
+             {"environment", Value{std::string("lunar")}},
+             {"seed", Value{std::int64_t{2}}},
+             {"biaxial.confining_kPa", Value{20.0}}};
+  EXPECT_EQ(progressLabel(r, {"environment", "seed", "biaxial.confining_kPa"}), "run 1225ff lunar s2 confining_kPa=20");
+  EXPECT_EQ(progressLabel(r, {"seed"}), "run 1225ff s2");
+  EXPECT_EQ(progressLabel(r, {}), "run 1225ff");
+}
+
 TEST(RunnerEta, WeighsEachJobByItsEstimatedWork) {
   // A small job (1) done in 10 s, a large one (8) and another small one not begun: a tenth of
   // the work in 10 s leaves 90 s. Counting jobs, a third done, it would say 20 s.
