@@ -801,7 +801,7 @@ PlotSeries unsettledRuns(const std::vector<const StudyRun*>& runs, const ReposeA
 }
 
 // The paper's angle (a diamond at its damping; otherwise a line, as it found no gravity
-// dependence and gives no gate speed) and the TJ-1 experiments' range, over x in [0, x_max].
+// dependence and gives no gate speed) and the TJ-1 experiments' range, over x in [x_min, x_max].
 void addReposeReferences(ChartPanel& p, const PaperCalibration& paper, const ReposeAxis& axis,
                          double x_min, double x_max) {
   PlotSeries ours;

@@ -173,7 +173,7 @@ class World {
   // would compute every step (masses and radii do not change), so the results are the same bits.
   std::vector<ContactConstants> s_const_;
   // Force on the second body, torques on the first and the second: side by side, so the
-  // gather's scattered reads of a slot touch one cache line, not four.
+  // gather's scattered reads of a slot touch one cache line, not three.
   struct alignas(32) SlotForces {
     double fx = 0, fy = 0, ti = 0, tj = 0;
   };
