@@ -593,7 +593,7 @@ int runStudy(const RunOptions& o) {
           if (j.first_fraction < 0) j.first_fraction = j.fraction;
         }
         rate += j.rate;
-        current += fmt::format(" | {} {} {:.0f}%", (j.short_label.empty() ? j.label : j.short_label).substr(0, 44),
+        current += fmt::format(" | {} {} {:.0f}%", (j.short_label.empty() ? j.label : j.short_label).substr(0, 80),
                                j.phase, 100 * j.fraction);
       }
       // Progress made by this runner (for the ETA): a resumed job's earlier part is not.
