@@ -263,7 +263,8 @@ std::vector<ChoiceEffect> choiceEffects(const StudyData& s) {
         if (r.summary.at(axis) != values[i] || !std::isfinite(judged(r))) continue;
         const auto partner = at_reference.find(key(r));
         if (partner == at_reference.end()) continue;
-        std::string context = r.environment + ", g = " + gravityLabel(r.gravity);
+        std::string context = r.environment;
+        if (scenarioFeelsGravity(s.scenario)) context += ", g = " + gravityLabel(r.gravity);
         for (const auto& a : context_axes) context += ", " + axisLabel(a, r.summary.at(a));
         ChoicePair p{.context = context, .seed = r.seed, .at_reference = judged(*partner->second), .at_value = judged(r)};
         p.difference = biaxial ? 100 * (p.at_value - p.at_reference) / p.at_reference : p.at_value - p.at_reference;

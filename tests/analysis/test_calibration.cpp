@@ -363,7 +363,7 @@ TEST(Calibration, BiaxialChoiceEffectIsTheRelativeChangeOfThePeakOnTheSameSeedAn
   EXPECT_EQ(k.axis, "material.rolling_kappa");
   EXPECT_TRUE(k.relative);
   ASSERT_EQ(k.pairs.size(), 6u);
-  EXPECT_EQ(k.pairs[0].context, "terrestrial, g = 1, confining_kPa 10");
+  EXPECT_EQ(k.pairs[0].context, "terrestrial, confining_kPa 10");  // a biaxial sample feels no gravity
   EXPECT_NEAR(k.pairs[0].at_reference, 35 * 1.05, 1e-9);
   EXPECT_NEAR(k.pairs[0].difference, 8, 1e-9);
   EXPECT_NEAR(k.difference.mean, 10, 1e-9);
