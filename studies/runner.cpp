@@ -367,15 +367,23 @@ bool progressIsFrom(const nlohmann::json& progress, long pid) {
          progress["pid"].get<long>() == pid;
 }
 
-double etaSeconds(const std::vector<JobShare>& jobs, double elapsed) {
+double shareDone(const std::vector<JobShare>& jobs) {
   double left = 0, done = 0;  // of what was left when this runner started
   for (const auto& j : jobs) {
     left += j.weight * (1.0 - j.first);
     done += j.weight * std::max(0.0, j.now - j.first);
   }
-  if (!(left > 0)) return 0.0;
-  const double f = done / left;
-  return f > 0.01 ? elapsed * (1 - f) / f : -1.0;
+  return left > 0 ? done / left : 1.0;
+}
+
+double EtaEstimate::update(double t, double share_done) {
+  if (share_done >= 1.0) return 0.0;
+  samples_.emplace_back(t, share_done);
+  // Keep the newest sample at least a window old as the window's start.
+  while (samples_.size() > 2 && samples_[1].first <= t - window_) samples_.pop_front();
+  const auto [t0, f0] = samples_.front();
+  const double rate = t > t0 ? (share_done - f0) / (t - t0) : 0.0;
+  return share_done > 0.01 && rate > 0 ? (1 - share_done) / rate : -1.0;
 }
 
 std::string progressLabel(const RunSpec& run, const std::vector<std::string>& varying) {
@@ -513,6 +521,7 @@ int runStudy(const RunOptions& o) {
   const bool tty = isatty(STDERR_FILENO);
   const auto t0 = std::chrono::steady_clock::now();
   auto last_line = t0 - std::chrono::hours(1);
+  EtaEstimate eta_estimate;
   bool stopping = false;
   for (;;) {
     // Reap finished jobs.
@@ -601,7 +610,7 @@ int runStudy(const RunOptions& o) {
       shares.push_back({j.work, std::max(0.0, j.first_fraction), finished ? 1.0 : j.fraction});
     }
     const double elapsed = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
-    const double eta = etaSeconds(shares, elapsed);
+    const double eta = eta_estimate.update(elapsed, shareDone(shares));
     const std::string line =
         fmt::format("{}/{} done, {} running, {} failed{} | {:.3g} particle-steps/s | ETA {}", count(Job::Done), total,
                     count(Job::Running), count(Job::Failed) + count(Job::Skipped), current, rate,

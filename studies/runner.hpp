@@ -8,7 +8,9 @@
 //   <study>/manifest.toml   the manifest as last run
 //   <study>/<run id>/       run.json, result.json, profile.csv, consolidated.h5, log.txt
 //   <study>/summary.csv ... the study tables
+#include <deque>
 #include <string>
+#include <utility>
 #include <vector>
 
 #include <nlohmann/json.hpp>
@@ -44,9 +46,24 @@ struct JobShare {
 // job resumes from: taken as where the job started, it would hide its progress from the ETA.
 bool progressIsFrom(const nlohmann::json& progress, long pid);
 
-// Seconds left after `elapsed` seconds of this runner, from the weighted share of its work
-// done so far; negative while under 1 % is done (unknown).
-double etaSeconds(const std::vector<JobShare>& jobs, double elapsed);
+// The weighted share of the work that was left when this runner started that it has done since
+// (0..1; 1 when none was left).
+double shareDone(const std::vector<JobShare>& jobs);
+
+// Seconds left, from the rate at which the share done grew over the last `window` seconds (over
+// the whole run until then). A pause (a suspended allocation, jobs stopped by hand) leaves the
+// estimate once it is a window behind, instead of inflating it for the rest of the study.
+class EtaEstimate {
+ public:
+  explicit EtaEstimate(double window_s = 600) : window_(window_s) {}
+  // The share done `t` seconds after the runner started; returns the seconds left, negative
+  // (unknown) while under 1 % is done or nothing moved in the window.
+  double update(double t, double share_done);
+
+ private:
+  double window_;
+  std::deque<std::pair<double, double>> samples_{{0.0, 0.0}};  // (t, share done), oldest first
+};
 
 // Whether the jobs should run with OMP_WAIT_POLICY=PASSIVE: when jobs x threads exceed the
 // cores, a thread spinning at a barrier takes a core from another job's work. One thread a job

@@ -26,24 +26,39 @@ TEST(RunnerProgress, NamesARunByTheAxesThatVaryAmongTheRuns) {
   EXPECT_EQ(progressLabel(r, {}), "run 1225ff");
 }
 
+// The ETA after `t` seconds of steady progress from the runner's start.
+static double etaAfter(const std::vector<JobShare>& jobs, double t) { return EtaEstimate().update(t, shareDone(jobs)); }
+
 TEST(RunnerEta, WeighsEachJobByItsEstimatedWork) {
   // A small job (1) done in 10 s, a large one (8) and another small one not begun: a tenth of
   // the work in 10 s leaves 90 s. Counting jobs, a third done, it would say 20 s.
-  EXPECT_DOUBLE_EQ(etaSeconds({{1, 0, 1}, {8, 0, 0}, {1, 0, 0}}, 10.0), 90.0);
+  EXPECT_DOUBLE_EQ(etaAfter({{1, 0, 1}, {8, 0, 0}, {1, 0, 0}}, 10.0), 90.0);
   // Half of the large one too: 5 of 10 done in 10 s.
-  EXPECT_DOUBLE_EQ(etaSeconds({{1, 0, 1}, {8, 0, 0.5}, {1, 0, 0}}, 10.0), 10.0);
+  EXPECT_DOUBLE_EQ(etaAfter({{1, 0, 1}, {8, 0, 0.5}, {1, 0, 0}}, 10.0), 10.0);
 }
 
 TEST(RunnerEta, CountsOnlyWhatThisRunnerDid) {
   // Done before it started: not in the estimate. A resumed job found at 50 %, now at 75 %:
   // half of what was left in 100 s, so 100 s to go.
-  EXPECT_DOUBLE_EQ(etaSeconds({{5, 1, 1}, {10, 0.5, 0.75}}, 100.0), 100.0);
+  EXPECT_DOUBLE_EQ(etaAfter({{5, 1, 1}, {10, 0.5, 0.75}}, 100.0), 100.0);
   // Restarted from a checkpoint behind its last progress: no negative work.
-  EXPECT_DOUBLE_EQ(etaSeconds({{10, 0.5, 0.4}, {10, 0, 0.5}}, 100.0),
-                   100.0 * (1 - 1 / 3.0) / (1 / 3.0));
+  EXPECT_DOUBLE_EQ(etaAfter({{10, 0.5, 0.4}, {10, 0, 0.5}}, 100.0), 100.0 * (1 - 1 / 3.0) / (1 / 3.0));
   // Under 1 % done: unknown. Nothing left: none.
-  EXPECT_LT(etaSeconds({{100, 0, 0.005}}, 10.0), 0.0);
-  EXPECT_DOUBLE_EQ(etaSeconds({{1, 1, 1}}, 10.0), 0.0);
+  EXPECT_LT(etaAfter({{100, 0, 0.005}}, 10.0), 0.0);
+  EXPECT_DOUBLE_EQ(etaAfter({{1, 1, 1}}, 10.0), 0.0);
+}
+
+TEST(RunnerEta, APauseLeavesTheEstimateOnceItIsAWindowBehind) {
+  // 0.1 % of the work a second for 100 s, an hour with the jobs stopped, then the same rate again.
+  EtaEstimate eta(600);
+  double e = 0;
+  for (int t = 10; t <= 100; t += 10) e = eta.update(t, 0.001 * t);
+  EXPECT_NEAR(e, 900, 1e-6);
+  for (int t = 110; t <= 3700; t += 10) e = eta.update(t, 0.1);
+  EXPECT_LT(e, 0.0);  // nothing moved in the last window: unknown, not a number of days
+  for (int t = 3710; t <= 4400; t += 10) e = eta.update(t, 0.1 + 0.001 * (t - 3700));
+  // 80 % done, 0.1 %/s over the last 600 s: 200 s. Over the whole run it would say 1100 s.
+  EXPECT_NEAR(e, 200, 1e-6);
 }
 
 TEST(RunnerEta, ReadsOnlyTheProgressOfTheJobProcessItStarted) {
