@@ -138,6 +138,43 @@ TEST(Physics, RollingMomentGrowsWithKrKappaThenCapsAtLoadPlusVdw) {
   }
 }
 
+TEST(Physics, AContactMadeAgainStartsWithoutTheOldOnesHistory) {
+  // MODEL.md §2: at u_n <= 0 a contact is deleted with all its history. A pair that sheared and
+  // twisted, parted by less than the skin (so it keeps its slot in the list) and touched again
+  // must start from F_s = M = 0, not from what the old contact stored.
+  for (const auto& env : {kTerr, kLunar}) {
+    const double u0 = 1e-7;
+    World w = stackedPair(env, u0);
+    auto& q = w.particles();
+    q.fixTranslation(1);
+    q.fixRotation(1);
+    q.w[1] = 0.02;  // disk j spins in place: v_t = -w r_j, w_i - w_j = -w; both springs load
+    const int n = 50;
+    w.run(n);
+    const auto loaded = w.pairHistory();
+    ASSERT_EQ(loaded.size(), 1u) << env.name;
+    const ContactLaw& law = w.diskContactLaw();
+    const double dt = w.timeStep();
+    EXPECT_NEAR(loaded[0].fs, law.ks * 0.02 * kR * n * dt, 1e-9 * law.ks * 0.02 * kR * n * dt) << env.name;
+    EXPECT_GT(std::abs(loaded[0].mr), 0.0) << env.name;
+
+    const double y_touching = q.y[1];
+    q.y[1] += u0 + 1e-7;  // a gap of 1e-7 m, a hundredth of the skin
+    w.step();
+    EXPECT_EQ(w.touchingPairs(), 0u) << env.name;
+    EXPECT_TRUE(w.pairHistory().empty()) << env.name;
+
+    q.w[1] = 0.0;  // back to the same overlap, at rest: nothing to load the springs
+    q.y[1] = y_touching;
+    w.step();
+    EXPECT_EQ(w.touchingPairs(), 1u) << env.name;
+    EXPECT_TRUE(w.pairHistory().empty()) << env.name;
+    EXPECT_EQ(q.fx[1], 0.0) << env.name;  // no tangential force along t = (-1, 0)
+    EXPECT_EQ(q.tq[1], 0.0) << env.name;  // no moment
+    EXPECT_EQ(w.rebuildCount(), 1u) << env.name;  // the same list throughout: the slot was reused
+  }
+}
+
 namespace {
 
 // Head-on collision of two equal free disks at relative speed 2 v0; returns e.

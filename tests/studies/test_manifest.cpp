@@ -11,6 +11,8 @@
 
 #include "manifest.hpp"
 #include "parameters.hpp"
+#include "scenario.hpp"
+#include "world.hpp"
 
 using namespace regolith;
 
@@ -72,6 +74,43 @@ TEST(Manifest, ParsesAndExpandsTheCartesianProduct) {
   EXPECT_DOUBLE_EQ(getReal(runs[0].params, "material.friction"), 0.5);
   EXPECT_DOUBLE_EQ(getReal(runs[1].params, "material.friction"), 1.0);
   EXPECT_EQ(runs[0].swept.size(), 4u);
+}
+
+TEST(Manifest, ARunThatSetsNothingHasTheModelsValues) {
+  // MODEL.md §1-3: Table 1 and the marked choices, as a run resolves them with nothing set.
+  const auto runs = expand(parseManifest("schema = 1\n[study]\nname = \"defaults\"\nscenario = \"cutting\"\n", "test.toml"));
+  ASSERT_EQ(runs.size(), 1u);
+  const ParamSet& p = runs[0].params;
+  const Material m = materialFrom(p);
+  EXPECT_EQ(m.density, 2600.0);
+  EXPECT_EQ(m.kn, 7.5e7);
+  EXPECT_EQ(m.ks, 5.0e7);
+  EXPECT_EQ(m.friction, 1.0);
+  EXPECT_EQ(m.rolling_beta, 1.3);
+  EXPECT_EQ(m.damping_ratio, 0.4);
+  EXPECT_EQ(m.shear_damping_ratio, 0.4);
+  EXPECT_EQ(m.rolling_kappa, 0.5);
+  EXPECT_EQ(m.rolling_damping, 0.0);
+  EXPECT_EQ(m.common_radius, CommonRadius::Harmonic);
+  EXPECT_EQ(m.stiffness_is, StiffnessReading::Contact);
+  EXPECT_TRUE(m.damping_clamp);
+  EXPECT_EQ(getReal(p, "walls.blade_friction"), 0.5);
+  EXPECT_EQ(getString(p, "run.environment"), "terrestrial");
+
+  // The bin's walls: floor mu 1, sides 0, and neither rolling resistance nor adhesion, even in
+  // vacuum (MODEL.md §3: both are per-wall switches, off unless a wall asks).
+  const Environment lunar = builtinEnvironment("lunar");
+  World w(m, lunar);
+  addBin(w, 0.5, 0.15, getReal(p, "walls.floor_friction"), getReal(p, "walls.side_friction"));
+  ASSERT_EQ(w.numWalls(), 3u);
+  EXPECT_EQ(w.wall(w.wallIndex("floor")).surface.friction, 1.0);
+  for (const char* side : {"left", "right"}) EXPECT_EQ(w.wall(w.wallIndex(side)).surface.friction, 0.0) << side;
+  for (std::size_t i = 0; i < w.numWalls(); ++i) {
+    const ContactLaw law = wallLaw(m, lunar, w.wall(i).surface);
+    EXPECT_FALSE(law.rolling) << w.wall(i).name;
+    EXPECT_EQ(law.vdw_pressure, 0.0) << w.wall(i).name;
+  }
+  EXPECT_GT(diskLaw(m, lunar).vdw_pressure, 0.0);  // the disks' own contacts do attract
 }
 
 TEST(Manifest, IdentityIsContentDerived) {
