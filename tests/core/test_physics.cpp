@@ -2,8 +2,11 @@
 // full engine: lists, force loop, integration.
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 #include <numbers>
+#include <set>
+#include <utility>
 
 #include "fixtures.hpp"
 #include "neighbor.hpp"
@@ -71,7 +74,7 @@ TEST(Physics, PressedPairOverlapIsLoadOverStiffness) {
 TEST(Physics, PullOffAtVdwForce) {
   const double fv = diskLaw(Material{}, kLunar).vdwForce(kR);
   const double kn = 7.5e7;
-  for (const double pull : {0.9, 1.1}) {
+  for (const double pull : {0.99, 1.01}) {  // 1 % either side of the onset
     World w = stackedPair(kLunar, fv / kn);  // at rest: adhesion alone holds the overlap
     rampGravity(w, {0, pull * fv / diskMass(kR)}, 0.01, 0.01);
     if (pull < 1.0) {
@@ -95,7 +98,7 @@ TEST(Physics, SlidingOnsetAtMuTimesLoadPlusVdw) {
   for (const auto& env : {kTerr, kLunar}) {
     const double fv = diskLaw(Material{}, env).vdwForce(kR);
     const double limit = 1.0 * (p + fv);
-    for (const double ratio : {0.95, 1.05}) {
+    for (const double ratio : {0.99, 1.01}) {  // 1 % either side of the onset
       World w = stackedPair(env, fv / 7.5e7);  // at rest before the load
       w.particles().fixRotation(1);
       const double q = ratio * limit;
@@ -394,7 +397,14 @@ TEST(Physics, VerletListNeverMissesAContact) {
   w.setSortInterval(300);
   int checks = 0;
   w.addObserver(25, [&](const World& ww) {
-    EXPECT_EQ(ww.touchingPairs(), bruteForcePairList(ww.particles(), 0.0).size()) << "step " << ww.stepCount();
+    // The same pairs, not only as many.
+    const PairList touching = bruteForcePairList(ww.particles(), 0.0);
+    std::set<std::pair<std::uint32_t, std::uint32_t>> expected, found;
+    for (std::size_t s = 0; s < touching.size(); ++s) expected.emplace(touching.first[s], touching.second[s]);
+    for (const auto& c : ww.contacts())
+      if (!c.wall) found.emplace(std::min(c.i, c.j), std::max(c.i, c.j));
+    EXPECT_EQ(found, expected) << "step " << ww.stepCount();
+    EXPECT_EQ(ww.touchingPairs(), expected.size()) << "step " << ww.stepCount();
     ++checks;
   });
   w.run(3000);
