@@ -181,9 +181,8 @@ TEST(Physics, AContactMadeAgainStartsWithoutTheOldOnesHistory) {
 namespace {
 
 // Head-on collision of two equal free disks at relative speed 2 v0; returns e.
-double headOnRestitution(const Material& m, double fraction) {
-  World w(m, kTerr);
-  const double v0 = 0.1;
+double headOnRestitution(const Material& m, double fraction, const Environment& env = kTerr, double v0 = 0.1) {
+  World w(m, env);
   w.particles().add(1, -kR - 1e-6, 0.0, kR, m.density);
   w.particles().add(2, kR + 1e-6, 0.0, kR, m.density);
   w.particles().vx[0] = v0;
@@ -206,6 +205,30 @@ double clampedDashpotRestitution(double xi) {
   return std::exp(-xi * phi / s) * ((xi / s) * std::sin(phi) - std::cos(phi));
 }
 
+// The same collision by the law alone: the overlap u of two equal disks (m_eff = m/2) from
+// first touch at du/dt = 2 v0, m_eff u'' = -F_n, F_n = kn u - F_v + c_n u' >= -F_v (MODEL.md §2),
+// integrated by RK4 at a thousandth of a millionth of the contact's half period until u <= 0;
+// returns e, or 0 if the disks are still together after 50 half periods (captured).
+double lawRestitution(const ContactLaw& law, double m_eff, double fv, double v0) {
+  const double cn = law.cn_coef * std::sqrt(m_eff);
+  const double half_period = std::numbers::pi * std::sqrt(m_eff / law.kn);
+  const double h = half_period / 2e5;
+  const auto acc = [&](double u, double du) { return -std::max(law.kn * u - fv + cn * du, -fv) / m_eff; };
+  double u = 0, du = 2 * v0;
+  for (double t = 0; t < 50 * half_period; t += h) {
+    const double k1u = du, k1v = acc(u, du);
+    const double k2u = du + 0.5 * h * k1v, k2v = acc(u + 0.5 * h * k1u, du + 0.5 * h * k1v);
+    const double k3u = du + 0.5 * h * k2v, k3v = acc(u + 0.5 * h * k2u, du + 0.5 * h * k2v);
+    const double k4u = du + h * k3v, k4v = acc(u + h * k3u, du + h * k3v);
+    const double un = u + h / 6 * (k1u + 2 * k2u + 2 * k3u + k4u);
+    const double dun = du + h / 6 * (k1v + 2 * k2v + 2 * k3v + k4v);
+    if (un <= 0) return -(du + u / (u - un) * (dun - du)) / (2 * v0);  // at u = 0, interpolated
+    u = un;
+    du = dun;
+  }
+  return 0.0;
+}
+
 }  // namespace
 
 TEST(Physics, RestitutionOfTheNormalDashpot) {
@@ -225,6 +248,36 @@ TEST(Physics, RestitutionOfTheNormalDashpot) {
   EXPECT_NEAR(ec, 0.3635, 0.0005);
   EXPECT_NEAR(headOnRestitution(m, 0.02), ec, 0.03 * ec);
   EXPECT_NEAR(headOnRestitution(m, 0.005), ec, 0.005 * ec);
+}
+
+TEST(Physics, RestitutionInVacuumFallsWithSpeedUntilAdhesionCaptures) {
+  // The default clamped law in the lunar environment: F_v pulls while the disks touch, so a
+  // slower collision keeps less of its speed, and below about 3 mm/s the pair stays together.
+  // The reference integrates the law alone; without F_v it gives the closed form above.
+  const Material m;
+  const ContactLaw law = diskLaw(m, kLunar);
+  const double m_eff = diskMass(kR) / 2, fv = law.vdwForce(kR);
+  EXPECT_NEAR(lawRestitution(law, m_eff, 0.0, 0.1), clampedDashpotRestitution(0.4), 1e-6);
+  const double fast = lawRestitution(law, m_eff, fv, 0.1), slow = lawRestitution(law, m_eff, fv, 0.01);
+  EXPECT_NEAR(fast, 0.3547, 0.0005);
+  EXPECT_NEAR(slow, 0.2597, 0.0005);
+  EXPECT_EQ(lawRestitution(law, m_eff, fv, 0.002), 0.0);
+  EXPECT_NEAR(headOnRestitution(m, 0.005, kLunar, 0.1), fast, 0.005 * fast);
+  EXPECT_NEAR(headOnRestitution(m, 0.005, kLunar, 0.01), slow, 0.01 * slow);
+  // Captured: the pair ends at rest in contact, at the overlap adhesion alone holds.
+  World w(m, kLunar);
+  w.particles().add(1, -kR - 1e-7, 0.0, kR, m.density);
+  w.particles().add(2, kR + 1e-7, 0.0, kR, m.density);
+  w.particles().vx[0] = 0.002;
+  w.particles().vx[1] = -0.002;
+  w.setSortInterval(0);
+  w.setSkin(1e-5);
+  w.setGravity({0, 0});
+  w.setTimeStep(stableTimeStep(w.particles().minMass(), law.kn, 0.05));
+  w.run(static_cast<std::int64_t>(std::ceil(2e-3 / w.timeStep())));
+  EXPECT_EQ(w.touchingPairs(), 1u);
+  EXPECT_NEAR(overlapOf(w), fv / law.kn, 1e-3 * fv / law.kn);
+  EXPECT_LT(std::abs(w.particles().vx[1] - w.particles().vx[0]), 1e-6);
 }
 
 namespace {
