@@ -407,16 +407,31 @@ TEST(Physics, ObliqueImpactWithGrossSlidingSpin) {
 }
 
 TEST(Physics, ColumnAtRestFloorCarriesTheWeight) {
-  World w = regolith::testing::pouredBox(120, 0.012, 7, kTerr);
-  w.run(static_cast<std::int64_t>(steps(w, 0.4)));
-  double weight = 0, potential = 0;
-  for (std::size_t i = 0; i < w.particles().size(); ++i) {
-    weight += w.particles().m[i] * 9.8;
-    potential += w.particles().m[i] * 9.8 * w.particles().y[i];
+  // In vacuum too: the adhesion between disks is internal and cancels, and the walls attract
+  // none. A packing in vacuum never quite comes to rest: measured, a jitter of 1e-11 to
+  // 2e-10 J among these 120 disks that does not decay, 2e-4 of the weight on the floor (likely
+  // F_v switching on and off as contacts at u_n ~ 0 make and break within a step). So the
+  // floor's force is averaged over 0.2 s, as consolidation averages its stresses.
+  for (const auto& env : {kTerr, kLunar}) {
+    World w = regolith::testing::pouredBox(120, 0.012, 7, env);
+    w.run(static_cast<std::int64_t>(steps(w, 0.4)));
+    double weight = 0, potential = 0;
+    for (std::size_t i = 0; i < w.particles().size(); ++i) {
+      weight += w.particles().m[i] * 9.8;
+      potential += w.particles().m[i] * 9.8 * w.particles().y[i];
+    }
+    double floor_sum = 0, side_max = 0;
+    std::int64_t samples = 0;
+    w.addObserver(1, [&](const World& ww) {
+      floor_sum += -ww.wall(0).force.y();
+      side_max = std::max(side_max, std::abs(ww.wall(1).force.y()));
+      ++samples;
+    });
+    w.run(static_cast<std::int64_t>(steps(w, 0.2)));
+    EXPECT_LT(w.energy().kinetic(), 1e-7 * potential) << env.name;  // at rest
+    EXPECT_NEAR(floor_sum / static_cast<double>(samples), weight, 1e-5 * weight) << env.name;
+    EXPECT_LT(side_max, 1e-9 * weight) << env.name;  // frictionless sides carry none
   }
-  EXPECT_LT(w.energy().kinetic(), 1e-7 * potential);  // at rest
-  EXPECT_NEAR(-w.wall(0).force.y(), weight, 1e-4 * weight);
-  EXPECT_NEAR(w.wall(1).force.y(), 0.0, 1e-9 * weight);  // frictionless sides carry none
 }
 
 TEST(Physics, SpinningDiskDrivesItsNeighbourLikeAGear) {
