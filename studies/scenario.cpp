@@ -67,6 +67,7 @@ void SteppingLoop::checkpoint(const World& w, const std::map<std::string, std::s
 
 void SteppingLoop::resume(const std::map<std::string, std::string>& a) {
   if (a.count("loop.particle_steps")) particle_steps_ = std::stod(a.at("loop.particle_steps"));
+  particle_steps_at_start_ = particle_steps_;
   if (a.count("loop.wall_seconds")) earlier_wall_seconds_ = std::stod(a.at("loop.wall_seconds"));
   spdlog::info("resumed from checkpoint.h5 ({:.3g} particle-steps, {:.0f} s done before)", particle_steps_,
                earlier_wall_seconds_);
@@ -97,7 +98,9 @@ bool SteppingLoop::run(World& w, std::int64_t phase_start_step, std::int64_t max
     particle_steps_ += n * static_cast<double>(to_boundary);
     Progress pr = progress(w);
     pr.particle_steps = particle_steps_;
-    pr.rate = particle_steps_ / std::max(1e-9, wallSeconds());
+    // This process's rate: the segments before a resume ran on other cores, at other loads.
+    const double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start_).count();
+    pr.rate = (particle_steps_ - particle_steps_at_start_) / std::max(1e-9, seconds);
     ctx_.report(pr);
   }
 }

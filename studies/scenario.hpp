@@ -28,7 +28,7 @@ struct Progress {
   std::string phase;
   double fraction = 0;       // of the job, 0..1
   double particle_steps = 0;
-  double rate = 0;           // particle-steps per second of wall time
+  double rate = 0;           // particle-steps per second of wall time, of this process
 };
 
 // A job's folder and the services a scenario needs from the runner.
@@ -68,6 +68,7 @@ class SteppingLoop {
   std::int64_t chunk_;
   std::chrono::steady_clock::time_point start_, last_checkpoint_;
   double particle_steps_ = 0;
+  double particle_steps_at_start_ = 0;  // those of the segments before this process's
   double earlier_wall_seconds_ = 0;
 };
 

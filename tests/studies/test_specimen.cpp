@@ -1,5 +1,6 @@
 // The specimen (PROCEDURES.md §1): the disks drawn for the target void ratio, and the
-// multi-layer under-compaction reaching it layer by layer.
+// multi-layer under-compaction reaching it layer by layer; and the stepping loop every stage
+// runs in, as far as its progress reports go.
 #include <gtest/gtest.h>
 #include <unistd.h>
 
@@ -7,11 +8,14 @@
 #include <filesystem>
 #include <numbers>
 #include <string>
+#include <vector>
 
 #include <fmt/format.h>
 
 #include "manifest.hpp"
+#include "scenario.hpp"
 #include "specimen.hpp"
+#include "world.hpp"
 
 using namespace regolith;
 namespace fs = std::filesystem;
@@ -81,4 +85,25 @@ TEST(Specimen, UnderCompactionTakesEachLayerToItsTargetAndTheWholeToE) {
   // floor and the plate dominate, and at full size the goal is not met yet (README).
   ASSERT_EQ(rep.layer_void_ratios.size(), 3u);
   for (double e : rep.layer_void_ratios) EXPECT_TRUE(e > 0.15 && e < 0.4) << e;
+}
+
+TEST(SteppingLoop, AResumedJobsRateCountsOnlyThisProcesssSteps) {
+  // The segments before a resume ran elsewhere, at other loads: 1e15 particle-steps in 1 s
+  // there must not read as this process's rate, while the job's total keeps them.
+  World w(Material{}, builtinEnvironment("terrestrial"));
+  w.particles().add(1, 0.0, 0.0, 1e-3, 2600.0);
+  w.particles().add(2, 0.01, 0.0, 1e-3, 2600.0);
+  w.setGravity({0, 0});
+  w.setTimeStep(1e-6);
+  JobContext ctx;
+  std::vector<Progress> reports;
+  ctx.report = [&](const Progress& p) { reports.push_back(p); };
+  SteppingLoop loop(ctx, 100);
+  loop.resume({{"loop.particle_steps", "1e15"}, {"loop.wall_seconds", "1"}});
+  loop.run(w, 0, 300, false, [](const World&) { return false; }, {}, [](const World&) { return Progress{}; });
+  ASSERT_EQ(reports.size(), 3u);
+  EXPECT_EQ(reports.back().particle_steps, 1e15 + 2 * 300);
+  EXPECT_GT(reports.back().rate, 0.0);
+  EXPECT_LT(reports.back().rate, 1e12);  // 600 particle-steps take far longer than 600 ps
+  EXPECT_EQ(loop.particleSteps(), 1e15 + 600);
 }
