@@ -180,8 +180,9 @@ TEST(Physics, AContactMadeAgainStartsWithoutTheOldOnesHistory) {
 
 namespace {
 
-// Head-on collision of two equal free disks at relative speed 2 v0; returns e.
-double headOnRestitution(const Material& m, double fraction, const Environment& env = kTerr, double v0 = 0.1) {
+// Two equal free disks 2 um apart, approaching head-on at relative speed 2 v0, stepped for
+// `seconds`.
+World headOnPair(const Material& m, double fraction, const Environment& env, double v0, double seconds) {
   World w(m, env);
   w.particles().add(1, -kR - 1e-6, 0.0, kR, m.density);
   w.particles().add(2, kR + 1e-6, 0.0, kR, m.density);
@@ -191,7 +192,13 @@ double headOnRestitution(const Material& m, double fraction, const Environment& 
   w.setSkin(1e-5);
   w.setGravity({0, 0});
   w.setTimeStep(stableTimeStep(w.particles().minMass(), w.diskContactLaw().kn, fraction));
-  w.run(static_cast<std::int64_t>(std::ceil(2e-4 / w.timeStep())));
+  w.run(static_cast<std::int64_t>(std::ceil(seconds / w.timeStep())));
+  return w;
+}
+
+// Their collision's restitution e.
+double headOnRestitution(const Material& m, double fraction, const Environment& env = kTerr, double v0 = 0.1) {
+  const World w = headOnPair(m, fraction, env, v0, 2e-4);
   EXPECT_EQ(w.touchingPairs(), 0u);
   return (w.particles().vx[1] - w.particles().vx[0]) / (2 * v0);
 }
@@ -265,16 +272,7 @@ TEST(Physics, RestitutionInVacuumFallsWithSpeedUntilAdhesionCaptures) {
   EXPECT_NEAR(headOnRestitution(m, 0.005, kLunar, 0.1), fast, 0.005 * fast);
   EXPECT_NEAR(headOnRestitution(m, 0.005, kLunar, 0.01), slow, 0.01 * slow);
   // Captured: the pair ends at rest in contact, at the overlap adhesion alone holds.
-  World w(m, kLunar);
-  w.particles().add(1, -kR - 1e-7, 0.0, kR, m.density);
-  w.particles().add(2, kR + 1e-7, 0.0, kR, m.density);
-  w.particles().vx[0] = 0.002;
-  w.particles().vx[1] = -0.002;
-  w.setSortInterval(0);
-  w.setSkin(1e-5);
-  w.setGravity({0, 0});
-  w.setTimeStep(stableTimeStep(w.particles().minMass(), law.kn, 0.05));
-  w.run(static_cast<std::int64_t>(std::ceil(2e-3 / w.timeStep())));
+  const World w = headOnPair(m, 0.05, kLunar, 0.002, 2e-3);
   EXPECT_EQ(w.touchingPairs(), 1u);
   EXPECT_NEAR(overlapOf(w), fv / law.kn, 1e-3 * fv / law.kn);
   EXPECT_LT(std::abs(w.particles().vx[1] - w.particles().vx[0]), 1e-6);
