@@ -49,9 +49,11 @@ void addBin(World& w, double length, double height, double floor_friction, doubl
 SteppingLoop::SteppingLoop(const JobContext& ctx, std::int64_t chunk)
     : ctx_(ctx), chunk_(chunk), start_(std::chrono::steady_clock::now()), last_checkpoint_(start_) {}
 
-double SteppingLoop::wallSeconds() const {
-  return earlier_wall_seconds_ + std::chrono::duration<double>(std::chrono::steady_clock::now() - start_).count();
+double SteppingLoop::processSeconds() const {
+  return std::chrono::duration<double>(std::chrono::steady_clock::now() - start_).count();
 }
+
+double SteppingLoop::wallSeconds() const { return earlier_wall_seconds_ + processSeconds(); }
 
 void SteppingLoop::checkpoint(const World& w, const std::map<std::string, std::string>& attrs) {
   auto all = attrs;
@@ -99,8 +101,7 @@ bool SteppingLoop::run(World& w, std::int64_t phase_start_step, std::int64_t max
     Progress pr = progress(w);
     pr.particle_steps = particle_steps_;
     // This process's rate: the segments before a resume ran on other cores, at other loads.
-    const double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start_).count();
-    pr.rate = (particle_steps_ - particle_steps_at_start_) / std::max(1e-9, seconds);
+    pr.rate = (particle_steps_ - particle_steps_at_start_) / std::max(1e-9, processSeconds());
     ctx_.report(pr);
   }
 }

@@ -64,6 +64,7 @@ class SteppingLoop {
   double wallSeconds() const;
 
  private:
+  double processSeconds() const;  // since this process made the loop
   const JobContext& ctx_;
   std::int64_t chunk_;
   std::chrono::steady_clock::time_point start_, last_checkpoint_;
