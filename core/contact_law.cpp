@@ -55,10 +55,17 @@ StiffnessReading stiffnessReadingByName(std::string_view n) {
   throw std::invalid_argument(fmt::format("unknown stiffness_is '{}' (contact | per_ball)", n));
 }
 
+LeverArm leverArmByName(std::string_view n) {
+  if (n == "radius") return LeverArm::Radius;
+  if (n == "contact_point") return LeverArm::ContactPoint;
+  throw std::invalid_argument(fmt::format("unknown lever_arm '{}' (radius | contact_point)", n));
+}
+
 std::string_view name(CommonRadius c) { return c == CommonRadius::Harmonic ? "harmonic" : "mean"; }
 std::string_view name(StiffnessReading s) {
   return s == StiffnessReading::Contact ? "contact" : "per_ball";
 }
+std::string_view name(LeverArm a) { return a == LeverArm::Radius ? "radius" : "contact_point"; }
 
 ContactLaw diskLaw(const Material& m, const Environment& env) {
   ContactLaw law;
@@ -75,6 +82,7 @@ ContactLaw diskLaw(const Material& m, const Environment& env) {
   law.rolling = true;
   law.clamp = m.damping_clamp;
   law.common_radius = m.common_radius;
+  law.lever_shift = m.lever_arm == LeverArm::ContactPoint ? 0.5 : 0.0;
   return law;
 }
 

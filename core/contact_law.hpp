@@ -11,6 +11,11 @@ namespace regolith {
 
 enum class CommonRadius { Harmonic, Mean };
 enum class StiffnessReading { Contact, PerBall };
+// Where a contact's tangential velocity and the torques of its tangential force are taken:
+// on each disk's rim (r, the classic choice and the default), or at the contact point, the
+// middle of the overlap (r - u_n/2), where a pair turning rigidly has no relative tangential
+// velocity and the pair's two torques conserve angular momentum (MODEL.md: "the contact points").
+enum class LeverArm { Radius, ContactPoint };
 
 // Material parameters with the defaults of MODEL.md (Table 1 and the marked choices).
 struct Material {
@@ -26,6 +31,7 @@ struct Material {
   CommonRadius common_radius = CommonRadius::Harmonic;
   StiffnessReading stiffness_is = StiffnessReading::Contact;
   bool damping_clamp = true;      // F_n >= -F_v: the dashpot never pulls harder than adhesion
+  LeverArm lever_arm = LeverArm::Radius;
   double thickness = 1.0;         // disk thickness t, m
 };
 
@@ -43,8 +49,10 @@ std::vector<std::string> builtinEnvironmentNames();
 
 CommonRadius commonRadiusByName(std::string_view name);
 StiffnessReading stiffnessReadingByName(std::string_view name);
+LeverArm leverArmByName(std::string_view name);
 std::string_view name(CommonRadius c);
 std::string_view name(StiffnessReading s);
+std::string_view name(LeverArm a);
 
 // Surface of a rigid wall: per-wall friction and switches (MODEL.md §3).
 struct WallSurface {
@@ -63,7 +71,11 @@ struct ContactLaw {
   bool rolling = true;
   bool clamp = true;
   CommonRadius common_radius = CommonRadius::Harmonic;
+  // A disk's lever arm at a contact is r - lever_shift * u_n: 0 on the rim, 0.5 at the contact
+  // point. 0 leaves r - 0 * u_n = r to the bit.
+  double lever_shift = 0;
 
+  double leverArm(double r, double overlap) const { return r - lever_shift * overlap; }
   double commonRadius(double ri, double rj) const {
     return common_radius == CommonRadius::Harmonic ? 2.0 * ri * rj / (ri + rj) : 0.5 * (ri + rj);
   }

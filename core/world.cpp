@@ -304,14 +304,14 @@ void World::computeForces(double dt_h, double kick) {
     ContactKinematics k{};  // rbar and m_eff are in the slot's constants
     k.overlap = rsum - d;
     k.vn = dvx * nx + dvy * ny;
-    k.vt = dvx * tx + dvy * ty - (p_.w[i] * p_.r[i] + p_.w[j] * p_.r[j]);
+    const double arm_i = law.leverArm(p_.r[i], k.overlap), arm_j = law.leverArm(p_.r[j], k.overlap);
+    k.vt = dvx * tx + dvy * ty - (p_.w[i] * arm_i + p_.w[j] * arm_j);
     k.dw = p_.w[i] - p_.w[j];
     ContactHistory h{h_fs_[s], h_mr_[s]};
     const ContactForces f = evaluate(law, k, s_const_[s], h, dt_h);
     h_fs_[s] = h.fs;
     h_mr_[s] = h.mr;
-    s_out_[s] = {f.fn * nx + f.fs * tx, f.fn * ny + f.fs * ty, -p_.r[i] * f.fs - f.mr,
-                 -p_.r[j] * f.fs + f.mr};
+    s_out_[s] = {f.fn * nx + f.fs * tx, f.fn * ny + f.fs * ty, -arm_i * f.fs - f.mr, -arm_j * f.fs + f.mr};
     s_touch_[s] = 1;
   }
 
@@ -340,15 +340,17 @@ void World::computeForces(double dt_h, double kick) {
     k.rbar = p_.r[i];
     k.m_eff = p_.m[i];
     k.vn = dvx * nx + dvy * ny;
-    k.vt = dvx * tx + dvy * ty - p_.w[i] * p_.r[i];
+    const ContactLaw& wlaw = wall_laws_[w_wall_[s]];
+    const double arm = wlaw.leverArm(p_.r[i], k.overlap);
+    k.vt = dvx * tx + dvy * ty - p_.w[i] * arm;
     k.dw = p_.w[i];
     ContactHistory h{wh_fs_[s], wh_mr_[s]};
-    const ContactForces f = evaluate(wall_laws_[w_wall_[s]], k, h, dt_h);
+    const ContactForces f = evaluate(wlaw, k, h, dt_h);
     wh_fs_[s] = h.fs;
     wh_mr_[s] = h.mr;
     ws_fx_[s] = -(f.fn * nx + f.fs * tx);
     ws_fy_[s] = -(f.fn * ny + f.fs * ty);
-    ws_tq_[s] = -p_.r[i] * f.fs - f.mr;
+    ws_tq_[s] = -arm * f.fs - f.mr;
     ws_mr_[s] = f.mr;
     ws_cx_[s] = q.x();
     ws_cy_[s] = q.y();

@@ -31,6 +31,10 @@ const std::vector<ParamSpec>& parameterTable() {
       {"material.common_radius", T::String, std::string("harmonic"), S::Specimen, {}, {}, false,
        {"harmonic", "mean"}, "common radius of a contact"},
       {"material.damping_clamp", T::Boolean, true, S::Specimen, {}, {}, false, {}, "F_n >= -F_v"},
+      {"material.lever_arm", T::String, std::string("radius"), S::Specimen, {}, {}, false,
+       {"radius", "contact_point"},
+       "where the tangential velocity and torques are taken: each disk's rim r, or the contact point r - u_n/2",
+       true},
       // walls (MODEL.md §3)
       {"walls.floor_friction", T::Real, 1.0, S::Consolidation, 0.0, 100.0, false, {}, "bin floor mu"},
       {"walls.side_friction", T::Real, 0.0, S::Consolidation, 0.0, 100.0, false, {}, "bin sides mu"},

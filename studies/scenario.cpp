@@ -24,6 +24,7 @@ Material materialFrom(const ParamSet& p) {
   m.rolling_damping = getReal(p, "material.rolling_damping");
   m.common_radius = commonRadiusByName(getString(p, "material.common_radius"));
   m.damping_clamp = getBool(p, "material.damping_clamp");
+  m.lever_arm = leverArmByName(getString(p, "material.lever_arm"));
   return m;
 }
 

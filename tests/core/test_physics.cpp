@@ -452,6 +452,138 @@ TEST(Physics, SpinningDiskDrivesItsNeighbourLikeAGear) {
   }
 }
 
+namespace {
+Material withLeverArm(LeverArm a) {
+  Material m;
+  m.lever_arm = a;
+  return m;
+}
+}  // namespace
+
+TEST(Physics, APairTurningRigidlyLoadsNoShearAtTheContactPoint) {
+  // Two disks overlapping by u0 move as one rigid body turning at W about their midpoint
+  // (v = W z x r, w = W; held to that motion for one step, whose straight drift departs from
+  // the turn by (W dt)^2, 3e-8 of the rim's shear at W = 1 rad/s). Taken at the contact point
+  // (lever r - u0/2) the contact's two material points move together: v_t = 0, no shear. Taken
+  // on the rims (lever r, the default) they are u0 apart along n, so v_t = -W u0 and one step
+  // loads F_s = K_s W u0 dt: over a rigid turn theta, K_s u0 theta, i.e. (K_s / mu K_n) theta
+  // of the contact's strength.
+  const double u0 = 1e-7, turn = 1.0, a = kR - 0.5 * u0;
+  for (const auto& env : {kTerr, kLunar})
+    for (const LeverArm lever : {LeverArm::Radius, LeverArm::ContactPoint}) {
+      const Material m = withLeverArm(lever);
+      World w(m, env);
+      auto& q = w.particles();
+      q.add(1, -a, 0.0, kR, m.density);
+      q.add(2, a, 0.0, kR, m.density);
+      q.vy[0] = -turn * a;
+      q.vy[1] = turn * a;
+      for (std::size_t i = 0; i < 2; ++i) {
+        q.w[i] = turn;
+        q.fixTranslation(i);
+        q.fixRotation(i);
+      }
+      w.setSortInterval(0);
+      w.setSkin(1e-5);
+      w.setGravity({0, 0});
+      w.setTimeStep(stableTimeStep(q.minMass(), w.diskContactLaw().kn, 0.15));
+      w.step();
+      const auto h = w.pairHistory();
+      ASSERT_EQ(h.size(), 1u);
+      const double rim_shear = w.diskContactLaw().ks * turn * u0 * w.timeStep();
+      if (lever == LeverArm::Radius)
+        EXPECT_NEAR(h[0].fs, rim_shear, 1e-6 * rim_shear) << env.name;
+      else
+        EXPECT_LT(std::abs(h[0].fs), 1e-6 * rim_shear) << env.name;
+    }
+}
+
+TEST(Physics, TorquesAtTheContactPointConserveAngularMomentum) {
+  // An oblique collision of two free disks, one spinning, with gross sliding. Velocity Verlet
+  // gives L(n+1) = L(n) + dt (M(n) + M(n+1)) / 2 exactly, M the total moment of the contact
+  // forces about the origin. At the contact point the pair's forces act at one point, M = 0,
+  // and L (orbital plus spin) keeps its value to rounding. On the rims they act u_n apart
+  // along n: M = -u_n F_s, and L moves by dt times the trapezoidal sum of that, to the digit.
+  const double v0 = 0.1, spin = 300.0;
+  for (const auto& env : {kTerr, kLunar})
+    for (const LeverArm lever : {LeverArm::Radius, LeverArm::ContactPoint}) {
+      const Material m = withLeverArm(lever);
+      World w(m, env);
+      auto& q = w.particles();
+      const double offset = 0.4 * kR, reach = 2 * kR + 2e-6;  // 2 um apart along the line
+      q.add(1, 0.0, 0.0, kR, m.density);
+      q.add(2, std::sqrt(reach * reach - offset * offset), offset, kR, m.density);
+      q.vx[0] = v0;
+      q.vx[1] = -v0;
+      q.w[1] = spin;
+      w.setSortInterval(0);
+      w.setSkin(1e-5);
+      w.setGravity({0, 0});
+      w.setTimeStep(stableTimeStep(q.minMass(), w.diskContactLaw().kn, 0.15));
+      const auto angularMomentum = [&] {
+        double l = 0;
+        for (std::size_t i = 0; i < q.size(); ++i)
+          l += q.m[i] * (q.x[i] * q.vy[i] - q.y[i] * q.vx[i]) + 0.5 * q.m[i] * q.r[i] * q.r[i] * q.w[i];
+        return l;
+      };
+      const auto rimMoment = [&] {  // -u_n F_s summed over the touching contacts
+        double moment = 0;
+        for (const ContactRecord& c : w.contacts())
+          moment -= c.overlap * (c.force_on_j.y() * c.normal.x() - c.force_on_j.x() * c.normal.y());
+        return moment;
+      };
+      w.prepare();
+      const double l0 = angularMomentum();
+      double predicted = 0, previous = rimMoment();
+      int touching_steps = 0;
+      for (int k = 0; k < 200; ++k) {
+        w.step();
+        const double now = rimMoment();
+        predicted += 0.5 * w.timeStep() * (previous + now);
+        previous = now;
+        touching_steps += w.touchingPairs() > 0;
+      }
+      ASSERT_GT(touching_steps, 5) << env.name;
+      EXPECT_EQ(w.touchingPairs(), 0u) << env.name;  // the collision is over
+      const double drift = angularMomentum() - l0;
+      const double scale = std::abs(l0);
+      if (lever == LeverArm::Radius) {
+        EXPECT_GT(std::abs(predicted), 1e-5 * scale) << env.name;  // 1.3e-4 of L here
+        EXPECT_NEAR(drift, predicted, 1e-6 * std::abs(predicted)) << env.name;
+      } else {
+        EXPECT_LT(std::abs(drift), 1e-12 * scale) << env.name;
+      }
+    }
+}
+
+TEST(Physics, AWallContactsLeverIsTheRimOrTheContactPoint) {
+  // A disk held on a floor at overlap u0, spinning in place at w: one step loads the
+  // tangential spring by K_s w arm dt, arm = r on the rim, r - u0/2 at the contact point.
+  const double u0 = 1e-7, spin = 50.0;
+  for (const LeverArm lever : {LeverArm::Radius, LeverArm::ContactPoint}) {
+    const Material m = withLeverArm(lever);
+    World w(m, kTerr);
+    auto& q = w.particles();
+    q.add(1, 0.0, kR - u0, kR, m.density);
+    q.w[0] = spin;
+    q.fixTranslation(0);
+    q.fixRotation(0);
+    w.addWall({.name = "floor", .a = {-1, 0}, .b = {1, 0}, .surface = {.friction = 1.0}});
+    w.setSkin(1e-5);
+    w.setGravity({0, 0});
+    w.setTimeStep(stableTimeStep(q.minMass(), m.kn, 0.15));
+    w.step();
+    const auto h = w.wallHistory();
+    ASSERT_EQ(h.size(), 1u);
+    const double arm = lever == LeverArm::Radius ? kR : kR - 0.5 * u0;
+    const double expected = m.ks * spin * arm * w.timeStep();
+    EXPECT_NEAR(std::abs(h[0].fs), expected, 1e-9 * expected) << name(lever);
+    // The two readings differ by u0 / (2 r) = 5.7e-5 of the load: far above the tolerance.
+    EXPECT_GT(std::abs(std::abs(h[0].fs) - m.ks * spin * (lever == LeverArm::Radius ? kR - 0.5 * u0 : kR) * w.timeStep()),
+              10e-9 * expected);
+  }
+}
+
 TEST(Physics, VerletListNeverMissesAContact) {
   // Against brute force at every 25th step of a lively scene (fast disks, rebuilds, re-sorts).
   World w = regolith::testing::pouredBox(600, 0.03, 21, kTerr);

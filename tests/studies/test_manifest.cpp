@@ -94,6 +94,8 @@ TEST(Manifest, ARunThatSetsNothingHasTheModelsValues) {
   EXPECT_EQ(m.common_radius, CommonRadius::Harmonic);
   EXPECT_EQ(m.stiffness_is, StiffnessReading::Contact);
   EXPECT_TRUE(m.damping_clamp);
+  EXPECT_EQ(m.lever_arm, LeverArm::Radius);
+  EXPECT_EQ(diskLaw(m, builtinEnvironment("terrestrial")).leverArm(1e-3, 1e-7), 1e-3);  // the rim, to the bit
   EXPECT_EQ(getReal(p, "walls.blade_friction"), 0.5);
   EXPECT_EQ(getString(p, "run.environment"), "terrestrial");
 
@@ -145,7 +147,11 @@ TEST(Manifest, ParametersAddedLaterKeepEarlierIdsAtTheirDefault) {
       before.erase(spec.path);
     }
   EXPECT_EQ(shortHash(canonicalJson(before)), runs[0].id);
-  // Set to another value, it is in the identity.
+  // Set to another value, it is in the identity (the lever arm from the specimen on).
+  const auto lever = expand(parseManifest(std::string(kGood) + "[material]\nlever_arm = \"contact_point\"\n", "l.toml"));
+  EXPECT_EQ(materialFrom(lever[0].params).lever_arm, LeverArm::ContactPoint);
+  EXPECT_NE(lever[0].id, runs[0].id);
+  EXPECT_NE(stageKey(lever[0].params, Stage::Specimen), stageKey(runs[0].params, Stage::Specimen));
   const auto slow = expand(parseManifest(std::string(kGood) + "[repose]\nlift_froude = 0.01\n", "s.toml"));
   EXPECT_NE(slow[0].id, runs[0].id);
   // A run.json written before such a parameter existed, or with it at its default, is the same
