@@ -2,7 +2,9 @@
 # Runs what is left of the calibration studies in place, one study after another, shortest
 # first: biaxial (~1.6 h; its earlier records were made on a machine since handed back), the
 # biaxial choices (~3.6 h), then the rest of repose (1/6 g, 21 runs of ~1-3 h each) and
-# repose-lunar (the repose choices are done). Each `regolith run` resumes where its study
+# repose-lunar (the repose choices are done), then the lever-arm studies (biaxial-lever, whose
+# radius half are biaxial-choices' runs, and repose-lever, whose radius half are repose's: copy
+# those run folders in first, or they are made again). Each `regolith run` resumes where its study
 # stopped and does nothing for a finished one, so the queue can be started again at any time.
 # Runs nice, two jobs of one thread (the machine's 2 cores). Records are committed apart
 # (watch_records.sh, or stage_records.sh by hand).
@@ -24,4 +26,6 @@ step manifests/biaxial_choices.toml
 step manifests/repose.toml
 step manifests/repose_lunar.toml
 step manifests/repose_choices.toml
+step manifests/biaxial_lever.toml
+step manifests/repose_lever.toml
 echo "$(date -u +%FT%TZ) queue: all studies done"
