@@ -155,7 +155,7 @@ TEST(EngineFingerprint, IsFixedAndMovesWithEveryPartOfTheLawItStepsThrough) {
   EXPECT_EQ(engineFingerprint(), f);  // a pure function of the engine
   // Each of these changes the fingerprint only if the workload reaches the branch it acts in:
   // the sliding cap, the normal dashpot, its clamp against the vdW pull, the rolling spring's
-  // increment and its width, the shear spring, and the reading of the stiffness.
+  // increment and its width, the shear spring, the reading of the stiffness and the lever arm.
   const auto with = [](auto set) {
     Material m;
     set(m);
@@ -169,6 +169,7 @@ TEST(EngineFingerprint, IsFixedAndMovesWithEveryPartOfTheLawItStepsThrough) {
       {"rolling_beta", with([](Material& m) { m.rolling_beta = 1.2; })},
       {"ks", with([](Material& m) { m.ks = 4.0e7; })},
       {"stiffness_is", with([](Material& m) { m.stiffness_is = StiffnessReading::PerBall; })},
+      {"lever_arm", with([](Material& m) { m.lever_arm = LeverArm::ContactPoint; })},
   };
   for (const auto& [what, material] : changed) EXPECT_NE(engineFingerprint(material), f) << what;
 }
