@@ -234,7 +234,15 @@ double ChoiceEffect::t() const { return meanT(difference); }
 
 double ChoiceEffect::tCritical() const { return twoSidedTCritical(difference.n); }
 
-bool ChoiceEffect::differs() const { return differsFromZero(difference); }
+double ChoiceEffect::seedT() const { return meanT(seed_difference); }
+
+double ChoiceEffect::seedTCritical() const { return twoSidedTCritical(seed_difference.n); }
+
+bool ChoiceEffect::differs() const {
+  return differsFromZero(difference) && (seed_difference.n < 2 || differsFromZero(seed_difference));
+}
+
+bool ChoiceEffect::pairsAlone() const { return differsFromZero(difference) && !differs(); }
 
 std::vector<ChoiceEffect> choiceEffects(const StudyData& s) {
   std::vector<ChoiceEffect> out;
@@ -257,7 +265,7 @@ std::vector<ChoiceEffect> choiceEffects(const StudyData& s) {
       if (r.summary.at(axis) == values.front() && std::isfinite(judged(r))) at_reference[key(r)] = &r;
     for (std::size_t i = 1; i < values.size(); ++i) {
       ChoiceEffect e{.axis = axis, .reference = values.front(), .value = values[i], .relative = biaxial,
-                     .pairs = {}, .difference = {}};
+                     .pairs = {}, .difference = {}, .seed_difference = {}};
       std::vector<double> d;
       for (const auto& r : s.runs) {
         if (r.summary.at(axis) != values[i] || !std::isfinite(judged(r))) continue;
@@ -273,6 +281,14 @@ std::vector<ChoiceEffect> choiceEffects(const StudyData& s) {
       }
       if (d.empty()) continue;
       e.difference = meanSpread(d);
+      std::vector<double> seed_means;
+      for (const auto& seed : s.seeds) {
+        std::vector<double> ds;
+        for (const auto& p : e.pairs)
+          if (p.seed == seed) ds.push_back(p.difference);
+        if (!ds.empty()) seed_means.push_back(meanSpread(ds).mean);
+      }
+      e.seed_difference = meanSpread(seed_means);
       out.push_back(std::move(e));
     }
   }

@@ -98,7 +98,9 @@ std::vector<GravityTrend> gravityTrends(const StudyData& s);
 // damping, confining stress, the other axes). Repose: the settled angle, the difference in
 // degrees. Biaxial: the peak deviator, the difference in % of the reference's (it scales with
 // sigma_3). Seeds scatter (a slump is chaotic), so a difference counts only against the
-// scatter of the pairs: Student's t of their mean, two-sided 95 %.
+// scatter of the pairs: Student's t of their mean, two-sided 95 %. A seed's pairs share its
+// specimen (or, for a choice that acts from the specimen on, its two specimens), so they are not
+// independent of one another: the effect must also stand seed by seed, on each seed's mean.
 struct ChoicePair {
   std::string context, seed;  // "terrestrial, g = 5, per_ball" and the seed
   double at_reference = 0, at_value = 0;  // deg (repose) or kPa (biaxial)
@@ -109,9 +111,15 @@ struct ChoiceEffect {
   bool relative = false;          // differences in % (biaxial), else in degrees
   std::vector<ChoicePair> pairs;  // in the study's order of runs
   MeanSpread difference;          // of the pairs' differences
+  MeanSpread seed_difference;     // of each seed's mean difference, over the seeds
   double t() const;               // mean / (sd / sqrt(n)); NaN under 2 pairs
   double tCritical() const;       // two-sided 95 %, n - 1 degrees of freedom; infinite under 2
-  bool differs() const;           // |t| over tCritical(), at least 2 pairs
+  double seedT() const;           // the same over the seeds' means
+  double seedTCritical() const;
+  // |t| over tCritical() (at least 2 pairs), and seedT() over seedTCritical() where there are at
+  // least 2 seeds (with one, the pairs are all there is).
+  bool differs() const;
+  bool pairsAlone() const;        // the pairs' test passes but the seeds' does not
 };
 // One effect per other value of each swept axis besides the damping, the gate's Froude number
 // and the confining stress; none where no run pairs (or for another scenario).

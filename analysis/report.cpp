@@ -681,7 +681,9 @@ std::vector<ReportBlock> choiceEffectSection(const StudyData& s) {
       "(environment, gravity, seed, damping, confining stress and the other axes): the same "
       "specimen where the choice acts after the specimen stage. The difference is in {}. The "
       "choice moves the {} where the pairs' mean difference differs from zero at two-sided "
-      "95 % confidence (Student's t over the pairs, n - 1 degrees of freedom).",
+      "95 % confidence (Student's t over the pairs, n - 1 degrees of freedom) and so does the "
+      "mean of the seeds' means: a seed's pairs share its specimen(s), so they are not "
+      "independent of one another.",
       biaxial ? "run's peak deviator" : "settled run's angle", biaxial ? "run's" : "settled run's",
       biaxial ? "% of the reference's peak (it scales with the confining stress)" : "degrees", what)));
   for (const auto& e : effects) {
@@ -695,11 +697,21 @@ std::vector<ReportBlock> choiceEffectSection(const StudyData& s) {
                          fmt::format("difference ({})", du)},
                         rows));
     const MeanSpread& d = e.difference;
+    const MeanSpread& sd = e.seed_difference;
+    const std::string by_seed =
+        sd.n >= 2 ? fmt::format("; seed by seed {:+.2f} +/- {:.2f} {} over {} seeds (|t| = {:.2f} against {:.2f})",
+                                sd.mean, sd.sd, du, sd.n, std::abs(e.seedT()), e.seedTCritical())
+                  : "; one seed";
+    const std::string verdict =
+        e.differs()      ? "the choice moves the " + what
+        : e.pairsAlone() ? "the pairs alone would count it, the seeds do not: no effect on the " + what +
+                               " detected at 95 % confidence"
+                         : "no effect on the " + what + " detected at 95 % confidence";
     if (d.n >= 2)
       out.push_back(para(fmt::format(
-          "Mean difference {:+.2f} +/- {:.2f} {} over {} pairs (standard error {:.2f}; |t| = {:.2f} against {:.2f}): {}.",
-          d.mean, d.sd, du, d.n, d.sd / std::sqrt(static_cast<double>(d.n)), std::abs(e.t()), e.tCritical(),
-          e.differs() ? "the choice moves the " + what : "no effect on the " + what + " detected at 95 % confidence")));
+          "Mean difference {:+.2f} +/- {:.2f} {} over {} pairs (standard error {:.2f}; |t| = {:.2f} against {:.2f}){}: {}.",
+          d.mean, d.sd, du, d.n, d.sd / std::sqrt(static_cast<double>(d.n)), std::abs(e.t()), e.tCritical(), by_seed,
+          verdict)));
     else
       out.push_back(para("One pair: no scatter to weigh its difference against."));
   }

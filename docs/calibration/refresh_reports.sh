@@ -3,10 +3,13 @@
 # docs/calibration/reports/<study>/ (report.md and its figures), for the README to link to.
 # `regolith report` writes into the folder it reads, so it reads a copy: the finished runs'
 # records, without the final states (*.h5), checkpoints, progress files or unfinished runs.
-# Usage: docs/calibration/refresh_reports.sh [REGOLITH]   (default build/bin/regolith)
+# Usage: docs/calibration/refresh_reports.sh [REGOLITH [STUDY...]]   (default build/bin/regolith,
+# every study)
 set -euo pipefail
 cd "$(dirname "$0")/../.."
 regolith=$(realpath "${1:-build/bin/regolith}")
+shift || true
+only=" $* "
 records=docs/calibration/studies
 out=docs/calibration/reports
 tmp=$(mktemp -d "${TMPDIR:-/tmp}/regolith-reports.XXXXXX")
@@ -14,6 +17,7 @@ trap 'rm -rf "$tmp"' EXIT
 for dir in "$records"/*/; do
   name=$(basename "$dir")
   [ "$name" = cache ] || [ ! -f "$dir/summary.csv" ] && continue
+  [ "$only" = "  " ] || [[ "$only" == *" $name "* ]] || continue
   cp -r "$dir" "$tmp/$name"
   find "$tmp/$name" \( -name '*.h5' -o -name progress.json -o -name .lock -o -name 'report.*' \) -delete
   for run in "$tmp/$name"/*/; do [ -f "$run/result.json" ] || rm -rf "$run"; done

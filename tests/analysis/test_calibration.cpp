@@ -307,7 +307,13 @@ TEST(Calibration, ChoiceEffectPairsEachRunWithItsPartnerAtTheAxissFirstValue) {
   EXPECT_NEAR(k.difference.sd, std::sqrt(0.175), 1e-12);
   EXPECT_NEAR(k.t(), 1.4 / (std::sqrt(0.175) / std::sqrt(5.0)), 1e-9);  // 7.48
   EXPECT_NEAR(k.tCritical(), 2.776445, 1e-6);           // two-sided 95 %, 4 degrees of freedom
+  EXPECT_NEAR(k.seed_difference.mean, 1.5, 1e-12);      // seeds 1, 1.5, 2
+  EXPECT_NEAR(k.seed_difference.sd, 0.5, 1e-12);
+  EXPECT_EQ(k.seed_difference.n, 3u);
+  EXPECT_NEAR(k.seedT(), 1.5 / (0.5 / std::sqrt(3.0)), 1e-9);  // 5.20
+  EXPECT_NEAR(k.seedTCritical(), 4.302653, 1e-6);
   EXPECT_TRUE(k.differs());
+  EXPECT_FALSE(k.pairsAlone());
 
   const ChoiceEffect& b = effects[1];
   EXPECT_EQ(b.axis, "material.stiffness_is");
@@ -317,18 +323,30 @@ TEST(Calibration, ChoiceEffectPairsEachRunWithItsPartnerAtTheAxissFirstValue) {
   EXPECT_NEAR(b.difference.mean, -1.8, 1e-12);  // -3, -3, +3, -3, -3
   EXPECT_NEAR(b.difference.sd, std::sqrt(7.2), 1e-12);
   EXPECT_FALSE(b.differs());  // |t| = 1.50
-  // The same differences with a tenth of the scatter would count.
+  EXPECT_NEAR(b.seed_difference.mean, -1, 1e-12);  // seeds -3, -3, +3
+  // With a tenth of the scatter the pairs would count, but not the seeds, whose means still
+  // disagree: a seed's pairs are not independent of one another, so no effect.
   ChoiceEffect tight = b;
   tight.difference.sd /= 10;
+  EXPECT_FALSE(tight.differs());
+  EXPECT_TRUE(tight.pairsAlone());
+  // With the seeds' scatter a tenth too, it counts; with one seed the pairs are all there is.
+  tight.seed_difference.sd /= 10;
   EXPECT_TRUE(tight.differs());
+  ChoiceEffect one_seed = b;
+  one_seed.difference.sd /= 10;
+  one_seed.seed_difference = {.mean = -3, .sd = 0, .n = 1};
+  EXPECT_TRUE(one_seed.differs());
 
   const std::string md = toMarkdown(choiceEffectSection(s));
   EXPECT_NE(md.find("| runs | seed | kappa 0.5 (deg) | kappa 1 (deg) | difference (deg) |"), std::string::npos) << md;
   EXPECT_NE(md.find("| terrestrial, g = 5, per_ball | 2 | 24.0 | 25.5 | +1.5 |"), std::string::npos) << md;
-  EXPECT_NE(md.find("Mean difference +1.40 +/- 0.42 deg over 5 pairs (standard error 0.19; |t| = 7.48 against 2.78): "
-                    "the choice moves the angle."),
+  EXPECT_NE(md.find("Mean difference +1.40 +/- 0.42 deg over 5 pairs (standard error 0.19; |t| = 7.48 against 2.78); "
+                    "seed by seed +1.50 +/- 0.50 deg over 3 seeds (|t| = 5.20 against 4.30): the choice moves the angle."),
             std::string::npos) << md;
-  EXPECT_NE(md.find("|t| = 1.50 against 2.78): no effect on the angle detected at 95 % confidence."), std::string::npos) << md;
+  EXPECT_NE(md.find("|t| = 1.50 against 2.78); seed by seed -1.00 +/- 3.46 deg over 3 seeds (|t| = 0.50 against 4.30): "
+                    "no effect on the angle detected at 95 % confidence."),
+            std::string::npos) << md;
 
   // A study without another swept axis has no such section.
   StudyData plain = s;
