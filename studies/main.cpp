@@ -55,6 +55,9 @@ int main(int argc, char** argv) {
   cmd_run->add_option("--jobs", run.jobs, "runs at once (default: fill the machine)")->check(CLI::PositiveNumber);
   cmd_run->add_option("--threads", run.threads, "threads per run (default: cores / jobs)")->check(CLI::PositiveNumber);
   cmd_run->add_option("--only", run.only, "comma-separated filter: run-id prefixes or axis=value (gravity=1,environment=lunar)");
+  cmd_run->add_option("--reuse", run.reuse,
+                      "another study's folder (repeatable): its finished runs with this study's run ids are copied in, not run again")
+      ->check(CLI::ExistingDirectory);
 
   std::string job_study, job_name;
   int job_threads = 1;

@@ -23,6 +23,7 @@
 #include <thread>
 
 #include <fmt/format.h>
+#include <fmt/ranges.h>
 #include <nlohmann/json.hpp>
 #include <omp.h>
 #include <spdlog/spdlog.h>
@@ -427,6 +428,36 @@ bool passiveWaitNeeded(int jobs, int threads, int cores, bool user_set) {
   return !user_set && threads > 1 && jobs * threads > cores;
 }
 
+int reuseFinishedRuns(const Study& s, const std::vector<const RunSpec*>& runs, const std::vector<std::string>& from) {
+  int copied = 0;
+  for (const RunSpec* r : runs) {
+    const fs::path dest = s.runDir(*r);
+    if (fs::exists(dest)) continue;  // run or begun here: never replaced
+    for (const auto& dir : from) {
+      const fs::path src = fs::path(dir) / r->id;
+      const nlohmann::json rec = readJson(src / "run.json");
+      if (rec.is_null() || rec.value("status", "") != "done" || !fs::exists(src / "result.json") ||
+          !rec.contains("parameters") || !sameIdentity(rec["parameters"], r->params))
+        continue;
+      const fs::path tmp = s.dir / (r->id + ".reuse.tmp");
+      fs::remove_all(tmp);
+      fs::create_directories(tmp);
+      for (const auto& f : fs::directory_iterator(src)) {
+        const std::string name = f.path().filename().string();
+        if (name == ".lock" || name == "progress.json") continue;  // another process's state
+        fs::copy(f.path(), tmp / name, fs::copy_options::recursive);
+      }
+      nlohmann::json copy = rec;
+      copy["reused_from"] = {{"folder", fs::absolute(src).lexically_normal().string()}, {"copied", nowIso()}};
+      writeJson(tmp / "run.json", copy);
+      fs::rename(tmp, dest);
+      ++copied;
+      break;
+    }
+  }
+  return copied;
+}
+
 int runStudy(const RunOptions& o) {
   // The whole manifest is validated (by prepareStudyDir) before anything runs.
   const fs::path study_dir = prepareStudyDir(o.manifest, o.out);
@@ -438,7 +469,15 @@ int runStudy(const RunOptions& o) {
   std::vector<const RunSpec*> selected;
   for (const auto& r : s.runs)
     if (matchesFilter(r, o.only)) selected.push_back(&r);
-  for (const RunSpec* r : selected) {
+  if (!o.reuse.empty())
+    spdlog::info("reused {} finished run(s) of {} (the same run ids and parameters), copied in", reuseFinishedRuns(s, selected, o.reuse),
+                 fmt::join(o.reuse, ", "));
+  // The stages only the unfinished runs need: a finished study moved with its records alone
+  // (no stage cache) has nothing to make again.
+  std::vector<const RunSpec*> unfinished;
+  for (const RunSpec* r : selected)
+    if (!s.runDone(*r)) unfinished.push_back(r);
+  for (const RunSpec* r : unfinished) {
     const std::string key = s.specimenKey(*r);
     if (specimen_keys.insert(key).second) {
       Job j{.name = "specimen:" + key, .dir = s.specimenDir(key), .label = "specimen " + key.substr(0, 6),
@@ -449,7 +488,7 @@ int runStudy(const RunOptions& o) {
   }
   std::set<std::string> consolidation_keys;
   if (s.cachesConsolidation())
-    for (const RunSpec* r : selected) {
+    for (const RunSpec* r : unfinished) {
       const std::string key = s.consolidationKey(*r);
       if (!consolidation_keys.insert(key).second) continue;
       std::string label = "ground " + key.substr(0, 6);

@@ -16,6 +16,7 @@
 #include <nlohmann/json.hpp>
 
 #include "manifest.hpp"
+#include "study.hpp"
 
 namespace regolith {
 
@@ -24,7 +25,14 @@ struct RunOptions {
   std::string out = "runs";
   int jobs = 0, threads = 0;  // 0: fill the machine
   std::string only;           // comma-separated: run-id prefixes or axis=value terms
+  std::vector<std::string> reuse;  // other studies' folders whose finished runs may be copied in
 };
+
+// Copies into study `s` each finished run of the folders `from` that `s` has not run yet (no
+// folder of its own): the same run id with the same parameters (sameIdentity) is the same
+// computation. The copy goes to a temporary name, then is renamed; its run.json gains
+// "reused_from". Returns how many were copied.
+int reuseFinishedRuns(const Study& s, const std::vector<const RunSpec*>& runs, const std::vector<std::string>& from);
 
 int runStudy(const RunOptions& options);
 

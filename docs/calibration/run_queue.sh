@@ -3,8 +3,8 @@
 # first: biaxial (~1.6 h; its earlier records were made on a machine since handed back), the
 # biaxial choices (~3.6 h), then the rest of repose (1/6 g, 21 runs of ~1-3 h each) and
 # repose-lunar (the repose choices are done), then the lever-arm studies (biaxial-lever, whose
-# radius half are biaxial-choices' runs, and repose-lever, whose radius half are repose's: copy
-# those run folders in first, or they are made again). Each `regolith run` resumes where its study
+# radius half are biaxial-choices' runs, and repose-lever, whose radius half are repose's: --reuse
+# copies them in). Each `regolith run` resumes where its study
 # stopped and does nothing for a finished one, so the queue can be started again at any time.
 # Runs nice, two jobs of one thread (the machine's 2 cores). Records are committed apart
 # (watch_records.sh, or stage_records.sh by hand).
@@ -26,6 +26,6 @@ step manifests/biaxial_choices.toml
 step manifests/repose.toml
 step manifests/repose_lunar.toml
 step manifests/repose_choices.toml
-step manifests/biaxial_lever.toml
-step manifests/repose_lever.toml
+step manifests/biaxial_lever.toml --reuse docs/calibration/studies/biaxial-choices
+step manifests/repose_lever.toml --reuse docs/calibration/studies/repose
 echo "$(date -u +%FT%TZ) queue: all studies done"

@@ -1,6 +1,7 @@
 #!/usr/bin/env bash
 # End-to-end checks of the study runner on a minute-scale consolidation study:
 #  - a finished study does no work when run again; one specimen per seed is shared;
+#  - --reuse copies another study's finished runs in, and only unfinished runs' stages are made;
 #  - the tables are bit-identical for another thread count;
 #  - after kill -9 at a random moment, and after Ctrl-C (SIGINT), a re-run finishes only what
 #    is missing and gives bit-identical tables;
@@ -40,6 +41,24 @@ before=$(stat -c %Y "$work/a/$study"/*/result.json | sort | md5sum)
 "$regolith" run "$manifest" --out "$work/a" > "$work/a2.log" 2>&1 || fail "second run"
 grep -q "0 job(s) to do" "$work/a2.log" || { cat "$work/a2.log"; fail "expected no work"; }
 [ "$before" = "$(stat -c %Y "$work/a/$study"/*/result.json | sort | md5sum)" ] || fail "results were rewritten"
+
+echo "-- --reuse copies another study's finished runs (same ids), and only unfinished runs' stages are made"
+sed 's/^name = .*/name = "reuser"/' "$manifest" > "$work/reuser.toml"
+mkdir -p "$work/src"
+cp -a "$work/a/$study" "$work/src/"
+gone=$(ls -d "$work/src/$study"/*/ | head -n 1)
+rm -rf "$gone"  # one run the source does not have: made here, with its seed's specimen only
+"$regolith" run "$work/reuser.toml" --out "$work/r" --reuse "$work/src/$study" --jobs 2 --threads 1 > "$work/r.log" 2>&1 ||
+  { cat "$work/r.log"; fail "run with --reuse"; }
+grep -q "reused 3 finished run(s) of " "$work/r.log" || { cat "$work/r.log"; fail "the 3 finished runs are reused"; }
+grep -q "2 job(s) to do" "$work/r.log" || { cat "$work/r.log"; fail "only the missing run and its specimen are made"; }
+[ "$(ls -d "$work/r/cache"/specimen-* | wc -l)" = 1 ] || fail "one specimen made, for the one run made"
+[ "$(grep -l '"reused_from"' "$work/r/reuser"/*/run.json | wc -l)" = 3 ] || fail "the copies say where they came from"
+cmp "$work/a/$study/summary.csv" <(sed 's/reuser/'"$study"'/g' "$work/r/reuser/summary.csv") >/dev/null ||
+  diff <(awk -F, -v OFS=, '{NF -= 2; print}' "$work/a/$study/summary.csv") \
+       <(awk -F, -v OFS=, '{NF -= 2; print}' "$work/r/reuser/summary.csv") || fail "the reused study's table is the reference's"
+"$regolith" run "$work/reuser.toml" --out "$work/r" --reuse "$work/a/$study" > "$work/r2.log" 2>&1 || fail "second run with --reuse"
+grep -q "reused 0 finished run(s)" "$work/r2.log" || { cat "$work/r2.log"; fail "a run made here is never replaced"; }
 
 echo "-- another thread count gives bit-identical tables"
 "$regolith" run "$manifest" --out "$work/t" --jobs 1 --threads 2 > "$work/t.log" 2>&1 || fail "2-thread run"
