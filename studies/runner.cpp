@@ -435,10 +435,8 @@ int reuseFinishedRuns(const Study& s, const std::vector<const RunSpec*>& runs, c
     if (fs::exists(dest)) continue;  // run or begun here: never replaced
     for (const auto& dir : from) {
       const fs::path src = fs::path(dir) / r->id;
-      const nlohmann::json rec = readJson(src / "run.json");
-      if (rec.is_null() || rec.value("status", "") != "done" || !fs::exists(src / "result.json") ||
-          !rec.contains("parameters") || !sameIdentity(rec["parameters"], r->params))
-        continue;
+      const nlohmann::json rec = finishedRunRecord(src);
+      if (rec.is_null() || !rec.contains("parameters") || !sameIdentity(rec["parameters"], r->params)) continue;
       const fs::path tmp = s.dir / (r->id + ".reuse.tmp");
       fs::remove_all(tmp);
       fs::create_directories(tmp);

@@ -20,6 +20,12 @@ nlohmann::json readJson(const fs::path& p) {
 
 void writeJson(const fs::path& p, const nlohmann::json& j) { writeTextAtomically(p.string(), j.dump(2) + "\n"); }
 
+nlohmann::json finishedRunRecord(const fs::path& run_dir) {
+  auto j = readJson(run_dir / "run.json");
+  if (j.is_null() || j.value("status", "") != "done" || !fs::exists(run_dir / "result.json")) return nullptr;
+  return j;
+}
+
 fs::path prepareStudyDir(const std::string& manifest, const std::string& out) {
   const Manifest m = loadManifest(manifest);
   expand(m);  // the whole sweep is valid before anything is written

@@ -16,6 +16,9 @@ namespace fs = std::filesystem;
 
 // A JSON file, or null if it is missing or unreadable (e.g. being replaced).
 nlohmann::json readJson(const fs::path& p);
+// A run folder's run.json if the run finished there (it says "done" and result.json exists);
+// null otherwise.
+nlohmann::json finishedRunRecord(const fs::path& run_dir);
 void writeJson(const fs::path& p, const nlohmann::json& j);  // atomically
 
 // Copies the manifest into OUT/<study>/manifest.toml after validating all of it; returns the
@@ -48,11 +51,7 @@ struct Study {
   std::string specimenKey(const RunSpec& r) const { return stageKey(r.params, Stage::Specimen); }
   bool specimenDone(const std::string& key) const { return fs::exists(specimenDir(key) / "specimen.json"); }
   // A finished run's run.json; null while it is not finished.
-  nlohmann::json doneRecord(const RunSpec& r) const {
-    auto j = readJson(runDir(r) / "run.json");
-    if (j.is_null() || j.value("status", "") != "done" || !fs::exists(runDir(r) / "result.json")) return nullptr;
-    return j;
-  }
+  nlohmann::json doneRecord(const RunSpec& r) const { return finishedRunRecord(runDir(r)); }
   bool runDone(const RunSpec& r) const { return !doneRecord(r).is_null(); }
   const RunSpec* findRun(const std::string& id) const {
     for (const auto& r : runs)

@@ -529,7 +529,7 @@ TEST(Physics, TorquesAtTheContactPointConserveAngularMomentum) {
       const auto rimMoment = [&] {  // -u_n F_s summed over the touching contacts
         double moment = 0;
         for (const ContactRecord& c : w.contacts())
-          moment -= c.overlap * (c.force_on_j.y() * c.normal.x() - c.force_on_j.x() * c.normal.y());
+          moment -= c.overlap * cross(c.normal, c.force_on_j);
         return moment;
       };
       w.prepare();
