@@ -1,7 +1,7 @@
 #!/usr/bin/env bash
 # Runs what is left of the calibration studies in place, one study after another, shortest
 # first: biaxial (~1.6 h; its earlier records were made on a machine since handed back), the
-# biaxial choices (~3.6 h), then the rest of repose (1/6 g, 21 runs of ~1-3 h each) and
+# biaxial choices (~3.6 h), then the rest of repose (1/6 g, 21 runs of ~1 h each) and
 # repose-lunar (the repose choices are done), then the lever-arm studies (biaxial-lever, whose
 # radius half are biaxial-choices' runs, and repose-lever, whose radius half are repose's: --reuse
 # copies them in). Each `regolith run` resumes where its study
@@ -23,6 +23,11 @@ step() {
 }
 step manifests/biaxial.toml
 step manifests/biaxial_choices.toml
+# The runs that answer "does the angle depend on gravity?" at the paper's xi = 0.4 first (1/6 g,
+# both environments), then the rest of the damping sweep at 1/6 g: a machine handed back between
+# sessions keeps no checkpoints, so what a session can finish is what it should run.
+step manifests/repose.toml --only gravity=0.1667,repose.damping_ratio=0.4
+step manifests/repose_lunar.toml --only gravity=0.1667
 step manifests/repose.toml
 step manifests/repose_lunar.toml
 step manifests/repose_choices.toml
