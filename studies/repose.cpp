@@ -67,6 +67,11 @@ double slumpDuration(const ParamSet& p) {
   return std::min(max_time, std::max(getReal(p, "repose.min_time"), getReal(p, "specimen.height") / v));
 }
 
+double slumpProgress(double clock_fraction, double gate_bottom, double heap_top) {
+  const double cleared = heap_top > 0 ? gate_bottom / heap_top : 0.0;
+  return std::clamp(std::max(clock_fraction, cleared), 0.0, 0.99);
+}
+
 void runRepose(const ParamSet& p, const std::string& consolidated_h5, const JobContext& ctx) {
   // repose.damping_ratio damps the slump alone: one packing per seed, made with the material's
   // xi_n, slumps at each value (a paired comparison; material.damping_ratio changes the packing).
@@ -119,14 +124,14 @@ void runRepose(const ParamSet& p, const std::string& consolidated_h5, const JobC
   // A lifted gate holds the heap back until its lower end has cleared the top disk. The slow
   // drain under it can fall below the kinetic limit long before (at 5 g it did at 0.85 s,
   // leaving 79 deg), and a heap leaning on the gate is not at repose.
-  auto gate_cleared = [&](const World& ww) {
-    if (lift <= 0) return true;
-    const Wall& g = ww.wall(gate);
+  auto heap_top = [](const World& ww) {
     const auto& pq = ww.particles();
     double top = 0;
     for (std::size_t i = 0; i < pq.size(); ++i) top = std::max(top, pq.y[i] + pq.r[i]);
-    return std::min(g.a.y(), g.b.y()) > top;
+    return top;
   };
+  auto gate_bottom = [&](const World& ww) { return std::min(ww.wall(gate).a.y(), ww.wall(gate).b.y()); };
+  auto gate_cleared = [&](const World& ww) { return lift <= 0 || gate_bottom(ww) > heap_top(ww); };
   const bool settled = loop.run(
       w, phase_start, max_steps, resumed,
       [&](const World& ww) {
@@ -134,7 +139,8 @@ void runRepose(const ParamSet& p, const std::string& consolidated_h5, const JobC
       },
       {{"stage", "repose"}, {"repose.start_step", std::to_string(phase_start)}},
       [&](const World& ww) {
-        return Progress{"slump", std::min(0.99, static_cast<double>(ww.stepCount() - phase_start) / expected_steps)};
+        const double clock = static_cast<double>(ww.stepCount() - phase_start) / expected_steps;
+        return Progress{"slump", lift > 0 ? slumpProgress(clock, gate_bottom(ww), heap_top(ww)) : slumpProgress(clock, 0, 0)};
       });
 
   const auto profile = surfaceProfile(q, 0.0, length + runout, 2 * d_mean);

@@ -36,6 +36,13 @@ double gateLiftSpeed(const ParamSet& p, double g);
 // of H / v), so H / v within [min_time, max_time]; a gate removed at once, to max_time.
 double slumpDuration(const ParamSet& p);
 
+// How far a slump has got (0-0.99), for its progress line and the study's ETA. A lifted slump
+// ends once the gate's lower end has cleared the heap's top, which falls as the heap drains, so
+// the gate's height over that top runs ahead of the clock's share of a full lift (H / v), which
+// ends at 0.7-0.9 of it; the larger of the two is shown. `gate_bottom`, `heap_top` in m from the
+// floor; for a gate removed at once pass heap_top = 0: the clock's share alone.
+double slumpProgress(double clock_fraction, double gate_bottom, double heap_top);
+
 // The slump's viscous damping ratio: repose.damping_ratio where it is set (>= 0), else (-1, the
 // default) the material's. The packing is made at the material's either way.
 inline double slumpDampingRatio(double repose_xi, double material_xi) {

@@ -439,16 +439,22 @@ int reuseFinishedRuns(const Study& s, const std::vector<const RunSpec*>& runs, c
       if (rec.is_null() || !rec.contains("parameters") || !sameIdentity(rec["parameters"], r->params)) continue;
       const fs::path tmp = s.dir / (r->id + ".reuse.tmp");
       fs::remove_all(tmp);
-      fs::create_directories(tmp);
-      for (const auto& f : fs::directory_iterator(src)) {
-        const std::string name = f.path().filename().string();
-        if (name == ".lock" || name == "progress.json") continue;  // another process's state
-        fs::copy(f.path(), tmp / name, fs::copy_options::recursive);
+      try {
+        fs::create_directories(tmp);
+        for (const auto& f : fs::directory_iterator(src)) {
+          const std::string name = f.path().filename().string();
+          if (name == ".lock" || name == "progress.json") continue;  // another process's state
+          fs::copy(f.path(), tmp / name, fs::copy_options::recursive);
+        }
+        nlohmann::json copy = rec;
+        copy["reused_from"] = {{"folder", fs::absolute(src).lexically_normal().string()}, {"copied", nowIso()}};
+        writeJson(tmp / "run.json", copy);
+        fs::rename(tmp, dest);
+      } catch (...) {
+        std::error_code ignored;  // a half-made copy is not left beside the runs
+        fs::remove_all(tmp, ignored);
+        throw;
       }
-      nlohmann::json copy = rec;
-      copy["reused_from"] = {{"folder", fs::absolute(src).lexically_normal().string()}, {"copied", nowIso()}};
-      writeJson(tmp / "run.json", copy);
-      fs::rename(tmp, dest);
       ++copied;
       break;
     }

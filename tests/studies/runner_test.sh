@@ -60,6 +60,16 @@ cmp "$work/a/$study/summary.csv" <(sed 's/reuser/'"$study"'/g' "$work/r/reuser/s
 "$regolith" run "$work/reuser.toml" --out "$work/r" --reuse "$work/a/$study" > "$work/r2.log" 2>&1 || fail "second run with --reuse"
 grep -q "reused 0 finished run(s)" "$work/r2.log" || { cat "$work/r2.log"; fail "a run made here is never replaced"; }
 
+# A copy that fails half way (a FIFO in a source run: not a file it can copy) stops the study
+# with an error and leaves no half-made copy beside the runs.
+mkdir -p "$work/fifo"
+cp -a "$work/a/$study" "$work/fifo/"
+mkfifo "$(ls -d "$work/fifo/$study"/*/ | tail -n 1)pipe"
+if "$regolith" run "$work/reuser.toml" --out "$work/f" --reuse "$work/fifo/$study" > "$work/f.log" 2>&1; then
+  cat "$work/f.log"; fail "a failed copy is an error"
+fi
+[ -z "$(ls -d "$work/f/reuser"/*.reuse.tmp 2>/dev/null)" ] || fail "a failed copy leaves its temporary folder"
+
 echo "-- another thread count gives bit-identical tables"
 "$regolith" run "$manifest" --out "$work/t" --jobs 1 --threads 2 > "$work/t.log" 2>&1 || fail "2-thread run"
 diff <(tables "$work/a") <(tables "$work/t") || fail "tables differ between 1 and 2 threads"

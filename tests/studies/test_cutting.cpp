@@ -373,6 +373,19 @@ TEST(Repose, GateSpeedFollowsTheFroudeNumberAtEveryGravity) {
   EXPECT_NEAR(gateLiftSpeed(p, 9.8 / 6), 0.05 / std::sqrt(6.0), 1e-15);
 }
 
+TEST(Repose, SlumpProgressFollowsTheGateOverTheFallingHeap) {
+  // Early on the heap still fills the box: the gate's height over it is the clock's share.
+  EXPECT_DOUBLE_EQ(slumpProgress(0.10, 0.02, 0.20), 0.10);
+  // The heap has drained to 0.12 m while the gate rose 0.09 m of its 0.20 m lift: 3/4 done, not
+  // the clock's 0.45 (the slump ends when the gate clears the top, not when it has risen H).
+  EXPECT_DOUBLE_EQ(slumpProgress(0.45, 0.09, 0.12), 0.75);
+  // Cleared and settling, or past the expected time: 0.99 until the run says it is done.
+  EXPECT_DOUBLE_EQ(slumpProgress(0.60, 0.13, 0.12), 0.99);
+  EXPECT_DOUBLE_EQ(slumpProgress(1.30, 0.05, 0.12), 0.99);
+  // A gate removed at once: the clock alone.
+  EXPECT_DOUBLE_EQ(slumpProgress(0.30, 0.0, 0.0), 0.30);
+}
+
 TEST(Repose, SlumpDampingIsTheSweptValueElseTheMaterials) {
   EXPECT_EQ(slumpDampingRatio(0.2, 0.4), 0.2);
   EXPECT_EQ(slumpDampingRatio(0.0, 0.4), 0.0);  // undamped is a value, not "unset"
