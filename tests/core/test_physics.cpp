@@ -21,6 +21,15 @@ constexpr double kR = 0.875e-3;
 const Environment kTerr = builtinEnvironment("terrestrial");
 const Environment kLunar = builtinEnvironment("lunar");
 
+// A few disks alone: no gravity, a tight skin, never re-sorted (the particle order is the
+// test's), and a time step at `fraction` of the critical one.
+void isolate(World& w, double fraction) {
+  w.setSortInterval(0);
+  w.setSkin(1e-5);
+  w.setGravity({0, 0});
+  w.setTimeStep(stableTimeStep(w.particles().minMass(), w.diskContactLaw().kn, fraction));
+}
+
 // Disk 0 (id 1) fixed at the origin; disk 1 (id 2) resting on it with overlap u0, in a world
 // with fixed particle order.
 World stackedPair(const Environment& env, double u0, const Material& m = Material{}) {
@@ -29,11 +38,8 @@ World stackedPair(const Environment& env, double u0, const Material& m = Materia
   w.particles().add(2, 0.0, 2 * kR - u0, kR, m.density);
   w.particles().fixTranslation(0);
   w.particles().fixRotation(0);
-  w.setSortInterval(0);
-  w.setSkin(1e-5);
+  isolate(w, 0.15);
   w.setThreads(1);
-  w.setTimeStep(stableTimeStep(w.particles().minMass(), w.diskContactLaw().kn, 0.15));
-  w.setGravity({0, 0});
   return w;
 }
 
@@ -188,10 +194,7 @@ World headOnPair(const Material& m, double fraction, const Environment& env, dou
   w.particles().add(2, kR + 1e-6, 0.0, kR, m.density);
   w.particles().vx[0] = v0;
   w.particles().vx[1] = -v0;
-  w.setSortInterval(0);
-  w.setSkin(1e-5);
-  w.setGravity({0, 0});
-  w.setTimeStep(stableTimeStep(w.particles().minMass(), w.diskContactLaw().kn, fraction));
+  isolate(w, fraction);
   w.run(static_cast<std::int64_t>(std::ceil(seconds / w.timeStep())));
   return w;
 }
@@ -295,10 +298,7 @@ double undampedEnergyError(double fraction, double gap) {
   p.vx[0] = 0.1;
   p.vy[0] = 0.05;
   p.vx[1] = -0.1;
-  w.setSortInterval(0);
-  w.setSkin(1e-5);
-  w.setGravity({0, 0});
-  w.setTimeStep(stableTimeStep(p.minMass(), w.diskContactLaw().kn, fraction));
+  isolate(w, fraction);
   w.prepare();
   const double e0 = w.energy().total();
   int touching_steps = 0;
@@ -483,10 +483,7 @@ TEST(Physics, APairTurningRigidlyLoadsNoShearAtTheContactPoint) {
         q.fixTranslation(i);
         q.fixRotation(i);
       }
-      w.setSortInterval(0);
-      w.setSkin(1e-5);
-      w.setGravity({0, 0});
-      w.setTimeStep(stableTimeStep(q.minMass(), w.diskContactLaw().kn, 0.15));
+      isolate(w, 0.15);
       w.step();
       const auto h = w.pairHistory();
       ASSERT_EQ(h.size(), 1u);
@@ -516,10 +513,7 @@ TEST(Physics, TorquesAtTheContactPointConserveAngularMomentum) {
       q.vx[0] = v0;
       q.vx[1] = -v0;
       q.w[1] = spin;
-      w.setSortInterval(0);
-      w.setSkin(1e-5);
-      w.setGravity({0, 0});
-      w.setTimeStep(stableTimeStep(q.minMass(), w.diskContactLaw().kn, 0.15));
+      isolate(w, 0.15);
       const auto angularMomentum = [&] {
         double l = 0;
         for (std::size_t i = 0; i < q.size(); ++i)
