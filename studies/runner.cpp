@@ -479,8 +479,12 @@ int runStudy(const RunOptions& o) {
   // The stages only the unfinished runs need: a finished study moved with its records alone
   // (no stage cache) has nothing to make again.
   std::vector<const RunSpec*> unfinished;
+  std::set<const RunSpec*> finished;  // each run.json read once
   for (const RunSpec* r : selected)
-    if (!s.runDone(*r)) unfinished.push_back(r);
+    if (s.runDone(*r))
+      finished.insert(r);
+    else
+      unfinished.push_back(r);
   for (const RunSpec* r : unfinished) {
     const std::string key = s.specimenKey(*r);
     if (specimen_keys.insert(key).second) {
@@ -517,7 +521,7 @@ int runStudy(const RunOptions& o) {
     for (const auto& [k, v] : r->swept) label += fmt::format(" {}={}", k, plain(v));
     Job j{.name = "run:" + r->id, .dir = s.runDir(*r), .label = label, .short_label = progressLabel(*r, varying),
           .needs = s.prerequisite(*r), .work = estimateJobWork(r->params, m.scenario).run};
-    if (s.runDone(*r)) j.state = Job::Done;
+    if (finished.count(r)) j.state = Job::Done;
     jobs.push_back(j);
   }
   const auto count = [&](Job::State st) {
