@@ -85,10 +85,10 @@ const std::vector<FigureFile>& catalogue() {
        "with the paper's 31.25 deg at xi = 0.4, which it found not to depend on gravity, and the "
        "TJ-1 simulant's experimental range, 30-33 deg (dashed)."},
       {"repose_choices.png",
-       "Angle of repose against a numeric model choice (the x axis names it) at the study's one "
-       "gravity and damping, a series per value of the other choices (mean of the settled seeds, "
-       "bars +/- 1 sd; thin tinted lines: each seed, one packing; crosses: runs that had not "
-       "settled), with the paper's 31.25 deg at xi = 0.4 and the TJ-1 simulant's experimental "
+       "Angle of repose against a model choice (the x axis names it, and a word-valued choice's "
+       "values) at the study's one gravity and damping, a series per value of the other choices "
+       "(mean of the settled seeds, bars +/- 1 sd; thin tinted lines: each seed, whose packing the "
+       "choice may change; crosses: runs that had not settled), with the paper's 31.25 deg at xi = 0.4 and the TJ-1 simulant's experimental "
        "range, 30-33 deg (dashed)."},
   };
   return c;
@@ -878,8 +878,10 @@ ReposeAxis reposeAxis(const StudyData& s) {
   if (s.gravities.size() < 2)
     for (const auto& a : otherAxes(s, {damping, kLiftFroudeAxis})) {
       const auto values = distinctValues(s, a);
-      if (std::all_of(values.begin(), values.end(), [](const std::string& v) { return std::isfinite(toNumber(v)); }))
-        return {ReposeAxis::Kind::choice, a, a, "repose_choices.png"};
+      ReposeAxis choice{ReposeAxis::Kind::choice, a, a, "repose_choices.png"};
+      if (!std::all_of(values.begin(), values.end(), [](const std::string& v) { return std::isfinite(toNumber(v)); }))
+        choice.words = values;
+      return choice;
     }
   return {ReposeAxis::Kind::gravity, "", "gravity (multiples of 9.8 m/s^2)", "repose_gravity.png"};
 }
@@ -888,8 +890,14 @@ double ReposeAxis::at(const StudyRun& r) const {
   switch (kind) {
     case Kind::damping:
       return slumpDamping(r);
-    case Kind::froude:
     case Kind::choice:
+      if (!words.empty()) {
+        const auto it = r.summary.find(column);
+        const auto w = it == r.summary.end() ? words.end() : std::find(words.begin(), words.end(), it->second);
+        return w == words.end() ? kNaN : static_cast<double>(w - words.begin());
+      }
+      return r.number(column);
+    case Kind::froude:
       return r.number(column);
     case Kind::gravity:
       break;
@@ -910,7 +918,9 @@ ChartPanel reposePanel(const StudyData& s, const ReposeAxis& axis, const PaperCa
     const Rgb colour = groupColour(groups, i);
     for (PlotSeries& line : seedLines(groups[i].runs, axis)) {
       line.colour = tint(colour);
-      if (!seeds_drawn) line.label = "one seed (one packing)";
+      // A choice that acts from the specimen or the ground on (kappa, the lever) joins packings of
+      // one seed, not one packing.
+      if (!seeds_drawn) line.label = axis.kind == ReposeAxis::Kind::choice ? "one seed" : "one seed (one packing)";
       seeds_drawn = true;
       p.series.push_back(std::move(line));
     }
@@ -932,7 +942,14 @@ ChartPanel reposePanel(const StudyData& s, const ReposeAxis& axis, const PaperCa
   // Damping, gravity and the Froude number from 0; a model choice (kappa: 0.5 and 1) spans its
   // values, which 0 would crowd into the right half.
   double x_min = 0;
-  if (axis.kind == ReposeAxis::Kind::choice) {
+  if (!axis.words.empty()) {  // words at 0, 1, ..., half a step of room either side
+    for (std::size_t i = 0; i < axis.words.size(); ++i) {
+      p.ticks.push_back(static_cast<double>(i));
+      p.tick_labels.push_back(axis.words[i]);
+    }
+    x_min = -0.5;
+    x_max = static_cast<double>(axis.words.size()) - 0.5;
+  } else if (axis.kind == ReposeAxis::Kind::choice) {
     const double pad = 0.1 * (x_max > x_lo ? x_max - x_lo : std::abs(x_max));
     x_min = x_lo - pad;
     x_max += pad;

@@ -37,15 +37,15 @@ void meanOverSeries(const std::vector<std::vector<double>>& series, std::vector<
                     std::vector<double>& sd);
 
 // What a repose study's figure is drawn against: the damping where the study sweeps it, else the
-// gate's Froude number where it sweeps that (repose_lift.toml), else gravity.
-// Along the damping where the study sweeps it, else the gate's Froude number, else gravity
-// where it takes several values, else a numeric model choice (material.rolling_kappa, say: a
-// study of the model's choices at one gravity and damping), else gravity.
+// gate's Froude number (repose_lift.toml), else, at one gravity, a model choice swept
+// (material.rolling_kappa, or a word-valued one such as material.lever_arm, whose values are
+// drawn at 0, 1, ... and named on the axis), else gravity.
 struct ReposeAxis {
   enum class Kind { damping, froude, gravity, choice } kind;
   std::string column;  // the summary column plotted along x; empty for gravity
   std::string label;   // the x axis's title
   std::string file;    // repose_damping.png, repose_froude.png, repose_gravity.png or repose_choices.png
+  std::vector<std::string> words;      // a word-valued choice's values, in the study's order
   double at(const StudyRun& r) const;  // where run r sits on it
 };
 ReposeAxis reposeAxis(const StudyData& s);

@@ -294,7 +294,7 @@ std::string writeBiaxialStudy(const std::string& out, bool stiffness_axis) {
 
 std::string writeReposeStudy(const std::string& out, const std::vector<double>& values,
                              bool none_settled, const std::string& axis, const std::string& environment,
-                             const std::vector<double>& gravities) {
+                             const std::vector<double>& gravities, const std::vector<std::string>& words) {
   const fs::path study = fs::path(out) / "repose";
   fs::create_directories(study);
   CsvWriter summary(
@@ -305,16 +305,19 @@ std::string writeReposeStudy(const std::string& out, const std::vector<double>& 
       axis == "material.damping_ratio" ? "" : ", \"material.damping_ratio\": 0.4";
   int k = 0;
   for (double g : gravities)
-    for (double v : values)
+    for (std::size_t vi = 0; vi < values.size(); ++vi)
       for (int seed : {1, 2}) {
+        const double v = values[vi];
+        const std::string cell = words.empty() ? fmtNumber(v) : words.at(vi);
+        const std::string json_value = words.empty() ? cell : "\"" + cell + "\"";
         const double angle = 24 + 15 * v + (seed == 1 ? -0.5 : 0.5) + (g < 1 ? 0.8 : 0);
         const bool settled = !none_settled && !(g == 1.0 && v == values.back() && seed == 2);
         const std::string id = fmt::format("r{:011d}", ++k);
-        summary.row({id, "repose", fmtNumber(g), environment, std::to_string(seed), fmtNumber(v),
+        summary.row({id, "repose", fmtNumber(g), environment, std::to_string(seed), cell,
                      "6800", fmtNumber(angle), "0.98", settled ? "1.5" : "3", "30", "0.24",
                      settled ? "true" : "false"});
         // Seed 2's runs were made by a second binary.
-        writeRunJson(study / id, id, fmt::format("\"{}\": {}{}", axis, fmtNumber(v), damping),
+        writeRunJson(study / id, id, fmt::format("\"{}\": {}{}", axis, json_value, damping),
                      seed == 1 ? kFixtureBinary : kFixtureSecondBinary);
       }
   summary.commit();

@@ -29,12 +29,14 @@ inline constexpr const char* kFixtureSecondBinary = "fedcba9876543210fedcba98765
 // 24 + 15 x value, 0.5 deg lower on seed 1 and higher on seed 2, 0.8 deg higher at 1/6 g. The run
 // at 1 g, the highest value and seed 2 has not settled; with `none_settled`, no run has. Seed 1's
 // runs name kFixtureBinary, seed 2's kFixtureSecondBinary. `environment` names every run's;
-// `gravities` replaces {1/6, 1}. Returns OUT/repose.
+// `gravities` replaces {1/6, 1}. With `words`, the axis holds words[i] in place of values[i]
+// (a word-valued choice; the angle still follows the number). Returns OUT/repose.
 std::string writeReposeStudy(const std::string& out, const std::vector<double>& values,
                              bool none_settled = false,
                              const std::string& axis = "material.damping_ratio",
                              const std::string& environment = "terrestrial",
-                             const std::vector<double>& gravities = {0.1667, 1.0});
+                             const std::vector<double>& gravities = {0.1667, 1.0},
+                             const std::vector<std::string>& words = {});
 
 // OUT/study with summary.csv, vdw_fraction.csv, fits.csv, manifest.toml, run folders (run.json,
 // series.csv, heap.csv, snapshots) and OUT/cache/consolidated-*/profile.csv. Returns OUT/study.

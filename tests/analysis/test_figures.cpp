@@ -349,6 +349,36 @@ TEST(CalibrationFigures, ReposeAgainstAModelChoiceAtOneGravityAndDamping) {
   EXPECT_EQ(paper->x, (std::vector<double>{p.x_min, p.x_max}));
 }
 
+TEST(CalibrationFigures, ReposeAgainstAWordValuedModelChoice) {
+  // repose_lever.toml's shape: one gravity and damping, material.lever_arm swept by name.
+  const DrawnStudy d("repose-lever", [](const std::string& out) {
+    return fixture::writeReposeStudy(out, {0.0, 1.0}, false, "material.lever_arm", "terrestrial", {5.0},
+                                     {"radius", "contact_point"});
+  });
+  EXPECT_EQ(d.written, std::vector<std::string>{"repose_choices.png"});
+  d.expect("repose_choices.png", 400, 260);
+  const ReposeAxis axis = reposeAxis(d.study);
+  EXPECT_EQ(axis.kind, ReposeAxis::Kind::choice);
+  EXPECT_EQ(axis.words, (std::vector<std::string>{"radius", "contact_point"}));
+  const ChartPanel p = reposePanel(d.study, axis, PaperCalibration{});
+  // The words sit at 0 and 1, named on the axis, with half a step either side.
+  EXPECT_EQ(p.ticks, (std::vector<double>{0.0, 1.0}));
+  EXPECT_EQ(p.tick_labels, (std::vector<std::string>{"radius", "contact_point"}));
+  EXPECT_TRUE(p.fixed_x);
+  EXPECT_DOUBLE_EQ(p.x_min, -0.5);
+  EXPECT_DOUBLE_EQ(p.x_max, 1.5);
+  const auto mean = std::find_if(p.series.begin(), p.series.end(), [](const PlotSeries& ps) {
+    return ps.label == "terrestrial, g = 5";
+  });
+  ASSERT_NE(mean, p.series.end());
+  EXPECT_EQ(mean->x, (std::vector<double>{0.0, 1.0}));
+  EXPECT_NEAR(mean->y[0], 24.0, 1e-9);       // the fixture's 24 + 15 x 0, seeds -0.5 and +0.5
+  EXPECT_NEAR(mean->y[1], 24 + 15.0, 1e-9);
+  const auto lines = seedLinesOf(p);
+  ASSERT_EQ(lines.size(), 2u);  // each seed at both levers
+  EXPECT_EQ(lines.front()->label, "one seed");  // two specimens of a seed: not "one packing"
+}
+
 TEST(CalibrationFigures, ReposeAgainstGravityAtOneGravityWhenNoModelChoiceIsSwept) {
   // One gravity, one damping and nothing else swept: along gravity, one point a series.
   const DrawnStudy d("repose-one-g", [](const std::string& out) {
