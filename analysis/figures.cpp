@@ -88,8 +88,8 @@ const std::vector<FigureFile>& catalogue() {
        "Angle of repose against a model choice (the x axis names it, and a word-valued choice's "
        "values) at the study's one gravity and damping, a series per value of the other choices "
        "(mean of the settled seeds, bars +/- 1 sd; thin tinted lines: each seed, whose packing the "
-       "choice may change; crosses: runs that had not settled), with the paper's 31.25 deg at xi = 0.4 and the TJ-1 simulant's experimental "
-       "range, 30-33 deg (dashed)."},
+       "choice may change; crosses: runs that had not settled), with the paper's 31.25 deg at "
+       "xi = 0.4 and the TJ-1 simulant's experimental range, 30-33 deg (dashed)."},
   };
   return c;
 }
