@@ -850,6 +850,15 @@ void padYRange(ChartPanel& p, double pad) {
   p.y_max = hi + pad * (hi - lo);
 }
 
+// The legend sits in the plot's top-left corner, about 4.5 % of its height an entry: the y range
+// grows upwards so that no point is drawn under it.
+void reserveLegendRoom(ChartPanel& p) {
+  if (!p.fixed_y || !p.legend) return;
+  const auto entries = std::count_if(p.series.begin(), p.series.end(), [](const PlotSeries& ps) { return !ps.label.empty(); });
+  const double room = std::min(0.45, 0.03 + 0.045 * static_cast<double>(entries));
+  p.y_max = p.y_min + (p.y_max - p.y_min) / (1 - room);
+}
+
 // Half way from c to white: a seed's line under its group's mean.
 Rgb tint(const Rgb& c) {
   return {0.5 + 0.5 * c[0], 0.5 + 0.5 * c[1], 0.5 + 0.5 * c[2]};
@@ -958,6 +967,7 @@ ChartPanel reposePanel(const StudyData& s, const ReposeAxis& axis, const PaperCa
   }
   addReposeReferences(p, paper, axis, x_min, x_max);
   padYRange(p, 0.08);
+  reserveLegendRoom(p);
   p.fixed_x = true;
   p.x_min = x_min;
   p.x_max = x_max;

@@ -349,6 +349,21 @@ TEST(CalibrationFigures, ReposeAgainstAModelChoiceAtOneGravityAndDamping) {
   EXPECT_EQ(paper->x, (std::vector<double>{p.x_min, p.x_max}));
 }
 
+TEST(CalibrationFigures, ReposeDataLieBelowTheLegend) {
+  // The legend fills the top-left corner, 4.5 % of the height an entry: every point and bar
+  // stays under the room it takes.
+  const std::string out = fixture::freshDir("repose-legend-room");
+  const StudyData s = loadStudy(fixture::writeReposeStudy(out, {0.2, 0.4, 0.6}));
+  const ChartPanel p = reposePanel(s, reposeAxis(s), PaperCalibration{});
+  ASSERT_TRUE(p.fixed_y);
+  const auto entries = std::count_if(p.series.begin(), p.series.end(), [](const PlotSeries& ps) { return !ps.label.empty(); });
+  const double top = p.y_max - (0.03 + 0.045 * static_cast<double>(entries)) * (p.y_max - p.y_min);
+  for (const auto& ps : p.series)
+    for (std::size_t i = 0; i < ps.y.size(); ++i)
+      EXPECT_LE(ps.y[i] + (i < ps.yerr.size() ? ps.yerr[i] : 0.0), top + 1e-9) << ps.label;
+  fs::remove_all(out);
+}
+
 TEST(CalibrationFigures, ReposeAgainstAWordValuedModelChoice) {
   // repose_lever.toml's shape: one gravity and damping, material.lever_arm swept by name.
   const DrawnStudy d("repose-lever", [](const std::string& out) {
