@@ -905,7 +905,7 @@ double ReposeAxis::at(const StudyRun& r) const {
         const auto w = it == r.summary.end() ? words.end() : std::find(words.begin(), words.end(), it->second);
         return w == words.end() ? kNaN : static_cast<double>(w - words.begin());
       }
-      return r.number(column);
+      [[fallthrough]];  // a numeric choice is read from its column, as the Froude number is
     case Kind::froude:
       return r.number(column);
     case Kind::gravity:

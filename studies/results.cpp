@@ -1,5 +1,6 @@
 #include "results.hpp"
 
+#include <atomic>
 #include <filesystem>
 #include <fstream>
 #include <sstream>
@@ -7,13 +8,17 @@
 
 #include <fmt/format.h>
 #include <nlohmann/json.hpp>
+#include <unistd.h>
 
 namespace regolith {
 
 std::string fmtNumber(double v) { return fmt::format("{}", v); }
 
 void writeTextAtomically(const std::string& path, const std::string& text) {
-  const std::string tmp = path + ".tmp";
+  // A temporary name of this process and call: two runners on one study (or two threads) that
+  // write the same table at once each rename a whole file over it, and never one another's half.
+  static std::atomic<unsigned> calls{0};
+  const std::string tmp = fmt::format("{}.{}-{}.tmp", path, static_cast<long>(::getpid()), calls++);
   {
     std::ofstream out(tmp, std::ios::binary);
     out << text;

@@ -18,12 +18,13 @@ class CsvWriter {
   void commit();
 
  private:
-  std::string path_, tmp_;
+  std::string path_;
   std::string text_;
   std::size_t columns_;
   bool committed_ = false;
 };
 
+// Writes `text` to a temporary name unique to this process and call, then renames it to `path`.
 void writeTextAtomically(const std::string& path, const std::string& text);
 
 // A job's scenario results (column -> text) with its particle-steps and wall time.

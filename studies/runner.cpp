@@ -81,12 +81,13 @@ std::string plain(const Value& v) {
   return s;
 }
 
-// An exclusive lock on a job folder, held while the job runs (released when the process ends).
+// An exclusive lock on a job folder, held while the job runs (released when the process ends);
+// `wait` blocks until it is free instead of giving up.
 class JobLock {
  public:
-  explicit JobLock(const fs::path& dir) {
+  explicit JobLock(const fs::path& dir, bool wait = false) {
     fd_ = ::open((dir / ".lock").c_str(), O_CREAT | O_RDWR | O_CLOEXEC, 0644);
-    locked_ = fd_ >= 0 && ::flock(fd_, LOCK_EX | LOCK_NB) == 0;
+    locked_ = fd_ >= 0 && ::flock(fd_, wait ? LOCK_EX : LOCK_EX | LOCK_NB) == 0;
   }
   ~JobLock() {
     if (fd_ >= 0) ::close(fd_);
@@ -759,6 +760,9 @@ int studyStatus(const std::string& study_dir_s) {
 
 int summarizeStudy(const std::string& study_dir_s) {
   const Study s{fs::path(study_dir_s)};
+  // Runners on one study summarize it one after another, each from the runs finished when it
+  // begins, so a table is never replaced by an older one.
+  const JobLock tables_lock(s.dir, true);
   const auto& m = s.manifest;
   std::vector<std::string> extra_axes;
   for (const auto& axis : m.sweep)

@@ -2,7 +2,7 @@
 # End-to-end checks of the study runner on a minute-scale consolidation study:
 #  - a finished study does no work when run again; one specimen per seed is shared;
 #  - --reuse copies another study's finished runs in, and only unfinished runs' stages are made;
-#  - the tables are bit-identical for another thread count;
+#  - the tables are bit-identical for another thread count, and after two runners at once;
 #  - after kill -9 at a random moment, and after Ctrl-C (SIGINT), a re-run finishes only what
 #    is missing and gives bit-identical tables;
 #  - a study copied with its records alone (no HDF5, no stage cache) resumes to the same tables;
@@ -73,6 +73,17 @@ fi
 echo "-- another thread count gives bit-identical tables"
 "$regolith" run "$manifest" --out "$work/t" --jobs 1 --threads 2 > "$work/t.log" 2>&1 || fail "2-thread run"
 diff <(tables "$work/a") <(tables "$work/t") || fail "tables differ between 1 and 2 threads"
+
+echo "-- two runners at once on one study share its jobs and leave the reference's tables"
+# (as run_queue.sh's two lanes do): a job or stage the other holds is left to it.
+"$regolith" run "$manifest" --out "$work/two" --jobs 1 --threads 1 > "$work/two1.log" 2>&1 &
+first=$!
+"$regolith" run "$manifest" --out "$work/two" --jobs 1 --threads 1 > "$work/two2.log" 2>&1 || true
+wait "$first" || true
+"$regolith" run "$manifest" --out "$work/two" > "$work/two3.log" 2>&1 || { cat "$work/two3.log"; fail "run after the two"; }
+grep -q "0 job(s) to do" "$work/two3.log" || { cat "$work/two1.log" "$work/two2.log"; fail "the two runners left work undone"; }
+diff <(tables "$work/a") <(tables "$work/two") || fail "tables differ after two runners at once"
+[ -z "$(find "$work/two" -name '*.tmp')" ] || fail "temporary files left behind"
 
 echo "-- kill -9 at a random moment, then resume"
 delay=$(( 2 + RANDOM % 10 ))  # the study takes ~20 s on 2 cores

@@ -1,12 +1,20 @@
 // The study runner: its ETA (each job weighs its estimated particle-steps), its thread policy and
-// its --only filter.
+// its --only filter; tables written by two runners at once.
 #include <gtest/gtest.h>
+#include <unistd.h>
 
+#include <algorithm>
+#include <atomic>
+#include <filesystem>
+#include <fstream>
 #include <map>
 #include <optional>
 #include <string>
+#include <thread>
+#include <vector>
 
 #include "manifest.hpp"
+#include "results.hpp"
 #include "run_filter.hpp"
 #include "runner.hpp"
 #include "study.hpp"
@@ -108,4 +116,33 @@ TEST(RunRecord, TheBinaryIsTheProvenancesCommitElseUnknown) {
   EXPECT_EQ(recordedBinary({{"provenance", "5fb37ed"}}), "unknown");
   EXPECT_EQ(recordedBinary({{"status", "done"}}), "unknown");
   EXPECT_EQ(recordedBinary(nlohmann::json()), "unknown");
+}
+
+TEST(Results, WritersOfOneTableAtOnceEachRenameAWholeFileIntoPlace) {
+  // Two runners on one study write its tables at the same moment. With one temporary name for
+  // all, one truncates the other's half-written file or renames it away from under it.
+  const auto dir = std::filesystem::temp_directory_path() / ("regolith-atomic-" + std::to_string(::getpid()));
+  std::filesystem::create_directories(dir);
+  const std::string path = (dir / "summary.csv").string();
+  std::vector<std::string> texts;
+  for (int w = 0; w < 4; ++w) texts.push_back(std::string(200000, static_cast<char>('a' + w)) + "\n");
+  std::atomic<int> errors{0};
+  std::vector<std::thread> writers;
+  for (int w = 0; w < 4; ++w)
+    writers.emplace_back([&, w] {
+      for (int k = 0; k < 50; ++k) try {
+          writeTextAtomically(path, texts[w]);
+        } catch (const std::exception&) {
+          ++errors;
+        }
+    });
+  for (auto& t : writers) t.join();
+  EXPECT_EQ(errors.load(), 0);
+  std::ifstream in(path, std::ios::binary);
+  const std::string got((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+  EXPECT_NE(std::find(texts.begin(), texts.end(), got), texts.end()) << "a mixed or partial file";
+  int files = 0;
+  for ([[maybe_unused]] const auto& f : std::filesystem::directory_iterator(dir)) ++files;
+  EXPECT_EQ(files, 1) << "temporary files left behind";
+  std::filesystem::remove_all(dir);
 }
