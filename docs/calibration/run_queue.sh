@@ -1,10 +1,11 @@
 #!/usr/bin/env bash
 # Runs what is left of the calibration studies in place, one study after another: biaxial and
-# the biaxial choices, then repose at 1/6 g (the paper's xi = 0.4 first, both environments), the
-# rest of repose and repose-lunar, the repose choices, and the lever-arm studies (biaxial-lever,
-# whose radius half are biaxial-choices' runs, and repose-lever, whose radius half are repose's:
-# --reuse copies them in). Each `regolith run` resumes where its study stopped and does nothing
-# for a finished one, so the queue can be started again at any time.
+# the biaxial choices, then repose at 1/6 g (the paper's xi = 0.4 first, both environments, then
+# the damping sweep's ends), the rest of repose and repose-lunar, the repose choices, and the
+# lever-arm studies (biaxial-lever, whose radius half are biaxial-choices' runs, and
+# repose-lever, whose radius half are repose's: --reuse copies them in). Each `regolith run`
+# resumes where its study stopped and does nothing for a finished one, so the queue can be
+# started again at any time.
 #
 # Two lanes (the machine's 2 cores) go down the same list, each a `regolith run --jobs 1`: a job
 # or stage the other lane holds is left to it (its lock), and a lane that finds nothing left to
@@ -31,6 +32,10 @@ queue() {
   step manifests/biaxial_choices.toml
   step manifests/repose.toml --only gravity=0.1667,repose.damping_ratio=0.4
   step manifests/repose_lunar.toml --only gravity=0.1667
+  # Then 1/6 g's damping sweep ends first (xi 0.7, then 0.1, on every seed): a machine handed
+  # back mid-sweep leaves a slope on each seed rather than one seed's whole sweep.
+  step manifests/repose.toml --only gravity=0.1667,repose.damping_ratio=0.7
+  step manifests/repose.toml --only gravity=0.1667,repose.damping_ratio=0.1
   step manifests/repose.toml
   step manifests/repose_lunar.toml
   step manifests/repose_choices.toml
