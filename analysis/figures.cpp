@@ -72,23 +72,27 @@ const std::vector<FigureFile>& catalogue() {
       {"repose_damping.png",
        "Angle of repose against the viscous damping ratio, a series per gravity and environment "
        "(mean of the settled seeds, bars +/- 1 sd; thin tinted lines: each seed, one packing); "
-       "runs that had not settled are crosses, kept out of the means. The paper's 31.25 deg at "
+       "runs that had not settled are crosses, kept out of the means, and runs whose face stood "
+       "(no slope formed, so no angle) squares on the floor. The paper's 31.25 deg at "
        "xi = 0.4 (diamond) and the TJ-1 simulant's experimental range, 30-33 deg (dashed)."},
       {"repose_froude.png",
        "Angle of repose against the gate's Froude number v / sqrt(g H), a series per gravity and "
        "environment (mean of the settled seeds, bars +/- 1 sd; thin tinted lines: each seed; "
-       "crosses: runs that had not settled), with the paper's 31.25 deg at xi = 0.4 (it gives no "
+       "crosses: runs that had not settled; squares on the floor: runs whose face stood, no slope "
+       "formed), with the paper's 31.25 deg at xi = 0.4 (it gives no "
        "gate speed) and the TJ-1 simulant's experimental range, 30-33 deg (dashed)."},
       {"repose_gravity.png",
        "Angle of repose against gravity at the study's one damping ratio (mean of the settled "
-       "seeds, bars +/- 1 sd; thin tinted lines: each seed; crosses: runs that had not settled), "
+       "seeds, bars +/- 1 sd; thin tinted lines: each seed; crosses: runs that had not settled; "
+       "squares on the floor: runs whose face stood, no slope formed, so no angle), "
        "with the paper's 31.25 deg at xi = 0.4, which it found not to depend on gravity, and the "
        "TJ-1 simulant's experimental range, 30-33 deg (dashed)."},
       {"repose_choices.png",
        "Angle of repose against a model choice (the x axis names it, and a word-valued choice's "
        "values) at the study's one gravity and damping, a series per value of the other choices "
        "(mean of the settled seeds, bars +/- 1 sd; thin tinted lines: each seed, whose packing the "
-       "choice may change; crosses: runs that had not settled), with the paper's 31.25 deg at "
+       "choice may change; crosses: runs that had not settled; squares on the floor: runs whose "
+       "face stood, no slope formed), with the paper's 31.25 deg at "
        "xi = 0.4 and the TJ-1 simulant's experimental range, 30-33 deg (dashed)."},
   };
   return c;
@@ -786,19 +790,23 @@ std::vector<PlotSeries> seedLines(const std::vector<const StudyRun*>& runs,
   return out;
 }
 
-// The runs that had not settled, a cross each: shown, but kept out of the means.
-PlotSeries unsettledRuns(const std::vector<const StudyRun*>& runs, const ReposeAxis& axis) {
-  PlotSeries u;
-  u.line = false;
-  u.marker = PlotSeries::Marker::cross;
-  u.width = 2.5;
+// Runs kept out of the means but shown, a marker each at their angle: those that had not
+// settled (crosses) and those whose face stood (squares; no slope, so no angle: their y, on the
+// plot's floor, is set once the panel's range is known).
+PlotSeries markedRuns(const std::vector<const StudyRun*>& runs, const ReposeAxis& axis,
+                      bool (*marked)(const StudyRun&), PlotSeries::Marker marker) {
+  PlotSeries m;
+  m.line = false;
+  m.marker = marker;
+  m.width = 2.5;
   for (const StudyRun* r : runs)
-    if (!settled(*r)) {
-      u.x.push_back(axis.at(*r));
-      u.y.push_back(r->number("repose_angle_deg"));
+    if (marked(*r)) {
+      m.x.push_back(axis.at(*r));
+      m.y.push_back(r->number("repose_angle_deg"));
     }
-  return u;
+  return m;
 }
+bool notSettled(const StudyRun& r) { return !settled(r); }
 
 // The paper's angle (a diamond at its damping; otherwise a line, as it found no gravity
 // dependence and gives no gate speed) and the TJ-1 experiments' range, over x in [x_min, x_max].
@@ -880,19 +888,19 @@ void reposeFigure(const StudyData& s, const std::string& out, const FigureOption
 ReposeAxis reposeAxis(const StudyData& s) {
   const std::string damping = dampingAxis(s);
   if (distinctValues(s, damping).size() > 1)
-    return {ReposeAxis::Kind::damping, damping, "damping ratio xi", "repose_damping.png"};
+    return {ReposeAxis::Kind::damping, damping, "damping ratio xi", "repose_damping.png", {}};
   if (distinctValues(s, kLiftFroudeAxis).size() > 1)
     return {ReposeAxis::Kind::froude, kLiftFroudeAxis, "gate's Froude number v / sqrt(g H)",
-            "repose_froude.png"};
+            "repose_froude.png", {}};
   if (s.gravities.size() < 2)
     for (const auto& a : otherAxes(s, {damping, kLiftFroudeAxis})) {
       const auto values = distinctValues(s, a);
-      ReposeAxis choice{ReposeAxis::Kind::choice, a, a, "repose_choices.png"};
+      ReposeAxis choice{ReposeAxis::Kind::choice, a, a, "repose_choices.png", {}};
       if (!std::all_of(values.begin(), values.end(), [](const std::string& v) { return std::isfinite(toNumber(v)); }))
         choice.words = values;
       return choice;
     }
-  return {ReposeAxis::Kind::gravity, "", "gravity (multiples of 9.8 m/s^2)", "repose_gravity.png"};
+  return {ReposeAxis::Kind::gravity, "", "gravity (multiples of 9.8 m/s^2)", "repose_gravity.png", {}};
 }
 
 double ReposeAxis::at(const StudyRun& r) const {
@@ -923,6 +931,7 @@ ChartPanel reposePanel(const StudyData& s, const ReposeAxis& axis, const PaperCa
   double x_max = axis.kind == ReposeAxis::Kind::damping ? paper.repose_damping : 0.0;
   double x_lo = std::numeric_limits<double>::infinity();
   bool seeds_drawn = false;
+  std::vector<std::size_t> on_floor;  // the series of stood runs, placed once the y range is set
   for (std::size_t i = 0; i < groups.size(); ++i) {
     const Rgb colour = groupColour(groups, i);
     for (PlotSeries& line : seedLines(groups[i].runs, axis)) {
@@ -934,12 +943,15 @@ ChartPanel reposePanel(const StudyData& s, const ReposeAxis& axis, const PaperCa
       p.series.push_back(std::move(line));
     }
     PlotSeries mean = settledMeans(groups[i].runs, axis);
-    PlotSeries loose = unsettledRuns(groups[i].runs, axis);
+    PlotSeries loose = markedRuns(groups[i].runs, axis, notSettled, PlotSeries::Marker::cross);
+    PlotSeries stood = markedRuns(groups[i].runs, axis, faceStood, PlotSeries::Marker::square);
     mean.label = groups[i].label;
     loose.label = groups[i].label + ": not settled";
-    mean.colour = loose.colour = colour;
-    for (const PlotSeries* ps : {&mean, &loose})
+    stood.label = groups[i].label + ": face stood, no slope (on the floor)";
+    mean.colour = loose.colour = stood.colour = colour;
+    for (const PlotSeries* ps : {&mean, &loose, &stood})
       if (!ps->x.empty()) {
+        if (ps == &stood) on_floor.push_back(p.series.size());
         x_max = std::max(x_max, *std::max_element(ps->x.begin(), ps->x.end()));
         x_lo = std::min(x_lo, *std::min_element(ps->x.begin(), ps->x.end()));
         p.series.push_back(*ps);
@@ -968,6 +980,7 @@ ChartPanel reposePanel(const StudyData& s, const ReposeAxis& axis, const PaperCa
   addReposeReferences(p, paper, axis, x_min, x_max);
   padYRange(p, 0.08);
   reserveLegendRoom(p);
+  for (std::size_t k : on_floor) std::fill(p.series[k].y.begin(), p.series[k].y.end(), p.y_min + 0.03 * (p.y_max - p.y_min));
   p.fixed_x = true;
   p.x_min = x_min;
   p.x_max = x_max;

@@ -9,7 +9,9 @@
 #include <limits>
 #include <map>
 #include <numbers>
+#include <optional>
 #include <sstream>
+#include <string_view>
 
 #include <fmt/format.h>
 #include <spdlog/spdlog.h>
@@ -164,14 +166,32 @@ ReportBlock runsTable(const StudyData& s) {
     if (!gravity) row.erase(row.begin() + 2);
     for (const auto& a : s.extra_axes) row.push_back(r->summary.at(a));
     for (const C* c : present)
-      row.push_back(c->scale == 0 ? r->summary.at(c->column)
-                                  : num(c->scale * r->number(c->column)));
+      row.push_back(std::string_view(c->column) == "repose_angle_deg" && faceStood(*r) ? "stood"
+                    : c->scale == 0                                ? r->summary.at(c->column)
+                                                                   : num(c->scale * r->number(c->column)));
     rows.push_back(std::move(row));
   }
   return table(header, rows);
 }
 
 namespace {
+
+// Repose runs whose face stood: named, with how far their disks spread and why they give no angle.
+std::optional<ReportBlock> stoodRunsNote(const StudyData& s) {
+  std::vector<std::string> runs;
+  for (const auto& r : s.runs)
+    if (faceStood(r))
+      runs.push_back(fmt::format("{} ({}, {} g, seed {}: {} m)", r.id, r.environment, gravityLabel(r.gravity), r.seed,
+                                 num(r.number("runout_m"), 2)));
+  if (runs.empty()) return std::nullopt;
+  return para(fmt::format(
+      "**{} of {} runs formed no slope: the face stood** as the gate rose, and their disks spread less "
+      "than one smallest diameter past it ({}). Such a slump gives no angle of repose (\"stood\" above), "
+      "and the means, fits and trends leave it out. A cohesive soil stands up to a critical height, "
+      "4c / gamma tan(45 deg + phi / 2) by Rankine, which grows as gravity falls: the box's face is "
+      "lower than that height here.",
+      runs.size(), s.runs.size(), fmt::join(runs, "; ")));
+}
 
 ReportBlock csvTable(const CsvTable& t, double percent_from = -1) {
   std::vector<std::vector<std::string>> rows;
@@ -770,6 +790,8 @@ int runReport(const std::string& dir, const ReportOptions& options) {
   b.push_back(para(cutting ? "From `summary.csv`; s is the blade displacement of the initial peak."
                            : "From `summary.csv`."));
   b.push_back(runsTable(s));
+  if (s.scenario == "repose")
+    if (auto blk = stoodRunsNote(s)) b.push_back(std::move(*blk));
   if (s.vdw) {
     b.push_back(heading("vdW share"));
     b.push_back(

@@ -4,6 +4,7 @@
 #include <cmath>
 #include <limits>
 
+#include "parameters.hpp"
 #include "repose.hpp"
 
 namespace regolith {
@@ -11,6 +12,13 @@ namespace regolith {
 bool settled(const StudyRun& r) {
   auto it = r.summary.find("settled");
   return it == r.summary.end() || it->second != "false";
+}
+
+bool faceStood(const StudyRun& r) {
+  const double points = r.number("fit_points");
+  const double d_min = std::get<double>(findParameter("specimen.d_min")->default_value);
+  return std::isfinite(points) &&
+         reposeFaceStood(static_cast<int>(points), r.number("runout_m"), r.parameter("specimen.d_min", d_min));
 }
 
 // The summary values of a column, each once, in the study's order.

@@ -24,6 +24,8 @@ double slumpDamping(const StudyRun& r);
 
 // A repose run that came to rest (runs of other scenarios, which have no such column, count).
 bool settled(const StudyRun& r);
+// A repose run whose face stood (no slope formed: reposeFaceStood), which gives no angle.
+bool faceStood(const StudyRun& r);
 
 // The summary values of a column, each once, in the study's order.
 std::vector<std::string> distinctValues(const StudyData& s, const std::string& column);

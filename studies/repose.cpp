@@ -6,6 +6,7 @@
 #include <numbers>
 
 #include <fmt/format.h>
+#include <spdlog/spdlog.h>
 
 #include "checkpoint.hpp"
 #include "consolidation.hpp"
@@ -71,6 +72,8 @@ double slumpProgress(double clock_fraction, double gate_bottom, double heap_top)
   const double cleared = heap_top > 0 ? gate_bottom / heap_top : 0.0;
   return std::clamp(std::max(clock_fraction, cleared), 0.0, 0.99);
 }
+
+bool reposeFaceStood(int fit_points, double runout_m, double d_min) { return fit_points == 0 && runout_m < d_min; }
 
 void runRepose(const ParamSet& p, const std::string& consolidated_h5, const JobContext& ctx) {
   // repose.damping_ratio damps the slump alone: one packing per seed, made with the material's
@@ -153,6 +156,10 @@ void runRepose(const ParamSet& p, const std::string& consolidated_h5, const JobC
       csv.row({fmtNumber(pt.x), fmtNumber(pt.y), pt.x >= fit.x0 && pt.x <= fit.x1 && fit.points ? "1" : "0"});
     csv.commit();
   }
+  if (reposeFaceStood(fit.points, reach - length, getReal(p, "specimen.d_min")))
+    spdlog::warn("the face stood: the disks spread {:.3g} m past the gate, no slope formed, so the slump gives "
+                 "no angle of repose (the soil holds a {:.3g} m face at this gravity)",
+                 reach - length, height);
   writeCheckpoint(w, ctx.path("final.h5"), {{"stage", "repose-final"}});
   writeResult(ctx.path("result.json"),
               {{"n_particles", std::to_string(q.size())},

@@ -1,10 +1,14 @@
 #include "fixture.hpp"
 
+#include <algorithm>
 #include <cmath>
 #include <cstdlib>
 #include <filesystem>
+#include <fstream>
 #include <numbers>
 #include <random>
+#include <sstream>
+#include <stdexcept>
 #include <tuple>
 #include <vector>
 
@@ -80,6 +84,35 @@ void writeSnapshotPair(const std::string& dir, double gravity) {
       g.speed.push_back(above ? std::nan("") : 0.01 * i);
     }
   writeGridMap((fs::path(dir) / "maps_000.vti").string(), g);
+}
+
+void makeFaceStand(const std::string& study, const std::string& run_id) {
+  const std::string path = study + "/summary.csv";
+  std::ifstream in(path);
+  std::vector<std::vector<std::string>> rows;
+  for (std::string line; std::getline(in, line);) {
+    std::vector<std::string> fields;
+    std::stringstream ss(line);
+    for (std::string f; std::getline(ss, f, ',');) fields.push_back(f);
+    rows.push_back(std::move(fields));
+  }
+  const auto& header = rows.at(0);
+  const auto col = [&](const std::string& name) {
+    return static_cast<std::size_t>(std::find(header.begin(), header.end(), name) - header.begin());
+  };
+  bool found = false;
+  for (auto& r : rows)
+    if (r.at(0) == run_id) {
+      r.at(col("repose_angle_deg")) = "nan";
+      r.at(col("repose_fit_r2")) = "0";
+      r.at(col("fit_points")) = "0";
+      r.at(col("runout_m")) = "1e-06";
+      found = true;
+    }
+  if (!found) throw std::invalid_argument(run_id + ": no such run in " + path);
+  CsvWriter out(path, header);
+  for (std::size_t i = 1; i < rows.size(); ++i) out.row(rows[i]);
+  out.commit();
 }
 
 }  // namespace regolith::fixture

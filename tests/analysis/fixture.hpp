@@ -38,6 +38,10 @@ std::string writeReposeStudy(const std::string& out, const std::vector<double>& 
                              const std::vector<double>& gravities = {0.1667, 1.0},
                              const std::vector<std::string>& words = {});
 
+// Makes run `run_id` of a writeReposeStudy study one whose face stood: no slope fitted (angle
+// nan, fit_points 0) and its disks 1 um past the gate.
+void makeFaceStand(const std::string& study, const std::string& run_id);
+
 // OUT/study with summary.csv, vdw_fraction.csv, fits.csv, manifest.toml, run folders (run.json,
 // series.csv, heap.csv, snapshots) and OUT/cache/consolidated-*/profile.csv. Returns OUT/study.
 std::string writeStudy(const std::string& out, bool two_seeds = true);

@@ -364,6 +364,30 @@ TEST(CalibrationFigures, ReposeDataLieBelowTheLegend) {
   fs::remove_all(out);
 }
 
+TEST(CalibrationFigures, ARunWhoseFaceStoodIsASquareOnTheFloorAndInNoMean) {
+  // repose-lunar at 1/6 g: the face stood, no slope, no angle. Its run is drawn on the plot's
+  // floor at its x, and the mean there is the other seed's angle alone.
+  const std::string out = fixture::freshDir("repose-stood");
+  const std::string dir = fixture::writeReposeStudy(out, {0.2, 0.4});
+  fixture::makeFaceStand(dir, "r00000000001");  // 1/6 g, xi 0.2, seed 1
+  const StudyData s = loadStudy(dir);
+  const ChartPanel p = reposePanel(s, reposeAxis(s), PaperCalibration{});
+  std::vector<const PlotSeries*> stood;
+  for (const auto& ps : p.series)
+    if (ps.label.find("face stood") != std::string::npos) stood.push_back(&ps);
+  ASSERT_EQ(stood.size(), 1u);
+  EXPECT_EQ(stood[0]->label, "terrestrial, g = 1/6: face stood, no slope (on the floor)");
+  ASSERT_EQ(stood[0]->x, std::vector<double>{0.2});
+  EXPECT_DOUBLE_EQ(stood[0]->y.at(0), p.y_min + 0.03 * (p.y_max - p.y_min));
+  const auto mean = std::find_if(p.series.begin(), p.series.end(),
+                                 [](const PlotSeries& ps) { return ps.label == "terrestrial, g = 1/6"; });
+  ASSERT_NE(mean, p.series.end());
+  ASSERT_EQ(mean->x.at(0), 0.2);
+  EXPECT_DOUBLE_EQ(mean->y.at(0), 24 + 15 * 0.2 + 0.5 + 0.8);  // seed 2's
+  EXPECT_EQ(writeFigures(s, out + "/figures", smallPanels()).size(), 1u);
+  fs::remove_all(out);
+}
+
 TEST(CalibrationFigures, ReposeAgainstAWordValuedModelChoice) {
   // repose_lever.toml's shape: one gravity and damping, material.lever_arm swept by name.
   const DrawnStudy d("repose-lever", [](const std::string& out) {

@@ -205,6 +205,25 @@ TEST(Report, SaysWhenRunsOfSeveralBinariesShareATable) {
   fs::remove_all(out);
 }
 
+TEST(Report, ARunWhoseFaceStoodIsNamedAndGivesNoAngle) {
+  const std::string out = fixture::freshDir("report-stood");
+  const std::string dir = fixture::writeReposeStudy(out, {0.4}, false, "material.damping_ratio", "lunar");
+  fixture::makeFaceStand(dir, "r00000000001");  // 1/6 g, seed 1
+  ReportOptions o;
+  o.draw_missing_figures = false;
+  ASSERT_EQ(runReport(dir, o), 0);
+  const std::string md = slurp(dir + "/report.md");
+  EXPECT_NE(md.find("| r00000000001 | lunar | 1/6 | 1 | 0.4 | stood | 0 |"), std::string::npos) << md;
+  EXPECT_NE(md.find("**1 of 4 runs formed no slope: the face stood**"), std::string::npos) << md;
+  EXPECT_NE(md.find("(r00000000001 (lunar, 1/6 g, seed 1: 1e-06 m))"), std::string::npos) << md;
+  // Without a stood run there is no such note.
+  const std::string other = fixture::writeReposeStudy(fixture::freshDir("report-stood-none"), {0.4});
+  ASSERT_EQ(runReport(other, o), 0);
+  EXPECT_EQ(slurp(other + "/report.md").find("formed no slope"), std::string::npos);
+  fs::remove_all(out);
+  fs::remove_all(fs::path(other).parent_path());
+}
+
 TEST(Report, ReposeStudyShowsTheAngleAgainstDampingSeedBySeed) {
   const std::string out = fixture::freshDir("report-damping");
   // 15 deg per unit damping on every seed: +1.50 per 0.1. At 1 g seed 2's last run has not

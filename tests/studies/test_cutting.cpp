@@ -386,6 +386,16 @@ TEST(Repose, SlumpProgressFollowsTheGateOverTheFallingHeap) {
   EXPECT_DOUBLE_EQ(slumpProgress(0.30, 0.0, 0.0), 0.30);
 }
 
+TEST(Repose, AFaceStoodWhenNoSlopeFormedAndNoDiskLeftTheBox) {
+  // repose-lunar at 1/6 g: nothing to fit and the disks 1 um past the gate.
+  EXPECT_TRUE(reposeFaceStood(0, 1.06e-6, 1.5e-3));
+  // Disks ran out past the gate by more than a diameter: a slump whose fit failed, not a face.
+  EXPECT_FALSE(reposeFaceStood(0, 2.0e-3, 1.5e-3));
+  // A slope was fitted, however short the run-out.
+  EXPECT_FALSE(reposeFaceStood(12, 1.0e-6, 1.5e-3));
+  EXPECT_FALSE(reposeFaceStood(0, std::nan(""), 1.5e-3));
+}
+
 TEST(Repose, SlumpDampingIsTheSweptValueElseTheMaterials) {
   EXPECT_EQ(slumpDampingRatio(0.2, 0.4), 0.2);
   EXPECT_EQ(slumpDampingRatio(0.0, 0.4), 0.0);  // undamped is a value, not "unset"
