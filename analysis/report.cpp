@@ -188,8 +188,8 @@ std::optional<ReportBlock> stoodRunsNote(const StudyData& s) {
       "**{} of {} runs formed no slope: the face stood** as the gate rose, and their disks spread less "
       "than one smallest diameter past it ({}). Such a slump gives no angle of repose (\"stood\" above), "
       "and the means, fits and trends leave it out. A cohesive soil stands up to a critical height, "
-      "4c / gamma tan(45 deg + phi / 2) by Rankine, which grows as gravity falls: the box's face is "
-      "lower than that height here.",
+      "4c / gamma tan(45 deg + phi / 2) by Rankine, which grows as gravity falls, and a lower face "
+      "stands.",
       runs.size(), s.runs.size(), fmt::join(runs, "; ")));
 }
 
