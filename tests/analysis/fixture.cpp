@@ -4,10 +4,8 @@
 #include <cmath>
 #include <cstdlib>
 #include <filesystem>
-#include <fstream>
 #include <numbers>
 #include <random>
-#include <sstream>
 #include <stdexcept>
 #include <tuple>
 #include <vector>
@@ -16,6 +14,7 @@
 
 #include "results.hpp"
 #include "snapshots.hpp"
+#include "table_diff.hpp"
 
 namespace fs = std::filesystem;
 
@@ -88,20 +87,12 @@ void writeSnapshotPair(const std::string& dir, double gravity) {
 
 void makeFaceStand(const std::string& study, const std::string& run_id) {
   const std::string path = study + "/summary.csv";
-  std::ifstream in(path);
-  std::vector<std::vector<std::string>> rows;
-  for (std::string line; std::getline(in, line);) {
-    std::vector<std::string> fields;
-    std::stringstream ss(line);
-    for (std::string f; std::getline(ss, f, ',');) fields.push_back(f);
-    rows.push_back(std::move(fields));
-  }
-  const auto& header = rows.at(0);
+  CsvTable t = readCsv(path);
   const auto col = [&](const std::string& name) {
-    return static_cast<std::size_t>(std::find(header.begin(), header.end(), name) - header.begin());
+    return static_cast<std::size_t>(std::find(t.header.begin(), t.header.end(), name) - t.header.begin());
   };
   bool found = false;
-  for (auto& r : rows)
+  for (auto& r : t.rows)
     if (r.at(0) == run_id) {
       r.at(col("repose_angle_deg")) = "nan";
       r.at(col("repose_fit_r2")) = "0";
@@ -110,8 +101,8 @@ void makeFaceStand(const std::string& study, const std::string& run_id) {
       found = true;
     }
   if (!found) throw std::invalid_argument(run_id + ": no such run in " + path);
-  CsvWriter out(path, header);
-  for (std::size_t i = 1; i < rows.size(); ++i) out.row(rows[i]);
+  CsvWriter out(path, t.header);
+  for (const auto& r : t.rows) out.row(r);
   out.commit();
 }
 
