@@ -77,7 +77,7 @@ std::vector<ChoiceScore> scoreRepose(const StudyData& s, const PaperCalibration&
     c.max_deg = -c.min_deg;
     for (const StudyRun* r : runs[c.label]) {
       const double a = r->number("repose_angle_deg");
-      if (r->environment != "terrestrial" || !std::isfinite(a) || !settled(*r)) continue;
+      if (r->environment != "terrestrial" || !std::isfinite(a) || !angleCounts(*r)) continue;
       c.min_deg = std::min(c.min_deg, a);
       c.max_deg = std::max(c.max_deg, a);
       const double xi = slumpDamping(*r);
@@ -104,10 +104,10 @@ double meanT(const MeanSpread& m) {
   return m.mean > 0 ? inf : m.mean < 0 ? -inf : 0.0;
 }
 
-// A run's angle where it counts for a trend (settled, finite, with a known damping), else NaN.
+// A run's angle where it counts for a trend (angleCounts, finite, with a known damping), else NaN.
 double trendAngle(const StudyRun& r) {
   const double a = r.number("repose_angle_deg");
-  return settled(r) && std::isfinite(a) && std::isfinite(slumpDamping(r)) ? a : std::numeric_limits<double>::quiet_NaN();
+  return angleCounts(r) && std::isfinite(a) && std::isfinite(slumpDamping(r)) ? a : std::numeric_limits<double>::quiet_NaN();
 }
 
 // The mean and sd over seeds at each of `xs`, from each seed's own map (x -> angle).

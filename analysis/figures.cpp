@@ -759,11 +759,11 @@ void biaxialEnvelopeFigure(const StudyData& s, const std::string& out, const Fig
   save(out, "biaxial_envelope.png", drawCharts({p}, o.panel_width, o.panel_height, 1), written);
 }
 
-// Mean and sd over the settled runs at each x.
+// Mean and sd over the runs whose angle counts (settled, face not stood) at each x.
 PlotSeries settledMeans(const std::vector<const StudyRun*>& runs, const ReposeAxis& axis) {
   std::map<double, std::vector<const StudyRun*>> at;
   for (const StudyRun* r : runs)
-    if (settled(*r)) at[axis.at(*r)].push_back(r);
+    if (angleCounts(*r)) at[axis.at(*r)].push_back(r);
   PlotSeries m;
   m.markers = true;
   for (const auto& [x, rs] : at) addMean(m, x, runStat(rs, "repose_angle_deg"));
@@ -777,7 +777,7 @@ std::vector<PlotSeries> seedLines(const std::vector<const StudyRun*>& runs,
                                   const ReposeAxis& axis) {
   std::map<std::string, std::map<double, double>> by_seed;
   for (const StudyRun* r : runs)
-    if (settled(*r)) by_seed[r->seed][axis.at(*r)] = r->number("repose_angle_deg");
+    if (angleCounts(*r)) by_seed[r->seed][axis.at(*r)] = r->number("repose_angle_deg");
   std::vector<PlotSeries> out;
   if (by_seed.size() < 2) return out;  // one seed: its line is the mean's
   for (const auto& [seed, points] : by_seed) {
@@ -802,7 +802,8 @@ PlotSeries markedRuns(const std::vector<const StudyRun*>& runs, const ReposeAxis
   for (const StudyRun* r : runs)
     if (marked(*r)) {
       m.x.push_back(axis.at(*r));
-      m.y.push_back(r->number("repose_angle_deg"));
+      // A stood face's record may carry an angle fitted to its top's edge: not a y to draw.
+      m.y.push_back(faceStood(*r) ? std::numeric_limits<double>::quiet_NaN() : r->number("repose_angle_deg"));
     }
   return m;
 }

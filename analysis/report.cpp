@@ -165,10 +165,15 @@ ReportBlock runsTable(const StudyData& s) {
     std::vector<std::string> row{r->id, r->environment, gravityLabel(r->gravity), r->seed};
     if (!gravity) row.erase(row.begin() + 2);
     for (const auto& a : s.extra_axes) row.push_back(r->summary.at(a));
-    for (const C* c : present)
-      row.push_back(std::string_view(c->column) == "repose_angle_deg" && faceStood(*r) ? "stood"
-                    : c->scale == 0                                ? r->summary.at(c->column)
-                                                                   : num(c->scale * r->number(c->column)));
+    // A stood face has no slope: no angle and no fit (an older record's, on the top's edge, is not one).
+    const bool stood = faceStood(*r);
+    for (const C* c : present) {
+      const std::string_view col = c->column;
+      row.push_back(stood && col == "repose_angle_deg" ? "stood"
+                    : stood && col == "repose_fit_r2"  ? "-"
+                    : c->scale == 0                    ? r->summary.at(c->column)
+                                                       : num(c->scale * r->number(c->column)));
+    }
     rows.push_back(std::move(row));
   }
   return table(header, rows);

@@ -15,11 +15,11 @@ bool settled(const StudyRun& r) {
 }
 
 bool faceStood(const StudyRun& r) {
-  const double points = r.number("fit_points");
   const double d_min = std::get<double>(findParameter("specimen.d_min")->default_value);
-  return std::isfinite(points) &&
-         reposeFaceStood(static_cast<int>(points), r.number("runout_m"), r.parameter("specimen.d_min", d_min));
+  return reposeFaceStood(r.number("runout_m"), r.parameter("specimen.d_min", d_min));  // no run-out: NaN, false
 }
+
+bool angleCounts(const StudyRun& r) { return settled(r) && !faceStood(r); }
 
 // The summary values of a column, each once, in the study's order.
 std::vector<std::string> distinctValues(const StudyData& s, const std::string& column) {

@@ -26,6 +26,10 @@ double slumpDamping(const StudyRun& r);
 bool settled(const StudyRun& r);
 // A repose run whose face stood (no slope formed: reposeFaceStood), which gives no angle.
 bool faceStood(const StudyRun& r);
+// A repose run whose angle counts in means, seed lines, trends and scores: it settled and its
+// face did not stand (records made before the job wrote `nan` for a stood face carry an angle
+// fitted to the top's edge, so the run-out decides, not the angle).
+bool angleCounts(const StudyRun& r);
 
 // The summary values of a column, each once, in the study's order.
 std::vector<std::string> distinctValues(const StudyData& s, const std::string& column);

@@ -73,7 +73,7 @@ double slumpProgress(double clock_fraction, double gate_bottom, double heap_top)
   return std::clamp(std::max(clock_fraction, cleared), 0.0, 0.99);
 }
 
-bool reposeFaceStood(int fit_points, double runout_m, double d_min) { return fit_points == 0 && runout_m < d_min; }
+bool reposeFaceStood(double runout_m, double d_min) { return runout_m < d_min; }
 
 void runRepose(const ParamSet& p, const std::string& consolidated_h5, const JobContext& ctx) {
   // repose.damping_ratio damps the slump alone: one packing per seed, made with the material's
@@ -147,16 +147,18 @@ void runRepose(const ParamSet& p, const std::string& consolidated_h5, const JobC
       });
 
   const auto profile = surfaceProfile(q, 0.0, length + runout, 2 * d_mean);
-  const ReposeFit fit = fitReposeAngle(profile, d_mean, getReal(p, "repose.discard"));
   double reach = 0;
   for (std::size_t i = 0; i < q.size(); ++i) reach = std::max(reach, q.x[i] + q.r[i]);
+  const bool stood = reposeFaceStood(reach - length, getReal(p, "specimen.d_min"));
+  // A face that stood has no slope: whatever the fit finds on its top is not an angle of repose.
+  const ReposeFit fit = stood ? ReposeFit{.angle_deg = NAN} : fitReposeAngle(profile, d_mean, getReal(p, "repose.discard"));
   {
     CsvWriter csv(ctx.path("surface.csv"), {"x_m", "surface_m", "fitted"});
     for (const auto& pt : profile)
       csv.row({fmtNumber(pt.x), fmtNumber(pt.y), pt.x >= fit.x0 && pt.x <= fit.x1 && fit.points ? "1" : "0"});
     csv.commit();
   }
-  if (reposeFaceStood(fit.points, reach - length, getReal(p, "specimen.d_min")))
+  if (stood)
     spdlog::warn("the face stood: the disks spread {:.3g} m past the gate, no slope formed, so the slump gives "
                  "no angle of repose (the soil holds a {:.3g} m face at this gravity)",
                  reach - length, height);

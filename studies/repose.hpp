@@ -43,11 +43,12 @@ double slumpDuration(const ParamSet& p);
 // floor; for a gate removed at once pass heap_top = 0: the clock's share alone.
 double slumpProgress(double clock_fraction, double gate_bottom, double heap_top);
 
-// A slump that left no slope: no stretch of its surface could be fitted and the disks spread
-// less than one smallest diameter past the gate, so the face stood as the gate rose. A
-// cohesive soil stands up to a critical height (Rankine: 4c/gamma tan(45 deg + phi/2)), which
-// grows as gravity falls; such a slump gives no angle of repose.
-bool reposeFaceStood(int fit_points, double runout_m, double d_min);
+// A slump that left no slope: the disks spread less than one smallest diameter past the gate,
+// so the face stood as the gate rose. A cohesive soil stands up to a critical height (Rankine:
+// 4c/gamma tan(45 deg + phi/2)), which grows as gravity falls; such a slump gives no angle of
+// repose. The run-out alone decides: a fit may still find a few points on the flat top's
+// rough edge (repose-lunar, 1/6 g, seed 3: 3 points, 4.5 deg at R^2 0.45), which is no slope.
+bool reposeFaceStood(double runout_m, double d_min);
 
 // The slump's viscous damping ratio: repose.damping_ratio where it is set (>= 0), else (-1, the
 // default) the material's. The packing is made at the material's either way.

@@ -85,7 +85,7 @@ void writeSnapshotPair(const std::string& dir, double gravity) {
   writeGridMap((fs::path(dir) / "maps_000.vti").string(), g);
 }
 
-void makeFaceStand(const std::string& study, const std::string& run_id) {
+void makeFaceStand(const std::string& study, const std::string& run_id, const std::string& edge_angle) {
   const std::string path = study + "/summary.csv";
   CsvTable t = readCsv(path);
   const auto col = [&](const std::string& name) {
@@ -94,9 +94,10 @@ void makeFaceStand(const std::string& study, const std::string& run_id) {
   bool found = false;
   for (auto& r : t.rows)
     if (r.at(0) == run_id) {
-      r.at(col("repose_angle_deg")) = "nan";
-      r.at(col("repose_fit_r2")) = "0";
-      r.at(col("fit_points")) = "0";
+      const bool edge = edge_angle != "nan";
+      r.at(col("repose_angle_deg")) = edge_angle;
+      r.at(col("repose_fit_r2")) = edge ? "0.45" : "0";
+      r.at(col("fit_points")) = edge ? "3" : "0";
       r.at(col("runout_m")) = "1e-06";
       found = true;
     }

@@ -38,9 +38,10 @@ std::string writeReposeStudy(const std::string& out, const std::vector<double>& 
                              const std::vector<double>& gravities = {0.1667, 1.0},
                              const std::vector<std::string>& words = {});
 
-// Makes run `run_id` of a writeReposeStudy study one whose face stood: no slope fitted (angle
-// nan, fit_points 0) and its disks 1 um past the gate.
-void makeFaceStand(const std::string& study, const std::string& run_id);
+// Makes run `run_id` of a writeReposeStudy study one whose face stood: its disks 1 um past the
+// gate and no slope (angle nan, fit_points 0), or, given `edge_angle`, a record as binaries up to
+// 2a336c9 wrote it, whose fit found 3 points on the top's edge (that angle, R^2 0.45).
+void makeFaceStand(const std::string& study, const std::string& run_id, const std::string& edge_angle = "nan");
 
 // OUT/study with summary.csv, vdw_fraction.csv, fits.csv, manifest.toml, run folders (run.json,
 // series.csv, heap.csv, snapshots) and OUT/cache/consolidated-*/profile.csv. Returns OUT/study.

@@ -366,10 +366,13 @@ TEST(CalibrationFigures, ReposeDataLieBelowTheLegend) {
 
 TEST(CalibrationFigures, ARunWhoseFaceStoodIsASquareOnTheFloorAndInNoMean) {
   // repose-lunar at 1/6 g: the face stood, no slope, no angle. Its run is drawn on the plot's
-  // floor at its x, and the mean there is the other seed's angle alone.
+  // floor at its x, and the mean there is the other seed's angle alone; so too for an older
+  // record that carries an angle fitted to the top's edge (seed 3's 4.5 deg): the run-out decides.
+  for (const std::string edge_angle : {"nan", "4.5"}) {
+  SCOPED_TRACE(edge_angle);
   const std::string out = fixture::freshDir("repose-stood");
   const std::string dir = fixture::writeReposeStudy(out, {0.2, 0.4});
-  fixture::makeFaceStand(dir, "r00000000001");  // 1/6 g, xi 0.2, seed 1
+  fixture::makeFaceStand(dir, "r00000000001", edge_angle);  // 1/6 g, xi 0.2, seed 1
   const StudyData s = loadStudy(dir);
   const ChartPanel p = reposePanel(s, reposeAxis(s), PaperCalibration{});
   std::vector<const PlotSeries*> stood;
@@ -379,13 +382,19 @@ TEST(CalibrationFigures, ARunWhoseFaceStoodIsASquareOnTheFloorAndInNoMean) {
   EXPECT_EQ(stood[0]->label, "terrestrial, g = 1/6: face stood, no slope (on the floor)");
   ASSERT_EQ(stood[0]->x, std::vector<double>{0.2});
   EXPECT_DOUBLE_EQ(stood[0]->y.at(0), p.y_min + 0.03 * (p.y_max - p.y_min));
+  EXPECT_GT(p.y_min, 4.5);  // the floor is the other runs' range, not the edge's angle
   const auto mean = std::find_if(p.series.begin(), p.series.end(),
                                  [](const PlotSeries& ps) { return ps.label == "terrestrial, g = 1/6"; });
   ASSERT_NE(mean, p.series.end());
   ASSERT_EQ(mean->x.at(0), 0.2);
   EXPECT_DOUBLE_EQ(mean->y.at(0), 24 + 15 * 0.2 + 0.5 + 0.8);  // seed 2's
+  for (const auto& ps : p.series) {  // nor in a seed line: seed 1 has one angle left at 1/6 g
+    if (&ps == stood[0]) continue;
+    for (double y : ps.y) EXPECT_NE(y, 4.5) << ps.label;
+  }
   EXPECT_EQ(writeFigures(s, out + "/figures", smallPanels()).size(), 1u);
   fs::remove_all(out);
+  }
 }
 
 TEST(CalibrationFigures, ReposeAgainstAWordValuedModelChoice) {

@@ -206,14 +206,18 @@ TEST(Report, SaysWhenRunsOfSeveralBinariesShareATable) {
 }
 
 TEST(Report, ARunWhoseFaceStoodIsNamedAndGivesNoAngle) {
+  // An older record of a stood face carries the fit of its top's edge (4.5 deg at R^2 0.45):
+  // its row reads the same as a record with none.
+  for (const std::string edge_angle : {"nan", "4.5"}) {
+  SCOPED_TRACE(edge_angle);
   const std::string out = fixture::freshDir("report-stood");
   const std::string dir = fixture::writeReposeStudy(out, {0.4}, false, "material.damping_ratio", "lunar");
-  fixture::makeFaceStand(dir, "r00000000001");  // 1/6 g, seed 1
+  fixture::makeFaceStand(dir, "r00000000001", edge_angle);  // 1/6 g, seed 1
   ReportOptions o;
   o.draw_missing_figures = false;
   ASSERT_EQ(runReport(dir, o), 0);
   const std::string md = slurp(dir + "/report.md");
-  EXPECT_NE(md.find("| r00000000001 | lunar | 1/6 | 1 | 0.4 | stood | 0 |"), std::string::npos) << md;
+  EXPECT_NE(md.find("| r00000000001 | lunar | 1/6 | 1 | 0.4 | stood | - |"), std::string::npos) << md;
   EXPECT_NE(md.find("**1 of 4 runs formed no slope: the face stood**"), std::string::npos) << md;
   EXPECT_NE(md.find("(r00000000001 (lunar, 1/6 g, seed 1: 1e-06 m))"), std::string::npos) << md;
   // Without a stood run there is no such note.
@@ -222,6 +226,7 @@ TEST(Report, ARunWhoseFaceStoodIsNamedAndGivesNoAngle) {
   EXPECT_EQ(slurp(other + "/report.md").find("formed no slope"), std::string::npos);
   fs::remove_all(out);
   fs::remove_all(fs::path(other).parent_path());
+  }
 }
 
 TEST(Report, ReposeStudyShowsTheAngleAgainstDampingSeedBySeed) {

@@ -327,6 +327,7 @@ TEST_F(CuttingRun, SnapshotsOpenWithVtkReadersWithEveryArray) {
 
 // The repose angle fit on synthetic heaps of known slope.
 #include "repose.hpp"
+#include "table_diff.hpp"
 
 TEST(Repose, FitReturnsTheSlopeOfASyntheticHeap) {
   // A plateau at 0.2 m up to x = 0.05, a straight slope of 31.25 degrees down to the floor, a
@@ -386,14 +387,15 @@ TEST(Repose, SlumpProgressFollowsTheGateOverTheFallingHeap) {
   EXPECT_DOUBLE_EQ(slumpProgress(0.30, 0.0, 0.0), 0.30);
 }
 
-TEST(Repose, AFaceStoodWhenNoSlopeFormedAndNoDiskLeftTheBox) {
-  // repose-lunar at 1/6 g: nothing to fit and the disks 1 um past the gate.
-  EXPECT_TRUE(reposeFaceStood(0, 1.06e-6, 1.5e-3));
-  // Disks ran out past the gate by more than a diameter: a slump whose fit failed, not a face.
-  EXPECT_FALSE(reposeFaceStood(0, 2.0e-3, 1.5e-3));
-  // A slope was fitted, however short the run-out.
-  EXPECT_FALSE(reposeFaceStood(12, 1.0e-6, 1.5e-3));
-  EXPECT_FALSE(reposeFaceStood(0, std::nan(""), 1.5e-3));
+TEST(Repose, AFaceStoodWhenNoDiskLeftTheBox) {
+  // repose-lunar at 1/6 g: the disks 1.1, 4.1 and 0.5 um past the gate (seed 3's fit found 3
+  // points on the top's edge, which the run-out alone does not mistake for a slope).
+  EXPECT_TRUE(reposeFaceStood(1.06e-6, 1.5e-3));
+  EXPECT_TRUE(reposeFaceStood(0.5e-6, 1.5e-3));
+  // Disks ran out past the gate by a diameter or more: a slump, fitted or not.
+  EXPECT_FALSE(reposeFaceStood(2.0e-3, 1.5e-3));
+  EXPECT_FALSE(reposeFaceStood(1.5e-3, 1.5e-3));
+  EXPECT_FALSE(reposeFaceStood(std::nan(""), 1.5e-3));  // a record without a run-out
 }
 
 TEST(Repose, SlumpDampingIsTheSweptValueElseTheMaterials) {
@@ -503,6 +505,21 @@ TEST(Repose, LiftedGateSettlesOnlyOnceItHasClearedTheHeap) {
   EXPECT_GT(lift * std::stod(r.columns.at("settle_time_s")), top);
   EXPECT_GT(std::stod(r.columns.at("repose_angle_deg")), 5.0);
   EXPECT_LT(std::stod(r.columns.at("repose_angle_deg")), 60.0);
+}
+
+TEST(Repose, AJobWhoseFaceStoodWritesNoAngle) {
+  // Stopped 0.1 ms after the gate went, before any disk has left the box: the face stands, so
+  // the job gives no angle and no fitted point, whatever the top's edge would fit to.
+  const std::string lines = "[repose]\nmin_time = 0.0\nmax_time = 1e-4\n";
+  SmallSlump box(lines);
+  const fs::path run = box.slump(box.params(lines));
+  const JobResult r = readResult((run / "result.json").string());
+  ASSERT_LT(std::stod(r.columns.at("runout_m")), 1.5e-3);
+  EXPECT_EQ(r.columns.at("repose_angle_deg"), "nan");
+  EXPECT_EQ(r.columns.at("fit_points"), "0");
+  const CsvTable surface = readCsv((run / "surface.csv").string());
+  ASSERT_FALSE(surface.rows.empty());
+  for (const auto& row : surface.rows) EXPECT_EQ(row.back(), "0");
 }
 
 TEST(Repose, SlumpDampingActsOnTheSlumpAloneOnOnePacking) {
