@@ -323,13 +323,25 @@ struct Job {
   std::string needs{};  // name of the job this one waits for ("" for none)
   pid_t pid = 0;
   int threads = 1;
-  enum State { Pending, Running, Done, Failed, Skipped, Interrupted } state = Pending;
+  // Held: another runner holds its lock (two runners on one study): a stage is waited for, a run
+  // left to that runner; either is taken back if its lock frees with the job undone.
+  enum State { Pending, Running, Done, Failed, Skipped, Interrupted, Held } state = Pending;
   std::string reason{};
   double fraction = 0, rate = 0;
   double first_fraction = -1;  // as first seen by this runner (-1: not yet; counts as 0): a resumed job starts part done
   std::string phase{};
   double work = 1;  // estimated particle-steps, the job's weight in the ETA
 };
+
+// Whether a job's record says it is done (by this runner or another).
+bool jobFinished(const Study& s, const Job& j) {
+  const auto colon = j.name.find(':');
+  const std::string kind = j.name.substr(0, colon), key = j.name.substr(colon + 1);
+  if (kind == "specimen") return s.specimenDone(key);
+  if (kind == "consolidation") return s.consolidationDone(key);
+  const RunSpec* r = s.findRun(key);
+  return r && s.runDone(*r);
+}
 
 // Jobs run this very binary: /proc/self/exe stays valid even if the file is rebuilt meanwhile.
 constexpr const char* kSelfExe = "/proc/self/exe";
@@ -570,6 +582,7 @@ int runStudy(const RunOptions& o) {
   const auto t0 = std::chrono::steady_clock::now();
   auto last_line = t0 - std::chrono::hours(1);
   EtaEstimate eta_estimate;
+  auto last_held_check = t0;
   bool stopping = false;
   for (;;) {
     // Reap finished jobs.
@@ -583,16 +596,21 @@ int runStudy(const RunOptions& o) {
       } else if (code == 3) {
         j.state = Job::Interrupted;
         j.reason = "interrupted (checkpoint written; run again to resume)";
+      } else if (code == 4) {
+        j.state = Job::Held;
+        j.first_fraction = 1.0;  // none of it is this runner's to do, for the ETA
+        j.reason = "held by another runner";
+        const bool stage = j.name.rfind("run:", 0) != 0;
+        spdlog::info("{}: held by another runner; {}", j.label, stage ? "waiting for it" : "left to it");
       } else {
         j.state = Job::Failed;
         const auto rec = readJson(j.dir / (j.name.rfind("run:", 0) == 0 ? "run.json" : "stage.json"));
-        if (code == 4) j.reason = "locked: running in another process";
-        else if (!rec.is_null() && rec.contains("reason")) j.reason = rec["reason"].get<std::string>();
+        if (!rec.is_null() && rec.contains("reason")) j.reason = rec["reason"].get<std::string>();
         else if (WIFSIGNALED(status)) j.reason = fmt::format("killed by signal {}", WTERMSIG(status));
         else j.reason = fmt::format("exit code {}", code);
         spdlog::error("{} failed: {} (log: {})", j.label, j.reason, (j.dir / "log.txt").string());
       }
-      if (!tty)
+      if (!tty && j.state != Job::Held)
         spdlog::info("{}: {}", j.label,
                      j.state == Job::Done ? "done" : j.state == Job::Interrupted ? "interrupted" : "FAILED");
     }
@@ -604,6 +622,22 @@ int runStudy(const RunOptions& o) {
             j.state = Job::Skipped;
             j.reason = fmt::format("its {} failed", sp.name.substr(0, sp.name.find(':')));
           }
+    // Jobs another runner holds: done by it, or let go undone (it stopped) and so taken back.
+    if (const auto now = std::chrono::steady_clock::now(); now - last_held_check >= std::chrono::seconds(2)) {
+      last_held_check = now;
+      for (auto& j : jobs) {
+        if (j.state != Job::Held) continue;
+        if (jobFinished(s, j)) {
+          j.state = Job::Done;
+          if (!tty) spdlog::info("{}: done by another runner", j.label);
+        } else if (!isLockedByOther(j.dir)) {
+          j.state = Job::Pending;
+          j.first_fraction = -1;
+          j.fraction = 0;
+          spdlog::info("{}: let go undone by another runner; taking it", j.label);
+        }
+      }
+    }
     if (g_stop && !stopping) {
       stopping = true;
       spdlog::warn("stopping: asking running jobs to checkpoint and exit");
@@ -659,10 +693,11 @@ int runStudy(const RunOptions& o) {
     }
     const double elapsed = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
     const double eta = eta_estimate.update(elapsed, shareDone(shares));
-    const std::string line =
-        fmt::format("{}/{} done, {} running, {} failed{} | {:.3g} particle-steps/s | ETA {}", count(Job::Done), total,
-                    count(Job::Running), count(Job::Failed) + count(Job::Skipped), current, rate,
-                    eta >= 0 ? duration(eta) : "?");
+    const int held = count(Job::Held);
+    const std::string line = fmt::format(
+        "{}/{} done, {} running, {} failed{}{} | {:.3g} particle-steps/s | ETA {}", count(Job::Done), total,
+        count(Job::Running), count(Job::Failed) + count(Job::Skipped),
+        held ? fmt::format(", {} held by another runner", held) : "", current, rate, eta >= 0 ? duration(eta) : "?");
     const auto now = std::chrono::steady_clock::now();
     if (tty) {
       fmt::print(stderr, "\r\033[K{}", line.substr(0, 200));
@@ -677,8 +712,10 @@ int runStudy(const RunOptions& o) {
 
   summarizeStudy(study_dir.string());
   const int failed = count(Job::Failed) + count(Job::Skipped);
-  spdlog::info("study {}: {} of {} jobs done, {} failed, {} interrupted, {} not started; tables in {}", m.name,
-               count(Job::Done), total, failed, count(Job::Interrupted), count(Job::Pending), study_dir.string());
+  spdlog::info("study {}: {} of {} jobs done, {} failed, {} held by another runner, {} interrupted, {} not started; "
+               "tables in {}",
+               m.name, count(Job::Done), total, failed, count(Job::Held), count(Job::Interrupted), count(Job::Pending),
+               study_dir.string());
   for (const auto& j : jobs)
     if (j.state == Job::Failed || j.state == Job::Skipped) spdlog::warn("  {}: {}", j.label, j.reason);
   if (count(Job::Interrupted)) spdlog::info("interrupted jobs resume from their checkpoints when the study is run again");

@@ -7,9 +7,9 @@
 # resumes where its study stopped and does nothing for a finished one, so the queue can be
 # started again at any time.
 #
-# Two lanes (the machine's 2 cores) go down the same list, each a `regolith run --jobs 1`: a job
-# or stage the other lane holds is left to it (its lock), and a lane that finds nothing left to
-# take in a study goes on to the next. So neither core idles while the other finishes a study's
+# Two lanes (the machine's 2 cores) go down the same list, each a `regolith run --jobs 1`: a run
+# the other lane holds is left to it (its lock; a stage it holds is waited for), and a lane that
+# finds nothing left to take in a study goes on to the next. So neither core idles while the other finishes a study's
 # last slump, as one `--jobs 2` runner per study did. Runs nice. Records are committed apart
 # (watch_records.sh, or stage_records.sh by hand).
 # Usage: docs/calibration/run_queue.sh [REGOLITH [LANES]]   (default build/bin/regolith, 2 lanes)
@@ -22,8 +22,8 @@ step() {
   echo "$(date -u +%FT%TZ) queue lane $lane: $*"
   nice -n 5 "$regolith" run "$@" --out docs/calibration/studies --jobs 1 --threads 1
   local rc=$?
-  # 130: interrupted (Ctrl-C, SIGTERM): stop this lane; anything else (the jobs the other lane
-  # holds count as failed here) go on to the next study.
+  # 130: interrupted (Ctrl-C, SIGTERM): stop this lane; anything else (a failed job) go on to
+  # the next study. A run the other lane holds is no failure (older binaries said "failed: locked").
   [ "$rc" = 130 ] && { echo "queue lane $lane: interrupted"; exit 130; }
   [ "$rc" = 0 ] || echo "queue lane $lane: $1 ended with exit $rc (see its status); going on"
 }

@@ -75,15 +75,42 @@ echo "-- another thread count gives bit-identical tables"
 diff <(tables "$work/a") <(tables "$work/t") || fail "tables differ between 1 and 2 threads"
 
 echo "-- two runners at once on one study share its jobs and leave the reference's tables"
-# (as run_queue.sh's two lanes do): a job or stage the other holds is left to it.
+# (as run_queue.sh's two lanes do): a stage the other holds is waited for, a run it holds is left
+# to it; neither is a failure.
 "$regolith" run "$manifest" --out "$work/two" --jobs 1 --threads 1 > "$work/two1.log" 2>&1 &
 first=$!
-"$regolith" run "$manifest" --out "$work/two" --jobs 1 --threads 1 > "$work/two2.log" 2>&1 || true
-wait "$first" || true
+"$regolith" run "$manifest" --out "$work/two" --jobs 1 --threads 1 > "$work/two2.log" 2>&1 ||
+  { cat "$work/two2.log"; fail "the second of two runners at once"; }
+wait "$first" || { cat "$work/two1.log"; fail "the first of two runners at once"; }
+! grep -q "error" "$work/two1.log" "$work/two2.log" || { grep "error" "$work/two1.log" "$work/two2.log"; fail "a job held by the other runner is no error"; }
 "$regolith" run "$manifest" --out "$work/two" > "$work/two3.log" 2>&1 || { cat "$work/two3.log"; fail "run after the two"; }
 grep -q "0 job(s) to do" "$work/two3.log" || { cat "$work/two1.log" "$work/two2.log"; fail "the two runners left work undone"; }
 diff <(tables "$work/a") <(tables "$work/two") || fail "tables differ after two runners at once"
 [ -z "$(find "$work/two" -name '*.tmp')" ] || fail "temporary files left behind"
+
+echo "-- a run another process holds is left to it; a stage it holds is waited for, and taken back if let go undone"
+cp -a "$work/a" "$work/held"
+held_run=$(ls -d "$work/held/$study"/*/ | head -n 1)
+rm -rf "$held_run" && mkdir -p "$held_run"
+flock "$held_run/.lock" sleep 60 &
+holder=$!
+sleep 0.5
+"$regolith" run "$manifest" --out "$work/held" --jobs 1 --threads 1 > "$work/held1.log" 2>&1 ||
+  { cat "$work/held1.log"; fail "a runner that leaves a held run to its holder"; }
+grep -q "held by another runner; left to it" "$work/held1.log" || { cat "$work/held1.log"; fail "the held run is named"; }
+grep -q "1 held by another runner" "$work/held1.log" || { cat "$work/held1.log"; fail "the summary counts it"; }
+[ ! -f "$held_run/result.json" ] || fail "the held run was made anyway"
+kill "$holder"; wait "$holder" 2>/dev/null || true
+# A specimen held for 3 s and let go unmade: the runs that need it wait, then it is made here.
+specimen=$(ls -d "$work/a/cache"/specimen-* | head -n 1)
+mkdir -p "$work/wait/cache/$(basename "$specimen")"
+flock "$work/wait/cache/$(basename "$specimen")/.lock" sleep 3 &
+sleep 0.5
+"$regolith" run "$manifest" --out "$work/wait" --jobs 2 --threads 1 > "$work/wait.log" 2>&1 ||
+  { cat "$work/wait.log"; fail "a runner that waits for a held specimen"; }
+grep -q "held by another runner; waiting for it" "$work/wait.log" || { cat "$work/wait.log"; fail "the held specimen is waited for"; }
+grep -q "let go undone by another runner; taking it" "$work/wait.log" || { cat "$work/wait.log"; fail "the let-go specimen is taken back"; }
+diff <(tables "$work/a") <(tables "$work/wait") || fail "tables differ after waiting for a held specimen"
 
 echo "-- kill -9 at a random moment, then resume"
 delay=$(( 2 + RANDOM % 10 ))  # the study takes ~20 s on 2 cores
