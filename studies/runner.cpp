@@ -579,6 +579,9 @@ int runStudy(const RunOptions& o) {
   }
   installStopHandlers();
   const bool tty = isatty(STDERR_FILENO);
+  // On a terminal the progress line is redrawn in place: a log line first clears it, so as
+  // not to be glued to its end.
+  if (tty) spdlog::set_pattern("\r\033[K[%H:%M:%S] %^%l%$ %v");
   const auto t0 = std::chrono::steady_clock::now();
   auto last_line = t0 - std::chrono::hours(1);
   EtaEstimate eta_estimate;
@@ -598,7 +601,7 @@ int runStudy(const RunOptions& o) {
         j.reason = "interrupted (checkpoint written; run again to resume)";
       } else if (code == 4) {
         j.state = Job::Held;
-        j.first_fraction = 1.0;  // none of it is this runner's to do, for the ETA
+        j.first_fraction = -1;  // its progress, by the other runner, counts in the study's ETA from here on
         j.reason = "held by another runner";
         const bool stage = j.name.rfind("run:", 0) != 0;
         spdlog::info("{}: held by another runner; {}", j.label, stage ? "waiting for it" : "left to it");
@@ -675,20 +678,24 @@ int runStudy(const RunOptions& o) {
     std::string current;
     std::vector<JobShare> shares;
     for (auto& j : jobs) {
-      if (j.state == Job::Running) {
+      // A held job's progress is its holder's (another pid): shown, and counted in the ETA, which
+      // is so the study's with both runners on it; its rate is the other runner's to show.
+      const bool held = j.state == Job::Held;
+      if (j.state == Job::Running || held) {
         const auto pj = readJson(j.dir / "progress.json");
-        if (progressIsFrom(pj, j.pid)) {
+        if (held ? pj.is_object() : progressIsFrom(pj, j.pid)) {
           j.fraction = pj.value("fraction", 0.0);
-          j.rate = pj.value("rate", 0.0);
+          j.rate = held ? 0.0 : pj.value("rate", 0.0);
           j.phase = pj.value("phase", "");
           if (j.first_fraction < 0) j.first_fraction = j.fraction;
         }
         rate += j.rate;
-        current += fmt::format(" | {} {} {:.0f}%", (j.short_label.empty() ? j.label : j.short_label).substr(0, 80),
-                               j.phase, 100 * j.fraction);
+        current += fmt::format(" | {} {} {:.0f}%{}", (j.short_label.empty() ? j.label : j.short_label).substr(0, 80),
+                               j.phase, 100 * j.fraction, held ? " (other runner)" : "");
       }
-      // Progress made by this runner (for the ETA): a resumed job's earlier part is not.
-      const bool finished = j.state != Job::Pending && j.state != Job::Running && j.state != Job::Interrupted;
+      // Progress made since this runner started (for the ETA): a resumed job's earlier part is not.
+      const bool finished =
+          j.state != Job::Pending && j.state != Job::Running && j.state != Job::Interrupted && !held;
       shares.push_back({j.work, std::max(0.0, j.first_fraction), finished ? 1.0 : j.fraction});
     }
     const double elapsed = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
@@ -708,7 +715,10 @@ int runStudy(const RunOptions& o) {
     }
     std::this_thread::sleep_for(std::chrono::milliseconds(200));
   }
-  if (tty) fmt::print(stderr, "\n");
+  if (tty) {
+    fmt::print(stderr, "\n");
+    spdlog::set_pattern("[%H:%M:%S] %^%l%$ %v");  // main's
+  }
 
   summarizeStudy(study_dir.string());
   const int failed = count(Job::Failed) + count(Job::Skipped);
