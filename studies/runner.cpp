@@ -744,7 +744,12 @@ int studyStatus(const std::string& study_dir_s) {
   std::map<std::string, int> tally;
   fmt::print("study {} ({}): {} runs\n", s.manifest.name, s.manifest.scenario, s.runs.size());
   fmt::print("{:<14} {:<12} {}\n", "run_id", "state", "sweep / reason");
-  std::set<std::string> keys;
+  std::set<std::string> keys, needed;  // needed: the stages of the unfinished runs, which run makes
+  for (const auto& r : s.runs)
+    if (!s.runDone(r)) {
+      needed.insert(s.specimenKey(r));
+      if (s.cachesConsolidation()) needed.insert(s.consolidationKey(r));
+    }
   const auto state_of = [&](const fs::path& dir, const std::string& json, bool done) -> std::pair<std::string, std::string> {
     if (done) return {"done", ""};
     if (isLockedByOther(dir)) {
@@ -759,10 +764,15 @@ int studyStatus(const std::string& study_dir_s) {
       return {"pending", fs::exists(dir / "checkpoint.h5") ? "resumes from its checkpoint" : "restarts"};
     return {st, ""};
   };
+  const auto stage_state = [&](const std::string& key, const fs::path& dir, bool done) -> std::pair<std::string, std::string> {
+    // A stage whose runs are all done (a study moved with its records alone) is not made again.
+    if (!done && !needed.count(key) && !isLockedByOther(dir)) return {"not needed", "(its runs are done) "};
+    return state_of(dir, "stage.json", done);
+  };
   for (const auto& r : s.runs) {
     const std::string key = s.specimenKey(r);
     if (keys.insert(key).second) {
-      const auto [st, why] = state_of(s.specimenDir(key), "stage.json", s.specimenDone(key));
+      const auto [st, why] = stage_state(key, s.specimenDir(key), s.specimenDone(key));
       fmt::print("{:<14} {:<12} specimen (seed {}) {}{}\n", key, st, getInt(r.params, "run.seed"), why,
                  scheduler("specimen:" + key));
       ++tally["specimen " + st];
@@ -772,7 +782,7 @@ int studyStatus(const std::string& study_dir_s) {
     for (const auto& r : s.runs) {
       const std::string key = s.consolidationKey(r);
       if (!keys.insert(key).second) continue;
-      const auto [st, why] = state_of(s.consolidatedDir(key), "stage.json", s.consolidationDone(key));
+      const auto [st, why] = stage_state(key, s.consolidatedDir(key), s.consolidationDone(key));
       fmt::print("{:<14} {:<12} ground (seed {}, gravity {}, {}) {}{}\n", key, st, getInt(r.params, "run.seed"),
                  getReal(r.params, "run.gravity"), getString(r.params, "run.environment"), why,
                  scheduler("consolidation:" + key));

@@ -167,7 +167,13 @@ echo "-- a study moved with its records alone resumes (what git keeps of docs/ca
 mkdir -p "$work/m"
 cp -a "$work/a/$study" "$work/m/"
 find "$work/m" \( -name '*.h5' -o -name .lock -o -name progress.json \) -delete  # and no cache/
+# All its runs done: status has no stage to make (run would make none).
+"$regolith" status "$work/m/$study" > "$work/m0-status.txt"
+grep -q "run done: 4  specimen not needed: 2  $" "$work/m0-status.txt" || { cat "$work/m0-status.txt"; fail "status: no stage is needed"; }
 ls -d "$work/m/$study"/*/ | tail -n 2 | xargs rm -rf  # two runs had not finished
+"$regolith" status "$work/m/$study" > "$work/m1-status.txt"
+grep -Eq "run pending: 2  specimen (not needed: 1  specimen )?pending: [12]  $" "$work/m1-status.txt" ||
+  { cat "$work/m1-status.txt"; fail "status: the unfinished runs' specimens are pending"; }
 kept=$(stat -c '%.9Y %n' "$work/m/$study"/*/result.json)
 "$regolith" run "$manifest" --out "$work/m" --jobs 2 --threads 1 > "$work/m.log" 2>&1 || { cat "$work/m.log"; fail "resume from records"; }
 [ "$kept" = "$(echo "$kept" | awk '{print $2}' | xargs stat -c '%.9Y %n')" ] || fail "finished runs were rewritten"
