@@ -22,7 +22,7 @@
 int main(int argc, char** argv) {
   using namespace regolith;
   spdlog::set_default_logger(spdlog::stderr_color_mt("regolith"));
-  spdlog::set_pattern("[%H:%M:%S] %^%l%$ %v");
+  spdlog::set_pattern(kConsoleLogPattern);
 
   CLI::App app{"regolith: 2D DEM studies of soil-tool interaction under extraterrestrial conditions"};
   app.require_subcommand(1);

@@ -581,7 +581,7 @@ int runStudy(const RunOptions& o) {
   const bool tty = isatty(STDERR_FILENO);
   // On a terminal the progress line is redrawn in place: a log line first clears it, so as
   // not to be glued to its end.
-  if (tty) spdlog::set_pattern("\r\033[K[%H:%M:%S] %^%l%$ %v");
+  if (tty) spdlog::set_pattern(std::string("\r\033[K") + kConsoleLogPattern);
   const auto t0 = std::chrono::steady_clock::now();
   auto last_line = t0 - std::chrono::hours(1);
   EtaEstimate eta_estimate;
@@ -630,10 +630,11 @@ int runStudy(const RunOptions& o) {
       last_held_check = now;
       for (auto& j : jobs) {
         if (j.state != Job::Held) continue;
-        if (jobFinished(s, j)) {
+        if (!jobFinished(s, j) && isLockedByOther(j.dir)) continue;  // still the other's
+        if (jobFinished(s, j)) {  // asked again: it may have ended as the lock was probed
           j.state = Job::Done;
           if (!tty) spdlog::info("{}: done by another runner", j.label);
-        } else if (!isLockedByOther(j.dir)) {
+        } else {
           j.state = Job::Pending;
           j.first_fraction = -1;
           j.fraction = 0;
@@ -717,7 +718,7 @@ int runStudy(const RunOptions& o) {
   }
   if (tty) {
     fmt::print(stderr, "\n");
-    spdlog::set_pattern("[%H:%M:%S] %^%l%$ %v");  // main's
+    spdlog::set_pattern(kConsoleLogPattern);
   }
 
   summarizeStudy(study_dir.string());

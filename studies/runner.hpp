@@ -20,6 +20,9 @@
 
 namespace regolith {
 
+// The command line's log pattern (a job's log.txt has its own, with the date).
+inline constexpr const char* kConsoleLogPattern = "[%H:%M:%S] %^%l%$ %v";
+
 struct RunOptions {
   std::string manifest;
   std::string out = "runs";
