@@ -441,6 +441,13 @@ bool passiveWaitNeeded(int jobs, int threads, int cores, bool user_set) {
   return !user_set && threads > 1 && jobs * threads > cores;
 }
 
+int busyCores(const std::string& loadavg) {
+  double load = 0;
+  std::istringstream in(loadavg);
+  if (!(in >> load) || !std::isfinite(load) || load < 0) return 0;
+  return static_cast<int>(std::lround(load));
+}
+
 int reuseFinishedRuns(const Study& s, const std::vector<const RunSpec*>& runs, const std::vector<std::string>& from) {
   int copied = 0;
   for (const RunSpec* r : runs) {
@@ -572,10 +579,19 @@ int runStudy(const RunOptions& o) {
                    "covered by it)",
                    n, other, mine, thisEngine());
   }
-  if (passiveWaitNeeded(njobs, threads, ncpu, std::getenv("OMP_WAIT_POLICY") != nullptr)) {
+  std::string loadavg;
+  if (std::ifstream in("/proc/loadavg"); in) std::getline(in, loadavg);
+  const int busy = busyCores(loadavg);
+  if (pending > 0 && busy > 0 && njobs * threads + busy > ncpu)
+    spdlog::warn("the machine is already busy (load average {} over the last minute, {} cores): {} job(s) x {} "
+                 "thread(s) share the cores with that work; --jobs and --threads leave it room (results are the "
+                 "same for any thread count)",
+                 loadavg.substr(0, loadavg.find(' ')), ncpu, njobs, threads);
+  const int free_cores = std::max(1, ncpu - busy);
+  if (pending > 0 && passiveWaitNeeded(njobs, threads, free_cores, std::getenv("OMP_WAIT_POLICY") != nullptr)) {
     setenv("OMP_WAIT_POLICY", "PASSIVE", 1);  // the jobs inherit it
-    spdlog::info("{} jobs x {} threads exceed the {} cores: the jobs' threads sleep at barriers "
-                 "(OMP_WAIT_POLICY=PASSIVE) instead of spinning", njobs, threads, ncpu);
+    spdlog::info("{} jobs x {} threads exceed the {} free cores: the jobs' threads sleep at barriers "
+                 "(OMP_WAIT_POLICY=PASSIVE) instead of spinning", njobs, threads, free_cores);
   }
   installStopHandlers();
   const bool tty = isatty(STDERR_FILENO);

@@ -81,6 +81,11 @@ class EtaEstimate {
 // has no team to wait in, and a user's own OMP_WAIT_POLICY is kept.
 bool passiveWaitNeeded(int jobs, int threads, int cores, bool user_set);
 
+// Cores already at work when the runner starts, from /proc/loadavg's text: its 1-minute load
+// average, rounded (0 when unreadable). Other users' work, or another runner's jobs, which
+// the default of filling the machine does not see.
+int busyCores(const std::string& loadavg);
+
 // A run's name on the progress line: "run " and its id's first 6 characters, then its value of
 // each axis in `varying` (those with more than one value among the runs being run), the
 // environment bare, the seed as "s2", others by the last part of their name ("confining_kPa=20").

@@ -84,6 +84,17 @@ TEST(RunnerThreads, OversubscribedTeamsSleepAtBarriers) {
   EXPECT_FALSE(passiveWaitNeeded(2, 2, 2, true));   // the user's own setting stands
 }
 
+TEST(RunnerThreads, BusyCoresAreTheRoundedOneMinuteLoad) {
+  EXPECT_EQ(busyCores("1.62 1.40 1.10 3/412 29445"), 2);
+  EXPECT_EQ(busyCores("0.31 0.80 0.90 1/400 100"), 0);
+  EXPECT_EQ(busyCores("0.50 0.80 0.90 1/400 100"), 1);
+  EXPECT_EQ(busyCores(""), 0);  // no /proc/loadavg
+  EXPECT_EQ(busyCores("nan 1 1"), 0);
+  // Two busy cores of 2 take the passive wait for a 2-thread job that would fit an idle machine.
+  EXPECT_FALSE(passiveWaitNeeded(1, 2, 2, false));
+  EXPECT_TRUE(passiveWaitNeeded(1, 2, std::max(1, 2 - busyCores("1.62 1.40 1.10 3/412 29445")), false));
+}
+
 TEST(RunFilter, TermsAreRunIdPrefixesOrAxisValues) {
   const auto terms = parseOnlyFilter("ab12,gravity=1,,repose.damping_ratio=0.40");
   ASSERT_EQ(terms.size(), 3u);
