@@ -54,6 +54,9 @@ MohrCoulomb fitMohrCoulomb(const std::vector<double>& s1, const std::vector<doub
     s.push_back(0.5 * (s1[i] + s3[i]));
     t.push_back(0.5 * (s1[i] - s3[i]));
   }
+  double st = 0, ss = 0;
+  for (std::size_t i = 0; i < s.size(); ++i) st += s[i] * t[i], ss += s[i] * s[i];
+  if (ss > 0 && std::abs(st / ss) < 1) mc.cohesionless_angle_deg = std::asin(st / ss) * 180.0 / std::numbers::pi;
   const LinearFit f = linearFit(s, t);
   mc.n = f.n;
   if (f.n < 2 || std::abs(f.slope) >= 1) return mc;

@@ -6,6 +6,7 @@
 //
 // Outputs in the run folder: series.csv (axial strain, deviator stress, volumetric strain,
 // measured sigma_3, inertial number), result.json, final.h5.
+#include <limits>
 #include <string>
 #include <vector>
 
@@ -22,9 +23,13 @@ double servoSpeed(double sigma, double target, double area, double kn, int conta
 struct MohrCoulomb {
   double friction_angle_deg = 0, cohesion_kPa = 0, r2 = 0;
   std::size_t n = 0;
+  // The envelope with c held at 0 (t = s sin(phi), least squares through the origin): the
+  // reading of a cohesionless soil, as the paper gives its terrestrial one. NaN without a point.
+  double cohesionless_angle_deg = std::numeric_limits<double>::quiet_NaN();
 };
 // The envelope through peak states (sigma_1, sigma_3), compression positive: the line
-// t = s sin(phi) + c cos(phi) through the points s = (sigma_1 + sigma_3)/2, t = (sigma_1 - sigma_3)/2.
+// t = s sin(phi) + c cos(phi) through the points s = (sigma_1 + sigma_3)/2, t = (sigma_1 - sigma_3)/2;
+// and, apart, the line t = s sin(phi) through them.
 MohrCoulomb fitMohrCoulomb(const std::vector<double>& sigma1_kPa, const std::vector<double>& sigma3_kPa);
 
 void runBiaxial(const ParamSet& p, const std::string& specimen_h5, const JobContext& ctx);

@@ -103,7 +103,8 @@ void writeMohrCoulombTable(const std::string& path, const std::vector<std::strin
       kept.push_back(extra_axes[a]);
       keep.push_back(a);
     }
-  CsvWriter csv(path, join(join({"environment"}, kept), {"friction_angle_deg", "cohesion_kPa", "r2", "n"}));
+  CsvWriter csv(path, join(join({"environment"}, kept),
+                           {"friction_angle_deg", "cohesion_kPa", "r2", "n", "friction_angle_c0_deg"}));
   std::map<std::vector<std::string>, std::pair<std::vector<double>, std::vector<double>>> groups;
   for (const auto& r : rows) {
     std::vector<std::string> key = {r.environment};
@@ -116,7 +117,7 @@ void writeMohrCoulombTable(const std::string& path, const std::vector<std::strin
   for (const auto& [key, g] : groups) {
     const MohrCoulomb mc = fitMohrCoulomb(g.first, g.second);
     csv.row(join(key, {fmtNumber(mc.friction_angle_deg), fmtNumber(mc.cohesion_kPa), fmtNumber(mc.r2),
-                       std::to_string(mc.n)}));
+                       std::to_string(mc.n), fmtNumber(mc.cohesionless_angle_deg)}));
   }
   csv.commit();
 }

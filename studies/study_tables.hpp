@@ -24,7 +24,8 @@ void writeFitsTable(const std::string& path, const std::vector<std::string>& ext
                     const std::vector<ResultRow>& rows);
 
 // mohr_coulomb.csv: for each environment (and other axes but the confinement), the peak
-// Mohr-Coulomb envelope over the confining stresses: friction_angle_deg, cohesion_kPa, r2, n.
+// Mohr-Coulomb envelope over the confining stresses: friction_angle_deg, cohesion_kPa, r2, n,
+// and friction_angle_c0_deg, the envelope with c held at 0.
 void writeMohrCoulombTable(const std::string& path, const std::vector<std::string>& extra_axes,
                            const std::vector<ResultRow>& rows);
 

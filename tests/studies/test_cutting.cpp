@@ -545,6 +545,9 @@ TEST(Repose, SlumpDampingActsOnTheSlumpAloneOnOnePacking) {
 // Biaxial compression: the Mohr-Coulomb fit on synthetic peak states, and the servo holding
 // sigma_3 on a small sample.
 #include "biaxial.hpp"
+#include "study_tables.hpp"
+
+#include <tuple>
 
 TEST(Biaxial, MohrCoulombFitReturnsPhiAndCOfSyntheticPeaks) {
   for (const auto& [phi, c] : std::vector<std::pair<double, double>>{{38.8, 0.0}, {42.6, 0.2}}) {
@@ -559,7 +562,48 @@ TEST(Biaxial, MohrCoulombFitReturnsPhiAndCOfSyntheticPeaks) {
     EXPECT_NEAR(mc.cohesion_kPa, c, 1e-9);
     EXPECT_NEAR(mc.r2, 1.0, 1e-12);
     EXPECT_EQ(mc.n, 4u);
+    // With c held at 0 the line through the origin: sin(phi_0) = sum(s t) / sum(s^2), which for
+    // points on t = s sin(phi) + c cos(phi) is sin(phi) + c cos(phi) sum(s) / sum(s^2).
+    double sum_s = 0, sum_ss = 0;
+    for (std::size_t i = 0; i < s1.size(); ++i) {
+      const double s = 0.5 * (s1[i] + s3[i]);
+      sum_s += s, sum_ss += s * s;
+    }
+    const double rad = std::numbers::pi / 180.0;
+    const double sin0 = std::sin(phi * rad) + c * std::cos(phi * rad) * sum_s / sum_ss;
+    EXPECT_NEAR(mc.cohesionless_angle_deg, std::asin(sin0) / rad, 1e-9);
+    if (c == 0.0) EXPECT_NEAR(mc.cohesionless_angle_deg, phi, 1e-9);
+    else EXPECT_GT(mc.cohesionless_angle_deg, phi);  // the intercept is taken up by the slope
   }
+  EXPECT_TRUE(std::isnan(fitMohrCoulomb({}, {}).cohesionless_angle_deg));
+}
+
+TEST(Biaxial, MohrCoulombTableHasAnEnvelopePerEnvironmentWithAndWithoutCohesion) {
+  // Terrestrial peaks on phi = 38.8, c = 0 and lunar on 42.6, 0.2 (the paper's), at 4 sigma_3.
+  std::vector<ResultRow> rows;
+  for (const auto& [env, phi, c] : std::vector<std::tuple<std::string, double, double>>{
+           {"terrestrial", 38.8, 0.0}, {"lunar", 42.6, 0.2}}) {
+    const double kp = std::pow(std::tan((45.0 + phi / 2) * std::numbers::pi / 180.0), 2);
+    for (double s3 : {10.0, 20.0, 40.0, 80.0})
+      rows.push_back({.gravity = "1", .environment = env, .seed = "1", .extra = {fmtNumber(s3)},
+                      .columns = {{"confining_kPa", fmtNumber(s3)},
+                                  {"peak_deviator_kPa", fmtNumber(s3 * kp + 2 * c * std::sqrt(kp) - s3)}}});
+  }
+  const fs::path path = fs::temp_directory_path() / fmt::format("regolith-mc-{}.csv", ::getpid());
+  writeMohrCoulombTable(path.string(), {"biaxial.confining_kPa"}, rows);
+  const CsvTable t = readCsv(path.string());
+  fs::remove(path);
+  EXPECT_EQ(t.header, (std::vector<std::string>{"environment", "friction_angle_deg", "cohesion_kPa", "r2", "n",
+                                                "friction_angle_c0_deg"}));
+  ASSERT_EQ(t.rows.size(), 2u);
+  EXPECT_EQ(t.rows[0][0], "lunar");  // in key order
+  EXPECT_NEAR(std::stod(t.rows[0][1]), 42.6, 1e-9);
+  EXPECT_NEAR(std::stod(t.rows[0][2]), 0.2, 1e-9);
+  EXPECT_GT(std::stod(t.rows[0][5]), 42.6);  // its cohesion, taken up by the slope
+  EXPECT_EQ(t.rows[1][0], "terrestrial");
+  EXPECT_NEAR(std::stod(t.rows[1][1]), 38.8, 1e-9);
+  EXPECT_NEAR(std::stod(t.rows[1][5]), 38.8, 1e-9);  // cohesionless: the same line
+  EXPECT_EQ(t.rows[1][4], "4");
 }
 
 TEST(Biaxial, ServoHoldsTheConfiningStressWhileShearing) {
