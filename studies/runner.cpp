@@ -18,6 +18,7 @@
 #include <filesystem>
 #include <fstream>
 #include <map>
+#include <optional>
 #include <set>
 #include <sstream>
 #include <thread>
@@ -441,11 +442,23 @@ bool passiveWaitNeeded(int jobs, int threads, int cores, bool user_set) {
   return !user_set && threads > 1 && jobs * threads > cores;
 }
 
-int busyCores(const std::string& loadavg) {
-  double load = 0;
-  std::istringstream in(loadavg);
-  if (!(in >> load) || !std::isfinite(load) || load < 0) return 0;
-  return static_cast<int>(std::lround(load));
+int busyCores(const std::string& cpu_before, const std::string& cpu_after, int cores) {
+  // (busy, total) jiffies: user nice system idle iowait irq softirq steal (guest time is in user).
+  const auto read = [](const std::string& line) -> std::optional<std::pair<double, double>> {
+    std::istringstream in(line);
+    std::string name;
+    if (!(in >> name) || name != "cpu") return std::nullopt;
+    double v[8], total = 0;
+    for (double& x : v) {
+      if (!(in >> x)) return std::nullopt;
+      total += x;
+    }
+    return std::pair{total - v[3] - v[4], total};
+  };
+  const auto a = read(cpu_before), b = read(cpu_after);
+  if (!a || !b || !(b->second > a->second)) return 0;
+  const double share = std::clamp((b->first - a->first) / (b->second - a->second), 0.0, 1.0);
+  return static_cast<int>(std::lround(share * cores));
 }
 
 int reuseFinishedRuns(const Study& s, const std::vector<const RunSpec*>& runs, const std::vector<std::string>& from) {
@@ -579,14 +592,22 @@ int runStudy(const RunOptions& o) {
                    "covered by it)",
                    n, other, mine, thisEngine());
   }
-  std::string loadavg;
-  if (std::ifstream in("/proc/loadavg"); in) std::getline(in, loadavg);
-  const int busy = busyCores(loadavg);
-  if (pending > 0 && busy > 0 && njobs * threads + busy > ncpu)
-    spdlog::warn("the machine is already busy (load average {} over the last minute, {} cores): {} job(s) x {} "
+  const auto cpu_line = [] {
+    std::string line;
+    if (std::ifstream in("/proc/stat"); in) std::getline(in, line);
+    return line;
+  };
+  int busy = 0;
+  if (pending > 0) {
+    const std::string before = cpu_line();
+    std::this_thread::sleep_for(std::chrono::milliseconds(200));
+    busy = busyCores(before, cpu_line(), ncpu);
+  }
+  if (busy > 0 && njobs * threads + busy > ncpu)
+    spdlog::warn("the machine is already busy ({} of its {} cores at work as the study starts): {} job(s) x {} "
                  "thread(s) share the cores with that work; --jobs and --threads leave it room (results are the "
                  "same for any thread count)",
-                 loadavg.substr(0, loadavg.find(' ')), ncpu, njobs, threads);
+                 busy, ncpu, njobs, threads);
   const int free_cores = std::max(1, ncpu - busy);
   if (pending > 0 && passiveWaitNeeded(njobs, threads, free_cores, std::getenv("OMP_WAIT_POLICY") != nullptr)) {
     setenv("OMP_WAIT_POLICY", "PASSIVE", 1);  // the jobs inherit it

@@ -81,10 +81,11 @@ class EtaEstimate {
 // has no team to wait in, and a user's own OMP_WAIT_POLICY is kept.
 bool passiveWaitNeeded(int jobs, int threads, int cores, bool user_set);
 
-// Cores already at work when the runner starts, from /proc/loadavg's text: its 1-minute load
-// average, rounded (0 when unreadable). Other users' work, or another runner's jobs, which
-// the default of filling the machine does not see.
-int busyCores(const std::string& loadavg);
+// Cores at work between two readings of /proc/stat's first ("cpu ...") line, of a machine of
+// `cores`: the share of the time not idle (nor waiting on I/O), rounded; 0 when unreadable.
+// Other users' work, or another runner's jobs, which the default of filling the machine does
+// not see. (The load average would lag: just after a build it still counts the compilers.)
+int busyCores(const std::string& cpu_before, const std::string& cpu_after, int cores);
 
 // A run's name on the progress line: "run " and its id's first 6 characters, then its value of
 // each axis in `varying` (those with more than one value among the runs being run), the

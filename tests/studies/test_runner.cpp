@@ -84,15 +84,20 @@ TEST(RunnerThreads, OversubscribedTeamsSleepAtBarriers) {
   EXPECT_FALSE(passiveWaitNeeded(2, 2, 2, true));   // the user's own setting stands
 }
 
-TEST(RunnerThreads, BusyCoresAreTheRoundedOneMinuteLoad) {
-  EXPECT_EQ(busyCores("1.62 1.40 1.10 3/412 29445"), 2);
-  EXPECT_EQ(busyCores("0.31 0.80 0.90 1/400 100"), 0);
-  EXPECT_EQ(busyCores("0.50 0.80 0.90 1/400 100"), 1);
-  EXPECT_EQ(busyCores(""), 0);  // no /proc/loadavg
-  EXPECT_EQ(busyCores("nan 1 1"), 0);
+TEST(RunnerThreads, BusyCoresAreTheShareOfTimeNotIdleBetweenTwoReadings) {
+  // /proc/stat's first line: user nice system idle iowait irq softirq steal guest guest_nice.
+  const std::string before = "cpu  945248 3112262 320434 285561 11408 0 4761 0 0 0";
+  // 40 jiffies later on 2 cores: 36 busy (nice, as two reniced jobs), 4 idle: 2 cores at work.
+  EXPECT_EQ(busyCores(before, "cpu  945250 3112294 320436 285565 11408 0 4761 0 0 0", 2), 2);
+  // 40 later, 30 idle or waiting on I/O: a quarter of 2 cores, which rounds to 1.
+  EXPECT_EQ(busyCores(before, "cpu  945253 3112262 320439 285581 11418 0 4761 0 0 0", 2), 1);
+  EXPECT_EQ(busyCores(before, "cpu  945249 3112262 320434 285599 11408 0 4761 0 0 0", 2), 0);
+  EXPECT_EQ(busyCores("", before, 2), 0);           // no /proc/stat
+  EXPECT_EQ(busyCores(before, before, 2), 0);       // no time between the readings
+  EXPECT_EQ(busyCores("cpu0 1 2 3 4 5 6 7 8", before, 2), 0);  // not the machine's line
   // Two busy cores of 2 take the passive wait for a 2-thread job that would fit an idle machine.
   EXPECT_FALSE(passiveWaitNeeded(1, 2, 2, false));
-  EXPECT_TRUE(passiveWaitNeeded(1, 2, std::max(1, 2 - busyCores("1.62 1.40 1.10 3/412 29445")), false));
+  EXPECT_TRUE(passiveWaitNeeded(1, 2, std::max(1, 2 - busyCores(before, "cpu  945250 3112294 320436 285565 11408 0 4761 0 0 0", 2)), false));
 }
 
 TEST(RunFilter, TermsAreRunIdPrefixesOrAxisValues) {
