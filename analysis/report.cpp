@@ -427,9 +427,13 @@ std::vector<ReportBlock> calibrationSection(const StudyData& s, const std::strin
     header.push_back("all");
     out.push_back(table(header, rows));
     if (s.mohr_coulomb) {
-      out.push_back(para("The peak envelopes fitted to this study's runs (mohr_coulomb.csv; "
-                         "friction_angle_c0_deg is the envelope with c held at 0, through the origin, "
-                         "the reading of a cohesionless soil, as the paper gives its terrestrial one):"));
+      const auto& h = s.mohr_coulomb->header;
+      const bool c0 = std::find(h.begin(), h.end(), "friction_angle_c0_deg") != h.end();  // tables from 2026-12-17 on
+      out.push_back(para(fmt::format("The peak envelopes fitted to this study's runs (mohr_coulomb.csv{}):",
+                                     c0 ? "; friction_angle_c0_deg is the envelope with c held at 0, through the "
+                                          "origin, the reading of a cohesionless soil, as the paper gives its "
+                                          "terrestrial one"
+                                        : "")));
       out.push_back(csvTable(*s.mohr_coulomb));
     }
   }
