@@ -344,6 +344,23 @@ bool jobFinished(const Study& s, const Job& j) {
   return r && s.runDone(*r);
 }
 
+// Jobs another runner holds: done by it, or let go undone (it stopped) and so taken back.
+void pollHeldJobs(std::vector<Job>& jobs, const Study& s, bool tty) {
+  for (auto& j : jobs) {
+    if (j.state != Job::Held) continue;
+    if (!jobFinished(s, j) && isLockedByOther(j.dir)) continue;  // still the other's
+    if (jobFinished(s, j)) {  // asked again: it may have ended as the lock was probed
+      j.state = Job::Done;
+      if (!tty) spdlog::info("{}: done by another runner", j.label);
+    } else {
+      j.state = Job::Pending;
+      j.first_fraction = -1;
+      j.fraction = 0;
+      spdlog::info("{}: let go undone by another runner; taking it", j.label);
+    }
+  }
+}
+
 // Jobs run this very binary: /proc/self/exe stays valid even if the file is rebuilt meanwhile.
 constexpr const char* kSelfExe = "/proc/self/exe";
 std::string selfName() { return fs::read_symlink(kSelfExe).string(); }
@@ -662,22 +679,9 @@ int runStudy(const RunOptions& o) {
             j.state = Job::Skipped;
             j.reason = fmt::format("its {} failed", sp.name.substr(0, sp.name.find(':')));
           }
-    // Jobs another runner holds: done by it, or let go undone (it stopped) and so taken back.
     if (const auto now = std::chrono::steady_clock::now(); now - last_held_check >= std::chrono::seconds(2)) {
       last_held_check = now;
-      for (auto& j : jobs) {
-        if (j.state != Job::Held) continue;
-        if (!jobFinished(s, j) && isLockedByOther(j.dir)) continue;  // still the other's
-        if (jobFinished(s, j)) {  // asked again: it may have ended as the lock was probed
-          j.state = Job::Done;
-          if (!tty) spdlog::info("{}: done by another runner", j.label);
-        } else {
-          j.state = Job::Pending;
-          j.first_fraction = -1;
-          j.fraction = 0;
-          spdlog::info("{}: let go undone by another runner; taking it", j.label);
-        }
-      }
+      pollHeldJobs(jobs, s, tty);
     }
     if (g_stop && !stopping) {
       stopping = true;
