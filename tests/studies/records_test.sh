@@ -1,7 +1,8 @@
 #!/usr/bin/env bash
 # The calibration records committed in docs/calibration/studies stand behind the README's
-# tables: each study's summary.csv must be what `regolith summarize` makes of its run records
-# today (bit for bit), so every row's run must have finished, and `status` must read the study.
+# tables: each study's summary.csv, and every other table committed beside it (mohr_coulomb.csv),
+# must be what `regolith summarize` makes of its run records today (bit for bit), so every
+# row's run must have finished, and `status` must read the study.
 # A change to the result files' schema that old records can no longer be read by fails here.
 set -euo pipefail
 regolith=$1
@@ -21,19 +22,22 @@ for dir in "$records"/*/; do
   cp -r "$dir" "$copy"
   find "$copy" \( -name '*.h5' -o -name progress.json -o -name .lock \) -delete
   [ -f "$copy/summary.csv" ] || fail "$name has no summary.csv"
-  mv "$copy/summary.csv" "$work/$name.committed.csv"
+  # Every committed table (summary.csv, mohr_coulomb.csv, ...) is remade from the records.
+  mkdir -p "$work/$name.committed"
+  mv "$copy"/*.csv "$work/$name.committed/"
   "$regolith" summarize "$copy" > "$work/$name.log" 2>&1 || { cat "$work/$name.log"; fail "summarize $name"; }
-  cmp "$work/$name.committed.csv" "$copy/summary.csv" || {
-    diff "$work/$name.committed.csv" "$copy/summary.csv" | head -20
-    fail "$name/summary.csv is not what its records give"
-  }
+  for table in "$work/$name.committed"/*.csv; do
+    t=$(basename "$table")
+    [ -f "$copy/$t" ] || fail "$name/$t is committed but its records make no such table"
+    cmp "$table" "$copy/$t" || { diff "$table" "$copy/$t" | head -20; fail "$name/$t is not what its records give"; }
+  done
   # summarize lists finished runs only (run.json done, result.json there), so a committed row
   # whose run is not finished has already failed the comparison.
   rows=$(($(wc -l < "$copy/summary.csv") - 1))
   [ "$rows" -gt 0 ] || fail "$name has no finished runs"
   "$regolith" status "$copy" > "$work/$name.status" 2>&1 || { cat "$work/$name.status"; fail "status $name"; }
   grep -q "finished runs by binary" "$work/$name.status" || { cat "$work/$name.status"; fail "status $name names no binary"; }
-  echo "   $rows runs: summary.csv matches its records"
+  echo "   $rows runs: its tables match its records"
   studies=$((studies + 1))
 done
 [ "$studies" -gt 0 ] || fail "no studies in $records"
