@@ -9,8 +9,8 @@
 #
 # Two lanes (the machine's 2 cores) go down the same list, each a `regolith run --jobs 1`: a run
 # the other lane holds is left to it (its lock; a stage it holds is waited for), and a lane that
-# finds nothing left to take in a study goes on to the next. So neither core idles while the other finishes a study's
-# last slump, as one `--jobs 2` runner per study did. Runs nice. Records are committed apart
+# finds nothing left to take in a study goes on to the next. So neither core idles while the
+# other finishes a study's last slump, as one `--jobs 2` runner per study did. Runs nice. Records are committed apart
 # (watch_records.sh, or stage_records.sh by hand).
 # Usage: docs/calibration/run_queue.sh [REGOLITH [LANES]]   (default build/bin/regolith, 2 lanes)
 set -uo pipefail
