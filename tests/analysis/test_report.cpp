@@ -96,6 +96,31 @@ TEST(Report, BiaxialStudyClaimsNoGravity) {
   fs::remove_all(out);
 }
 
+TEST(Report, TheCohesionlessEnvelopeIsNamedWhereTheTableHasIt) {
+  const std::string out = fixture::freshDir("report-c0");
+  ReportOptions o;
+  o.draw_missing_figures = false;
+  const std::string dir = fixture::writeBiaxialStudy(out, false);
+  ASSERT_EQ(runReport(dir, o), 0);
+  const std::string before = slurp(dir + "/report.md");
+  EXPECT_NE(before.find("fitted to this study's runs (mohr_coulomb.csv):"), std::string::npos) << before;
+  // A table from 2026-12-17 on has the envelope with c held at 0 as its last column.
+  CsvTable t = readCsv(dir + "/mohr_coulomb.csv");
+  t.header.push_back("friction_angle_c0_deg");
+  for (auto& r : t.rows) r.push_back("40.5");
+  {
+    CsvWriter w(dir + "/mohr_coulomb.csv", t.header);
+    for (const auto& r : t.rows) w.row(r);
+    w.commit();
+  }
+  ASSERT_EQ(runReport(dir, o), 0);
+  const std::string after = slurp(dir + "/report.md");
+  EXPECT_NE(after.find("(mohr_coulomb.csv; friction_angle_c0_deg is the envelope with c held at 0"), std::string::npos)
+      << after;
+  EXPECT_NE(after.find("| friction_angle_c0_deg |"), std::string::npos) << after;
+  fs::remove_all(out);
+}
+
 TEST(Report, MarkdownAndHtmlHoldTablesFiguresAndThePaper) {
   const std::string out = fixture::freshDir("report");
   const std::string dir = fixture::writeStudy(out);
