@@ -705,6 +705,13 @@ int runStudy(const RunOptions& o) {
     for (auto& j : jobs) {
       if (stopping || running >= njobs || busy >= njobs * threads) break;
       if (!ready(j)) continue;
+      if (jobFinished(s, j)) {  // made meanwhile by another runner on this study: nothing to spawn
+        j.state = Job::Done;
+        j.first_fraction = 1.0;  // none of it was this runner's work
+        --waiting;
+        if (!tty) spdlog::info("{}: done by another runner", j.label);
+        continue;
+      }
       const int free = njobs * threads - busy;
       j.threads = o.threads > 0 ? threads : std::max(1, free / std::max(1, std::min(waiting, njobs - running)));
       j.pid = spawnJob(study_dir, j, j.threads);

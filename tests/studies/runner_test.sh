@@ -102,14 +102,23 @@ grep -q "1 held by another runner" "$work/held1.log" || { cat "$work/held1.log";
 [ ! -f "$held_run/result.json" ] || fail "the held run was made anyway"
 kill "$holder"; wait "$holder" 2>/dev/null || true
 # A specimen held for 3 s and let go unmade: the runs that need it wait, then it is made here.
+# Meanwhile "another runner" finishes every run (the reference's records, copied in): none is
+# made again here.
 specimen=$(ls -d "$work/a/cache"/specimen-* | head -n 1)
 mkdir -p "$work/wait/cache/$(basename "$specimen")"
 flock "$work/wait/cache/$(basename "$specimen")/.lock" sleep 3 &
 sleep 0.5
-"$regolith" run "$manifest" --out "$work/wait" --jobs 2 --threads 1 > "$work/wait.log" 2>&1 ||
-  { cat "$work/wait.log"; fail "a runner that waits for a held specimen"; }
+"$regolith" run "$manifest" --out "$work/wait" --jobs 2 --threads 1 > "$work/wait.log" 2>&1 &
+waiter=$!
+sleep 1
+cp -a "$work/a/$study"/*/ "$work/wait/$study/"
+wait "$waiter" || { cat "$work/wait.log"; fail "a runner that waits for a held specimen"; }
 grep -q "held by another runner; waiting for it" "$work/wait.log" || { cat "$work/wait.log"; fail "the held specimen is waited for"; }
 grep -q "let go undone by another runner; taking it" "$work/wait.log" || { cat "$work/wait.log"; fail "the let-go specimen is taken back"; }
+[ "$(grep -c "info run .*: done by another runner$" "$work/wait.log")" = 4 ] ||
+  { cat "$work/wait.log"; fail "runs another runner finished meanwhile are not made again"; }
+[ "$(cat "$work/wait/$study"/*/run.json | grep -c '"status": "done"')" = "$(cat "$work/a/$study"/*/run.json | grep -c '"status": "done"')" ] ||
+  fail "no run has another attempt"
 diff <(tables "$work/a") <(tables "$work/wait") || fail "tables differ after waiting for a held specimen"
 
 echo "-- kill -9 at a random moment, then resume"
