@@ -410,11 +410,7 @@ double shareDone(const std::vector<JobShare>& jobs) {
 
 double EtaEstimate::update(double t, double share_done) {
   if (share_done >= 1.0) return 0.0;
-  samples_.emplace_back(t, share_done);
-  // Keep the newest sample at least a window old as the window's start.
-  while (samples_.size() > 2 && samples_[1].first <= t - window_) samples_.pop_front();
-  const auto [t0, f0] = samples_.front();
-  const double rate = t > t0 ? (share_done - f0) / (t - t0) : 0.0;
+  const double rate = rate_.update(t, share_done);
   return share_done > 0.01 && rate > 0 ? (1 - share_done) / rate : -1.0;
 }
 

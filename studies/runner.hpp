@@ -17,6 +17,7 @@
 
 #include "manifest.hpp"
 #include "study.hpp"
+#include "windowed_rate.hpp"
 
 namespace regolith {
 
@@ -66,14 +67,13 @@ double shareDone(const std::vector<JobShare>& jobs);
 // estimate once it is a window behind, instead of inflating it for the rest of the study.
 class EtaEstimate {
  public:
-  explicit EtaEstimate(double window_s = 600) : window_(window_s) {}
+  explicit EtaEstimate(double window_s = 600) : rate_(window_s) {}
   // The share done `t` seconds after the runner started; returns the seconds left, negative
   // (unknown) while under 1 % is done or nothing moved in the window.
   double update(double t, double share_done);
 
  private:
-  double window_;
-  std::deque<std::pair<double, double>> samples_{{0.0, 0.0}};  // (t, share done), oldest first
+  WindowedRate rate_;  // of the share done, from (0, 0)
 };
 
 // Whether the jobs should run with OMP_WAIT_POLICY=PASSIVE: when jobs x threads exceed the

@@ -70,7 +70,6 @@ void SteppingLoop::checkpoint(const World& w, const std::map<std::string, std::s
 
 void SteppingLoop::resume(const std::map<std::string, std::string>& a) {
   if (a.count("loop.particle_steps")) particle_steps_ = std::stod(a.at("loop.particle_steps"));
-  particle_steps_at_start_ = particle_steps_;
   if (a.count("loop.wall_seconds")) earlier_wall_seconds_ = std::stod(a.at("loop.wall_seconds"));
   spdlog::info("resumed from checkpoint.h5 ({:.3g} particle-steps, {:.0f} s done before)", particle_steps_,
                earlier_wall_seconds_);
@@ -81,6 +80,7 @@ bool SteppingLoop::run(World& w, std::int64_t phase_start_step, std::int64_t max
                        const std::map<std::string, std::string>& attrs,
                        const std::function<Progress(const World&)>& progress) {
   const double n = static_cast<double>(w.particles().size());
+  recent_.start(processSeconds(), particle_steps_);  // resumed: from the checkpoint's count
   for (bool first = true;; first = false) {
     const std::int64_t into_phase = w.stepCount() - phase_start_step;
     // Checks fall on whole chunks from the phase start. A checkpoint is written only after
@@ -101,8 +101,9 @@ bool SteppingLoop::run(World& w, std::int64_t phase_start_step, std::int64_t max
     particle_steps_ += n * static_cast<double>(to_boundary);
     Progress pr = progress(w);
     pr.particle_steps = particle_steps_;
-    // This process's rate: the segments before a resume ran on other cores, at other loads.
-    pr.rate = (particle_steps_ - particle_steps_at_start_) / std::max(1e-9, processSeconds());
+    // This process's rate over the last minute: the segments before a resume ran on other
+    // cores, at other loads, and a pause (jobs stopped by hand) leaves it once a minute behind.
+    pr.rate = recent_.update(processSeconds(), particle_steps_);
     ctx_.report(pr);
   }
 }

@@ -7,6 +7,7 @@
 #include <string>
 
 #include "parameters.hpp"
+#include "windowed_rate.hpp"
 #include "world.hpp"
 
 namespace regolith {
@@ -69,8 +70,8 @@ class SteppingLoop {
   std::int64_t chunk_;
   std::chrono::steady_clock::time_point start_, last_checkpoint_;
   double particle_steps_ = 0;
-  double particle_steps_at_start_ = 0;  // those of the segments before this process's
   double earlier_wall_seconds_ = 0;
+  WindowedRate recent_{60.0};  // particle-steps per second over the last minute
 };
 
 }  // namespace regolith

@@ -84,6 +84,23 @@ TEST(RunnerThreads, OversubscribedTeamsSleepAtBarriers) {
   EXPECT_FALSE(passiveWaitNeeded(2, 2, 2, true));   // the user's own setting stands
 }
 
+TEST(RunnerProgress, AJobsRateIsItsLastMinutesSoAPauseLeavesIt) {
+  // 1e7 particle-steps/s for 120 s, stopped 600 s (kill -STOP), then 1e7/s again.
+  WindowedRate r(60.0, 0.0, 0.0);
+  double rate = 0;
+  for (int t = 1; t <= 120; ++t) rate = r.update(t, 1e7 * t);
+  EXPECT_DOUBLE_EQ(rate, 1e7);
+  rate = r.update(720, 1.2e9);  // the first report after the pause
+  EXPECT_LT(rate, 1e7 / 5);     // the pause is in the window
+  for (int t = 721; t <= 800; ++t) rate = r.update(t, 1.2e9 + 1e7 * (t - 720));
+  EXPECT_DOUBLE_EQ(rate, 1e7);  // a minute on, it has left the window
+  // A resumed job starts its window at the checkpoint's count, not at 0.
+  r.start(0.0, 5e10);
+  EXPECT_DOUBLE_EQ(r.update(10.0, 5e10 + 1e8), 1e7);
+  WindowedRate z(60.0, 5.0, 1.0);
+  EXPECT_EQ(z.update(5.0, 2.0), 0.0);  // no time since the window's start: no rate
+}
+
 TEST(RunnerThreads, BusyCoresAreTheShareOfTimeNotIdleBetweenTwoReadings) {
   // /proc/stat's first line: user nice system idle iowait irq softirq steal guest guest_nice.
   const std::string before = "cpu  945248 3112262 320434 285561 11408 0 4761 0 0 0";
