@@ -778,6 +778,11 @@ int runReport(const std::string& dir, const ReportOptions& options) {
       s.extra_axes.empty() ? "" : fmt::format(", other axes {}", fmt::join(s.extra_axes, ", ")),
       s.dir, nowUtc())));
   b.push_back(para(madeBy(s)));
+  // Calibrating another material against one's own values (--reference): say whose they are.
+  if (fs::weakly_canonical(ref) != fs::weakly_canonical(referenceDir("")))
+    b.push_back(para(fmt::format("The values called the paper's below and in the figures are read from `{}` "
+                                 "(`--reference`), not the paper's own (`../shared/reference`).",
+                                 ref)));
   const bool cutting = s.scenario == "cutting";
   if (cutting && !s.runs.empty()) {
     const StudyRun& r = s.runs.front();

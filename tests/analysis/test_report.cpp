@@ -104,6 +104,7 @@ TEST(Report, TheCohesionlessEnvelopeIsNamedWhereTheTableHasIt) {
   ASSERT_EQ(runReport(dir, o), 0);
   const std::string before = slurp(dir + "/report.md");
   EXPECT_NE(before.find("fitted to this study's runs (mohr_coulomb.csv):"), std::string::npos) << before;
+  EXPECT_EQ(before.find("(`--reference`)"), std::string::npos);  // the paper's own values
   // A table from 2026-12-17 on has the envelope with c held at 0 as its last column.
   CsvTable t = readCsv(dir + "/mohr_coulomb.csv");
   t.header.push_back("friction_angle_c0_deg");
@@ -148,6 +149,9 @@ TEST(Report, MarkdownAndHtmlHoldTablesFiguresAndThePaper) {
   const std::string md = slurp(dir + "/report.md");
   const std::string html = slurp(dir + "/report.html");
   EXPECT_NE(md.find("# Study `fixture`"), std::string::npos);
+  // Another reference than the paper's own is named as such.
+  EXPECT_NE(md.find("The values called the paper's below and in the figures are read from `" + ref), std::string::npos)
+      << md.substr(0, 1200);
   EXPECT_NE(md.find("```toml"), std::string::npos);  // the manifest
   EXPECT_NE(md.find("## Runs"), std::string::npos);
   EXPECT_EQ(count(md, "| f000000000"), 12);  // one row a run
