@@ -102,6 +102,10 @@ void makeFaceStand(const std::string& study, const std::string& run_id, const st
       found = true;
     }
   if (!found) throw std::invalid_argument(run_id + ": no such run in " + path);
+  rewriteCsv(path, t);
+}
+
+void rewriteCsv(const std::string& path, const CsvTable& t) {
   CsvWriter out(path, t.header);
   for (const auto& r : t.rows) out.row(r);
   out.commit();

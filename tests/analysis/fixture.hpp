@@ -5,6 +5,8 @@
 #include <string>
 #include <vector>
 
+#include "table_diff.hpp"  // CsvTable
+
 namespace regolith::fixture {
 
 // A unique empty folder under $TMPDIR (removed by the caller if wanted).
@@ -37,6 +39,9 @@ std::string writeReposeStudy(const std::string& out, const std::vector<double>& 
                              const std::string& environment = "terrestrial",
                              const std::vector<double>& gravities = {0.1667, 1.0},
                              const std::vector<std::string>& words = {});
+
+// Writes `t` over the CSV file at `path` (a fixture table edited after readCsv).
+void rewriteCsv(const std::string& path, const CsvTable& t);
 
 // Makes run `run_id` of a writeReposeStudy study one whose face stood: its disks 1 um past the
 // gate and no slope (angle nan, fit_points 0), or, given `edge_angle`, a record as binaries up to

@@ -109,11 +109,7 @@ TEST(Report, TheCohesionlessEnvelopeIsNamedWhereTheTableHasIt) {
   CsvTable t = readCsv(dir + "/mohr_coulomb.csv");
   t.header.push_back("friction_angle_c0_deg");
   for (auto& r : t.rows) r.push_back("40.5");
-  {
-    CsvWriter w(dir + "/mohr_coulomb.csv", t.header);
-    for (const auto& r : t.rows) w.row(r);
-    w.commit();
-  }
+  fixture::rewriteCsv(dir + "/mohr_coulomb.csv", t);
   ASSERT_EQ(runReport(dir, o), 0);
   const std::string after = slurp(dir + "/report.md");
   EXPECT_NE(after.find("(mohr_coulomb.csv; friction_angle_c0_deg is the envelope with c held at 0"), std::string::npos)
