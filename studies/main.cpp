@@ -50,6 +50,8 @@ int main(int argc, char** argv) {
 
   RunOptions run;
   auto* cmd_run = app.add_subcommand("run", "Run a study: every run of a manifest, resuming what is unfinished");
+  cmd_run->footer("Exit status: 0 every selected run done; 1 a job failed; 2 a bad manifest; 4 runs that another "
+                  "runner holds are not done yet; 130 stopped (running jobs checkpointed)");
   cmd_run->add_option("MANIFEST", run.manifest, "manifest (TOML)")->required();
   cmd_run->add_option("--out", run.out, "output folder; the study goes to OUT/<study name>")->capture_default_str();
   cmd_run->add_option("--jobs", run.jobs, "runs at once (default: fill the machine)")->check(CLI::PositiveNumber);

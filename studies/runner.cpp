@@ -716,7 +716,15 @@ int runStudy(const RunOptions& o) {
       --waiting;
       busy += j.threads;
     }
-    if (count(Job::Running) == 0 && (stopping || count(Job::Pending) == 0)) break;
+    if (count(Job::Running) == 0 && (stopping || count(Job::Pending) == 0)) {
+      // Before leaving, ask the held jobs once more: one the other runner finished is done here
+      // too, and one it let go undone is taken back (it is work left in this study).
+      if (stopping || count(Job::Held) == 0) break;
+      pollHeldJobs(jobs, s, tty);
+      last_held_check = std::chrono::steady_clock::now();
+      if (count(Job::Pending) == 0) break;
+      continue;
+    }
 
     // Progress.
     double rate = 0;
@@ -775,7 +783,10 @@ int runStudy(const RunOptions& o) {
     if (j.state == Job::Failed || j.state == Job::Skipped) spdlog::warn("  {}: {}", j.label, j.reason);
   if (count(Job::Interrupted)) spdlog::info("interrupted jobs resume from their checkpoints when the study is run again");
   if (stopping) return 130;
-  return failed ? 1 : 0;
+  if (failed) return 1;
+  // Runs still held: the study is not complete yet, so a script's `run && report` waits for
+  // the runner that holds them (the last runner to finish exits 0).
+  return count(Job::Held) ? kExitHeldByAnother : 0;
 }
 
 int studyStatus(const std::string& study_dir_s) {

@@ -38,6 +38,10 @@ struct RunOptions {
 // "reused_from". Returns how many were copied.
 int reuseFinishedRuns(const Study& s, const std::vector<const RunSpec*>& runs, const std::vector<std::string>& from);
 
+// Exit status of `run`: 0 every selected run done, 1 a job failed, 130 stopped (jobs
+// checkpointed), kExitHeldByAnother: every job this runner could take is done, but runs that
+// another runner holds are not yet.
+inline constexpr int kExitHeldByAnother = 4;
 int runStudy(const RunOptions& options);
 
 // Executes one job ("specimen:<key>" or "run:<id>") of the study in OUT/<study> in this

@@ -22,9 +22,10 @@ step() {
   echo "$(date -u +%FT%TZ) queue lane $lane: $*"
   nice -n 5 "$regolith" run "$@" --out docs/calibration/studies --jobs 1 --threads 1
   local rc=$?
-  # 130: interrupted (Ctrl-C, SIGTERM): stop this lane; anything else (a failed job) go on to
-  # the next study. A run the other lane holds is no failure (older binaries said "failed: locked").
+  # 130: interrupted (Ctrl-C, SIGTERM): stop this lane; 4: what is left of the study is the
+  # other lane's (runs it holds); anything else (a failed job): go on to the next study.
   [ "$rc" = 130 ] && { echo "queue lane $lane: interrupted"; exit 130; }
+  [ "$rc" = 4 ] && { echo "queue lane $lane: $1: the rest is the other lane's; going on"; return; }
   [ "$rc" = 0 ] || echo "queue lane $lane: $1 ended with exit $rc (see its status); going on"
 }
 queue() {

@@ -77,11 +77,17 @@ diff <(tables "$work/a") <(tables "$work/t") || fail "tables differ between 1 an
 echo "-- two runners at once on one study share its jobs and leave the reference's tables"
 # (as run_queue.sh's two lanes do): a stage the other holds is waited for, a run it holds is left
 # to it; neither is a failure.
+# Each exits 0, or 4 where it ended while the other still held a run; the later to end sees
+# the study complete and exits 0.
 "$regolith" run "$manifest" --out "$work/two" --jobs 1 --threads 1 > "$work/two1.log" 2>&1 &
 first=$!
-"$regolith" run "$manifest" --out "$work/two" --jobs 1 --threads 1 > "$work/two2.log" 2>&1 ||
-  { cat "$work/two2.log"; fail "the second of two runners at once"; }
-wait "$first" || { cat "$work/two1.log"; fail "the first of two runners at once"; }
+rc1=0 rc2=0
+"$regolith" run "$manifest" --out "$work/two" --jobs 1 --threads 1 > "$work/two2.log" 2>&1 || rc2=$?
+wait "$first" || rc1=$?
+for rc in "$rc1" "$rc2"; do
+  [ "$rc" = 0 ] || [ "$rc" = 4 ] || { cat "$work/two1.log" "$work/two2.log"; fail "two runners at once (exit $rc1 and $rc2)"; }
+done
+[ "$rc1" = 0 ] || [ "$rc2" = 0 ] || { cat "$work/two1.log" "$work/two2.log"; fail "the later of two runners sees the study complete"; }
 ! grep -q "error" "$work/two1.log" "$work/two2.log" || { grep "error" "$work/two1.log" "$work/two2.log"; fail "a job held by the other runner is no error"; }
 "$regolith" run "$manifest" --out "$work/two" > "$work/two3.log" 2>&1 || { cat "$work/two3.log"; fail "run after the two"; }
 grep -q "0 job(s) to do" "$work/two3.log" || { cat "$work/two1.log" "$work/two2.log"; fail "the two runners left work undone"; }
@@ -95,8 +101,9 @@ rm -rf "$held_run" && mkdir -p "$held_run"
 flock "$held_run/.lock" sleep 60 &
 holder=$!
 sleep 0.5
-"$regolith" run "$manifest" --out "$work/held" --jobs 1 --threads 1 > "$work/held1.log" 2>&1 ||
-  { cat "$work/held1.log"; fail "a runner that leaves a held run to its holder"; }
+rc=0
+"$regolith" run "$manifest" --out "$work/held" --jobs 1 --threads 1 > "$work/held1.log" 2>&1 || rc=$?
+[ "$rc" = 4 ] || { cat "$work/held1.log"; fail "a runner that leaves a held run to its holder exits 4 (got $rc): the study is not complete"; }
 grep -q "held by another runner; left to it" "$work/held1.log" || { cat "$work/held1.log"; fail "the held run is named"; }
 grep -q "1 held by another runner" "$work/held1.log" || { cat "$work/held1.log"; fail "the summary counts it"; }
 [ ! -f "$held_run/result.json" ] || fail "the held run was made anyway"
