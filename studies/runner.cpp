@@ -277,13 +277,16 @@ int executeRun(const Study& s, const std::string& id, int threads) {
                {"run_id", run->id}};
   const auto t0 = std::chrono::steady_clock::now();
   try {
+    // A run reads the cached consolidated ground where its scenario starts from one, and the
+    // specimen otherwise: only what it reads must be there (neededStages).
     const fs::path specimen = s.specimenDir(key) / "specimen.h5";
-    if (!s.specimenDone(key)) throw std::runtime_error(fmt::format("specimen {} is not ready", key));
-    std::string ground;  // the cached consolidated ground, for the scenarios that start from one
+    std::string ground;
     if (s.cachesConsolidation()) {
       const std::string ck = s.consolidationKey(*run);
       if (!s.consolidationDone(ck)) throw std::runtime_error(fmt::format("consolidated ground {} is not ready", ck));
       ground = (s.consolidatedDir(ck) / "consolidated.h5").string();
+    } else if (!s.specimenDone(key)) {
+      throw std::runtime_error(fmt::format("specimen {} is not ready", key));
     }
     if (s.manifest.scenario == "consolidation") {
       runConsolidation(run->params, specimen.string(), ctx);
@@ -515,7 +518,6 @@ int runStudy(const RunOptions& o) {
   const Manifest& m = s.manifest;
 
   std::vector<Job> jobs;
-  std::set<std::string> specimen_keys;
   std::vector<const RunSpec*> selected;
   for (const auto& r : s.runs)
     if (matchesFilter(r, o.only)) selected.push_back(&r);
@@ -531,28 +533,24 @@ int runStudy(const RunOptions& o) {
       finished.insert(r);
     else
       unfinished.push_back(r);
-  for (const RunSpec* r : unfinished) {
-    const std::string key = s.specimenKey(*r);
-    if (specimen_keys.insert(key).second) {
-      Job j{.name = "specimen:" + key, .dir = s.specimenDir(key), .label = "specimen " + key.substr(0, 6),
-            .work = estimateJobWork(r->params, m.scenario).specimen};
-      if (s.specimenDone(key)) j.state = Job::Done;
-      jobs.push_back(j);
-    }
+  // The specimen job of a run whose ground is made is left out (nothing left reads it); the
+  // ground jobs stay in, done or not, as the runs' prerequisites.
+  const NeededStages needed = neededStages(s, unfinished);
+  for (const auto& [key, r] : needed.specimens) {
+    Job j{.name = "specimen:" + key, .dir = s.specimenDir(key), .label = "specimen " + key.substr(0, 6),
+          .work = estimateJobWork(r->params, m.scenario).specimen};
+    if (s.specimenDone(key)) j.state = Job::Done;
+    jobs.push_back(j);
   }
-  std::set<std::string> consolidation_keys;
-  if (s.cachesConsolidation())
-    for (const RunSpec* r : unfinished) {
-      const std::string key = s.consolidationKey(*r);
-      if (!consolidation_keys.insert(key).second) continue;
-      std::string label = "ground " + key.substr(0, 6);
-      for (const auto& [k, v] : r->swept)
-        if (k == "gravity" || k == "environment" || k == "seed") label += fmt::format(" {}={}", k, plain(v));
-      Job j{.name = "consolidation:" + key, .dir = s.consolidatedDir(key), .label = label,
-            .needs = "specimen:" + s.specimenKey(*r), .work = estimateJobWork(r->params, m.scenario).consolidation};
-      if (s.consolidationDone(key)) j.state = Job::Done;
-      jobs.push_back(j);
-    }
+  for (const auto& [key, r] : needed.consolidations) {
+    std::string label = "ground " + key.substr(0, 6);
+    for (const auto& [k, v] : r->swept)
+      if (k == "gravity" || k == "environment" || k == "seed") label += fmt::format(" {}={}", k, plain(v));
+    Job j{.name = "consolidation:" + key, .dir = s.consolidatedDir(key), .label = label,
+          .needs = "specimen:" + s.specimenKey(*r), .work = estimateJobWork(r->params, m.scenario).consolidation};
+    if (s.consolidationDone(key)) j.state = Job::Done;
+    jobs.push_back(j);
+  }
   std::vector<std::string> varying;
   if (!selected.empty())
     for (const auto& [k, v0] : selected.front()->swept) {
@@ -583,7 +581,7 @@ int runStudy(const RunOptions& o) {
   spdlog::info(
       "study {}: {} runs ({} selected), {} specimen(s), {} consolidated ground(s); {} job(s) to do, {} at a time x {} "
       "thread(s); out {}",
-      m.name, s.runs.size(), selected.size(), specimen_keys.size(), consolidation_keys.size(), pending, njobs,
+      m.name, s.runs.size(), selected.size(), needed.specimens.size(), needed.consolidations.size(), pending, njobs,
       threads, study_dir.string());
 
   for (const auto& [maker, n] : finishedRunMakers(s)) {
@@ -691,8 +689,9 @@ int runStudy(const RunOptions& o) {
     const auto ready = [&](const Job& j) {
       if (j.state != Job::Pending) return false;
       if (j.needs.empty()) return true;
+      // (A prerequisite not in the list is never one left to make: neededStages.)
       const auto sp = std::find_if(jobs.begin(), jobs.end(), [&](const Job& x) { return x.name == j.needs; });
-      return sp->state == Job::Done;
+      return sp == jobs.end() || sp->state == Job::Done;
     };
     int running = count(Job::Running), busy = 0;
     for (const auto& j : jobs)
@@ -800,12 +799,15 @@ int studyStatus(const std::string& study_dir_s) {
   std::map<std::string, int> tally;
   fmt::print("study {} ({}): {} runs\n", s.manifest.name, s.manifest.scenario, s.runs.size());
   fmt::print("{:<14} {:<12} {}\n", "run_id", "state", "sweep / reason");
-  std::set<std::string> keys, needed;  // needed: the stages of the unfinished runs, which run makes
-  for (const auto& r : s.runs)
-    if (!s.runDone(r)) {
-      needed.insert(s.specimenKey(r));
-      if (s.cachesConsolidation()) needed.insert(s.consolidationKey(r));
-    }
+  std::set<std::string> keys, needed;  // needed: the stages that run would make (neededStages)
+  {
+    std::vector<const RunSpec*> unfinished;
+    for (const auto& r : s.runs)
+      if (!s.runDone(r)) unfinished.push_back(&r);
+    const NeededStages n = neededStages(s, unfinished);
+    for (const auto& st : n.specimens) needed.insert(st.key);
+    for (const auto& st : n.consolidations) needed.insert(st.key);
+  }
   const auto state_of = [&](const fs::path& dir, const std::string& json, bool done) -> std::pair<std::string, std::string> {
     if (done) return {"done", ""};
     if (isLockedByOther(dir)) {
@@ -821,8 +823,10 @@ int studyStatus(const std::string& study_dir_s) {
     return {st, ""};
   };
   const auto stage_state = [&](const std::string& key, const fs::path& dir, bool done) -> std::pair<std::string, std::string> {
-    // A stage whose runs are all done (a study moved with its records alone) is not made again.
-    if (!done && !needed.count(key) && !isLockedByOther(dir)) return {"not needed", "(its runs are done) "};
+    // A stage whose runs are all done (a study moved with its records alone), or a specimen
+    // whose grounds are all made, is not made again.
+    if (!done && !needed.count(key) && !isLockedByOther(dir))
+      return {"not needed", "(what reads it is done) "};
     return state_of(dir, "stage.json", done);
   };
   for (const auto& r : s.runs) {

@@ -38,20 +38,33 @@ fs::path prepareStudyDir(const std::string& manifest, const std::string& out) {
   return dir;
 }
 
-PendingWork pendingWork(const Study& s) {
-  PendingWork w;
+NeededStages neededStages(const Study& s, const std::vector<const RunSpec*>& unfinished) {
+  NeededStages n;
   std::set<std::string> specimens, grounds;
-  for (const auto& r : s.runs) {
-    if (s.runDone(r)) continue;
-    w.runs.push_back("run:" + r.id);
-    const std::string sk = s.specimenKey(r);
+  for (const RunSpec* r : unfinished) {
     if (s.cachesConsolidation()) {
-      const std::string ck = s.consolidationKey(r);
-      if (!s.consolidationDone(ck) && grounds.insert(ck).second) w.consolidations.push_back("consolidation:" + ck);
+      const std::string ck = s.consolidationKey(*r);
+      if (grounds.insert(ck).second) n.consolidations.push_back({ck, r});
       if (s.consolidationDone(ck)) continue;
     }
-    if (!s.specimenDone(sk) && specimens.insert(sk).second) w.specimens.push_back("specimen:" + sk);
+    if (const std::string sk = s.specimenKey(*r); specimens.insert(sk).second) n.specimens.push_back({sk, r});
   }
+  return n;
+}
+
+PendingWork pendingWork(const Study& s) {
+  PendingWork w;
+  std::vector<const RunSpec*> unfinished;
+  for (const auto& r : s.runs)
+    if (!s.runDone(r)) {
+      unfinished.push_back(&r);
+      w.runs.push_back("run:" + r.id);
+    }
+  const NeededStages n = neededStages(s, unfinished);
+  for (const auto& st : n.specimens)
+    if (!s.specimenDone(st.key)) w.specimens.push_back("specimen:" + st.key);
+  for (const auto& st : n.consolidations)
+    if (!s.consolidationDone(st.key)) w.consolidations.push_back("consolidation:" + st.key);
   return w;
 }
 

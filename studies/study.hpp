@@ -60,6 +60,19 @@ struct Study {
   }
 };
 
+// The stages that the unfinished runs `unfinished` need, made or not, in the order of first
+// use: each one's consolidated ground (where the scenario caches one), and the specimen of each
+// whose ground is not made yet (a made ground needs no specimen). run, status and submit all
+// follow it, so none of them makes a stage that nothing left will read.
+struct NeededStage {
+  std::string key;
+  const RunSpec* run;  // the first of `unfinished` that needs it
+};
+struct NeededStages {
+  std::vector<NeededStage> specimens, consolidations;
+};
+NeededStages neededStages(const Study& s, const std::vector<const RunSpec*>& unfinished);
+
 // The jobs still to do, stage by stage, in the order they must run: specimens, consolidated
 // grounds (cutting only), runs. Names are "specimen:<key>", "consolidation:<key>", "run:<id>".
 struct PendingWork {

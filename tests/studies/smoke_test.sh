@@ -3,7 +3,8 @@
 # manifests/reference/smoke/ within tight tolerances (the engine is deterministic). Changing
 # the physics on purpose means regenerating the reference (`make smoke-reference`) in the same
 # commit, saying in the message why the numbers moved.
-# Also: another thread count gives bit-identical tables, and every run wrote its outputs.
+# Also: another thread count gives bit-identical tables, every run wrote its outputs, and a
+# run re-made from its ground needs no specimen.
 set -euo pipefail
 regolith=$1
 manifest=$2
@@ -35,4 +36,13 @@ for id in $(ls "$work/b/smoke" | grep -v '\.'); do
   [ -d "$work/b/smoke/$id" ] || continue
   cmp "$study/$id/series.csv" "$work/b/smoke/$id/series.csv" || fail "run $id: series differ between 1 and 2 threads"
 done
+echo "-- a run whose ground is made needs no specimen: none is made again"
+cp -a "$work/a" "$work/c"
+rm -rf "$work/c/cache"/specimen-*
+redo=$(ls -d "$work/c/smoke"/*/ | head -n 1)
+rm -rf "$redo"
+"$regolith" run "$manifest" --out "$work/c" --jobs 1 --threads 2 > "$work/c.log" 2>&1 || { cat "$work/c.log"; fail "re-run of one run"; }
+grep -q "0 specimen(s), 1 consolidated ground(s); 1 job(s) to do" "$work/c.log" || { cat "$work/c.log"; fail "only the run is to do"; }
+[ -z "$(ls -d "$work/c/cache"/specimen-* 2>/dev/null)" ] || fail "the specimen was made again"
+cmp "$study/$(basename "$redo")/series.csv" "$redo/series.csv" || fail "the re-made run differs"
 echo "smoke study OK"

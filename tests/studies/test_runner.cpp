@@ -179,3 +179,38 @@ TEST(Results, WritersOfOneTableAtOnceEachRenameAWholeFileIntoPlace) {
   EXPECT_EQ(files, 1) << "temporary files left behind";
   std::filesystem::remove_all(dir);
 }
+
+TEST(StudyStages, ASpecimenIsNeededOnlyUntilEveryGroundThatReadsItIsMade) {
+  // The smoke study: one seed, 3 gravities x 2 environments, so 6 grounds from 1 specimen.
+  const auto dir = std::filesystem::temp_directory_path() / ("regolith-stages-" + std::to_string(::getpid()));
+  std::filesystem::remove_all(dir);
+  const Study s{prepareStudyDir(std::string(REGOLITH_SOURCE_DIR) + "/manifests/smoke.toml", dir.string())};
+  std::vector<const RunSpec*> all;
+  for (const auto& r : s.runs) all.push_back(&r);
+  ASSERT_EQ(all.size(), 6u);
+  const auto make_ground = [&](const RunSpec& r) {
+    const auto g = s.consolidatedDir(s.consolidationKey(r));
+    std::filesystem::create_directories(g);
+    for (const char* f : {"result.json", "consolidated.h5"}) std::ofstream(g / f) << "{}";
+  };
+  NeededStages n = neededStages(s, all);
+  EXPECT_EQ(n.specimens.size(), 1u);
+  EXPECT_EQ(n.consolidations.size(), 6u);
+  EXPECT_EQ(pendingWork(s).specimens.size(), 1u);
+
+  for (std::size_t i = 0; i + 1 < all.size(); ++i) make_ground(*all[i]);
+  n = neededStages(s, all);
+  ASSERT_EQ(n.specimens.size(), 1u) << "the last ground still needs the specimen";
+  EXPECT_EQ(n.specimens[0].run, all.back());
+  EXPECT_EQ(pendingWork(s).consolidations, std::vector<std::string>{"consolidation:" + s.consolidationKey(*all.back())});
+
+  make_ground(*all.back());
+  n = neededStages(s, all);
+  EXPECT_TRUE(n.specimens.empty()) << "every ground is made: nothing reads the specimen";
+  EXPECT_EQ(n.consolidations.size(), 6u) << "the grounds stay, as the runs' prerequisites";
+  const PendingWork w = pendingWork(s);
+  EXPECT_TRUE(w.specimens.empty());
+  EXPECT_TRUE(w.consolidations.empty());
+  EXPECT_EQ(w.runs.size(), 6u);
+  std::filesystem::remove_all(dir);
+}
