@@ -470,11 +470,18 @@ wall_margin = 0.0
   }
   // Runs the slump in its own folder; returns that folder.
   fs::path slump(const ParamSet& p) {
+    const fs::path run = newRun();
+    slumpIn(run, p);
+    return run;
+  }
+  fs::path newRun() { return dir / fmt::format("run{}", jobs++); }
+  // Runs (or resumes from its checkpoint) the slump in `run`, stopping where `stop` says.
+  void slumpIn(const fs::path& run, const ParamSet& p, std::function<bool()> stop = [] { return false; }) const {
     JobContext ctx;
-    ctx.dir = (dir / fmt::format("run{}", jobs++)).string();
+    ctx.dir = run.string();
+    ctx.stop_requested = std::move(stop);
     fs::create_directories(ctx.dir);
     runRepose(p, (dir / "ground" / "consolidated.h5").string(), ctx);
-    return ctx.dir;
   }
 };
 
@@ -520,6 +527,32 @@ TEST(Repose, AJobWhoseFaceStoodWritesNoAngle) {
   const CsvTable surface = readCsv((run / "surface.csv").string());
   ASSERT_FALSE(surface.rows.empty());
   for (const auto& row : surface.rows) EXPECT_EQ(row.back(), "0");
+}
+
+TEST(Repose, AResumedSlumpIsBitIdentical) {
+  // The calibration's slumps are stopped and resumed across sessions: one stopped while the
+  // gate rises (0.5 m/s), and again once it has cleared the heap, ends where the straight one
+  // does, bit for bit.
+  const std::string lines = "[repose]\nmax_time = 0.15\nlift_speed = 0.5\n";
+  SmallSlump box(lines);
+  const ParamSet p = box.params(lines);
+  const fs::path straight = box.newRun();
+  int all_checks = 0;  // one per 2,000 steps: the gate clears the 4 cm heap at check ~34
+  box.slumpIn(straight, p, [&] { return ++all_checks < 0; });
+  ASSERT_GT(all_checks, 50);
+  const fs::path broken = box.newRun();
+  for (const int stop_at : {10, 50}) {
+    int checks = 0;
+    EXPECT_THROW(box.slumpIn(broken, p, [&] { return ++checks == stop_at; }), Interrupted) << stop_at;
+    ASSERT_TRUE(fs::exists(broken / "checkpoint.h5"));
+    ASSERT_FALSE(fs::exists(broken / "result.json"));
+  }
+  box.slumpIn(broken, p);
+  EXPECT_EQ(finalState(broken), finalState(straight));
+  EXPECT_EQ(readCsv((broken / "surface.csv").string()).rows, readCsv((straight / "surface.csv").string()).rows);
+  const JobResult a = readResult((straight / "result.json").string()), b = readResult((broken / "result.json").string());
+  EXPECT_EQ(a.columns, b.columns);
+  EXPECT_EQ(a.particle_steps, b.particle_steps);
 }
 
 TEST(Repose, SlumpDampingActsOnTheSlumpAloneOnOnePacking) {
@@ -606,16 +639,19 @@ TEST(Biaxial, MohrCoulombTableHasAnEnvelopePerEnvironmentWithAndWithoutCohesion)
   EXPECT_EQ(t.rows[1][4], "4");
 }
 
-TEST(Biaxial, ServoHoldsTheConfiningStressWhileShearing) {
-  const fs::path dir = fs::temp_directory_path() / fmt::format("regolith-biaxial-{}", ::getpid());
-  fs::create_directories(dir);
-  // ~200 disks on a loose lattice in a 2 cm x 4 cm sample: the servo confines it, then it
-  // is sheared to 2 % axial strain.
-  Material mat;
-  World w(mat, builtinEnvironment("terrestrial"));
-  addLattice(w, {.rows = 19, .cols = 9, .y0 = 0.5, .rise = 1.0}, mat.density);
-  writeCheckpoint(w, (dir / "specimen.h5").string());
-  const ParamSet p = expand(parseManifest(R"(schema = 1
+// ~200 disks on a loose lattice in a 2 cm x 4 cm sample: the servo confines it to 20 kPa, then
+// it is sheared to 2 % axial strain.
+struct SmallBiaxial {
+  fs::path dir = fs::temp_directory_path() / fmt::format("regolith-biaxial-{}", ::getpid());
+  ParamSet params;
+  SmallBiaxial() {
+    fs::remove_all(dir);
+    fs::create_directories(dir);
+    Material mat;
+    World w(mat, builtinEnvironment("terrestrial"));
+    addLattice(w, {.rows = 19, .cols = 9, .y0 = 0.5, .rise = 1.0}, mat.density);
+    writeCheckpoint(w, (dir / "specimen.h5").string());
+    params = expand(parseManifest(R"(schema = 1
 [study]
 name = "bx"
 scenario = "biaxial"
@@ -628,15 +664,50 @@ confining_kPa = 20.0
 max_strain = 0.02
 isotropic_max_time = 1.0
 )", "bx.toml"))[0].params;
-  JobContext ctx;
-  ctx.dir = dir.string();
-  runBiaxial(p, (dir / "specimen.h5").string(), ctx);
-  const JobResult r = readResult((dir / "result.json").string());
+  }
+  ~SmallBiaxial() { fs::remove_all(dir); }
+  // Runs (or resumes from its checkpoint) the test in dir/name, stopping where `stop` says.
+  fs::path run(const std::string& name, std::function<bool()> stop = [] { return false; }) const {
+    JobContext ctx;
+    ctx.dir = (dir / name).string();
+    ctx.stop_requested = std::move(stop);
+    fs::create_directories(ctx.dir);
+    runBiaxial(params, (dir / "specimen.h5").string(), ctx);
+    return ctx.dir;
+  }
+};
+
+TEST(Biaxial, ServoHoldsTheConfiningStressWhileShearing) {
+  const SmallBiaxial sample;
+  const JobResult r = readResult((sample.run("run") / "result.json").string());
   EXPECT_EQ(r.columns.at("isotropic_settled"), "true");
   EXPECT_LT(std::stod(r.columns.at("max_sigma3_error")), 0.02);
   EXPECT_GT(std::stod(r.columns.at("peak_deviator_kPa")), 5.0);  // a frictional sample resists
   for (const auto& c : biaxialColumns()) EXPECT_TRUE(r.columns.count(c)) << c;
-  fs::remove_all(dir);
+}
+
+TEST(Biaxial, AResumedTestIsBitIdentical) {
+  // Stopped while the servo confines the sample, and again while it is sheared: the series
+  // and the result are the straight run's, bit for bit.
+  const SmallBiaxial sample;
+  int all_checks = 0;
+  const fs::path straight = sample.run("straight", [&] { return ++all_checks < 0; });
+  // One check per 1,000 steps; the series starts with the shear (step 186,000 here): stopped
+  // at check 100 the servo still confines, and 350 checks after that resume it shears.
+  ASSERT_GT(std::stoll(readCsv((straight / "series.csv").string()).rows.at(0).at(0)), 100'000);
+  ASSERT_GT(all_checks, 450);
+  const fs::path broken = sample.dir / "broken";
+  for (const int stop_at : {100, 350}) {
+    int checks = 0;
+    EXPECT_THROW(sample.run("broken", [&] { return ++checks == stop_at; }), Interrupted) << stop_at;
+    ASSERT_TRUE(fs::exists(broken / "checkpoint.h5"));
+    ASSERT_FALSE(fs::exists(broken / "result.json"));
+  }
+  sample.run("broken");
+  EXPECT_EQ(readCsv((broken / "series.csv").string()).rows, readCsv((straight / "series.csv").string()).rows);
+  const JobResult a = readResult((straight / "result.json").string()), b = readResult((broken / "result.json").string());
+  EXPECT_EQ(a.columns, b.columns);
+  EXPECT_EQ(a.particle_steps, b.particle_steps);
 }
 
 // Consolidation: the initial stress, averaged over further cycling, is the weight above.
