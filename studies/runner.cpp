@@ -347,9 +347,24 @@ bool jobFinished(const Study& s, const Job& j) {
   return r && s.runDone(*r);
 }
 
-// Jobs another runner holds: done by it, or let go undone (it stopped) and so taken back.
+// A job another runner holds: a run is left to it, a stage waited for (the runs that need it
+// are work for both). Its progress, by the other runner, counts in the study's ETA from here on.
+void holdJob(Job& j) {
+  j.state = Job::Held;
+  j.first_fraction = -1;
+  j.reason = "held by another runner";
+  const bool stage = j.name.rfind("run:", 0) != 0;
+  spdlog::info("{}: held by another runner; {}", j.label, stage ? "waiting for it" : "left to it");
+}
+
+// Jobs another runner holds: done by it, or let go undone (it stopped) and so taken back; and
+// pending jobs it has taken meanwhile (only a folder with a lock file is probed).
 void pollHeldJobs(std::vector<Job>& jobs, const Study& s, bool tty) {
   for (auto& j : jobs) {
+    if (j.state == Job::Pending) {
+      if (isLockedByOther(j.dir)) holdJob(j);
+      continue;
+    }
     if (j.state != Job::Held) continue;
     if (!jobFinished(s, j) && isLockedByOther(j.dir)) continue;  // still the other's
     if (jobFinished(s, j)) {  // asked again: it may have ended as the lock was probed
@@ -633,7 +648,7 @@ int runStudy(const RunOptions& o) {
   const auto t0 = std::chrono::steady_clock::now();
   auto last_line = t0 - std::chrono::hours(1);
   EtaEstimate eta_estimate;
-  auto last_held_check = t0;
+  auto last_held_check = t0 - std::chrono::hours(1);  // the first pass asks at once
   bool stopping = false;
   for (;;) {
     // Reap finished jobs.
@@ -648,11 +663,7 @@ int runStudy(const RunOptions& o) {
         j.state = Job::Interrupted;
         j.reason = "interrupted (checkpoint written; run again to resume)";
       } else if (code == 4) {
-        j.state = Job::Held;
-        j.first_fraction = -1;  // its progress, by the other runner, counts in the study's ETA from here on
-        j.reason = "held by another runner";
-        const bool stage = j.name.rfind("run:", 0) != 0;
-        spdlog::info("{}: held by another runner; {}", j.label, stage ? "waiting for it" : "left to it");
+        holdJob(j);
       } else {
         j.state = Job::Failed;
         const auto rec = readJson(j.dir / (j.name.rfind("run:", 0) == 0 ? "run.json" : "stage.json"));

@@ -108,6 +108,25 @@ grep -q "held by another runner; left to it" "$work/held1.log" || { cat "$work/h
 grep -q "1 held by another runner" "$work/held1.log" || { cat "$work/held1.log"; fail "the summary counts it"; }
 [ ! -f "$held_run/result.json" ] || fail "the held run was made anyway"
 kill "$holder"; wait "$holder" 2>/dev/null || true
+# Seen at once: the run another process holds is the last to start (--jobs 1), and it is named
+# held before the first run this runner makes is done (before, it was found only on its turn).
+cp -a "$work/a" "$work/early"
+ids=$("$regolith" expand "$manifest" | awk '$1 ~ /^[0-9a-f]+$/ && length($1) == 12 {print $1}')
+first_id=$(echo "$ids" | head -n 1)
+last_id=$(echo "$ids" | tail -n 1)
+rm -rf "$work/early/$study/$first_id" "$work/early/$study/$last_id"
+mkdir -p "$work/early/$study/$last_id"
+flock "$work/early/$study/$last_id/.lock" sleep 60 &
+holder=$!
+sleep 0.5
+rc=0
+"$regolith" run "$manifest" --out "$work/early" --jobs 1 --threads 1 > "$work/early.log" 2>&1 || rc=$?
+kill "$holder"; wait "$holder" 2>/dev/null || true
+[ "$rc" = 4 ] || { cat "$work/early.log"; fail "the runner leaving the held run exits 4 (got $rc)"; }
+held_at=$(grep -n "run ${last_id:0:6}.*held by another runner; left to it" "$work/early.log" | head -n 1 | cut -d: -f1)
+done_at=$(grep -n "info run ${first_id:0:6}.*: done$" "$work/early.log" | head -n 1 | cut -d: -f1)
+[ -n "$held_at" ] && [ -n "$done_at" ] && [ "$held_at" -lt "$done_at" ] ||
+  { cat "$work/early.log"; fail "the held run is seen before the other run is made"; }
 # A specimen held for 3 s and let go unmade: the runs that need it wait, then it is made here.
 # Meanwhile "another runner" finishes every run (the reference's records, copied in): none is
 # made again here.
