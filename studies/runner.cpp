@@ -810,15 +810,11 @@ int studyStatus(const std::string& study_dir_s) {
   std::map<std::string, int> tally;
   fmt::print("study {} ({}): {} runs\n", s.manifest.name, s.manifest.scenario, s.runs.size());
   fmt::print("{:<14} {:<12} {}\n", "run_id", "state", "sweep / reason");
-  std::set<std::string> keys, needed;  // needed: the stages that run would make (neededStages)
-  {
-    std::vector<const RunSpec*> unfinished;
-    for (const auto& r : s.runs)
-      if (!s.runDone(r)) unfinished.push_back(&r);
-    const NeededStages n = neededStages(s, unfinished);
-    for (const auto& st : n.specimens) needed.insert(st.key);
-    for (const auto& st : n.consolidations) needed.insert(st.key);
-  }
+  std::set<std::string> keys;
+  // The stages still to make, as run and submit see them (pendingWork): job names.
+  const PendingWork work = pendingWork(s);
+  std::set<std::string> to_make(work.specimens.begin(), work.specimens.end());
+  to_make.insert(work.consolidations.begin(), work.consolidations.end());
   const auto state_of = [&](const fs::path& dir, const std::string& json, bool done) -> std::pair<std::string, std::string> {
     if (done) return {"done", ""};
     if (isLockedByOther(dir)) {
@@ -833,19 +829,19 @@ int studyStatus(const std::string& study_dir_s) {
       return {"pending", fs::exists(dir / "checkpoint.h5") ? "resumes from its checkpoint" : "restarts"};
     return {st, ""};
   };
-  const auto stage_state = [&](const std::string& key, const fs::path& dir, bool done) -> std::pair<std::string, std::string> {
+  const auto stage_state = [&](const std::string& job, const fs::path& dir, bool done) -> std::pair<std::string, std::string> {
     // A stage whose runs are all done (a study moved with its records alone), or a specimen
     // whose grounds are all made, is not made again.
-    if (!done && !needed.count(key) && !isLockedByOther(dir))
+    if (!done && !to_make.count(job) && !isLockedByOther(dir))
       return {"not needed", "(what reads it is done) "};
     return state_of(dir, "stage.json", done);
   };
   for (const auto& r : s.runs) {
     const std::string key = s.specimenKey(r);
     if (keys.insert(key).second) {
-      const auto [st, why] = stage_state(key, s.specimenDir(key), s.specimenDone(key));
-      fmt::print("{:<14} {:<12} specimen (seed {}) {}{}\n", key, st, getInt(r.params, "run.seed"), why,
-                 scheduler("specimen:" + key));
+      const std::string job = "specimen:" + key;
+      const auto [st, why] = stage_state(job, s.specimenDir(key), s.specimenDone(key));
+      fmt::print("{:<14} {:<12} specimen (seed {}) {}{}\n", key, st, getInt(r.params, "run.seed"), why, scheduler(job));
       ++tally["specimen " + st];
     }
   }
@@ -853,10 +849,10 @@ int studyStatus(const std::string& study_dir_s) {
     for (const auto& r : s.runs) {
       const std::string key = s.consolidationKey(r);
       if (!keys.insert(key).second) continue;
-      const auto [st, why] = stage_state(key, s.consolidatedDir(key), s.consolidationDone(key));
+      const std::string job = "consolidation:" + key;
+      const auto [st, why] = stage_state(job, s.consolidatedDir(key), s.consolidationDone(key));
       fmt::print("{:<14} {:<12} ground (seed {}, gravity {}, {}) {}{}\n", key, st, getInt(r.params, "run.seed"),
-                 getReal(r.params, "run.gravity"), getString(r.params, "run.environment"), why,
-                 scheduler("consolidation:" + key));
+                 getReal(r.params, "run.gravity"), getString(r.params, "run.environment"), why, scheduler(job));
       ++tally["ground " + st];
     }
   for (const auto& r : s.runs) {
