@@ -51,4 +51,8 @@ std::uint64_t engineFingerprint(const Material& material) {
   return t ^ splitmix64(l);
 }
 
+std::uint64_t engineFingerprint(const Material& material, const Environment& environment) {
+  return workloadHash(material, environment);
+}
+
 }  // namespace regolith

@@ -12,7 +12,11 @@
 
 namespace regolith {
 
-// Of the given material (Table 1 by default); about 1e6 particle-steps, a few tens of ms.
+// Of the given material (Table 1 by default) in both built-in environments; about 1e6
+// particle-steps, a few tens of ms. `regolith --version` prints it.
 std::uint64_t engineFingerprint(const Material& material = Material{});
+
+// Of the given material in one environment (a run's own): half the work of the above.
+std::uint64_t engineFingerprint(const Material& material, const Environment& environment);
 
 }  // namespace regolith

@@ -106,23 +106,22 @@ bool isLockedByOther(const fs::path& dir) {
   return !probe.locked();
 }
 
-// This binary's engine fingerprint, worked out once (a few tens of ms).
-const std::string& thisEngine() {
-  static const std::string f = hexHash(engineFingerprint());
-  return f;
-}
-
 // "regolith 40a2291 on vm, 1 thread(s)": who runs a job, for its log.txt.
 std::string jobOrigin(int threads) {
   return fmt::format("regolith {} on {}, {} thread(s)", buildInfo().git_commit.substr(0, 7), hostName(), threads);
 }
 
-nlohmann::json provenance(int threads) {
+// Who makes a run or a stage: the binary and its engine fingerprint, and for a run that engine's
+// fingerprint on the material and environment the manifest gives the run (a stage serves runs of
+// several environments, and nothing compares a stage's record).
+nlohmann::json provenance(int threads, const ParamSet* run_params = nullptr) {
   const auto& b = buildInfo();
-  return {{"program", "regolith"},         {"version", b.version}, {"git_commit", b.git_commit},
-          {"git_dirty", b.git_dirty},      {"compiler", b.compiler}, {"flags", b.flags},
-          {"engine_fingerprint", thisEngine()},
-          {"host", hostName()},            {"threads", threads}};
+  nlohmann::json p = {{"program", "regolith"},         {"version", b.version}, {"git_commit", b.git_commit},
+                      {"git_dirty", b.git_dirty},      {"compiler", b.compiler}, {"flags", b.flags},
+                      {"engine_fingerprint", thisEngine()},
+                      {"host", hostName()},            {"threads", threads}};
+  if (run_params) p["run_engine_fingerprint"] = thisEngineFor(*run_params);
+  return p;
 }
 
 // One attempt at a run, from its run.json record: when, by which binary, how it ended.
@@ -237,7 +236,7 @@ int executeRun(const Study& s, const std::string& id, int threads) {
                         {"started", nowIso()},
                         {"specimen", key},
                         {"consolidated", s.cachesConsolidation() ? s.consolidationKey(*run) : ""},
-                        {"provenance", provenance(threads)},
+                        {"provenance", provenance(threads, &run->params)},
                         {"parameters", toJson(run->params)}};
   nlohmann::json swept = nlohmann::json::object();
   for (const auto& [k, v] : run->swept) swept[k] = plain(v);
@@ -601,20 +600,31 @@ int runStudy(const RunOptions& o) {
 
   for (const auto& [maker, n] : finishedRunMakers(s)) {
     const std::string other = maker.binary.substr(0, 7), mine = buildInfo().git_commit.substr(0, 7);
-    const bool fingerprinted = maker.engine != kUnknownMaker;
-    if (!fingerprinted && maker.binary != buildInfo().git_commit)
+    const bool another_binary = maker.binary != buildInfo().git_commit;
+    if (maker.match == EngineMatch::Unknown && another_binary)
       spdlog::warn("{} finished run(s) were made by binary {}, not this one ({}), before records carried an "
                    "engine fingerprint: run ids leave out the code version, so they belong with this binary's "
                    "runs only if the physics is the same",
                    n, other, mine);
-    else if (fingerprinted && maker.engine != thisEngine())
+    else if (maker.match == EngineMatch::Other && maker.own)
+      spdlog::warn("{} finished run(s) were made by binary {}, whose engine steps their own material and "
+                   "environment to other bits than this binary's ({}): keep this binary's runs apart (another "
+                   "--out) or make those again",
+                   n, other, mine);
+    else if (maker.match == EngineMatch::Other)
       spdlog::warn("{} finished run(s) were made by binary {}, whose engine fingerprint {} is not this binary's "
                    "({}, {}): its engine steps to other bits, so keep this binary's runs apart (another --out) "
                    "or make those again",
                    n, other, maker.engine, mine, thisEngine());
-    else if (maker.binary != buildInfo().git_commit)
+    else if (maker.match == EngineMatch::Same && maker.own && another_binary)
+      spdlog::info("{} finished run(s) were made by binary {}, not this one ({}), whose engine steps their own "
+                   "material and environment to this binary's bits (the scenarios' own code is not covered by "
+                   "the fingerprint)",
+                   n, other, mine);
+    else if (maker.match == EngineMatch::Same && another_binary)
       spdlog::info("{} finished run(s) were made by binary {}, not this one ({}), with this binary's engine "
-                   "fingerprint {}: the engine steps them to the same bits (the scenarios' own code is not "
+                   "fingerprint {}: the engine steps them to the same bits on the default material (their "
+                   "records predate the fingerprint on a run's own material; the scenarios' own code is not "
                    "covered by it)",
                    n, other, mine, thisEngine());
   }
@@ -862,10 +872,14 @@ int studyStatus(const std::string& study_dir_s) {
     fmt::print("{:<14} {:<12} {}{}{}\n", r.id, st, sweep, why, scheduler("run:" + r.id));
     ++tally["run " + st];
   }
-  std::map<std::string, int> by_binary, by_engine;
+  std::map<std::string, int> by_binary, by_engine, by_match;
   for (const auto& [maker, n] : finishedRunMakers(s)) {
     by_binary[maker.binary.substr(0, 7)] += n;
     by_engine[maker.engine] += n;
+    by_match[maker.match == EngineMatch::Unknown
+                 ? std::string("unknown")
+                 : fmt::format("{} on {}", maker.match == EngineMatch::Same ? "same" : "other",
+                               maker.own ? "own material" : "default material")] += n;
   }
   const auto counts = [](const std::map<std::string, int>& m) {
     std::string out;
@@ -875,6 +889,7 @@ int studyStatus(const std::string& study_dir_s) {
   if (!by_binary.empty()) {
     fmt::print("finished runs by binary:{}\n", counts(by_binary));
     fmt::print("finished runs by engine fingerprint:{} (this binary: {})\n", counts(by_engine), thisEngine());
+    fmt::print("finished runs by engine against this binary's:{}\n", counts(by_match));
   }
   std::string line;
   for (const auto& [k, n] : tally) line += fmt::format("{}: {}  ", k, n);

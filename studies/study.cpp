@@ -1,10 +1,14 @@
 #include "study.hpp"
 
 #include <fstream>
+#include <mutex>
 #include <set>
 #include <sstream>
 
+#include "engine_fingerprint.hpp"
 #include "results.hpp"
+#include "scenario.hpp"
+#include "state_hash.hpp"
 
 namespace regolith {
 
@@ -88,10 +92,43 @@ std::string recordedEngine(const nlohmann::json& run_record) {
   return provenanceField(run_record, "engine_fingerprint");
 }
 
+const std::string& thisEngine() {
+  static const std::string f = hexHash(engineFingerprint());
+  return f;
+}
+
+std::string thisEngineFor(const ParamSet& params) {
+  ParamSet physics;  // what materialFrom and environmentFrom read, less the environment's name
+  for (const auto& [k, v] : params)
+    if (k.starts_with("material.") || k.starts_with("environment.")) physics[k] = v;
+  static std::mutex mutex;
+  static std::map<std::string, std::string> known;
+  const std::string key = toJson(physics).dump();
+  const std::lock_guard<std::mutex> hold(mutex);
+  auto it = known.find(key);
+  if (it == known.end())
+    it = known.emplace(key, hexHash(engineFingerprint(materialFrom(params), environmentFrom(params)))).first;
+  return it->second;
+}
+
+EngineVerdict engineVerdict(const nlohmann::json& run_record, const ParamSet& params) {
+  const auto verdict = [](const std::string& recorded, const std::string& mine) {
+    return recorded == mine ? EngineMatch::Same : EngineMatch::Other;
+  };
+  if (const std::string own = provenanceField(run_record, "run_engine_fingerprint"); own != kUnknownMaker)
+    return {verdict(own, thisEngineFor(params)), true};
+  if (const std::string engine = recordedEngine(run_record); engine != kUnknownMaker)
+    return {verdict(engine, thisEngine()), false};
+  return {};
+}
+
 std::map<RunMaker, int> finishedRunMakers(const Study& s) {
   std::map<RunMaker, int> out;
   for (const auto& r : s.runs)
-    if (const auto j = s.doneRecord(r); !j.is_null()) ++out[{recordedBinary(j), recordedEngine(j)}];
+    if (const auto j = s.doneRecord(r); !j.is_null()) {
+      const EngineVerdict v = engineVerdict(j, r.params);
+      ++out[{recordedBinary(j), recordedEngine(j), v.match, v.own}];
+    }
   return out;
 }
 

@@ -89,11 +89,33 @@ std::string recordedBinary(const nlohmann::json& run_record);
 // "unknown" for records written before run.json carried it.
 std::string recordedEngine(const nlohmann::json& run_record);
 
+// This binary's engine fingerprint (hex) of the default material in both built-in environments,
+// as `regolith --version` prints it and every record's `provenance.engine_fingerprint` holds.
+const std::string& thisEngine();
+// This binary's engine fingerprint (hex) of a run's own material and environment, as its
+// record's `provenance.run_engine_fingerprint` holds; worked out once per material and
+// environment (a few tens of ms each).
+std::string thisEngineFor(const ParamSet& params);
+
+// Whether the binary that made a finished run had this binary's engine: judged on the run's own
+// material and environment where its record carries `run_engine_fingerprint` (`own`), else on
+// the default material alone (records before it: a change to a branch that only other materials
+// reach goes unseen there), or not at all (records before either).
+enum class EngineMatch { Unknown, Same, Other };
+struct EngineVerdict {
+  EngineMatch match = EngineMatch::Unknown;
+  bool own = false;
+};
+EngineVerdict engineVerdict(const nlohmann::json& run_record, const ParamSet& params);
+
 // How many finished runs each binary and engine fingerprint (recordedBinary, recordedEngine)
-// made. Run ids leave out the code version, so a resumed study can mix binaries; the
-// fingerprint tells whether their engines step to the same bits.
+// made, and how their engine compares with this binary's. Run ids leave out the code version,
+// so a resumed study can mix binaries; the fingerprint tells whether their engines step to the
+// same bits.
 struct RunMaker {
   std::string binary, engine;
+  EngineMatch match = EngineMatch::Unknown;
+  bool own = false;
   auto operator<=>(const RunMaker&) const = default;
 };
 std::map<RunMaker, int> finishedRunMakers(const Study& s);

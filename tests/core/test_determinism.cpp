@@ -173,3 +173,23 @@ TEST(EngineFingerprint, IsFixedAndMovesWithEveryPartOfTheLawItStepsThrough) {
   };
   for (const auto& [what, material] : changed) EXPECT_NE(engineFingerprint(material), f) << what;
 }
+
+// A run's own fingerprint: its material in its one environment, so a change to the vdW constants
+// of a manifest's environment moves it, and the terrestrial one is not the lunar one.
+TEST(EngineFingerprint, OfOneEnvironmentMovesWithItsConstants) {
+  const Material m;
+  const Environment terrestrial = builtinEnvironment("terrestrial"), lunar = builtinEnvironment("lunar");
+  const std::uint64_t t = engineFingerprint(m, terrestrial), l = engineFingerprint(m, lunar);
+  EXPECT_EQ(engineFingerprint(m, lunar), l);
+  EXPECT_NE(t, l);
+  Environment stronger = lunar;
+  stronger.hamaker *= 1.1;
+  EXPECT_NE(engineFingerprint(m, stronger), l);
+  Environment thicker = lunar;
+  thicker.layer_thickness *= 1.1;
+  EXPECT_NE(engineFingerprint(m, thicker), l);
+  Material kappa1;
+  kappa1.rolling_kappa = 1.0;
+  EXPECT_NE(engineFingerprint(kappa1, terrestrial), t);
+  EXPECT_NE(engineFingerprint(m, terrestrial), engineFingerprint(m));  // not the two-environment one
+}

@@ -218,27 +218,38 @@ diff <(tables "$work/a") <(tables "$work/m") || fail "tables differ after resumi
 echo "-- status names the binaries that made the runs; run warns of runs by another binary"
 "$regolith" status "$work/m/$study" > "$work/m-status.txt"
 grep -Eq "^finished runs by binary: [0-9a-z]+ \(4\)$" "$work/m-status.txt" || { cat "$work/m-status.txt"; fail "status names the one binary"; }
+mine=$("$regolith" --version | grep -o 'engine fingerprint [0-9a-f]*' | cut -d' ' -f3)
 one=$(ls "$work/m/$study"/*/run.json | head -n 1)
-sed -i 's/"git_commit": "[^"]*"/"git_commit": "feedface0000"/' "$one"
+grep -q "\"engine_fingerprint\": \"$mine\"" "$one" || { cat "$one"; fail "run.json carries this binary's engine fingerprint $mine"; }
+grep -Eq '"run_engine_fingerprint": "[0-9a-f]{16}"' "$one" || { cat "$one"; fail "run.json carries the engine's fingerprint on the run's own material"; }
+# Another binary, whose default-material fingerprint differs but whose fingerprint on the run's
+# own material and environment is this binary's: the run's own decides.
+sed -i -e 's/"git_commit": "[^"]*"/"git_commit": "feedface0000"/' -e 's/"engine_fingerprint": "[^"]*"/"engine_fingerprint": "00000000000000aa"/' "$one"
 "$regolith" run "$manifest" --out "$work/m" > "$work/m2.log" 2>&1 || { cat "$work/m2.log"; fail "re-run"; }
-grep -q "1 finished run(s) were made by binary feedfac, not this one ([0-9a-z]*), with this binary's engine fingerprint" "$work/m2.log" ||
-  { cat "$work/m2.log"; fail "a run of another binary is named, and its engine found the same"; }
+grep -q "1 finished run(s) were made by binary feedfac, not this one ([0-9a-z]*), whose engine steps their own material and environment to this binary's bits" "$work/m2.log" ||
+  { cat "$work/m2.log"; fail "a run of another binary is named, and its engine found the same on its own material"; }
 "$regolith" status "$work/m/$study" | grep -Eq "^finished runs by binary: .*feedfac \(1\)" || fail "status counts it"
 
 echo "-- a run whose engine fingerprint differs is named as such; so is one made before records had one"
-mine=$("$regolith" --version | grep -o 'engine fingerprint [0-9a-f]*' | cut -d' ' -f3)
-grep -q "\"engine_fingerprint\": \"$mine\"" "$one" || { cat "$one"; fail "run.json carries this binary's engine fingerprint $mine"; }
 two=$(ls "$work/m/$study"/*/run.json | sed -n 2p)
 three=$(ls "$work/m/$study"/*/run.json | sed -n 3p)
-sed -i -e 's/"git_commit": "[^"]*"/"git_commit": "0ther0000000"/' -e 's/"engine_fingerprint": "[^"]*"/"engine_fingerprint": "00000000000000ff"/' "$two"
-sed -i -e 's/"git_commit": "[^"]*"/"git_commit": "01d000000000"/' -e '/"engine_fingerprint"/d' "$three"
+four=$(ls "$work/m/$study"/*/run.json | sed -n 4p)
+sed -i -e 's/"git_commit": "[^"]*"/"git_commit": "0ther0000000"/' -e 's/"run_engine_fingerprint": "[^"]*"/"run_engine_fingerprint": "00000000000000ff"/' "$two"
+sed -i -e 's/"git_commit": "[^"]*"/"git_commit": "01d000000000"/' -e '/"engine_fingerprint"/d' -e '/"run_engine_fingerprint"/d' "$three"
+# Made before records carried the run's own fingerprint: judged on the default material alone.
+sed -i -e 's/"git_commit": "[^"]*"/"git_commit": "1e9ac0000000"/' -e '/"run_engine_fingerprint"/d' -e 's/"engine_fingerprint": "[^"]*"/"engine_fingerprint": "00000000000000ff"/' "$four"
 "$regolith" run "$manifest" --out "$work/m" > "$work/m4.log" 2>&1 || { cat "$work/m4.log"; fail "re-run"; }
-grep -q "warning 1 finished run(s) were made by binary 0ther00, whose engine fingerprint 00000000000000ff is not this binary's" "$work/m4.log" ||
-  { cat "$work/m4.log"; fail "another engine is named"; }
+grep -q "warning 1 finished run(s) were made by binary 0ther00, whose engine steps their own material and environment to other bits than this binary's ([0-9a-z]*)" "$work/m4.log" ||
+  { cat "$work/m4.log"; fail "another engine on the run's own material is named"; }
+grep -q "warning 1 finished run(s) were made by binary 1e9ac00, whose engine fingerprint 00000000000000ff is not this binary's ([0-9a-z]*, $mine)" "$work/m4.log" ||
+  { cat "$work/m4.log"; fail "another engine on the default material is named"; }
 grep -q "warning 1 finished run(s) were made by binary 01d0000, not this one ([0-9a-z]*), before records carried an engine fingerprint" "$work/m4.log" ||
   { cat "$work/m4.log"; fail "a record without a fingerprint is named"; }
-"$regolith" status "$work/m/$study" | grep -Eq "^finished runs by engine fingerprint: 00000000000000ff \(1\) $mine \(2\) unknown \(1\) \(this binary: $mine\)$" ||
-  { "$regolith" status "$work/m/$study"; fail "status counts the runs by engine"; }
+"$regolith" status "$work/m/$study" > "$work/m4-status.txt"
+grep -Eq "^finished runs by engine fingerprint: 00000000000000aa \(1\) 00000000000000ff \(1\) $mine \(1\) unknown \(1\) \(this binary: $mine\)$" "$work/m4-status.txt" ||
+  { cat "$work/m4-status.txt"; fail "status counts the runs by engine fingerprint"; }
+grep -Eq "^finished runs by engine against this binary's: other on default material \(1\) other on own material \(1\) same on own material \(1\) unknown \(1\)$" "$work/m4-status.txt" ||
+  { cat "$work/m4-status.txt"; fail "status counts the runs by how their engine compares with this binary's"; }
 
 echo "-- each run lists its attempts; one whose process died is kept, as cut off, with its binary"
 last=$(ls "$work/m/$study"/*/run.json | tail -n 1)
