@@ -17,6 +17,8 @@
 
 namespace regolith {
 
+namespace fs = std::filesystem;
+
 namespace {
 
 std::string shellQuote(const std::string& s) {

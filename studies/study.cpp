@@ -12,6 +12,8 @@
 
 namespace regolith {
 
+namespace fs = std::filesystem;
+
 nlohmann::json readJson(const fs::path& p) {
   std::ifstream in(p);
   if (!in) return nullptr;

@@ -12,44 +12,45 @@
 
 namespace regolith {
 
-namespace fs = std::filesystem;
-
 // A JSON file, or null if it is missing or unreadable (e.g. being replaced).
-nlohmann::json readJson(const fs::path& p);
+nlohmann::json readJson(const std::filesystem::path& p);
 // A run folder's run.json if the run finished there (it says "done" and result.json exists);
 // null otherwise.
-nlohmann::json finishedRunRecord(const fs::path& run_dir);
-void writeJson(const fs::path& p, const nlohmann::json& j);  // atomically
+nlohmann::json finishedRunRecord(const std::filesystem::path& run_dir);
+void writeJson(const std::filesystem::path& p, const nlohmann::json& j);  // atomically
 
 // Copies the manifest into OUT/<study>/manifest.toml after validating all of it; returns the
 // study folder.
-fs::path prepareStudyDir(const std::string& manifest, const std::string& out);
+std::filesystem::path prepareStudyDir(const std::string& manifest, const std::string& out);
 
 struct Study {
-  fs::path dir, cache;
+  std::filesystem::path dir, cache;
   Manifest manifest;
   std::vector<RunSpec> runs;
 
-  explicit Study(const fs::path& study_dir)
+  explicit Study(const std::filesystem::path& study_dir)
       : dir(study_dir), cache(study_dir.parent_path() / "cache"),
         manifest(loadManifest((study_dir / "manifest.toml").string())), runs(expand(manifest)) {}
 
-  fs::path specimenDir(const std::string& key) const { return cache / ("specimen-" + key); }
-  fs::path consolidatedDir(const std::string& key) const { return cache / ("consolidated-" + key); }
+  std::filesystem::path specimenDir(const std::string& key) const { return cache / ("specimen-" + key); }
+  std::filesystem::path consolidatedDir(const std::string& key) const { return cache / ("consolidated-" + key); }
   // Cutting and repose start from a consolidated ground shared by every run of one seed,
   // gravity and environment (the consolidation scenario consolidates within the run).
   bool cachesConsolidation() const { return manifest.scenario == "cutting" || manifest.scenario == "repose"; }
   std::string consolidationKey(const RunSpec& r) const { return stageKey(r.params, Stage::Consolidation); }
   bool consolidationDone(const std::string& key) const {
-    return fs::exists(consolidatedDir(key) / "result.json") && fs::exists(consolidatedDir(key) / "consolidated.h5");
+    return std::filesystem::exists(consolidatedDir(key) / "result.json") &&
+           std::filesystem::exists(consolidatedDir(key) / "consolidated.h5");
   }
   // The job a run waits for.
   std::string prerequisite(const RunSpec& r) const {
     return cachesConsolidation() ? "consolidation:" + consolidationKey(r) : "specimen:" + specimenKey(r);
   }
-  fs::path runDir(const RunSpec& r) const { return dir / r.id; }
+  std::filesystem::path runDir(const RunSpec& r) const { return dir / r.id; }
   std::string specimenKey(const RunSpec& r) const { return stageKey(r.params, Stage::Specimen); }
-  bool specimenDone(const std::string& key) const { return fs::exists(specimenDir(key) / "specimen.json"); }
+  bool specimenDone(const std::string& key) const {
+    return std::filesystem::exists(specimenDir(key) / "specimen.json");
+  }
   // A finished run's run.json; null while it is not finished.
   nlohmann::json doneRecord(const RunSpec& r) const { return finishedRunRecord(runDir(r)); }
   bool runDone(const RunSpec& r) const { return !doneRecord(r).is_null(); }
