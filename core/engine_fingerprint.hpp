@@ -9,6 +9,7 @@
 #include <cstdint>
 
 #include "contact_law.hpp"
+#include "world.hpp"
 
 namespace regolith {
 
@@ -18,5 +19,8 @@ std::uint64_t engineFingerprint(const Material& material = Material{});
 
 // Of the given material in one environment (a run's own): half the work of the above.
 std::uint64_t engineFingerprint(const Material& material, const Environment& environment);
+
+// The workload those hash the state of, stepped (for tests: that it stays stable).
+World fingerprintWorkload(const Material& material, const Environment& environment);
 
 }  // namespace regolith

@@ -193,3 +193,28 @@ TEST(EngineFingerprint, OfOneEnvironmentMovesWithItsConstants) {
   EXPECT_NE(engineFingerprint(kappa1, terrestrial), t);
   EXPECT_NE(engineFingerprint(m, terrestrial), engineFingerprint(m));  // not the two-environment one
 }
+
+// A stiffer or lighter material than Table 1's is stepped at a tenth of its own critical step, so
+// its workload stays stable. The disks' kinetic energy comes from the overlaps they start with,
+// whose elastic energy is in proportion to K_n: measured, 54 J at Table 1's 7.5e7 N/m, 6.9e3 J
+// at 1e10 and 6.9e4 J at 1e11. At Table 1's step of 1 us, 1e10 gave 3.9e4 J and 1e11 1.7e9 J.
+TEST(EngineFingerprint, AStiffOrLightMaterialsWorkloadStaysStable) {
+  const auto with = [](auto set) {
+    Material m;
+    set(m);
+    return m;
+  };
+  const std::vector<std::pair<const char*, Material>> materials = {
+      {"K_n 1e10", with([](Material& m) { m.kn = 1e10, m.ks = 2.0 / 3.0 * 1e10; })},
+      {"K_n 1e11", with([](Material& m) { m.kn = 1e11, m.ks = 2.0 / 3.0 * 1e11; })},
+      {"density 10", with([](Material& m) { m.density = 10.0; })},
+  };
+  for (const char* env : {"terrestrial", "lunar"}) {
+    const Environment e = builtinEnvironment(env);
+    const double table1 = fingerprintWorkload(Material{}, e).energy().kinetic();
+    for (const auto& [what, m] : materials) {
+      const double stiffer = m.kn / Material{}.kn;
+      EXPECT_LT(fingerprintWorkload(m, e).energy().kinetic(), 1.5 * stiffer * table1) << what << ", " << env;
+    }
+  }
+}
