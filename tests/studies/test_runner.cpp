@@ -151,6 +151,44 @@ TEST(RunRecord, TheBinaryIsTheProvenancesCommitElseUnknown) {
   EXPECT_EQ(recordedBinary(nlohmann::json()), "unknown");
 }
 
+TEST(RunRecord, TheEngineIsJudgedOnTheRunsOwnMaterialWhereTheRecordSays) {
+  // The smoke study's runs: terrestrial and lunar at 3 gravities, one material.
+  const Manifest m = loadManifest(std::string(REGOLITH_SOURCE_DIR) + "/manifests/smoke.toml");
+  const std::vector<RunSpec> runs = expand(m);
+  const auto in = [&](const char* env) {
+    for (const auto& r : runs)
+      if (std::get<std::string>(r.params.at("run.environment")) == env) return r.params;
+    throw std::runtime_error(env);
+  };
+  const ParamSet terrestrial = in("terrestrial"), lunar = in("lunar");
+  ParamSet kappa1 = terrestrial, slump = terrestrial;
+  kappa1["material.rolling_kappa"] = 1.0;
+  ASSERT_TRUE(slump.contains("run.gravity"));
+  slump["run.gravity"] = 5.0;  // not the material nor the environment
+  EXPECT_NE(thisEngineFor(terrestrial), thisEngineFor(lunar));
+  EXPECT_NE(thisEngineFor(terrestrial), thisEngineFor(kappa1));
+  EXPECT_EQ(thisEngineFor(terrestrial), thisEngineFor(slump));
+
+  const auto record = [](nlohmann::json provenance) { return nlohmann::json{{"provenance", provenance}}; };
+  const auto verdict = [&](const nlohmann::json& rec, const ParamSet& p) {
+    const EngineVerdict v = engineVerdict(rec, p);
+    return std::pair{v.match, v.own};
+  };
+  using M = EngineMatch;
+  const std::string mine = thisEngineFor(lunar), other = "00000000000000ff";
+  // The run's own fingerprint decides where the record has it, whatever the default one says.
+  EXPECT_EQ(verdict(record({{"engine_fingerprint", other}, {"run_engine_fingerprint", mine}}), lunar),
+            std::pair(M::Same, true));
+  EXPECT_EQ(verdict(record({{"engine_fingerprint", thisEngine()}, {"run_engine_fingerprint", other}}), lunar),
+            std::pair(M::Other, true));
+  // ... and it is the run's own: the lunar one is not the terrestrial run's.
+  EXPECT_EQ(verdict(record({{"run_engine_fingerprint", mine}}), terrestrial), std::pair(M::Other, true));
+  // Records from before it: the default material's; before either: unknown.
+  EXPECT_EQ(verdict(record({{"engine_fingerprint", thisEngine()}}), lunar), std::pair(M::Same, false));
+  EXPECT_EQ(verdict(record({{"engine_fingerprint", other}}), lunar), std::pair(M::Other, false));
+  EXPECT_EQ(verdict(record({{"git_commit", "5fb37ed"}}), lunar), std::pair(M::Unknown, false));
+}
+
 TEST(Results, WritersOfOneTableAtOnceEachRenameAWholeFileIntoPlace) {
   // Two runners on one study write its tables at the same moment. With one temporary name for
   // all, one truncates the other's half-written file or renames it away from under it.
