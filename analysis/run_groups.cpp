@@ -55,7 +55,9 @@ double slumpDamping(const StudyRun& r) {
 
 // "kappa 1" for a number; a word (stiffness_is = per_ball) speaks for itself.
 std::string axisLabel(const std::string& axis, const std::string& value) {
-  if (!std::isfinite(toNumber(value))) return value;
+  // A word names itself ("per_ball"); a number or a switch ("false") needs its axis's name.
+  const bool boolean = value == "true" || value == "false";
+  if (!std::isfinite(toNumber(value)) && !boolean) return value;
   const std::string name = axis == "material.rolling_kappa"   ? "kappa"
                            : axis == "material.damping_ratio" ? "xi"
                            : axis == kSlumpDampingAxis        ? "slump xi"

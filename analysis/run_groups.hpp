@@ -38,7 +38,8 @@ std::vector<std::string> distinctValues(const StudyData& s, const std::string& c
 // them are kept apart, never averaged like seeds.
 std::vector<std::string> otherAxes(const StudyData& s, const std::vector<std::string>& plotted);
 
-// "kappa 1" for a number; a word (stiffness_is = per_ball) speaks for itself.
+// "kappa 1" for a number, "damping_clamp false" for a switch; a word (stiffness_is = per_ball)
+// speaks for itself.
 std::string axisLabel(const std::string& axis, const std::string& value);
 
 // The runs one panel, series or table row stands for.

@@ -12,6 +12,7 @@
 
 #include "calibration.hpp"
 #include "report.hpp"
+#include "run_groups.hpp"
 
 using namespace regolith;
 
@@ -39,6 +40,14 @@ StudyRun reposeRun(const std::string& env, const std::string& seed, double g, do
 }
 
 }  // namespace
+
+TEST(Calibration, AnAxisValueIsNamedWithItsAxisUnlessItIsAWord) {
+  EXPECT_EQ(axisLabel("material.rolling_kappa", "1"), "kappa 1");
+  EXPECT_EQ(axisLabel("material.stiffness_is", "per_ball"), "per_ball");
+  // "false" alone would not say what is switched off.
+  EXPECT_EQ(axisLabel("material.damping_clamp", "false"), "damping_clamp false");
+  EXPECT_EQ(axisLabel("material.damping_clamp", "true"), "damping_clamp true");
+}
 
 TEST(Calibration, EnvelopeDeviatorIsMohrCoulombsPeak) {
   // phi = 30 deg: N = tan^2(60 deg) = 3, so sigma_1 = 3 sigma_3 + 2 c sqrt(3).
