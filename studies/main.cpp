@@ -10,13 +10,12 @@
 #include "bench.hpp"
 #include "commands.hpp"  // analysis/: render, figures, report, excavator
 #include "build_info.hpp"
-#include "engine_fingerprint.hpp"
 #include "expand.hpp"
 #include "manifest.hpp"
 #include "parameters.hpp"
 #include "runner.hpp"
 #include "slurm.hpp"
-#include "state_hash.hpp"
+#include "study.hpp"
 #include "table_diff.hpp"
 
 int main(int argc, char** argv) {
@@ -29,7 +28,7 @@ int main(int argc, char** argv) {
   app.set_version_flag("--version", [] {
     const auto& b = buildInfo();
     return fmt::format("regolith {} ({}{}) {} {}, engine fingerprint {}", b.version, b.git_commit,
-                       b.git_dirty ? ", dirty" : "", b.compiler, b.flags, hexHash(engineFingerprint()));
+                       b.git_dirty ? ", dirty" : "", b.compiler, b.flags, thisEngine());
   });
 
   BenchOptions bench;

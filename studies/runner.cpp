@@ -601,27 +601,28 @@ int runStudy(const RunOptions& o) {
   for (const auto& [maker, n] : finishedRunMakers(s)) {
     const std::string other = maker.binary.substr(0, 7), mine = buildInfo().git_commit.substr(0, 7);
     const bool another_binary = maker.binary != buildInfo().git_commit;
-    if (maker.match == EngineMatch::Unknown && another_binary)
+    const auto [match, own] = maker.verdict;
+    if (match == EngineMatch::Unknown && another_binary)
       spdlog::warn("{} finished run(s) were made by binary {}, not this one ({}), before records carried an "
                    "engine fingerprint: run ids leave out the code version, so they belong with this binary's "
                    "runs only if the physics is the same",
                    n, other, mine);
-    else if (maker.match == EngineMatch::Other && maker.own)
+    else if (match == EngineMatch::Other && own)
       spdlog::warn("{} finished run(s) were made by binary {}, whose engine steps their own material and "
                    "environment to other bits than this binary's ({}): keep this binary's runs apart (another "
                    "--out) or make those again",
                    n, other, mine);
-    else if (maker.match == EngineMatch::Other)
+    else if (match == EngineMatch::Other)
       spdlog::warn("{} finished run(s) were made by binary {}, whose engine fingerprint {} is not this binary's "
                    "({}, {}): its engine steps to other bits, so keep this binary's runs apart (another --out) "
                    "or make those again",
                    n, other, maker.engine, mine, thisEngine());
-    else if (maker.match == EngineMatch::Same && maker.own && another_binary)
+    else if (match == EngineMatch::Same && own && another_binary)
       spdlog::info("{} finished run(s) were made by binary {}, not this one ({}), whose engine steps their own "
                    "material and environment to this binary's bits (the scenarios' own code is not covered by "
                    "the fingerprint)",
                    n, other, mine);
-    else if (maker.match == EngineMatch::Same && another_binary)
+    else if (match == EngineMatch::Same && another_binary)
       spdlog::info("{} finished run(s) were made by binary {}, not this one ({}), with this binary's engine "
                    "fingerprint {}: the engine steps them to the same bits on the default material (their "
                    "records predate the fingerprint on a run's own material; the scenarios' own code is not "
@@ -876,10 +877,11 @@ int studyStatus(const std::string& study_dir_s) {
   for (const auto& [maker, n] : finishedRunMakers(s)) {
     by_binary[maker.binary.substr(0, 7)] += n;
     by_engine[maker.engine] += n;
-    by_match[maker.match == EngineMatch::Unknown
+    const auto [match, own] = maker.verdict;
+    by_match[match == EngineMatch::Unknown
                  ? std::string("unknown")
-                 : fmt::format("{} on {}", maker.match == EngineMatch::Same ? "same" : "other",
-                               maker.own ? "own material" : "default material")] += n;
+                 : fmt::format("{} on {}", match == EngineMatch::Same ? "same" : "other",
+                               own ? "own material" : "default material")] += n;
   }
   const auto counts = [](const std::map<std::string, int>& m) {
     std::string out;

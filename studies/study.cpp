@@ -127,10 +127,8 @@ EngineVerdict engineVerdict(const nlohmann::json& run_record, const ParamSet& pa
 std::map<RunMaker, int> finishedRunMakers(const Study& s) {
   std::map<RunMaker, int> out;
   for (const auto& r : s.runs)
-    if (const auto j = s.doneRecord(r); !j.is_null()) {
-      const EngineVerdict v = engineVerdict(j, r.params);
-      ++out[{recordedBinary(j), recordedEngine(j), v.match, v.own}];
-    }
+    if (const auto j = s.doneRecord(r); !j.is_null())
+      ++out[{recordedBinary(j), recordedEngine(j), engineVerdict(j, r.params)}];
   return out;
 }
 

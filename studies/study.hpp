@@ -106,6 +106,7 @@ enum class EngineMatch { Unknown, Same, Other };
 struct EngineVerdict {
   EngineMatch match = EngineMatch::Unknown;
   bool own = false;
+  auto operator<=>(const EngineVerdict&) const = default;
 };
 EngineVerdict engineVerdict(const nlohmann::json& run_record, const ParamSet& params);
 
@@ -115,8 +116,7 @@ EngineVerdict engineVerdict(const nlohmann::json& run_record, const ParamSet& pa
 // same bits.
 struct RunMaker {
   std::string binary, engine;
-  EngineMatch match = EngineMatch::Unknown;
-  bool own = false;
+  EngineVerdict verdict;
   auto operator<=>(const RunMaker&) const = default;
 };
 std::map<RunMaker, int> finishedRunMakers(const Study& s);
