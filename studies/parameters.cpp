@@ -105,7 +105,13 @@ const std::vector<ParamSpec>& parameterTable() {
        "> 0: the gate's speed as a Froude number v / sqrt(g H), H the box height, the same at every g (overrides lift_speed)",
        true},
       {"repose.damping_ratio", T::Real, -1.0, S::Run, -1.0, 1.0, false, {},
-       "-1: the slump keeps material.damping_ratio; >= 0: xi_n of the slump only, on the specimen made with the material's",
+       "-1: the slump keeps the material's; >= 0: the slump's alone (the dashpots of repose.damping_scope), on the "
+       "specimen made with the material's",
+       true},
+      {"repose.damping_scope", T::String, std::string("normal_only"), S::Run, {}, {}, false,
+       {"normal_only", "normal_and_shear"},
+       "the dashpots repose.damping_ratio sets for the slump: xi_n alone, or xi_n and xi_s (Table 1's one viscous "
+       "damping ratio for both)",
        true},
       {"repose.kinetic_ratio", T::Real, 1e-6, S::Run, 0.0, 1.0, true, {},
        "settled: kinetic energy below this times total weight times mean diameter"},

@@ -75,12 +75,19 @@ double slumpProgress(double clock_fraction, double gate_bottom, double heap_top)
 
 bool reposeFaceStood(double runout_m, double d_min) { return runout_m < d_min; }
 
-void runRepose(const ParamSet& p, const std::string& consolidated_h5, const JobContext& ctx) {
+ParamSet slumpParameters(const ParamSet& p) {
   // repose.damping_ratio damps the slump alone: one packing per seed, made with the material's
-  // xi_n, slumps at each value (a paired comparison; material.damping_ratio changes the packing).
+  // ratios, slumps at each value (a paired comparison; material.damping_ratio changes the packing).
   ParamSet slump = p;
-  slump["material.damping_ratio"] =
-      slumpDampingRatio(getReal(p, "repose.damping_ratio"), getReal(p, "material.damping_ratio"));
+  const double xi = getReal(p, "repose.damping_ratio");
+  slump["material.damping_ratio"] = slumpDampingRatio(xi, getReal(p, "material.damping_ratio"));
+  if (getString(p, "repose.damping_scope") == "normal_and_shear")
+    slump["material.shear_damping_ratio"] = slumpDampingRatio(xi, getReal(p, "material.shear_damping_ratio"));
+  return slump;
+}
+
+void runRepose(const ParamSet& p, const std::string& consolidated_h5, const JobContext& ctx) {
+  const ParamSet slump = slumpParameters(p);
   World w = consolidationWorld(slump, consolidated_h5, ctx.threads);
   readCheckpoint(w, consolidated_h5);
   const double length = getReal(p, "specimen.length"), height = getReal(p, "specimen.height");

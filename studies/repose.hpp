@@ -56,6 +56,11 @@ inline double slumpDampingRatio(double repose_xi, double material_xi) {
   return repose_xi >= 0 ? repose_xi : material_xi;
 }
 
+// The parameters the slump steps with: the run's, with repose.damping_ratio in place of the
+// material's xi_n, and of its xi_s too where repose.damping_scope is "normal_and_shear" (Table 1
+// has one viscous damping ratio for both dashpots). The packing is made with the material's.
+ParamSet slumpParameters(const ParamSet& p);
+
 void runRepose(const ParamSet& p, const std::string& consolidated_h5, const JobContext& ctx);
 
 const std::vector<std::string>& reposeColumns();

@@ -575,6 +575,36 @@ TEST(Repose, SlumpDampingActsOnTheSlumpAloneOnOnePacking) {
   EXPECT_EQ(finalState(box.slump(low_material)), lowered);
 }
 
+TEST(Repose, DampingScopeNormalAndShearSetsBothDashpotsOfTheSlumpAlone) {
+  // Table 1 has one viscous damping ratio for both dashpots: with repose.damping_scope =
+  // "normal_and_shear" the slump's ratio replaces xi_s as well as xi_n, still on the ground
+  // made with the material's. The first 0.15 s of a slump, as above.
+  const std::string slump = "[repose]\nmax_time = 0.15\n";
+  const std::string both = "damping_scope = \"normal_and_shear\"\n";
+  SmallSlump box(slump);
+  const ParamSet material = box.params(slump);
+  const ParamSet low = box.params(slump + "damping_ratio = 0.05\n");
+  const ParamSet low_both = box.params(slump + "damping_ratio = 0.05\n" + both);
+  EXPECT_EQ(getReal(slumpParameters(low), "material.shear_damping_ratio"), 0.4);
+  EXPECT_EQ(getReal(slumpParameters(low_both), "material.damping_ratio"), 0.05);
+  EXPECT_EQ(getReal(slumpParameters(low_both), "material.shear_damping_ratio"), 0.05);
+  EXPECT_EQ(getReal(slumpParameters(box.params(slump + both)), "material.shear_damping_ratio"), 0.4);
+  // The packing is the material's whatever the scope; the run is another.
+  EXPECT_EQ(stageKey(low_both, Stage::Consolidation), stageKey(material, Stage::Consolidation));
+  EXPECT_NE(expand(parseManifest(box.header + slump + "damping_ratio = 0.05\n" + both, "s.toml"))[0].id,
+            expand(parseManifest(box.header + slump + "damping_ratio = 0.05\n", "s.toml"))[0].id);
+  // At the material's ratio (0.4 for both): the same slump, bit for bit.
+  const auto base = finalState(box.slump(material));
+  EXPECT_EQ(finalState(box.slump(box.params(slump + "damping_ratio = 0.4\n" + both))), base);
+  // Lower: another slump than the normal dashpot's alone, and the very one that a material with
+  // both ratios lowered slumps on this ground.
+  const auto lowered_both = finalState(box.slump(low_both));
+  EXPECT_NE(lowered_both, finalState(box.slump(low)));
+  const ParamSet low_material =
+      box.params("[material]\ndamping_ratio = 0.05\nshear_damping_ratio = 0.05\n" + slump);
+  EXPECT_EQ(finalState(box.slump(low_material)), lowered_both);
+}
+
 // Biaxial compression: the Mohr-Coulomb fit on synthetic peak states, and the servo holding
 // sigma_3 on a small sample.
 #include "biaxial.hpp"
