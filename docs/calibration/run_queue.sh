@@ -3,8 +3,8 @@
 # the biaxial choices, then repose at 1/6 g (the paper's xi = 0.4 first, both environments, then
 # the damping sweep's ends), the rest of repose and repose-lunar, the repose choices, and the
 # lever-arm studies (biaxial-lever, whose radius half are biaxial-choices' runs, and
-# repose-lever, whose radius half are repose's: --reuse copies them in), and repose-clamp (ahead
-# of repose's last 1/6 g slumps; its clamped half are repose's). Each `regolith run`
+# repose-lever, whose radius half are repose's: --reuse copies them in), and repose-clamp and
+# repose-dashpots (ahead of repose's last 1/6 g slumps; their default half are repose's). Each `regolith run`
 # resumes where its study stopped and does nothing for a finished one, so the queue can be
 # started again at any time.
 #
@@ -43,6 +43,11 @@ queue() {
   step manifests/repose_clamp.toml --reuse docs/calibration/studies/repose --only repose.damping_ratio=0.1
   step manifests/repose_clamp.toml --reuse docs/calibration/studies/repose --only repose.damping_ratio=0.7
   step manifests/repose_clamp.toml --reuse docs/calibration/studies/repose
+  # Which dashpots the slump's ratio sets (5 g, about an hour of the 2 cores), the ends first;
+  # its normal-only half is repose's, copied in.
+  step manifests/repose_dashpots.toml --reuse docs/calibration/studies/repose --only repose.damping_ratio=0.1
+  step manifests/repose_dashpots.toml --reuse docs/calibration/studies/repose --only repose.damping_ratio=0.7
+  step manifests/repose_dashpots.toml --reuse docs/calibration/studies/repose
   step manifests/repose.toml
   step manifests/repose_lunar.toml
   step manifests/repose_choices.toml
