@@ -295,18 +295,37 @@ std::vector<ChoiceEffect> choiceEffects(const StudyData& s) {
   return out;
 }
 
+namespace {
+double distanceFromPaper(const ChoiceScore& c, bool repose, const PaperCalibration& paper) {
+  return repose ? std::abs(c.angle_deg - paper.repose_deg) : c.rms;
+}
+}  // namespace
+
 int closestChoice(const std::vector<ChoiceScore>& scores, bool repose, const PaperCalibration& paper) {
   int best = -1;
   double best_score = std::numeric_limits<double>::infinity();
   for (std::size_t i = 0; i < scores.size(); ++i) {
     if (scores[i].n == 0) continue;
-    const double score = repose ? std::abs(scores[i].angle_deg - paper.repose_deg) : scores[i].rms;
+    const double score = distanceFromPaper(scores[i], repose, paper);
     if (score < best_score) {
       best_score = score;
       best = static_cast<int>(i);
     }
   }
   return best;
+}
+
+ClosestChoices closestChoices(const std::vector<ChoiceScore>& scores, bool repose, const PaperCalibration& paper) {
+  ClosestChoices c;
+  c.best = closestChoice(scores, repose, paper);
+  if (c.best < 0) return c;
+  auto rest = scores;
+  rest.erase(rest.begin() + c.best);
+  const int next = closestChoice(rest, repose, paper);
+  if (next < 0) return c;
+  c.next = next < c.best ? next : next + 1;
+  c.level = distanceFromPaper(scores[c.next], repose, paper) == distanceFromPaper(scores[c.best], repose, paper);
+  return c;
 }
 
 }  // namespace regolith

@@ -133,4 +133,12 @@ double studentTQuantile(double p, std::size_t dof);
 // with runs; -1 when none has.
 int closestChoice(const std::vector<ChoiceScore>& scores, bool repose, const PaperCalibration& paper);
 
+// The closest choice and the runner-up (indices into `scores`, -1 where there is none), and
+// whether they are level: the same score, as two choices that act only elsewhere give.
+struct ClosestChoices {
+  int best = -1, next = -1;
+  bool level = false;
+};
+ClosestChoices closestChoices(const std::vector<ChoiceScore>& scores, bool repose, const PaperCalibration& paper);
+
 }  // namespace regolith

@@ -441,13 +441,17 @@ std::vector<ReportBlock> calibrationSection(const StudyData& s, const std::strin
   auto score = [&](const ChoiceScore& c) {
     return repose ? fmt::format("{:+.1f} deg", c.angle_deg - paper.repose_deg) : num(100 * c.rms, 3) + " %";
   };
-  const int best = closestChoice(scores, repose, paper);
-  if (best >= 0 && scores.size() > 1) {
-    auto rest = scores;
-    rest.erase(rest.begin() + best);
-    const int next = closestChoice(rest, repose, paper);
-    out.push_back(para(fmt::format("Closest to the paper: {} ({}){}.", scores[best].label, score(scores[best]),
-                                   next < 0 ? "" : fmt::format("; next {} ({})", rest[next].label, score(rest[next])))));
+  const ClosestChoices closest = closestChoices(scores, repose, paper);
+  if (closest.best >= 0 && scores.size() > 1) {
+    const ChoiceScore& best = scores[closest.best];
+    if (closest.level)
+      out.push_back(para(fmt::format("Closest to the paper, level: {} and {} ({}).", best.label,
+                                     scores[closest.next].label, score(best))));
+    else
+      out.push_back(para(fmt::format(
+          "Closest to the paper: {} ({}){}.", best.label, score(best),
+          closest.next < 0 ? ""
+                           : fmt::format("; next {} ({})", scores[closest.next].label, score(scores[closest.next])))));
   }
   return out;
 }

@@ -117,6 +117,30 @@ TEST(Calibration, ReposeScoreIsTheSettledTerrestrialAngleAtThePapersDamping) {
   EXPECT_EQ(closestChoice(scores, true, paper), 1);
 }
 
+TEST(Calibration, TheClosestChoiceIsNamedWithItsRunnerUpOrAsLevelWithIt) {
+  const PaperCalibration paper;  // 31.25 deg at xi = 0.4
+  const auto at = [](double angle, std::size_t n = 3) { return ChoiceScore{.angle_deg = angle, .n = n}; };
+  // 27.7 is 3.55 off, 34 is 2.75 off, 28 is 3.25 off; a choice without runs is never named.
+  ClosestChoices c = closestChoices({at(27.7), at(34), at(28), at(31.25, 0)}, true, paper);
+  EXPECT_EQ(c.best, 1);
+  EXPECT_EQ(c.next, 2);
+  EXPECT_FALSE(c.level);
+  // Two choices that act only where the score does not look (the same runs at xi = 0.4): level.
+  c = closestChoices({at(27.7), at(27.7)}, true, paper);
+  EXPECT_EQ(c.best, 0);
+  EXPECT_EQ(c.next, 1);
+  EXPECT_TRUE(c.level);
+  // The runner-up ahead of the best in the list is still named by its place there.
+  c = closestChoices({at(28), at(30)}, true, paper);
+  EXPECT_EQ(c.best, 1);
+  EXPECT_EQ(c.next, 0);
+  EXPECT_FALSE(c.level);
+  c = closestChoices({at(28)}, true, paper);
+  EXPECT_EQ(c.best, 0);
+  EXPECT_EQ(c.next, -1);
+  EXPECT_EQ(closestChoices({}, true, paper).best, -1);
+}
+
 TEST(Calibration, DampingTrendIsEachSeedsSlopeWeighedAgainstTheScatterBetweenSeeds) {
   StudyData s;
   s.scenario = "repose";
