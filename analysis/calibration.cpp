@@ -197,6 +197,66 @@ std::vector<GravityTrend> gravityTrends(const StudyData& s) {
   return out;
 }
 
+namespace {
+
+// A seed's settled angles among `runs` (at gravity `g`, or any where NaN) against the slump's
+// damping, their mean and, with enough dampings, their line.
+SeedTrend seedTrend(const std::vector<const StudyRun*>& runs, const std::string& seed, double g) {
+  SeedTrend st{.seed = seed, .angle_by_damping = {}, .angle = {}, .fit = {}};
+  for (const StudyRun* r : runs)
+    if (const double a = trendAngle(*r); r->seed == seed && (std::isnan(g) || r->gravity == g) && std::isfinite(a))
+      st.angle_by_damping[slumpDamping(*r)] = a;
+  std::vector<double> x, y;
+  for (const auto& [xi, a] : st.angle_by_damping) {
+    x.push_back(xi);
+    y.push_back(a);
+  }
+  if (!y.empty()) st.angle = meanSpread(y);
+  if (x.size() >= SeedTrend::kMinDampings) st.fit = linearFit(x, y);
+  return st;
+}
+
+}  // namespace
+
+double slopeUpperBound(const MeanSpread& slope) {
+  if (slope.n < 2) return std::numeric_limits<double>::infinity();
+  return slope.mean + slopeTCritical(slope.n) * slope.sd / std::sqrt(static_cast<double>(slope.n));
+}
+
+double PooledDampingTrend::slopeT() const { return meanT(slope); }
+
+bool PooledDampingTrend::rises() const { return slope.n >= 2 && slopeT() > slopeTCritical(slope.n); }
+
+std::vector<PooledDampingTrend> pooledDampingTrends(const StudyData& s) {
+  std::vector<PooledDampingTrend> out;
+  for (const RunGroup& g : groupRuns(s, {dampingAxis(s)}, false)) {
+    PooledDampingTrend t;
+    t.label = g.label;
+    std::set<double> gravities;
+    std::vector<double> means;
+    for (const auto& seed : s.seeds) {
+      PooledSeedSlope ps{.seed = seed, .slope_by_gravity = {}, .mean = 0};
+      std::vector<double> slopes;
+      for (double grav : s.gravities)
+        if (const SeedTrend st = seedTrend(g.runs, seed, grav); st.has_fit()) {
+          ps.slope_by_gravity[grav] = st.fit.slope;
+          slopes.push_back(st.fit.slope);
+          gravities.insert(grav);
+        }
+      if (slopes.empty()) continue;
+      t.series += slopes.size();
+      ps.mean = meanSpread(slopes).mean;
+      means.push_back(ps.mean);
+      t.seeds.push_back(std::move(ps));
+    }
+    if (gravities.size() < 2) continue;
+    t.gravities.assign(gravities.begin(), gravities.end());
+    t.slope = meanSpread(means);
+    out.push_back(std::move(t));
+  }
+  return out;
+}
+
 std::vector<DampingTrend> dampingTrends(const StudyData& s) {
   std::vector<DampingTrend> out;
   for (const RunGroup& g : groupRuns(s, {dampingAxis(s)}, true)) {
@@ -204,18 +264,9 @@ std::vector<DampingTrend> dampingTrends(const StudyData& s) {
     t.label = g.label;
     std::set<double> dampings;
     for (const auto& seed : s.seeds) {
-      SeedTrend st{.seed = seed, .angle_by_damping = {}, .angle = {}, .fit = {}};
-      for (const StudyRun* r : g.runs)
-        if (const double a = trendAngle(*r); r->seed == seed && std::isfinite(a)) st.angle_by_damping[slumpDamping(*r)] = a;
+      SeedTrend st = seedTrend(g.runs, seed, std::numeric_limits<double>::quiet_NaN());
       if (st.angle_by_damping.empty()) continue;
-      std::vector<double> x, y;
-      for (const auto& [xi, a] : st.angle_by_damping) {
-        x.push_back(xi);
-        y.push_back(a);
-        dampings.insert(xi);
-      }
-      st.angle = meanSpread(y);
-      if (x.size() >= SeedTrend::kMinDampings) st.fit = linearFit(x, y);
+      for (const auto& e : st.angle_by_damping) dampings.insert(e.first);
       t.seeds.push_back(std::move(st));
     }
     if (t.seeds.empty()) continue;

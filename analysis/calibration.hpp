@@ -66,6 +66,32 @@ struct DampingTrend {
 double slopeTCritical(std::size_t seeds);
 // One trend per environment, gravity and other swept axes.
 std::vector<DampingTrend> dampingTrends(const StudyData& s);
+// The one-sided upper confidence bound of a mean slope at DampingTrend::kConfidence:
+// mean + t sd / sqrt(n), n - 1 degrees of freedom; infinite under 2 values. A rise steeper
+// than this is ruled out: what a trend that was not detected still says.
+double slopeUpperBound(const MeanSpread& slope);
+
+// The rise with damping at every gravity together (the paper's angle does not depend on
+// gravity, so its rise is one effect): each seed's fitted slopes at the gravities it has,
+// averaged, and the seeds' mean weighed against their scatter. A seed's packings at the
+// gravities come from its one specimen, so the seeds, not the seed-gravity series, are the
+// sample (as for a choice's effect).
+struct PooledSeedSlope {
+  std::string seed;
+  std::map<double, double> slope_by_gravity;  // fitted slopes (deg per unit damping)
+  double mean = 0;                            // over its gravities
+};
+struct PooledDampingTrend {
+  std::string label;                   // "terrestrial" and any other axes
+  std::vector<double> gravities;       // those with a fitted slope, ascending
+  std::vector<PooledSeedSlope> seeds;  // seeds with a fitted slope, in the study's order
+  std::size_t series = 0;              // seed-gravity slopes averaged
+  MeanSpread slope;                    // of the seeds' means (deg per unit damping)
+  double slopeT() const;
+  bool rises() const;  // as DampingTrend::rises
+};
+// One per environment and other swept axes, where slopes were fitted at more than one gravity.
+std::vector<PooledDampingTrend> pooledDampingTrends(const StudyData& s);
 
 // Whether a repose study's angle depends on gravity (the paper: no significant change from 1/6
 // to 5 g), seed by seed: each seed's mean angle at each gravity over the dampings it has at

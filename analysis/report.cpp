@@ -468,12 +468,13 @@ std::string angleCell(const std::map<double, double>& angle_by_x, double x) {
   return it == angle_by_x.end() ? "" : fmt::format("{:.1f}", it->second);
 }
 
-// A trend's table under its heading, then the seeds' mean slope (in `slope`'s unit) with its
-// t test and verdict; with one seed, a line saying there is no scatter to weigh it against.
+// A trend's table under its heading (none where `label` is empty: the caller wrote it), then the
+// seeds' mean slope (in `slope`'s unit) with its t test and verdict; with one seed, a line
+// saying there is no scatter to weigh it against.
 void trendBlocks(std::vector<ReportBlock>& out, const std::string& label, const std::vector<std::string>& header,
                  const std::vector<std::vector<std::string>>& rows, const MeanSpread& slope, const std::string& unit,
                  const std::string& test, const std::string& verdict) {
-  out.push_back(heading(label, 3));
+  if (!label.empty()) out.push_back(heading(label, 3));
   out.push_back(table(header, rows));
   if (slope.n >= 2)
     out.push_back(para(fmt::format("Mean slope {:+.2f} +/- {:.2f} {} over {} seeds (standard error {:.2f}; {}): {}.",
@@ -481,6 +482,17 @@ void trendBlocks(std::vector<ReportBlock>& out, const std::string& label, const 
                                    slope.sd / std::sqrt(static_cast<double>(slope.n)), test, verdict)));
   else if (slope.n == 1)
     out.push_back(para("One seed has a slope: no scatter between seeds to weigh it against."));
+}
+
+// Whether a trend rises; where it was not detected, how steep a rise is still ruled out (the
+// one-sided upper bound of the seeds' mean slope; `slope` in deg per 0.1 of damping).
+std::string riseVerdict(bool rises, const MeanSpread& slope) {
+  if (rises) return "it rises with damping";
+  std::string v = fmt::format("no rise at {:.0f} % confidence", 100 * DampingTrend::kConfidence);
+  if (slope.n >= 2)
+    v += fmt::format("; a rise steeper than {:+.2f} deg per 0.1 is ruled out at that confidence (one-sided upper bound)",
+                     slopeUpperBound(slope));
+  return v;
 }
 
 }  // namespace
@@ -519,10 +531,37 @@ std::vector<ReportBlock> dampingTrendSection(const StudyData& s) {
     slope.sd *= 0.1;
     across.insert(across.end(), {"", meanSd(slope, 2), ""});
     rows.push_back(std::move(across));
-    const std::string verdict = t.rises() ? "it rises with damping"
-                                          : fmt::format("no rise at {:.0f} % confidence", 100 * DampingTrend::kConfidence);
     trendBlocks(out, t.label, header, rows, slope, "deg per 0.1 of damping",
-                fmt::format("t = {:.2f} against {:.2f}", t.slopeT(), slopeTCritical(t.slope.n)), verdict);
+                fmt::format("t = {:.2f} against {:.2f}", t.slopeT(), slopeTCritical(t.slope.n)),
+                riseVerdict(t.rises(), slope));
+  }
+  for (const auto& t : pooledDampingTrends(s)) {
+    std::vector<std::string> header{"seed"};
+    for (double g : t.gravities) header.push_back("slope at g = " + gravityLabel(g));
+    header.push_back("mean slope per 0.1");
+    std::vector<std::vector<std::string>> rows;
+    for (const auto& ps : t.seeds) {
+      std::vector<std::string> row{ps.seed};
+      for (double g : t.gravities) {
+        const auto it = ps.slope_by_gravity.find(g);
+        row.push_back(it == ps.slope_by_gravity.end() ? "" : fmt::format("{:+.2f}", 0.1 * it->second));
+      }
+      row.push_back(fmt::format("{:+.2f}", 0.1 * ps.mean));
+      rows.push_back(std::move(row));
+    }
+    MeanSpread slope = t.slope;
+    slope.mean *= 0.1;
+    slope.sd *= 0.1;
+    const std::string label = t.label + ", every gravity together";
+    out.push_back(heading(label, 3));
+    out.push_back(para(fmt::format(
+        "The paper's angle does not depend on gravity, so its rise with damping is one effect at every "
+        "gravity: each seed's slopes above ({} in all), averaged over its gravities. A seed's packings "
+        "come from its one specimen, so the seeds are the sample.",
+        t.series)));
+    trendBlocks(out, "", header, rows, slope, "deg per 0.1 of damping",
+                fmt::format("t = {:.2f} against {:.2f}", t.slopeT(), slopeTCritical(t.slope.n)),
+                riseVerdict(t.rises(), slope));
   }
   return out;
 }

@@ -42,7 +42,9 @@ ReportBlock runsTable(const StudyData& s);
 
 // Repose studies that sweep a damping ratio: each environment and gravity's angles seed by seed,
 // with each seed's slope against damping and whether the seeds' mean slope shows a rise
-// (calibration.hpp's dampingTrends). Empty when no damping axis has two values.
+// (calibration.hpp's dampingTrends), how steep a rise is ruled out where none is detected, and,
+// with slopes at two or more gravities, every gravity together (pooledDampingTrends). Empty when
+// no damping axis has two values.
 std::vector<ReportBlock> dampingTrendSection(const StudyData& s);
 
 // Repose studies at two or more gravities: each seed's angle at each gravity (averaged over the

@@ -233,6 +233,75 @@ TEST(Calibration, ARiseNeedsTheMeanSlopeAboveZeroAtOneSided95PercentConfidence) 
   EXPECT_FALSE(d.rises());
 }
 
+TEST(Calibration, PooledDampingTrendAveragesEachSeedsSlopesOverItsGravitiesThenWeighsTheSeeds) {
+  StudyData s;
+  s.scenario = "repose";
+  s.environments = {"terrestrial", "lunar"};
+  s.gravities = {1, 5};
+  s.seeds = {"1", "2", "3"};
+  s.extra_axes = {"repose.damping_ratio"};
+  auto line = [&](const std::string& env, const std::string& seed, double g, double slope,
+                  std::vector<double> xis = {0.1, 0.4, 0.7}) {
+    for (double xi : xis) s.runs.push_back(reposeRun(env, seed, g, xi, 25 + slope * xi));
+  };
+  // Slopes per unit damping: at 1 g 10, 20, 30; at 5 g 10, 0 and, for seed 3, two dampings (no
+  // fit). The seeds' means: 10, 10, 30.
+  line("terrestrial", "1", 1, 10);
+  line("terrestrial", "2", 1, 20);
+  line("terrestrial", "3", 1, 30);
+  line("terrestrial", "1", 5, 10);
+  line("terrestrial", "2", 5, 0);
+  line("terrestrial", "3", 5, -50, {0.1, 0.7});
+  line("lunar", "1", 1, 10);  // one gravity: nothing to pool
+  line("lunar", "2", 1, 20);
+
+  const auto pooled = pooledDampingTrends(s);
+  ASSERT_EQ(pooled.size(), 1u);
+  const PooledDampingTrend& t = pooled[0];
+  EXPECT_EQ(t.label, "terrestrial");
+  EXPECT_EQ(t.gravities, (std::vector<double>{1, 5}));
+  EXPECT_EQ(t.series, 5u);
+  ASSERT_EQ(t.seeds.size(), 3u);
+  EXPECT_NEAR(t.seeds[1].slope_by_gravity.at(1), 20, 1e-9);
+  EXPECT_NEAR(t.seeds[1].slope_by_gravity.at(5), 0, 1e-9);
+  EXPECT_NEAR(t.seeds[1].mean, 10, 1e-9);
+  EXPECT_FALSE(t.seeds[2].slope_by_gravity.contains(5));
+  EXPECT_NEAR(t.seeds[2].mean, 30, 1e-9);
+  EXPECT_EQ(t.slope.n, 3u);
+  EXPECT_NEAR(t.slope.mean, 50.0 / 3, 1e-9);
+  EXPECT_NEAR(t.slope.sd, std::sqrt(400.0 / 3), 1e-9);
+  // t = (50 / 3) / (sqrt(400 / 3) / sqrt(3)) = 2.5, short of 2.92 (2 degrees of freedom).
+  EXPECT_NEAR(t.slopeT(), 2.5, 1e-9);
+  EXPECT_FALSE(t.rises());
+  // What is ruled out: mean + 2.919986 x standard error (20 / 3).
+  EXPECT_NEAR(slopeUpperBound(t.slope), 50.0 / 3 + 2.919986 * 20.0 / 3, 1e-5);
+  EXPECT_TRUE(std::isinf(slopeUpperBound({.mean = 1, .sd = 0, .n = 1})));
+
+  const std::string md = toMarkdown(dampingTrendSection(s));
+  EXPECT_NE(md.find("### terrestrial, every gravity together"), std::string::npos) << md;
+  EXPECT_EQ(md.find("### lunar, every gravity together"), std::string::npos) << md;
+  EXPECT_NE(md.find("| seed | slope at g = 1 | slope at g = 5 | mean slope per 0.1 |"), std::string::npos) << md;
+  EXPECT_NE(md.find("| 3 | +3.00 |  | +3.00 |"), std::string::npos) << md;
+  EXPECT_NE(md.find("Mean slope +1.67 +/- 1.15 deg per 0.1 of damping over 3 seeds (standard error 0.67; t = 2.50 "
+                    "against 2.92): no rise at 95 % confidence; a rise steeper than +3.61 deg per 0.1 is ruled out"),
+            std::string::npos)
+      << md;
+  // Each gravity's own verdict carries its bound too: at 1 g, 2 +/- 1 per 0.1 over 3 seeds.
+  EXPECT_NE(md.find("t = 3.46 against 2.92): it rises with damping."), std::string::npos) << md;
+
+  // Seed 3 at slope 10 at both gravities: the seeds' means are 10, 10, 10, no scatter: a rise.
+  StudyData same = s;
+  same.runs.erase(std::remove_if(same.runs.begin(), same.runs.end(),
+                                 [](const StudyRun& r) { return r.seed == "3"; }),
+                  same.runs.end());
+  for (double g : {1.0, 5.0})
+    for (double xi : {0.1, 0.4, 0.7}) same.runs.push_back(reposeRun("terrestrial", "3", g, xi, 25 + 10 * xi + g));
+  const auto rising = pooledDampingTrends(same);
+  ASSERT_EQ(rising.size(), 1u);
+  EXPECT_NEAR(rising[0].slope.sd, 0, 1e-9);
+  EXPECT_TRUE(rising[0].rises());
+}
+
 TEST(Calibration, GravityTrendIsEachSeedsSlopeAgainstLogGOnTheDampingsItHasEverywhere) {
   StudyData s;
   s.scenario = "repose";
