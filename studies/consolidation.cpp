@@ -36,32 +36,62 @@ World consolidationWorld(const ParamSet& p, const std::string& specimen_h5, int 
 const std::vector<std::string>& consolidationColumns() {
   static const std::vector<std::string> c = {"n_particles", "void_ratio", "coordination_number",
                                              "sigma_v_kPa_per_m", "sigma_h_kPa_per_m", "k0",
-                                             "surface_m", "settle_time_s", "equilibrium"};
+                                             "surface_m", "settle_time_s", "peak_floor_load", "equilibrium"};
   return c;
+}
+
+double consolidationGravityFactor(const ParamSet& p, double t) {
+  const double relax = getReal(p, "consolidation.relax_time");
+  const double ramp = getReal(p, "consolidation.gravity_ramp_time");
+  if (t < relax) return 0.0;
+  if (ramp <= 0 || t >= relax + ramp) return 1.0;
+  return (t - relax) / ramp;
 }
 
 ConsolidationResult runConsolidation(const ParamSet& p, const std::string& specimen_h5, const JobContext& ctx) {
   World w = consolidationWorld(p, specimen_h5, ctx.threads);
   const auto& q = w.particles();
+  const double g = gravityAcceleration(p);
   double weight = 0, d_mean = 0;
   for (std::size_t i = 0; i < q.size(); ++i) {
-    weight += q.m[i] * std::abs(w.gravity().y());
+    weight += q.m[i] * g;
     d_mean += 2 * q.r[i];
   }
   d_mean /= static_cast<double>(q.size());
 
   SteppingLoop loop(ctx, 2000);
   bool resumed = false;
+  double peak_floor = 0;  // the most the floor has carried so far, N per m of thickness
   if (std::filesystem::exists(ctx.path("checkpoint.h5"))) {
     readCheckpoint(w, ctx.path("checkpoint.h5"));
-    loop.resume(readCheckpointAttributes(ctx.path("checkpoint.h5")));
+    const auto attrs = readCheckpointAttributes(ctx.path("checkpoint.h5"));
+    loop.resume(attrs);
+    if (const auto it = attrs.find("peak_floor_N"); it != attrs.end()) peak_floor = std::stod(it->second);
     resumed = true;
-  } else {
-    w.prepare();
   }
+  loop.extra_state = [&] { return std::map<std::string, std::string>{{"peak_floor_N", fmt::format("{:.17g}", peak_floor)}}; };
+  const std::size_t floor = w.wallIndex("floor");
+  w.addObserver(1, [&](const World& ww) { peak_floor = std::max(peak_floor, -ww.wall(floor).force.y()); });
   const double dt = w.timeStep();
+  // Gravity switched on gradually: applied at once, the ground falls onto itself, overshoots
+  // its weight and the friction holds the horizontal stress of that overshoot. The force of
+  // each step takes the gravity of its end time; a resumed run sets it from its clock.
+  const double settle_from = getReal(p, "consolidation.relax_time") + getReal(p, "consolidation.gravity_ramp_time");
+  const auto set_gravity = [&p, g](World& ww) {
+    ww.setGravity({0.0, -g * consolidationGravityFactor(p, ww.time() + ww.timeStep())});
+  };
+  if (settle_from > 0) {
+    if (resumed) {
+      set_gravity(w);
+    } else {
+      w.setGravity({0.0, -g * consolidationGravityFactor(p, 0.0)});
+    }
+    w.addObserver(1, [&](const World&) { set_gravity(w); });
+  }
+  if (!resumed) w.prepare();
   const auto min_steps = static_cast<std::int64_t>(std::ceil(getReal(p, "consolidation.min_time") / dt));
-  const auto max_steps = static_cast<std::int64_t>(std::ceil(getReal(p, "consolidation.max_time") / dt));
+  const auto settle_steps = static_cast<std::int64_t>(std::ceil(settle_from / dt));
+  const auto max_steps = static_cast<std::int64_t>(std::ceil(getReal(p, "consolidation.max_time") / dt)) + settle_steps;
   const double ratio = getReal(p, "consolidation.unbalanced_ratio");
   const double ke_limit = getReal(p, "consolidation.kinetic_ratio") * weight * d_mean;
 
@@ -69,13 +99,16 @@ ConsolidationResult runConsolidation(const ParamSet& p, const std::string& speci
   r.equilibrium = loop.run(
       w, 0, max_steps, resumed,
       [&](const World& ww) {
-        return ww.stepCount() >= min_steps && ww.energy().kinetic() < ke_limit &&
+        return ww.stepCount() >= std::max(min_steps, settle_steps) && ww.energy().kinetic() < ke_limit &&
                ww.maxUnbalancedForceRatio() < ratio;
       },
       {{"stage", "consolidation"}},
       [&](const World& ww) {
         return Progress{"consolidation", std::min(0.99, static_cast<double>(ww.stepCount()) / max_steps)};
       });
+  w.clearObservers();
+  w.setGravity({0.0, -g});
+  r.peak_floor_load = peak_floor / weight;
 
   // The ground at equilibrium is what later stages start from.
   const double length = getReal(p, "specimen.length"), margin = getReal(p, "consolidation.wall_margin");
@@ -139,6 +172,7 @@ ConsolidationResult runConsolidation(const ParamSet& p, const std::string& speci
                {"k0", fmtNumber(r.k0)},
                {"surface_m", fmtNumber(r.surface_m)},
                {"settle_time_s", fmtNumber(r.settle_time_s)},
+               {"peak_floor_load", fmtNumber(r.peak_floor_load)},
                {"equilibrium", r.equilibrium ? "true" : "false"}},
               loop.particleSteps() + static_cast<double>(average_steps) * static_cast<double>(q.size()),
               loop.wallSeconds());

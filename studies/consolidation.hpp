@@ -14,12 +14,19 @@ struct ConsolidationResult {
   double void_ratio = 0, coordination_number = 0;
   double sigma_v_kPa_per_m = 0, sigma_h_kPa_per_m = 0, k0 = 0;
   double surface_m = 0, settle_time_s = 0;
+  // The most the floor carried while the ground settled, over the ground's weight: above 1
+  // where the ground fell onto itself and overshot.
+  double peak_floor_load = 0;
   bool equilibrium = false;
   std::vector<StressStrip> profile;
 };
 
 // The run's gravity, m/s^2: run.gravity in multiples of 9.8.
 double gravityAcceleration(const ParamSet& p);
+
+// The share of g that consolidation applies at time t: none while the specimen relaxes
+// (consolidation.relax_time), then rising linearly over consolidation.gravity_ramp_time.
+double consolidationGravityFactor(const ParamSet& p, double t);
 
 // The world a cutting or consolidation run starts from: the specimen's disks at rest in the
 // bin, with the run's model, gravity and time step.

@@ -70,6 +70,13 @@ const std::vector<ParamSpec>& parameterTable() {
       {"consolidation.max_time", T::Real, 3.0, S::Consolidation, 0.0, kInf, true, {}, "give up after, s"},
       {"consolidation.average_time", T::Real, 0.01, S::Consolidation, 0.0, kInf, false, {},
        "the stress profile is averaged over this much further cycling, s (0: one snapshot)"},
+      {"consolidation.relax_time", T::Real, 0.0, S::Consolidation, 0.0, kInf, false, {},
+       "cycle the specimen this long without gravity first, with the run's model and no top plate, s",
+       false, Value{0.0}},
+      {"consolidation.gravity_ramp_time", T::Real, 1.0, S::Consolidation, 0.0, kInf, false, {},
+       "gravity rises linearly from 0 to g over this time, s (0: at once, as before; at once the ground overshoots "
+       "its weight and locks in horizontal stress: README)",
+       false, Value{0.0}},
       {"consolidation.strip_height", T::Real, 0.01, S::Consolidation, 0.0, kInf, true, {}, "stress strips, m"},
       {"consolidation.wall_margin", T::Real, 0.05, S::Consolidation, 0.0, kInf, false, {}, "strips stay this far from the sides, m"},
       // cutting (PROCEDURES.md §3)
@@ -148,11 +155,20 @@ const std::vector<ParamSpec>& environmentParameterTable() {
   return table;
 }
 
+bool scenarioSettlesUnderGravity(const std::string& scenario) { return scenario != "biaxial"; }
+
 ParamSet identityParameters(const ParamSet& p) {
+  const auto scenario = p.find("study.scenario");
+  const bool settles = scenario == p.end() || !std::holds_alternative<std::string>(scenario->second) ||
+                       scenarioSettlesUnderGravity(std::get<std::string>(scenario->second));
   ParamSet kept;
   for (const auto& [path, v] : p) {
     const ParamSpec* s = findParameter(path);
-    if (!(s && s->omit_at_default && v == s->default_value)) kept.emplace(path, v);
+    const bool before_it_existed =
+        s && ((s->omit_at_default && v == s->default_value) || (s->legacy_value && v == *s->legacy_value));
+    // A consolidation parameter added later means nothing to a run that never settles a ground.
+    const bool unread = s && s->legacy_value && s->stage == Stage::Consolidation && !settles;
+    if (!before_it_existed && !unread) kept.emplace(path, v);
   }
   return kept;
 }
@@ -188,6 +204,7 @@ std::string parameterTableMarkdown() {
       doc += ")";
     }
     if (p.omit_at_default) doc += " [added later: not in the run id at its default]";
+    if (p.legacy_value) doc += fmt::format(" [added later: not in the run id at {}, the behaviour before it]", describe(*p.legacy_value));
     std::string def = describe(p.default_value);
     if (p.type == T::Real && def.find_first_of(".e") == std::string::npos) def += ".0";
     return fmt::format("| `{}` | {} | `{}` | {} | {} |\n", key, kind(p.type), def, stage(p.stage), doc);

@@ -29,6 +29,10 @@ struct ParamSpec {
   // its default, which must reproduce the behaviour from before it existed. Results made
   // before it was added keep their ids. Every parameter added from now on sets it.
   bool omit_at_default = false;
+  // Added later with a new behaviour as its default: left out of run ids and stage keys while
+  // it holds this value, the behaviour from before it existed, so the results made before keep
+  // their ids and runs at the new default get new ones.
+  std::optional<Value> legacy_value = std::nullopt;
 };
 
 const std::vector<ParamSpec>& parameterTable();
@@ -45,8 +49,13 @@ std::string typeName(ParamType t);
 // Resolved parameters of one run: every parameter with a value, ordered by path.
 using ParamSet = std::map<std::string, Value>;
 
+// Whether a scenario settles a ground under gravity (the consolidation stage): all but the
+// biaxial test, whose sample is the specimen itself.
+bool scenarioSettlesUnderGravity(const std::string& scenario);
+
 // What a run's id and stage keys are made of: the set without the omit_at_default parameters
-// that hold their default.
+// that hold their default, the parameters that hold their legacy_value, and for a scenario
+// that does not settle under gravity the consolidation parameters added with a legacy_value.
 ParamSet identityParameters(const ParamSet& p);
 
 double getReal(const ParamSet& p, const std::string& path);

@@ -29,35 +29,12 @@
 #include "cutting.hpp"
 #include "manifest.hpp"
 #include "results.hpp"
+#include "test_lattice.hpp"
 
 using namespace regolith;
+using namespace regolith::test_support;
 namespace fs = std::filesystem;
 
-namespace {
-
-// A loose staggered lattice of disks, the tests' stand-in for a specimen: rows x cols at
-// `pitch`, the first column x0 pitches in, odd rows shifted by `shift` pitches, rows `rise`
-// pitches apart from y0 pitches up. Ids run from 1, row by row.
-struct Lattice {
-  int rows = 0, cols = 0;
-  double pitch = 2.05e-3, x0 = 0.5, shift = 0.1, y0 = 0.55, rise = 1.01;
-};
-
-// The tests' usual radii: five sizes from 0.75 to 1 mm, mixed by position.
-double mixedRadius(int col, int row) {
-  return 0.75e-3 + 0.25e-3 * ((col * 7 + row * 3) % 5) / 4.0;
-}
-
-void addLattice(World& w, const Lattice& l, double density,
-                const std::function<double(int, int)>& radius = mixedRadius) {
-  std::uint32_t id = 1;
-  for (int row = 0; row < l.rows; ++row)
-    for (int col = 0; col < l.cols; ++col)
-      w.particles().add(id++, l.pitch * (l.x0 + col) + (row % 2) * l.shift * l.pitch,
-                        l.pitch * (l.y0 + l.rise * row), radius(col, row), density);
-}
-
-}  // namespace
 
 TEST(Blade, ForceOnPinnedDisksEqualsItsContactsAndTheSprings) {
   // No gravity: two disks at heights y1, y2, each held between the blade (x = 0, moving +x)
@@ -738,58 +715,4 @@ TEST(Biaxial, AResumedTestIsBitIdentical) {
   const JobResult a = readResult((straight / "result.json").string()), b = readResult((broken / "result.json").string());
   EXPECT_EQ(a.columns, b.columns);
   EXPECT_EQ(a.particle_steps, b.particle_steps);
-}
-
-// Consolidation: the initial stress, averaged over further cycling, is the weight above.
-#include <random>
-
-#include "measure.hpp"
-
-TEST(Consolidation, AveragedStressIsTheWeightAbove) {
-  // Frictionless side walls carry no weight, so across the full width the strip stress
-  // sigma_v at a depth must equal the weight of the disks above it per unit length (the
-  // paper-size ground needed consolidation.average_time for this: it still rang by ~2 %
-  // at equilibrium; this small one does not, so the test checks the stress estimator).
-  const fs::path dir = fs::temp_directory_path() / fmt::format("regolith-k0-{}", ::getpid());
-  fs::create_directories(dir / "run");
-  Material mat;
-  World w(mat, builtinEnvironment("terrestrial"));
-  const Lattice lattice{.rows = 30, .cols = 40, .shift = 0.2};
-  const double length = 40 * lattice.pitch + 0.2 * lattice.pitch;
-  // Random radii, so that the settled packing is not layered like its lattice (a layered one
-  // biases strip averages by where the strips cut the layers).
-  std::mt19937_64 rng(5);
-  std::uniform_real_distribution<double> radius(0.5e-3, 1.0e-3);
-  addLattice(w, lattice, mat.density, [&](int, int) { return radius(rng); });
-  writeCheckpoint(w, (dir / "specimen.h5").string());
-  const ParamSet p = expand(parseManifest(fmt::format(R"(schema = 1
-[study]
-name = "k0"
-scenario = "consolidation"
-root_seed = 1
-[specimen]
-length = {}
-height = 0.065
-[consolidation]
-wall_margin = 0.0
-strip_height = 0.008
-)", length), "k0.toml"))[0].params;
-  JobContext ctx;
-  ctx.dir = (dir / "run").string();
-  const ConsolidationResult r = runConsolidation(p, (dir / "specimen.h5").string(), ctx);
-  ASSERT_TRUE(r.equilibrium);
-  const Particles q = readCheckpointParticles((dir / "run" / "consolidated.h5").string());
-  std::vector<double> depth, weight;
-  for (const auto& s : r.profile) {
-    double above = 0;  // disks cut by the line count with their area above it
-    for (std::size_t i = 0; i < q.size(); ++i)
-      above += mat.density * diskAreaInStrip(q.y[i], q.r[i], r.surface_m - s.depth, 1.0);
-    depth.push_back(s.depth);
-    weight.push_back(above * 9.8 / length);
-  }
-  ASSERT_GE(r.profile.size(), 4u);
-  for (std::size_t k = 0; k < r.profile.size(); ++k)
-    EXPECT_NEAR(r.profile[k].sigma_v / weight[k], 1.0, 0.03) << "strip at " << depth[k] << " m";
-  EXPECT_NEAR(r.sigma_v_kPa_per_m / (slopeThroughOrigin(depth, weight) / 1e3), 1.0, 0.01);
-  fs::remove_all(dir);
 }

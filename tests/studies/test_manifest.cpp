@@ -133,17 +133,20 @@ TEST(Manifest, IdentityIsContentDerived) {
 }
 
 TEST(Manifest, ParametersAddedLaterKeepEarlierIdsAtTheirDefault) {
-  const auto runs = expand(parseManifest(kGood, "test.toml"));
+  // kGood with the consolidation's gravity applied at once, as before the ramp was added.
+  const std::string legacy = std::string(kGood) + "[consolidation]\ngravity_ramp_time = 0.0\n";
+  const auto runs = expand(parseManifest(legacy, "test.toml"));
   // The ids of kGood as builds before lift_froude issued them (579814d), and again now. A
-  // parameter added without omit_at_default, or a changed default, changes them all, and
-  // every study made before starts again: if this fails, that is what happened.
+  // parameter added without omit_at_default or a legacy_value, or a changed default, changes
+  // them all, and every study made before starts again: if this fails, that is what happened.
   EXPECT_EQ(runs[0].id, "10745d0f4866");
   EXPECT_EQ(stageKey(runs[0].params, Stage::Specimen), "39005c83c9fd");
-  // Added later, at its default: not in the identity, so the id is that of the set without it.
+  // Added later, at its default or its legacy value: not in the identity, so the id is that
+  // of the set without it.
   ParamSet before = runs[0].params;
   for (const auto& spec : parameterTable())
-    if (spec.omit_at_default) {
-      EXPECT_EQ(before.at(spec.path), spec.default_value) << spec.path;
+    if (spec.omit_at_default || spec.legacy_value) {
+      EXPECT_EQ(before.at(spec.path), spec.omit_at_default ? spec.default_value : *spec.legacy_value) << spec.path;
       before.erase(spec.path);
     }
   EXPECT_EQ(shortHash(canonicalJson(before)), runs[0].id);
@@ -163,6 +166,31 @@ TEST(Manifest, ParametersAddedLaterKeepEarlierIdsAtTheirDefault) {
   EXPECT_FALSE(sameIdentity(stored(slow[0].params), runs[0].params));
   EXPECT_FALSE(sameIdentity(stored(runs[1].params), runs[0].params));
   EXPECT_FALSE(sameIdentity(nlohmann::json{{"seed", nullptr}}, runs[0].params));  // unreadable: not this run
+}
+
+TEST(Manifest, ANewDefaultBehaviourGetsNewIdsAndLeavesTheSpecimenAlone) {
+  // The gravity ramp's default is not the behaviour from before it (at once): runs at the
+  // default are new computations with new ids and consolidated grounds, on the same specimen.
+  const auto now = expand(parseManifest(kGood, "test.toml"));
+  const auto before = expand(parseManifest(std::string(kGood) + "[consolidation]\ngravity_ramp_time = 0.0\n", "b.toml"));
+  ASSERT_EQ(now.size(), before.size());
+  for (std::size_t k = 0; k < now.size(); ++k) {
+    EXPECT_NE(now[k].id, before[k].id);
+    EXPECT_NE(stageKey(now[k].params, Stage::Consolidation), stageKey(before[k].params, Stage::Consolidation));
+    EXPECT_EQ(stageKey(now[k].params, Stage::Specimen), stageKey(before[k].params, Stage::Specimen));
+  }
+  // A run.json from before the ramp existed is the run at the legacy value, not at the default.
+  ParamSet stored = before[0].params;
+  stored.erase("consolidation.gravity_ramp_time");
+  EXPECT_TRUE(sameIdentity(nlohmann::json::parse(canonicalJson(stored)), before[0].params));
+  EXPECT_FALSE(sameIdentity(nlohmann::json::parse(canonicalJson(stored)), now[0].params));
+  // A biaxial test never settles a ground under gravity: the ramp is not part of its identity.
+  const std::string biaxial = "schema = 1\n[study]\nname = \"b\"\nscenario = \"biaxial\"\nroot_seed = 1\n";
+  const auto b_now = expand(parseManifest(biaxial, "b.toml"));
+  const auto b_before = expand(parseManifest(biaxial + "[consolidation]\ngravity_ramp_time = 0.0\n", "b.toml"));
+  const auto b_other = expand(parseManifest(biaxial + "[consolidation]\ngravity_ramp_time = 3.0\n", "b.toml"));
+  EXPECT_EQ(b_now[0].id, b_before[0].id);
+  EXPECT_EQ(b_other[0].id, b_before[0].id);
 }
 
 TEST(Manifest, SpecimenStageIsSharedByEveryRunOfASeed) {
