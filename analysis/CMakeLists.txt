@@ -12,4 +12,4 @@ target_link_libraries(regolith_analysis PUBLIC regolith_studies Boost::headers s
 vtk_module_autoinit(TARGETS regolith_analysis MODULES ${VTK_LIBRARIES})
 # The paper's published values the report sets beside ours.
 target_compile_definitions(regolith_analysis PRIVATE
-  REGOLITH_REFERENCE_DIR="${CMAKE_SOURCE_DIR}/../shared/reference")
+  REGOLITH_REFERENCE_DIR="${CMAKE_SOURCE_DIR}/data/paper")

@@ -78,7 +78,7 @@ std::shared_ptr<AnalysisCommands> addAnalysisCommands(CLI::App& app) {
       ->check(CLI::ExistingDirectory);
   c->report->add_option(
       "--reference", c->reference,
-      "folder of the paper's values (default: the checkout's ../shared/reference)");
+      "folder of the paper's values (default: the checkout's data/paper)");
 
   auto& x = c->excavator_options;
   c->excavator = app.add_subcommand(

@@ -20,7 +20,7 @@ struct FigureOptions {
   int panel_width = 800, panel_height = 520;
   int tile_width = 760, tile_height = 330;  // one field-map tile
   bool fields = true;                       // the tiled snapshot maps (the slowest part)
-  std::string reference_dir;                // the paper's values; empty: ../shared/reference
+  std::string reference_dir;                // the paper's values; empty: data/paper
   std::string only;                         // runFigures: draw these runs only (onlyRuns)
 };
 

@@ -8,7 +8,7 @@
 #include "table_diff.hpp"
 
 #ifndef REGOLITH_REFERENCE_DIR
-#define REGOLITH_REFERENCE_DIR "../shared/reference"
+#define REGOLITH_REFERENCE_DIR "data/paper"
 #endif
 
 namespace fs = std::filesystem;

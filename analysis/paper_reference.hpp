@@ -1,6 +1,6 @@
 #pragma once
 // The paper's calibration results that figures and the report set beside ours, read from
-// ../shared/reference/paper_calibration.csv (the values of PROCEDURES.md §4 are built in, for
+// the repository's data/paper/paper_calibration.csv (the values are built in too, for
 // when the file is missing).
 #include <string>
 
@@ -19,7 +19,7 @@ struct PaperCalibration {
   double cohesion(const std::string& environment) const;  // kPa
 };
 
-// `reference_dir` when given, else the checkout's ../shared/reference.
+// `reference_dir` when given, else the checkout's data/paper.
 std::string referenceDir(const std::string& reference_dir);
 
 // Values found in DIR/paper_calibration.csv replace the built-in ones.

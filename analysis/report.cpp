@@ -824,7 +824,7 @@ int runReport(const std::string& dir, const ReportOptions& options) {
   // Calibrating another material against one's own values (--reference): say whose they are.
   if (fs::weakly_canonical(ref) != fs::weakly_canonical(referenceDir("")))
     b.push_back(para(fmt::format("The values called the paper's below and in the figures are read from `{}` "
-                                 "(`--reference`), not the paper's own (`../shared/reference`).",
+                                 "(`--reference`), not the paper's own (`data/paper`).",
                                  ref)));
   const bool cutting = s.scenario == "cutting";
   if (cutting && !s.runs.empty()) {

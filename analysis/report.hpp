@@ -31,7 +31,7 @@ double rankinePassive(double gamma, double depth, double phi_deg, double cohesio
 std::string percentDifference(double ours, double paper);
 
 struct ReportOptions {
-  std::string reference_dir;  // ../shared/reference (paper values); empty: the built-in default
+  std::string reference_dir;  // data/paper (the paper's values); empty: the built-in default
   bool draw_missing_figures = true;
 };
 

@@ -127,7 +127,7 @@ TEST(Report, MarkdownAndHtmlHoldTablesFiguresAndThePaper) {
   fo.fields = false;  // the render tests cover the maps; keep this one quick
   const auto figures = writeFigures(loadStudy(dir), dir + "/figures", fo);
   ASSERT_GE(figures.size(), 10u);
-  // A reference folder like ../shared/reference: Table 2 rows and the set-up.
+  // A reference folder like data/paper: Table 2 rows and the set-up.
   const std::string ref = out + "/reference";
   fs::create_directories(ref);
   writeTextAtomically(ref + "/paper_initial_stress.csv",
