@@ -122,8 +122,10 @@ TEST(Consolidation, AveragedStressIsTheWeightAbove) {
   // sigma_v at a depth must equal the weight of the disks above it per unit length (the
   // paper-size ground needed consolidation.average_time for this: it still rang by ~2 %
   // at equilibrium; this small one does not, so the test checks the stress estimator).
+  // The lattice is dropped at once, as this check of the estimator was made (the ramp's own
+  // tests are below; a 1 s ramp on this loose lattice only makes it 9x slower).
   const SmallGround ground;
-  const ConsolidationResult r = ground.run(ground.params(""), "run");
+  const ConsolidationResult r = ground.run(ground.params("gravity_ramp_time = 0.0"), "run");
   ASSERT_TRUE(r.equilibrium);
   const Particles q = readCheckpointParticles((ground.dir / "run" / "consolidated.h5").string());
   std::vector<double> depth, weight;
