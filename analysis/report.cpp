@@ -125,6 +125,10 @@ ReportBlock runsTable(const StudyData& s) {
                             {"peak_displacement_m", "at s (mm)", 1e3},
                             {"peak_moment_Nm_per_m", "M at peak (N m/m)", 1},
                             {"moment_arm_m", "arm (mm)", 1e3},
+                            {"peak_moment_joint_Nm_per_m", "M joint at peak (N m/m)", 1},
+                            {"moment_arm_joint_m", "arm from joint (mm)", 1e3},
+                            {"mean_force_N_per_m", "mean F_x (N/m)", 1},
+                            {"force_sd_N_per_m", "sd F_x (N/m)", 1},
                             {"energy_J_per_m", "W (J/m)", 1},
                             {"coordination_number", "Z", 1},
                             {"heap_height_m", "heap (mm)", 1e3},
@@ -180,6 +184,20 @@ ReportBlock runsTable(const StudyData& s) {
 }
 
 namespace {
+
+// Cutting runs with no initial peak: named, with what their peak columns hold instead.
+std::optional<ReportBlock> peaksNotFoundNote(const StudyData& s) {
+  std::vector<std::string> runs;
+  for (const auto& r : s.runs)
+    if (r.summary.count("peak_found") && r.summary.at("peak_found") == "false")
+      runs.push_back(fmt::format("{} ({}, {} g, seed {})", r.id, r.environment, gravityLabel(r.gravity), r.seed));
+  if (runs.empty()) return std::nullopt;
+  return para(fmt::format(
+      "**{} of {} runs show no initial peak** (\"peak found\" false: no maximum of the smoothed F_x was "
+      "followed by a fall of `cutting.peak_drop`): {}. Their peak columns hold the largest smoothed F_x "
+      "of the whole travel instead, with its displacement and the moments there.",
+      runs.size(), s.runs.size(), fmt::join(runs, ", ")));
+}
 
 // Repose runs whose face stood: named, with how far their disks spread and why they give no angle.
 std::optional<ReportBlock> stoodRunsNote(const StudyData& s) {
@@ -846,11 +864,19 @@ int runReport(const std::string& dir, const ReportOptions& options) {
     b.push_back(c);
   }
   b.push_back(heading("Runs"));
-  b.push_back(para(cutting ? "From `summary.csv`; s is the blade displacement of the initial peak."
+  b.push_back(para(cutting ? "From `summary.csv`; s is the blade displacement of the initial peak. F_x and the "
+                             "moments are smoothed over `cutting.smoothing_window` of travel by a window "
+                             "centred on each row (narrowed near the start, never cut off at one side). M is "
+                             "about the blade tip, M joint about its top end; each arm is its moment over the "
+                             "peak force. Mean F_x and its sd are the unsmoothed force over the travel "
+                             "window `cutting.mean_force_from` to `mean_force_to`, a level that no single "
+                             "stick-slip event swings."
                            : "From `summary.csv`."));
   b.push_back(runsTable(s));
   if (s.scenario == "repose")
     if (auto blk = stoodRunsNote(s)) b.push_back(std::move(*blk));
+  if (cutting)
+    if (auto blk = peaksNotFoundNote(s)) b.push_back(std::move(*blk));
   if (s.vdw) {
     b.push_back(heading("vdW share"));
     b.push_back(

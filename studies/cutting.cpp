@@ -40,7 +40,8 @@ const std::vector<std::string>& cuttingColumns() {
       "n_particles",         "peak_force_N_per_m", "peak_displacement_m", "peak_moment_Nm_per_m",
       "moment_arm_m",        "energy_J_per_m",     "coordination_number", "affected_particles",
       "affected_mean_velocity_m_per_s", "heap_height_m", "heap_front_slope_deg", "peak_found",
-      "max_force_N_per_m",   "final_displacement_m"};
+      "max_force_N_per_m",   "final_displacement_m", "peak_moment_joint_Nm_per_m", "moment_arm_joint_m",
+      "mean_force_N_per_m",  "force_sd_N_per_m"};
   return c;
 }
 
@@ -78,27 +79,42 @@ World cuttingWorld(const ParamSet& p, const std::string& consolidated_h5, int th
   return w;
 }
 
-CuttingReductions reduceSeries(const std::vector<SeriesRow>& rows, double window, double drop, double energy_at) {
+SeriesReading seriesReadingFrom(const ParamSet& p) {
+  return {.window = getReal(p, "cutting.smoothing_window"),
+          .drop = getReal(p, "cutting.peak_drop"),
+          .energy_at = getReal(p, "cutting.energy_at"),
+          .mean_from = getReal(p, "cutting.mean_force_from"),
+          .mean_to = std::min(getReal(p, "cutting.mean_force_to"), getReal(p, "cutting.travel"))};
+}
+
+CuttingReductions reduceSeries(const std::vector<SeriesRow>& rows, const SeriesReading& reading) {
   CuttingReductions r;
-  std::vector<double> s, fx, m, e;
+  std::vector<double> s, fx, m, mj, e;
   for (const auto& row : rows) {
     s.push_back(row.displacement);
     fx.push_back(row.fx);
     m.push_back(row.moment_tip);
+    mj.push_back(row.moment_joint);
     e.push_back(row.energy);
   }
-  r.fx_smooth = movingAverage(s, fx, window);
-  r.moment_smooth = movingAverage(s, m, window);
-  const Peak peak = initialPeak(s, r.fx_smooth, drop);
+  r.fx_smooth = centredMovingAverage(s, fx, reading.window);
+  r.moment_smooth = centredMovingAverage(s, m, reading.window);
+  r.moment_joint_smooth = centredMovingAverage(s, mj, reading.window);
+  const Peak peak = initialPeak(s, r.fx_smooth, reading.drop);
   r.peak_found = peak.found;
   r.peak_force = peak.value;
   r.peak_displacement = peak.x;
   if (!rows.empty()) {
     r.peak_moment = r.moment_smooth[peak.index];
     r.moment_arm = peak.value != 0 ? r.peak_moment / peak.value : 0.0;
+    r.peak_moment_joint = r.moment_joint_smooth[peak.index];
+    r.moment_arm_joint = peak.value != 0 ? r.peak_moment_joint / peak.value : 0.0;
     r.max_force = *std::max_element(r.fx_smooth.begin(), r.fx_smooth.end());
   }
-  r.energy = interpolateAt(s, e, energy_at);
+  r.energy = interpolateAt(s, e, reading.energy_at);
+  const WindowStat level = windowStat(s, fx, reading.mean_from, reading.mean_to);
+  r.mean_force = level.n ? level.mean : NAN;
+  r.force_sd = level.n ? level.sd : NAN;
   return r;
 }
 
@@ -357,11 +373,11 @@ void runCutting(const ParamSet& p, const std::string& consolidated_h5, const Job
   if (rows.back().step != w.stepCount()) record(w, s_end);
   snapshots.write(w, s_end);
 
-  const CuttingReductions red = reduceSeries(rows, getReal(p, "cutting.smoothing_window"),
-                                             getReal(p, "cutting.peak_drop"), getReal(p, "cutting.energy_at"));
+  const CuttingReductions red = reduceSeries(rows, seriesReadingFrom(p));
   {
     auto header = seriesColumns();
-    header.insert(header.end(), {"fx_smooth_N_per_m", "moment_tip_smooth_Nm_per_m", "moment_arm_smooth_m"});
+    header.insert(header.end(), {"fx_smooth_N_per_m", "moment_tip_smooth_Nm_per_m", "moment_arm_smooth_m",
+                                 "moment_joint_smooth_Nm_per_m"});
     CsvWriter csv(ctx.path("series.csv"), header);
     for (std::size_t i = 0; i < rows.size(); ++i) {
       const auto& r = rows[i];
@@ -369,7 +385,8 @@ void runCutting(const ParamSet& p, const std::string& consolidated_h5, const Job
                fmtNumber(r.fy), fmtNumber(r.moment_tip), fmtNumber(r.moment_joint), fmtNumber(r.energy),
                fmtNumber(r.kinetic), std::to_string(r.contacts), fmtNumber(red.fx_smooth[i]),
                fmtNumber(red.moment_smooth[i]),
-               fmtNumber(red.fx_smooth[i] > 0 ? red.moment_smooth[i] / red.fx_smooth[i] : 0.0)});
+               fmtNumber(red.fx_smooth[i] > 0 ? red.moment_smooth[i] / red.fx_smooth[i] : 0.0),
+               fmtNumber(red.moment_joint_smooth[i])});
     }
     csv.commit();
   }
@@ -429,7 +446,11 @@ void runCutting(const ParamSet& p, const std::string& consolidated_h5, const Job
                {"heap_front_slope_deg", fmtNumber(front_slope)},
                {"peak_found", red.peak_found ? "true" : "false"},
                {"max_force_N_per_m", fmtNumber(red.max_force)},
-               {"final_displacement_m", fmtNumber(s_end)}},
+               {"final_displacement_m", fmtNumber(s_end)},
+               {"peak_moment_joint_Nm_per_m", fmtNumber(red.peak_moment_joint)},
+               {"moment_arm_joint_m", fmtNumber(red.moment_arm_joint)},
+               {"mean_force_N_per_m", fmtNumber(red.mean_force)},
+               {"force_sd_N_per_m", fmtNumber(red.force_sd)}},
               loop.particleSteps(), loop.wallSeconds());
   fs::remove(ctx.path("checkpoint.h5"));
   fs::remove(ctx.path("series.partial.csv"));

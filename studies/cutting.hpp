@@ -45,14 +45,28 @@ struct SeriesRow {
 };
 const std::vector<std::string>& seriesColumns();
 
+// How a series is read (cutting.smoothing_window, peak_drop, energy_at, mean_force_from/to).
+struct SeriesReading {
+  double window = 2e-3, drop = 0.1, energy_at = 0.0825;
+  double mean_from = 0.005, mean_to = 0.025;
+};
+SeriesReading seriesReadingFrom(const ParamSet& p);
+
 struct CuttingReductions {
-  double peak_force = 0, peak_displacement = 0, peak_moment = 0, moment_arm = 0;
+  // The initial peak of the smoothed F_x; where none is followed by the drop (peak_found
+  // false), the largest smoothed F_x of the series stands in for it.
+  double peak_force = 0, peak_displacement = 0;
+  double peak_moment = 0, moment_arm = 0;              // about the tip, at the peak
+  double peak_moment_joint = 0, moment_arm_joint = 0;  // about the joint (the blade's top end)
   bool peak_found = false;
   double max_force = 0, energy = 0;
-  std::vector<double> fx_smooth, moment_smooth;
+  // F_x over [mean_from, mean_to] of travel, unsmoothed: a level no single stick-slip swings.
+  double mean_force = 0, force_sd = 0;
+  std::vector<double> fx_smooth, moment_smooth, moment_joint_smooth;
 };
-// Smoothing, initial peak, moment and arm at the peak, W at `energy_at` (pure).
-CuttingReductions reduceSeries(const std::vector<SeriesRow>& rows, double window, double drop, double energy_at);
+// Centred smoothing, initial peak, moments and arms at the peak, W at `energy_at`, the mean
+// force over the window (pure).
+CuttingReductions reduceSeries(const std::vector<SeriesRow>& rows, const SeriesReading& reading);
 
 // Runs the cut (resuming from ctx's checkpoint if there is one) and writes the outputs.
 void runCutting(const ParamSet& p, const std::string& consolidated_h5, const JobContext& ctx);

@@ -122,6 +122,10 @@ void checkConsistency(const Manifest& m, const ParamSet& p) {
     if (getReal(p, "cutting.energy_at") > travel)
       fail(m.file, where("cutting.energy_at"), "cutting.energy_at",
            fmt::format("{} m is beyond the blade travel {} m", getReal(p, "cutting.energy_at"), travel));
+    if (getReal(p, "cutting.mean_force_from") >= getReal(p, "cutting.mean_force_to"))
+      fail(m.file, where("cutting.mean_force_from"), "cutting.mean_force_from",
+           fmt::format("{} m is not below cutting.mean_force_to ({} m)", getReal(p, "cutting.mean_force_from"),
+                       getReal(p, "cutting.mean_force_to")));
     if (travel > 0.8 * getReal(p, "specimen.length"))
       fail(m.file, where("cutting.travel"), "cutting.travel", "the blade would run into the far wall");
   }

@@ -25,6 +25,35 @@ std::vector<double> movingAverage(const std::vector<double>& x, const std::vecto
   return out;
 }
 
+std::vector<double> centredMovingAverage(const std::vector<double>& x, const std::vector<double>& y,
+                                         double window) {
+  if (x.size() != y.size()) throw std::invalid_argument("centredMovingAverage: x and y differ in length");
+  if (window <= 0 || x.empty()) return y;
+  std::vector<double> out(y.size());
+  std::size_t lo = 0, hi = 0;  // [lo, hi) of the full window, as in movingAverage
+  const double half = window / 2;
+  for (std::size_t i = 0; i < x.size(); ++i) {
+    while (x[lo] < x[i] - half) ++lo;
+    while (hi < x.size() && x[hi] <= x[i] + half) ++hi;
+    const double h = std::min({half, x[i] - x.front(), x.back() - x[i]});
+    std::size_t a = lo, b = hi;
+    while (x[a] < x[i] - h) ++a;
+    while (b > i + 1 && x[b - 1] > x[i] + h) --b;
+    double sum = 0;
+    for (std::size_t j = a; j < b; ++j) sum += y[j];
+    out[i] = sum / static_cast<double>(b - a);
+  }
+  return out;
+}
+
+WindowStat windowStat(const std::vector<double>& x, const std::vector<double>& y, double from, double to) {
+  std::vector<double> in;
+  for (std::size_t i = 0; i < x.size() && i < y.size(); ++i)
+    if (x[i] >= from && x[i] <= to) in.push_back(y[i]);
+  const MeanSpread m = meanSpread(in);
+  return {m.mean, m.sd, m.n};
+}
+
 Peak initialPeak(const std::vector<double>& x, const std::vector<double>& y, double drop) {
   Peak p;
   if (y.empty()) return p;

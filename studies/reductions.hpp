@@ -10,6 +10,19 @@ namespace regolith {
 // x must be non-decreasing. A window of 0 returns y.
 std::vector<double> movingAverage(const std::vector<double>& x, const std::vector<double>& y, double window);
 
+// The same, with each point's window shrunk symmetrically where it would cross an end of the
+// series (half-width min(window/2, x_i - x_0, x_n - x_i)): every smoothed value is the mean
+// of a window centred on its own x, so an early peak stays where it is. The plain version's
+// window, cut off at x_0, is centred to the right of the points near the start.
+std::vector<double> centredMovingAverage(const std::vector<double>& x, const std::vector<double>& y, double window);
+
+// Mean and sample standard deviation of y over the points with from <= x <= to (n = 0: none).
+struct WindowStat {
+  double mean = 0, sd = 0;
+  std::size_t n = 0;
+};
+WindowStat windowStat(const std::vector<double>& x, const std::vector<double>& y, double from, double to);
+
 struct Peak {
   bool found = false;      // false: no maximum was followed by the drop; index is the global max
   std::size_t index = 0;

@@ -26,14 +26,15 @@ std::vector<std::string> join(std::vector<std::string> a, const std::vector<std:
 }  // namespace
 
 const std::vector<std::string>& cuttingMeasures() {
-  static const std::vector<std::string> m = {"peak_force_N_per_m", "peak_moment_Nm_per_m", "energy_J_per_m"};
+  static const std::vector<std::string> m = {"peak_force_N_per_m", "peak_moment_Nm_per_m", "energy_J_per_m",
+                                             "mean_force_N_per_m"};
   return m;
 }
 
 void writeVdwFractionTable(const std::string& path, const std::vector<std::string>& extra_axes,
                            const std::vector<ResultRow>& rows) {
   CsvWriter csv(path, join(join({"gravity"}, extra_axes), {"seed", "force_fraction", "moment_fraction",
-                                                           "energy_fraction"}));
+                                                           "energy_fraction", "mean_force_fraction"}));
   // (gravity, extra...) -> seed -> environment -> row
   std::map<std::vector<std::string>, std::map<std::string, std::map<std::string, const ResultRow*>>> pairs;
   for (const auto& r : rows) pairs[join({r.gravity}, r.extra)][r.seed][r.environment] = &r;

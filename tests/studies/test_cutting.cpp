@@ -95,6 +95,28 @@ TEST(Blade, MomentsAboutTwoPointsDifferByForceTimesDistance) {
   EXPECT_NEAR(w.momentAbout(p), 6.7 - cross(p, w.force), 1e-12);
 }
 
+TEST(CuttingReductions, ArmsAboutTipAndJointAndTheMeanForceOverItsWindow) {
+  // A series with one clear, symmetric peak (F = 100 N/m at s = 4 mm, back to 50 at 6 mm: the
+  // centred smoothing leaves it in place) and moments in a
+  // fixed ratio to the force: about the tip 0.03 m x F, about the joint (0.1 m higher) -0.07 m
+  // x F. Both arms at the peak are those ratios; the mean force over 10-20 mm is the plateau.
+  std::vector<SeriesRow> rows;
+  for (int i = 0; i <= 300; ++i) {
+    const double s = 1e-4 * i;
+    const double f = s <= 4e-3 ? 25e3 * s : s <= 6e-3 ? 100 - 25e3 * (s - 4e-3) : 50 + (i % 2 ? 5 : -5);
+    rows.push_back({.step = i, .displacement = s, .fx = f, .moment_tip = 0.03 * f, .moment_joint = -0.07 * f});
+  }
+  const CuttingReductions r =
+      reduceSeries(rows, {.window = 1e-3, .drop = 0.1, .energy_at = 0.02, .mean_from = 0.01, .mean_to = 0.02});
+  ASSERT_TRUE(r.peak_found);
+  EXPECT_NEAR(r.peak_displacement, 4e-3, 1e-9);
+  EXPECT_NEAR(r.moment_arm, 0.03, 1e-12);
+  EXPECT_NEAR(r.moment_arm_joint, -0.07, 1e-12);
+  EXPECT_NEAR(r.peak_moment_joint, -0.07 * r.peak_force, 1e-9);
+  EXPECT_NEAR(r.mean_force, 50.0, 5.0 / 101);  // 101 rows alternating +-5 about 50
+  EXPECT_NEAR(r.force_sd, 5.0, 0.05);
+}
+
 TEST(Blade, Kinematics) {
   // a = v / t_a: v(t) ramps to v at t_a; the travel of 0.1 m at v = 0.01, t_a = 0.5 takes
   // 0.5 s for the first 2.5 mm and 9.75 s more.

@@ -99,3 +99,48 @@ TEST(Reductions, MeanSpread) {
   EXPECT_NEAR(m.sd, std::sqrt(5.0 / 3.0), 1e-15);
   EXPECT_EQ(meanSpread({7.0}).sd, 0.0);
 }
+
+TEST(Reductions, CentredMovingAverageOfALineIsTheLineEverywhere) {
+  // Each value is the mean of a window centred on its own point, narrowed near the ends: a
+  // line comes back exactly, the ends included (the plain version is off by slope * h/2 there).
+  const auto x = grid(101, 0.001);
+  std::vector<double> y;
+  for (double xi : x) y.push_back(3.0 + 2.0 * xi);
+  const auto s = centredMovingAverage(x, y, 0.0101);
+  for (std::size_t i = 0; i < x.size(); ++i) EXPECT_NEAR(s[i], y[i], 1e-12) << i;
+  EXPECT_EQ(s.front(), y.front());  // no room for a window: the point itself
+  EXPECT_EQ(centredMovingAverage(x, y, 0.0), y);
+}
+
+TEST(Reductions, AnEarlyPeakIsFoundInsideTheFirstHalfWindow) {
+  // A tent peaking at x_p = 0.6 mm (rising from 0 at s = 0, back to 0 at 1.2 mm), then a long
+  // rise to twice its height: with the paper's 2 mm window (h = 1 mm > x_p) the plain moving
+  // average starts by falling (each early window reaches past the tent), and the peak it then
+  // finds is 0.49 mm past the tent's top (1.09 mm); the centred one finds it before. Continuum answer for the centred window on this
+  // tent: M(x) = a (2 x_p - x - x_p^2 / (2x)) for x_p/2 <= x <= x_p, largest at x_p/sqrt(2),
+  // where it is (2 - sqrt(2)) a x_p: the narrowing window resolves the peak to 0.71 x_p.
+  const double dx = 1e-5, xp = 6e-4, a = 1e5;  // 0.01 mm rows; tent height a x_p = 60
+  const auto x = grid(2001, dx);               // 20 mm
+  std::vector<double> y;
+  for (double xi : x)
+    y.push_back(xi <= 2 * xp ? a * std::min(xi, 2 * xp - xi) : 120.0 * (xi - 2 * xp) / (0.02 - 2 * xp));
+  const auto plain = movingAverage(x, y, 2e-3);
+  EXPECT_LT(plain[1], plain[0]);  // falls from the start: the tent is averaged away
+  const Peak missed = initialPeak(x, plain, 0.1);
+  EXPECT_GT(missed.x, xp + 0.4e-3);  // the plain average shifts it by nearly half a window
+  const auto centred = centredMovingAverage(x, y, 2e-3);
+  const Peak p = initialPeak(x, centred, 0.1);
+  ASSERT_TRUE(p.found);
+  EXPECT_NEAR(p.x, xp / std::sqrt(2.0), 2 * dx);
+  EXPECT_NEAR(p.value, (2 - std::sqrt(2.0)) * a * xp, 0.01 * a * xp);
+}
+
+TEST(Reductions, WindowStatIsTheMeanAndSpreadOfThePointsInTheWindow) {
+  const auto x = grid(11, 0.001);  // 0 .. 10 mm
+  const std::vector<double> y = {9, 1, 2, 3, 4, 5, 6, 7, 8, 9, 9};
+  const WindowStat w = windowStat(x, y, 0.001, 0.005);  // points 1..5
+  EXPECT_EQ(w.n, 5u);
+  EXPECT_DOUBLE_EQ(w.mean, 3.0);
+  EXPECT_DOUBLE_EQ(w.sd, std::sqrt(2.5));
+  EXPECT_EQ(windowStat(x, y, 0.02, 0.03).n, 0u);
+}
