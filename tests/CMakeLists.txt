@@ -37,6 +37,11 @@ add_test(NAME calibration_records
   COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/studies/records_test.sh $<TARGET_FILE:regolith>
           ${CMAKE_SOURCE_DIR}/docs/calibration/studies)
 
+# The records of the long runs (data/records): their tables are what their runs give.
+add_test(NAME long_run_records
+  COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/studies/records_test.sh $<TARGET_FILE:regolith>
+          ${CMAKE_SOURCE_DIR}/data/records)
+
 # A real one-node Slurm (needs root; skipped otherwise).
 add_test(NAME slurm_submit
   COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/slurm/slurm_test.sh $<TARGET_FILE:regolith>
