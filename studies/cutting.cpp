@@ -112,7 +112,7 @@ CuttingReductions reduceSeries(const std::vector<SeriesRow>& rows, const SeriesR
     r.max_force = *std::max_element(r.fx_smooth.begin(), r.fx_smooth.end());
   }
   r.energy = interpolateAt(s, e, reading.energy_at);
-  const WindowStat level = windowStat(s, fx, reading.mean_from, reading.mean_to);
+  const MeanSpread level = windowStat(s, fx, reading.mean_from, reading.mean_to);
   r.mean_force = level.n ? level.mean : NAN;
   r.force_sd = level.n ? level.sd : NAN;
   return r;

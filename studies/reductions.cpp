@@ -46,12 +46,11 @@ std::vector<double> centredMovingAverage(const std::vector<double>& x, const std
   return out;
 }
 
-WindowStat windowStat(const std::vector<double>& x, const std::vector<double>& y, double from, double to) {
+MeanSpread windowStat(const std::vector<double>& x, const std::vector<double>& y, double from, double to) {
   std::vector<double> in;
   for (std::size_t i = 0; i < x.size() && i < y.size(); ++i)
     if (x[i] >= from && x[i] <= to) in.push_back(y[i]);
-  const MeanSpread m = meanSpread(in);
-  return {m.mean, m.sd, m.n};
+  return meanSpread(in);
 }
 
 Peak initialPeak(const std::vector<double>& x, const std::vector<double>& y, double drop) {

@@ -16,12 +16,6 @@ std::vector<double> movingAverage(const std::vector<double>& x, const std::vecto
 // window, cut off at x_0, is centred to the right of the points near the start.
 std::vector<double> centredMovingAverage(const std::vector<double>& x, const std::vector<double>& y, double window);
 
-// Mean and sample standard deviation of y over the points with from <= x <= to (n = 0: none).
-struct WindowStat {
-  double mean = 0, sd = 0;
-  std::size_t n = 0;
-};
-WindowStat windowStat(const std::vector<double>& x, const std::vector<double>& y, double from, double to);
 
 struct Peak {
   bool found = false;      // false: no maximum was followed by the drop; index is the global max
@@ -48,5 +42,7 @@ struct MeanSpread {
   std::size_t n = 0;
 };
 MeanSpread meanSpread(const std::vector<double>& v);
+// meanSpread of the y_i whose x_i lies in [from, to] (n = 0: none).
+MeanSpread windowStat(const std::vector<double>& x, const std::vector<double>& y, double from, double to);
 
 }  // namespace regolith

@@ -25,6 +25,16 @@ namespace fs = std::filesystem;
 
 namespace {
 
+// Consolidates `specimen` with `p` in its own folder dir/name, stopping when `stop` says so.
+ConsolidationResult consolidateIn(const fs::path& dir, const std::string& name, const fs::path& specimen,
+                                  const ParamSet& p, std::function<bool()> stop) {
+  JobContext ctx;
+  ctx.dir = (dir / name).string();
+  ctx.stop_requested = std::move(stop);
+  fs::create_directories(ctx.dir);
+  return runConsolidation(p, specimen.string(), ctx);
+}
+
 // A 40 x 30 lattice of random radii (0.5-1 mm) as the specimen, written to `dir`, and the
 // parameters of a consolidation run on it: `extra` is added to the manifest's
 // [consolidation] table.
@@ -64,11 +74,7 @@ strip_height = 0.008
 
   ConsolidationResult run(const ParamSet& p, const std::string& name,
                           std::function<bool()> stop = [] { return false; }) const {
-    JobContext ctx;
-    ctx.dir = (dir / name).string();
-    ctx.stop_requested = std::move(stop);
-    fs::create_directories(ctx.dir);
-    return runConsolidation(p, (dir / "specimen.h5").string(), ctx);
+    return consolidateIn(dir, name, dir / "specimen.h5", p, std::move(stop));
   }
 };
 
@@ -107,11 +113,7 @@ min_time = 0.01
   }
   ConsolidationResult run(const ParamSet& p, const std::string& name,
                           std::function<bool()> stop = [] { return false; }) const {
-    JobContext ctx;
-    ctx.dir = (dir / name).string();
-    ctx.stop_requested = std::move(stop);
-    fs::create_directories(ctx.dir);
-    return runConsolidation(p, (dir / "specimen" / "specimen.h5").string(), ctx);
+    return consolidateIn(dir, name, dir / "specimen" / "specimen.h5", p, std::move(stop));
   }
 };
 

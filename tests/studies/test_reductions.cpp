@@ -138,7 +138,7 @@ TEST(Reductions, AnEarlyPeakIsFoundInsideTheFirstHalfWindow) {
 TEST(Reductions, WindowStatIsTheMeanAndSpreadOfThePointsInTheWindow) {
   const auto x = grid(11, 0.001);  // 0 .. 10 mm
   const std::vector<double> y = {9, 1, 2, 3, 4, 5, 6, 7, 8, 9, 9};
-  const WindowStat w = windowStat(x, y, 0.001, 0.005);  // points 1..5
+  const MeanSpread w = windowStat(x, y, 0.001, 0.005);  // points 1..5
   EXPECT_EQ(w.n, 5u);
   EXPECT_DOUBLE_EQ(w.mean, 3.0);
   EXPECT_DOUBLE_EQ(w.sd, std::sqrt(2.5));
