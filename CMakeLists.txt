@@ -31,6 +31,7 @@ find_package(HDF5 REQUIRED COMPONENTS C CXX)
 find_package(fmt REQUIRED)
 find_package(spdlog REQUIRED)
 find_package(CLI11 REQUIRED)
+find_package(hwy REQUIRED)  # Google Highway: the SIMD pair kernel (core/pair_forces.cpp)
 find_package(Boost 1.74 REQUIRED)  # header-only: Boost.Math (Student t)
 find_package(GTest REQUIRED)
 # Debian's VTK package links VTK::mpi against MPI::MPI_C, so MPI must be found first.

@@ -7,7 +7,7 @@ CMAKE_FLAGS ?=
 
 # Debian packages the project builds, tests and runs with.
 DEB_PACKAGES := cmake g++ make pkg-config libeigen3-dev libhdf5-dev libvtk9-dev libfmt-dev \
-  libboost-dev libspdlog-dev libgtest-dev libgmock-dev libtomlplusplus-dev libcli11-dev nlohmann-json3-dev xvfb xauth \
+  libboost-dev libhwy-dev libspdlog-dev libgtest-dev libgmock-dev libtomlplusplus-dev libcli11-dev nlohmann-json3-dev xvfb xauth \
   slurmctld slurmd slurm-client munge
 
 .PHONY: all deps configure build test bench bench-peer study figures paper smoke-reference clean

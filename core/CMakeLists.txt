@@ -3,6 +3,7 @@ add_library(regolith_core
   particles.cpp
   neighbor.cpp
   world.cpp
+  pair_forces.cpp
   hdf5_io.cpp
   checkpoint.cpp
   bed_io.cpp
@@ -14,4 +15,4 @@ target_include_directories(regolith_core PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}
   PRIVATE ${CMAKE_BINARY_DIR}/generated ${HDF5_INCLUDE_DIRS})
 target_include_directories(regolith_core SYSTEM PUBLIC ${HDF5_INCLUDE_DIRS})
 target_compile_definitions(regolith_core PUBLIC ${HDF5_DEFINITIONS})
-target_link_libraries(regolith_core PUBLIC Eigen3::Eigen OpenMP::OpenMP_CXX fmt::fmt ${HDF5_LIBRARIES})
+target_link_libraries(regolith_core PUBLIC Eigen3::Eigen OpenMP::OpenMP_CXX fmt::fmt hwy::hwy ${HDF5_LIBRARIES})

@@ -272,8 +272,8 @@ void World::updatePairConstants() {
 #pragma omp parallel for schedule(static) num_threads(threads_) if (p_.size() > kSerialBelow)
   for (std::size_t s = 0; s < ns; ++s) {
     const std::uint32_t i = pairs_.first[s], j = pairs_.second[s];
-    s_const_[s] = contactConstants(disk_law_, disk_law_.commonRadius(p_.r[i], p_.r[j]),
-                                   p_.m[i] * p_.m[j] / (p_.m[i] + p_.m[j]));
+    s_const_.set(s, contactConstants(disk_law_, disk_law_.commonRadius(p_.r[i], p_.r[j]),
+                                     p_.m[i] * p_.m[j] / (p_.m[i] + p_.m[j])));
   }
 }
 
@@ -282,38 +282,18 @@ void World::computeForces(double dt_h, double kick) {
   const std::size_t ns = pairs_.size();
   const ContactLaw& law = disk_law_;
 
-  // Disk–disk contacts, each into its own slot.
+  // Disk–disk contacts, each into its own slot, in blocks of slots (pair_forces.hpp).
+  const PairSlotsView view{p_.x.data(), p_.y.data(), p_.r.data(), p_.vx.data(), p_.vy.data(),
+                           p_.w.data(), pairs_.first.data(), pairs_.second.data(),
+                           s_const_.cn.data(), s_const_.cs.data(), s_const_.b.data(),
+                           s_const_.kr_kappa.data(), s_const_.cr.data(), h_fs_.data(),
+                           h_mr_.data(), s_out_.data(), s_touch_.data()};
+  constexpr std::size_t kBlock = 512;
+  const std::size_t blocks = (ns + kBlock - 1) / kBlock;
+  const PairKernel kernel = pair_kernel_;
 #pragma omp parallel for schedule(static) num_threads(threads_) if (n > kSerialBelow)
-  for (std::size_t s = 0; s < ns; ++s) {
-    const std::uint32_t i = pairs_.first[s], j = pairs_.second[s];
-    const double dx = p_.x[j] - p_.x[i], dy = p_.y[j] - p_.y[i];
-    const double rsum = p_.r[i] + p_.r[j];
-    const double d2 = dx * dx + dy * dy;
-    if (d2 >= rsum * rsum) {
-      // No contact: no force of any kind, and the history is gone.
-      h_fs_[s] = 0.0;
-      h_mr_[s] = 0.0;
-      s_out_[s] = SlotForces{};
-      s_touch_[s] = 0;
-      continue;
-    }
-    const double d = std::sqrt(d2);
-    const double nx = dx / d, ny = dy / d;
-    const double tx = -ny, ty = nx;
-    const double dvx = p_.vx[j] - p_.vx[i], dvy = p_.vy[j] - p_.vy[i];
-    ContactKinematics k{};  // rbar and m_eff are in the slot's constants
-    k.overlap = rsum - d;
-    k.vn = dvx * nx + dvy * ny;
-    const double arm_i = law.leverArm(p_.r[i], k.overlap), arm_j = law.leverArm(p_.r[j], k.overlap);
-    k.vt = dvx * tx + dvy * ty - (p_.w[i] * arm_i + p_.w[j] * arm_j);
-    k.dw = p_.w[i] - p_.w[j];
-    ContactHistory h{h_fs_[s], h_mr_[s]};
-    const ContactForces f = evaluate(law, k, s_const_[s], h, dt_h);
-    h_fs_[s] = h.fs;
-    h_mr_[s] = h.mr;
-    s_out_[s] = {f.fn * nx + f.fs * tx, f.fn * ny + f.fs * ty, -arm_i * f.fs - f.mr, -arm_j * f.fs + f.mr};
-    s_touch_[s] = 1;
-  }
+  for (std::size_t blk = 0; blk < blocks; ++blk)
+    pairForces(kernel, law, view, dt_h, blk * kBlock, std::min(ns, (blk + 1) * kBlock));
 
   // Disk–wall contacts: the disk is body i, the wall body j.
   const std::size_t nw = w_particle_.size();

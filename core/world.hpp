@@ -18,6 +18,7 @@
 
 #include "contact_law.hpp"
 #include "neighbor.hpp"
+#include "pair_forces.hpp"
 #include "particles.hpp"
 #include "wall.hpp"
 
@@ -87,6 +88,9 @@ class World {
   double timeStep() const { return dt_; }
   void setThreads(int threads);
   int threads() const { return threads_; }
+  // The disk–disk kernel: SIMD by default; the scalar reference gives the same bits.
+  void setPairKernel(PairKernel k) { pair_kernel_ = k; }
+  PairKernel pairKernel() const { return pair_kernel_; }
   // Verlet skin (m) and the interval, in steps, of spatial re-sorting (0: never).
   void setSkin(double skin);
   double skin() const { return skin_; }
@@ -152,6 +156,7 @@ class World {
   double time_ = 0.0;
   std::int64_t step_ = 0;
   int threads_ = 1;
+  PairKernel pair_kernel_ = PairKernel::Simd;
   double skin_ = 1e-4;
   std::int64_t sort_interval_ = 2000;
   std::int64_t rebuilds_ = 0;
@@ -171,12 +176,7 @@ class World {
   std::vector<double> h_fs_, h_mr_;
   // Each pair's constants, worked out once per list build: the same values the contact law
   // would compute every step (masses and radii do not change), so the results are the same bits.
-  std::vector<ContactConstants> s_const_;
-  // Force on the second body, torques on the first and the second: side by side, so the
-  // gather's scattered reads of a slot touch one cache line, not three.
-  struct alignas(32) SlotForces {
-    double fx = 0, fy = 0, ti = 0, tj = 0;
-  };
+  PairConstants s_const_;
   std::vector<SlotForces> s_out_;
   std::vector<std::uint8_t> s_touch_;
   std::vector<std::uint32_t> tr_start_, tr_slot_;  // slots where each disk is the second body

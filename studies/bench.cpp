@@ -30,6 +30,7 @@ int runBench(const BenchOptions& o) {
   world.setSkin(o.skin > 0 ? o.skin : 0.1 * r_min);
   world.setSortInterval(o.sort_interval);
   world.setThreads(o.threads);
+  world.setPairKernel(pairKernelByName(o.kernel));
   world.setTimeStep(o.dt);
   world.setGravity({0.0, -9.8});
 
@@ -59,6 +60,8 @@ int runBench(const BenchOptions& o) {
   fmt::print("particles={}\n", n);
   fmt::print("steps={}\n", o.steps);
   fmt::print("threads={}\n", o.threads);
+  fmt::print("kernel={}\n", o.kernel);
+  fmt::print("simd_target={}\n", o.kernel == "simd" ? simdTarget() : std::string("none"));
   fmt::print("dt={:g}\n", o.dt);
   fmt::print("skin={:g}\n", world.skin());
   fmt::print("rebuilds={}\n", world.rebuildCount());

@@ -14,6 +14,7 @@ struct BenchOptions {
   double dt = 1.0e-6;
   double skin = 0.0;  // 0: the engine's default for the bed
   std::int64_t sort_interval = 2000;
+  std::string kernel = "simd";  // the disk–disk kernel: simd | scalar (the reference)
 };
 
 // Runs the workload and prints its figures to stdout; returns the process exit code.

@@ -4,7 +4,8 @@ add_executable(core_tests
   core/test_physics.cpp
   core/test_neighbor.cpp
   core/test_walls.cpp
-  core/test_determinism.cpp)
+  core/test_determinism.cpp
+  core/test_pair_forces.cpp)
 target_link_libraries(core_tests PRIVATE regolith_core GTest::gtest_main)
 gtest_discover_tests(core_tests DISCOVERY_TIMEOUT 60)
 

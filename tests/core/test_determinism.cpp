@@ -73,6 +73,23 @@ TEST(Determinism, BitIdenticalForOneTwoAndFourThreads) {
   }
 }
 
+// The SIMD disk–disk kernel (the default) and the scalar reference, over rebuilds, re-sorts,
+// walls and a moving plate: the same state and wall forces to the bit.
+TEST(Determinism, SimdAndScalarKernelsGiveTheSameBits) {
+  for (const char* env : {"terrestrial", "lunar"}) {
+    std::vector<Fingerprint> prints;
+    for (const PairKernel kernel : {PairKernel::Scalar, PairKernel::Simd}) {
+      World w = scene(builtinEnvironment(env));
+      w.setPairKernel(kernel);
+      w.setThreads(2);
+      w.run(kSteps);
+      EXPECT_GT(w.touchingPairs(), 100u);
+      prints.push_back(fingerprint(w));
+    }
+    EXPECT_EQ(prints[0], prints[1]) << env;
+  }
+}
+
 TEST(Determinism, CheckpointRestartContinuesBitIdentically) {
   const auto dir = std::filesystem::temp_directory_path() / ("regolith_test_checkpoint_" + std::to_string(::getpid()));
   std::filesystem::create_directories(dir);
