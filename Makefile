@@ -10,7 +10,7 @@ DEB_PACKAGES := cmake g++ make pkg-config libeigen3-dev libhdf5-dev libvtk9-dev 
   libboost-dev libhwy-dev libspdlog-dev libgtest-dev libgmock-dev libtomlplusplus-dev libcli11-dev nlohmann-json3-dev xvfb xauth \
   slurmctld slurmd slurm-client munge
 
-.PHONY: all deps configure build test bench bench-peer study figures paper smoke-reference clean
+.PHONY: all deps configure build test bench bench-peer bench-scale study figures paper smoke-reference clean
 
 all: build
 
@@ -62,17 +62,23 @@ smoke-reference: build
 	mkdir -p manifests/reference/smoke
 	cp $(BUILD)/smoke-reference/smoke/{summary,vdw_fraction,fits}.csv manifests/reference/smoke/
 
-BENCH_BED ?= ../shared/bench/bed25k.csv
+# The benchmark on a bed the project makes (deposited once, cached under runs/bench-beds):
+# BENCH_N disks, BENCH_STEPS steps, both environments at 1 and 2 threads.
+BENCH_N ?= 25000
 BENCH_STEPS ?= 20000
 bench: build
 	@for env in terrestrial lunar; do for t in 1 2; do \
 	  echo "== regolith bench: $$env, $$t thread(s)"; \
-	  $(BUILD)/bin/regolith bench --bed $(BENCH_BED) --steps $(BENCH_STEPS) --threads $$t --environment $$env || exit 1; \
+	  $(BUILD)/bin/regolith bench --generate $(BENCH_N) --steps $(BENCH_STEPS) --threads $$t --environment $$env || exit 1; \
 	done; done
 
-# The LAMMPS GRANULAR peer on the same bed (apt-get install lammps).
+# The same side by side with the LAMMPS GRANULAR peer and the scalar kernel (apt-get install lammps).
 bench-peer: build
-	bash tests/bench/compare.sh $(BENCH_BED) $(BENCH_STEPS)
+	bash tests/bench/compare.sh $(BENCH_N) $(BENCH_STEPS)
+
+# Cost per particle-step and memory per disk at 1e4, 1e5 and 1e6 disks.
+bench-scale: build
+	bash tests/bench/scale.sh
 
 clean:
 	rm -rf $(BUILD)

@@ -1,6 +1,8 @@
 #include "bed_io.hpp"
 
 #include <charconv>
+#include <cstdio>
+#include <filesystem>
 #include <fstream>
 #include <stdexcept>
 #include <string_view>
@@ -37,6 +39,19 @@ Particles loadBedCsv(const std::string& path, double density, double thickness) 
     p.add(static_cast<std::uint32_t>(v[0]), v[1], v[2], v[3], density, thickness);
   }
   return p;
+}
+
+void saveBedCsv(const std::string& path, const Particles& p) {
+  const std::string tmp = path + ".partial";
+  {
+    std::ofstream out(tmp);
+    if (!out) throw std::runtime_error(fmt::format("{}: cannot write", tmp));
+    out << "id,x,y,radius\n";
+    for (std::size_t i = 0; i < p.size(); ++i)
+      out << fmt::format("{},{:.17g},{:.17g},{:.17g}\n", p.id[i], p.x[i], p.y[i], p.r[i]);
+    if (!out.flush()) throw std::runtime_error(fmt::format("{}: write failed", tmp));
+  }
+  std::filesystem::rename(tmp, path);
 }
 
 }  // namespace regolith

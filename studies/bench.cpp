@@ -9,6 +9,7 @@
 #include <spdlog/spdlog.h>
 
 #include "bed_io.hpp"
+#include "bench_bed.hpp"
 #include "state_hash.hpp"
 #include "world.hpp"
 
@@ -23,9 +24,24 @@ double peakRssMb() {
 }  // namespace
 
 int runBench(const BenchOptions& o) {
+  if (o.generate == 0 && o.bed.empty()) {
+    spdlog::error("regolith bench: give a bed, --generate N (one the project makes) or --bed FILE");
+    return 2;
+  }
   const Material material;  // Table 1
   World world(material, builtinEnvironment(o.environment));
-  world.particles() = loadBedCsv(o.bed, material.density, material.thickness);
+  double width = o.width;
+  std::string bed_name = o.bed;
+  if (o.generate > 0) {
+    BenchBed bed = benchBed(o.generate, o.seed, o.bed_cache, o.threads);
+    width = bed.width;
+    bed_name = fmt::format("generated n={} seed={} ({} x {} disks, {})", o.generate, o.seed, bed.tiles,
+                           bed.block, bed.block_file);
+    world.particles() = std::move(bed.particles);
+  } else {
+    world.particles() = loadBedCsv(o.bed, material.density, material.thickness);
+  }
+  if (!o.save_bed.empty()) saveBedCsv(o.save_bed, world.particles());
   const double r_min = world.particles().minRadius();
   world.setSkin(o.skin > 0 ? o.skin : 0.1 * r_min);
   world.setSortInterval(o.sort_interval);
@@ -34,11 +50,11 @@ int runBench(const BenchOptions& o) {
   world.setTimeStep(o.dt);
   world.setGravity({0.0, -9.8});
 
-  // The bin: floor y = 0 (mu 1.0), frictionless sides x = 0 and x = 0.5 (MODEL.md §3).
+  // The bin: floor y = 0 (mu 1.0), frictionless sides x = 0 and x = width.
   const double top = 0.3;
-  world.addWall({.name = "floor", .a = {0.0, 0.0}, .b = {0.5, 0.0}, .surface = {.friction = 1.0}});
+  world.addWall({.name = "floor", .a = {0.0, 0.0}, .b = {width, 0.0}, .surface = {.friction = 1.0}});
   world.addWall({.name = "left", .a = {0.0, 0.0}, .b = {0.0, top}, .surface = {.friction = 0.0}});
-  world.addWall({.name = "right", .a = {0.5, 0.0}, .b = {0.5, top}, .surface = {.friction = 0.0}});
+  world.addWall({.name = "right", .a = {width, 0.0}, .b = {width, top}, .surface = {.friction = 0.0}});
   world.prepare();
 
   const std::size_t n = world.particles().size();
@@ -56,6 +72,8 @@ int runBench(const BenchOptions& o) {
   const double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
 
   const auto e = world.energy();
+  fmt::print("bed={}\n", bed_name);
+  fmt::print("width={:.17g}\n", width);
   fmt::print("environment={}\n", o.environment);
   fmt::print("particles={}\n", n);
   fmt::print("steps={}\n", o.steps);
@@ -71,6 +89,7 @@ int runBench(const BenchOptions& o) {
   fmt::print("seconds={:.4f}\n", seconds);
   fmt::print("particle_steps_per_s={:.6e}\n", static_cast<double>(n) * o.steps / seconds);
   fmt::print("peak_rss_mb={:.1f}\n", peakRssMb());
+  fmt::print("peak_rss_kb_per_disk={:.2f}\n", peakRssMb() * 1024.0 / static_cast<double>(n));
   fmt::print("state_hash={}\n", hexHash(stateHash(world.particles())));
   std::fflush(stdout);
   return 0;

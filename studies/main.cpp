@@ -32,8 +32,18 @@ int main(int argc, char** argv) {
   });
 
   BenchOptions bench;
-  auto* cmd_bench = app.add_subcommand("bench", "Time the benchmark workload on a bed (../shared/bench)");
-  cmd_bench->add_option("--bed", bench.bed, "bed CSV (id,x,y,radius)")->required()->check(CLI::ExistingFile);
+  auto* cmd_bench = app.add_subcommand("bench", "Time the benchmark workload on a generated bed (--generate N) or a bed file");
+  auto* bed_opt = cmd_bench->add_option("--bed", bench.bed, "bed CSV (id,x,y,radius) in a bin 0.5 m wide")
+                      ->check(CLI::ExistingFile);
+  auto* gen_opt = cmd_bench->add_option("--generate", bench.generate,
+                                        "a bed the project makes: about N disks (deposited once, cached)")
+                      ->check(CLI::Range(std::int64_t{100}, std::int64_t{100000000}))
+                      ->excludes(bed_opt);
+  cmd_bench->add_option("--seed", bench.seed, "seed of the generated bed")->capture_default_str()->needs(gen_opt);
+  cmd_bench->add_option("--bed-cache", bench.bed_cache, "folder of cached generated beds")->capture_default_str();
+  cmd_bench->add_option("--width", bench.width, "bin width of a --bed file, m")->capture_default_str()->needs(bed_opt)
+      ->check(CLI::PositiveNumber);
+  cmd_bench->add_option("--save-bed", bench.save_bed, "also write the bed benchmarked to this CSV");
   cmd_bench->add_option("--steps", bench.steps, "time steps")->capture_default_str()->check(CLI::PositiveNumber);
   cmd_bench->add_option("--threads", bench.threads, "OpenMP threads")->capture_default_str()->check(CLI::PositiveNumber);
   cmd_bench->add_option("--environment", bench.environment, "terrestrial | lunar")

@@ -167,6 +167,13 @@ TEST(Determinism, ObserversRunAtTheirIntervals) {
   EXPECT_EQ(seen, (std::vector<std::int64_t>{7, 14, 21, 28}));
 }
 
+// The fingerprint of the binaries that made every committed record (calibration and long runs):
+// a change to the stepping's arithmetic, however small (an operation reordered, a contraction, a
+// new kernel), fails here. Change it only with the physics, and say so where the records are.
+TEST(EngineFingerprint, IsTheOneEveryCommittedRecordWasMadeWith) {
+  EXPECT_EQ(hexHash(engineFingerprint()), "7a77342cc49e6708");
+}
+
 TEST(EngineFingerprint, IsFixedAndMovesWithEveryPartOfTheLawItStepsThrough) {
   const std::uint64_t f = engineFingerprint();
   EXPECT_EQ(engineFingerprint(), f);  // a pure function of the engine

@@ -1,5 +1,5 @@
 #!/usr/bin/env bash
-# LAMMPS peer benchmark on the shared 25k-disk bed.
+# LAMMPS peer benchmark on a bed CSV (id,x,y,radius), as `regolith bench --save-bed` writes it.
 #
 #   run_lammps.sh [STEPS [THREADS]]      (defaults: 20000 1)
 #
@@ -9,9 +9,8 @@
 # (-sf omp -pk omp T) when the binary has it, otherwise MPI ranks
 # (mpirun -np T), reported as mode=omp / mode=mpi.
 #
-# Environment: BED (default: <repo>/../shared/bench/bed25k.csv or
-# /work/shared/bench/bed25k.csv), LMP (LAMMPS binary; default: first of
-# lmp lmp_serial lmp_mpi on PATH), KEEP=1 keeps the temp dir.
+# Environment: BED (the bed CSV; required), XHI (bin width, m; default 0.5), LMP (LAMMPS
+# binary; default: first of lmp lmp_serial lmp_mpi on PATH), KEEP=1 keeps the temp dir.
 set -euo pipefail
 
 STEPS=${1:-20000}
@@ -21,13 +20,8 @@ case $THREADS in ''|*[!0-9]*) echo "THREADS must be a positive integer" >&2; exi
 [ "$STEPS" -ge 1 ] && [ "$THREADS" -ge 1 ] || { echo "STEPS, THREADS >= 1" >&2; exit 2; }
 
 HERE=$(cd "$(dirname "${BASH_SOURCE[0]}")" && pwd)
-REPO=$(cd "$HERE/../../.." && pwd)
-if [ -z "${BED:-}" ]; then
-  for c in "$REPO/../shared/bench/bed25k.csv" "$REPO/shared/bench/bed25k.csv" /work/shared/bench/bed25k.csv; do
-    if [ -f "$c" ]; then BED=$c; break; fi
-  done
-fi
 [ -n "${BED:-}" ] && [ -f "$BED" ] || { echo "bed CSV not found (set BED=)" >&2; exit 2; }
+XHI=${XHI:-0.5}
 
 if [ -z "${LMP:-}" ]; then
   for c in lmp lmp_serial lmp_mpi; do
@@ -39,7 +33,7 @@ fi
 TMP=$(mktemp -d "${TMPDIR:-/tmp}/regolith-lammps.XXXXXX")
 if [ "${KEEP:-0}" = 1 ]; then echo "temp dir: $TMP" >&2; else trap 'rm -rf "$TMP"' EXIT; fi
 
-python3 "$HERE/bed_to_lammps.py" "$BED" "$TMP/bed.data" >"$TMP/convert.txt"
+python3 "$HERE/bed_to_lammps.py" "$BED" "$TMP/bed.data" --xhi "$XHI" >"$TMP/convert.txt"
 
 # LAMMPS version and packages
 "$LMP" -h >"$TMP/help.txt" 2>&1 || true
@@ -52,7 +46,7 @@ done
 # thermo every few thousand steps (at most 5000), at least 4 lines per run
 THERMO=$(( STEPS / 4 )); [ "$THERMO" -gt 5000 ] && THERMO=5000; [ "$THERMO" -lt 1 ] && THERMO=1
 
-ARGS=(-in "$HERE/in.bed25k" -var data "$TMP/bed.data" -var steps "$STEPS" -var thermo "$THERMO"
+ARGS=(-in "$HERE/in.bed25k" -var data "$TMP/bed.data" -var steps "$STEPS" -var xhi "$XHI" -var thermo "$THERMO"
       -log "$TMP/log.lammps" -screen "$TMP/screen.txt" -nocite)
 export OMP_NUM_THREADS=1
 TIMEV=""
