@@ -270,7 +270,7 @@ std::vector<ReportBlock> paperSection(const StudyData& s, const std::string& ref
       "Published values we hold, from `{}`. Differences are (ours - paper) / paper. "
       "The paper's cutting forces, moments and energies are shown only in its figures and are "
       "not held as numbers here, so the peak force is compared with the analytic Rankine band "
-      "instead (PROCEDURES.md §5: order and trend should agree, not the values).",
+      "instead (docs/procedures.md §5: order and trend should agree, not the values).",
       ref)));
 
   // Parameters.

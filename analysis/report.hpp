@@ -23,7 +23,7 @@ std::string toHtml(const std::vector<ReportBlock>& blocks, const std::string& ba
 
 std::string base64(const std::string& bytes);
 
-// Rankine passive force on a smooth vertical blade per metre (PROCEDURES.md §5):
+// Rankine passive force on a smooth vertical blade per metre (docs/procedures.md §5):
 // P = 1/2 gamma z^2 Kp + 2 c z sqrt(Kp), Kp = tan^2(45 deg + phi/2); gamma in N/m^3, c in Pa.
 double rankinePassive(double gamma, double depth, double phi_deg, double cohesion);
 

@@ -1,5 +1,5 @@
 #pragma once
-// The lunar regolith contact law (MODEL.md §2–3) as a small pure evaluator: it sees one
+// The lunar regolith contact law (docs/model.md §2–3) as a small pure evaluator: it sees one
 // contact's kinematics and history and returns forces. Neighbour lists, threads and
 // accumulation live in the force loop (world.cpp).
 #include <cmath>
@@ -14,10 +14,10 @@ enum class StiffnessReading { Contact, PerBall };
 // Where a contact's tangential velocity and the torques of its tangential force are taken:
 // on each disk's rim (r, the classic choice and the default), or at the contact point, the
 // middle of the overlap (r - u_n/2), where a pair turning rigidly has no relative tangential
-// velocity and the pair's two torques conserve angular momentum (MODEL.md: "the contact points").
+// velocity and the pair's two torques conserve angular momentum (docs/model.md: "the contact points").
 enum class LeverArm { Radius, ContactPoint };
 
-// Material parameters with the defaults of MODEL.md (Table 1 and the marked choices).
+// Material parameters with the defaults of docs/model.md (Table 1 and the marked choices).
 struct Material {
   double density = 2600.0;        // kg/m^3, solid
   double kn = 7.5e7;              // N/m
@@ -43,7 +43,7 @@ struct Environment {
   double layer_thickness = 1.5e-8;   // D, m
 };
 
-// The built-in environments (MODEL.md §5); throws std::invalid_argument for other names.
+// The built-in environments (docs/model.md §5); throws std::invalid_argument for other names.
 Environment builtinEnvironment(std::string_view name);
 std::vector<std::string> builtinEnvironmentNames();
 
@@ -54,7 +54,7 @@ std::string_view name(CommonRadius c);
 std::string_view name(StiffnessReading s);
 std::string_view name(LeverArm a);
 
-// Surface of a rigid wall: per-wall friction and switches (MODEL.md §3).
+// Surface of a rigid wall: per-wall friction and switches (docs/model.md §3).
 struct WallSurface {
   double friction = 0.0;
   bool rolling = false;

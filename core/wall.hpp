@@ -1,5 +1,5 @@
 #pragma once
-// Rigid line-segment walls with prescribed or controlled translation (MODEL.md §3).
+// Rigid line-segment walls with prescribed or controlled translation (docs/model.md §3).
 #include <string>
 
 #include <Eigen/Core>

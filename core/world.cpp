@@ -454,7 +454,7 @@ std::vector<int> World::contactsPerParticle() const {
 }
 
 double World::maxUnbalancedForceRatio() const {
-  // Mean unbalanced force over mean contact force (PROCEDURES.md §2's equilibrium measure).
+  // Mean unbalanced force over mean contact force (docs/procedures.md §2's equilibrium measure).
   double unbalanced = 0.0, contact = 0.0;
   std::size_t nc = 0, nf = 0;
   for (std::size_t i = 0; i < p_.size(); ++i) {

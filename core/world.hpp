@@ -188,7 +188,7 @@ class World {
   std::vector<std::uint8_t> ws_touch_;
 };
 
-// Delta t = f sqrt(m_min / k_n) (MODEL.md §4); f > 0.3 is refused unless forced.
+// Delta t = f sqrt(m_min / k_n) (docs/model.md §4); f > 0.3 is refused unless forced.
 double stableTimeStep(double min_mass, double kn, double fraction, bool force = false);
 
 }  // namespace regolith

@@ -1,5 +1,5 @@
 #pragma once
-// Biaxial compression (PROCEDURES.md §4): the specimen of the run's seed (width x height from
+// Biaxial compression (docs/procedures.md §4): the specimen of the run's seed (width x height from
 // specimen.length x specimen.height) between rigid platens, lateral walls servo-controlled to
 // the confining stress, no gravity; isotropic confinement to sigma_3, then axial compression
 // at a constant strain rate to biaxial.max_strain.

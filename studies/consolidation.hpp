@@ -1,5 +1,5 @@
 #pragma once
-// Gravity consolidation of a stored specimen and the initial stress state (PROCEDURES.md §2).
+// Gravity consolidation of a stored specimen and the initial stress state (docs/procedures.md §2).
 #include <string>
 #include <vector>
 

@@ -1,5 +1,5 @@
 #pragma once
-// The soil cutting test (PROCEDURES.md §3): a rigid blade driven through the consolidated
+// The soil cutting test (docs/procedures.md §3): a rigid blade driven through the consolidated
 // ground of the run's seed, gravity and environment; force, moment and energy series, field
 // snapshots, and the run's reductions.
 //

@@ -13,9 +13,9 @@ constexpr double kInf = 1e300;
 }  // namespace
 
 const std::vector<ParamSpec>& parameterTable() {
-  // Defaults: Table 1 of Jiang et al. 2017 and the [choice]s of MODEL.md / PROCEDURES.md.
+  // Defaults: Table 1 of Jiang et al. 2017 and the [choice]s of docs/model.md / docs/procedures.md.
   static const std::vector<ParamSpec> table = {
-      // material (MODEL.md §1-2); the specimen is generated with its own low friction
+      // material (docs/model.md §1-2); the specimen is generated with its own low friction
       {"material.density", T::Real, 2600.0, S::Specimen, 1.0, 1e5, false, {}, "solid density, kg/m^3"},
       {"material.thickness", T::Real, 1.0, S::Specimen, 0.0, kInf, true, {}, "disk thickness t, m"},
       {"material.kn", T::Real, 7.5e7, S::Specimen, 0.0, kInf, true, {}, "normal contact stiffness, N/m"},
@@ -35,11 +35,11 @@ const std::vector<ParamSpec>& parameterTable() {
        {"radius", "contact_point"},
        "where the tangential velocity and torques are taken: each disk's rim r, or the contact point r - u_n/2",
        true},
-      // walls (MODEL.md §3)
+      // walls (docs/model.md §3)
       {"walls.floor_friction", T::Real, 1.0, S::Consolidation, 0.0, 100.0, false, {}, "bin floor mu"},
       {"walls.side_friction", T::Real, 0.0, S::Consolidation, 0.0, 100.0, false, {}, "bin sides mu"},
       {"walls.blade_friction", T::Real, 0.5, S::Run, 0.0, 100.0, false, {}, "blade mu (steel-regolith)"},
-      // specimen (PROCEDURES.md §1)
+      // specimen (docs/procedures.md §1)
       {"specimen.length", T::Real, 0.5, S::Specimen, 0.0, kInf, true, {}, "bin length L, m"},
       {"specimen.height", T::Real, 0.15, S::Specimen, 0.0, kInf, true, {}, "ground height H, m"},
       {"specimen.void_ratio", T::Real, 0.22, S::Specimen, 0.18, 2.0, false, {}, "planar void ratio e"},
@@ -58,10 +58,10 @@ const std::vector<ParamSpec>& parameterTable() {
       {"specimen.kinetic_fraction", T::Real, 1e-3, S::Specimen, 0.0, 1.0, true, {},
        "... and kinetic energy is below this fraction of (1/2) M v_plate^2"},
       {"specimen.max_layer_time", T::Real, 1.0, S::Specimen, 0.0, kInf, true, {}, "give up on a layer after, s"},
-      // time (MODEL.md §4)
+      // time (docs/model.md §4)
       {"time.step_fraction", T::Real, 0.15, S::Specimen, 0.0, 5.0, true, {}, "dt = f sqrt(m_min/kn)"},
       {"time.force_step", T::Boolean, false, S::Specimen, {}, {}, false, {}, "allow f > 0.3"},
-      // consolidation (PROCEDURES.md §2)
+      // consolidation (docs/procedures.md §2)
       {"consolidation.unbalanced_ratio", T::Real, 1e-3, S::Consolidation, 0.0, 1.0, true, {},
        "equilibrium: mean unbalanced / mean contact force below this"},
       {"consolidation.kinetic_ratio", T::Real, 1e-6, S::Consolidation, 0.0, 1.0, true, {},
@@ -79,7 +79,7 @@ const std::vector<ParamSpec>& parameterTable() {
        false, Value{0.0}},
       {"consolidation.strip_height", T::Real, 0.01, S::Consolidation, 0.0, kInf, true, {}, "stress strips, m"},
       {"consolidation.wall_margin", T::Real, 0.05, S::Consolidation, 0.0, kInf, false, {}, "strips stay this far from the sides, m"},
-      // cutting (PROCEDURES.md §3)
+      // cutting (docs/procedures.md §3)
       {"cutting.depth", T::Real, 0.07, S::Run, 0.0, kInf, true, {}, "depth of the blade tip below the surface, m"},
       {"cutting.attack_angle", T::Real, 0.0, S::Run, -60.0, 60.0, false, {},
        "blade inclination from vertical, degrees; positive leans its top forward (+x)"},
@@ -106,7 +106,7 @@ const std::vector<ParamSpec>& parameterTable() {
        "affected zone: disks faster than this times v"},
       {"walls.blade_rolling", T::Boolean, false, S::Run, {}, {}, false, {}, "rolling resistance at blade contacts"},
       {"walls.blade_vdw", T::Boolean, false, S::Run, {}, {}, false, {}, "vdW attraction at blade contacts (lunar runs)"},
-      // angle of repose (PROCEDURES.md §4): the box is the specimen (length x height)
+      // angle of repose (docs/procedures.md §4): the box is the specimen (length x height)
       {"repose.runout", T::Real, 3.0, S::Run, 0.0, kInf, true, {}, "run-out floor beyond the gate, in box heights"},
       {"repose.floor_rolling", T::Boolean, true, S::Run, {}, {}, false, {},
        "rolling resistance at the floor and run-out contacts (without it a lone disk rolls on)"},
@@ -129,7 +129,7 @@ const std::vector<ParamSpec>& parameterTable() {
       {"repose.min_time", T::Real, 0.3, S::Run, 0.0, kInf, false, {}, "slump at least, s"},
       {"repose.max_time", T::Real, 10.0, S::Run, 0.0, kInf, true, {}, "give up after, s"},
       {"repose.discard", T::Real, 0.15, S::Run, 0.0, 0.45, false, {}, "fraction of the slope dropped at each end"},
-      // biaxial compression (PROCEDURES.md §4): the sample is the specimen (length = width)
+      // biaxial compression (docs/procedures.md §4): the sample is the specimen (length = width)
       {"biaxial.confining_kPa", T::Real, 10.0, S::Run, 0.0, kInf, true, {}, "confining stress sigma_3, kPa"},
       {"biaxial.strain_rate", T::Real, 0.05, S::Run, 0.0, kInf, true, {},
        "axial strain rate, 1/s (inertial number I = rate d sqrt(rho / sigma_3) is reported)"},

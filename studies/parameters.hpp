@@ -1,5 +1,5 @@
 #pragma once
-// Every manifest parameter, its type, default (the paper's value or MODEL.md's [choice]),
+// Every manifest parameter, its type, default (the paper's value or docs/model.md's [choice]),
 // bounds and the stage it belongs to. One table: adding a parameter is one entry.
 #include <cstdint>
 #include <map>

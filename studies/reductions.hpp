@@ -1,6 +1,6 @@
 #pragma once
 // Reductions of recorded series, pure functions: smoothing over the blade travel, the initial
-// peak, interpolation, linear fits (PROCEDURES.md §3).
+// peak, interpolation, linear fits (docs/procedures.md §3).
 #include <cstddef>
 #include <vector>
 

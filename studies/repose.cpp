@@ -99,7 +99,7 @@ void runRepose(const ParamSet& p, const std::string& consolidated_h5, const JobC
     weight += q.m[i] * std::abs(w.gravity().y());
   }
   // The run-out: a floor of the bin's roughness beyond the gate, closed by a stop; the domain
-  // widens with it. Walls have no rolling resistance by default (MODEL.md §3), so a lone disk
+  // widens with it. Walls have no rolling resistance by default (docs/model.md §3), so a lone disk
   // on the floor would roll on without loss and the slump would never come to rest:
   // repose.floor_rolling gives the floors the disks' rolling resistance.
   const WallSurface floor{.friction = getReal(p, "walls.floor_friction"), .rolling = getBool(p, "repose.floor_rolling")};

@@ -1,5 +1,5 @@
 #pragma once
-// The angle of repose (slump test, PROCEDURES.md §4): the consolidated box of the run's seed,
+// The angle of repose (slump test, docs/procedures.md §4): the consolidated box of the run's seed,
 // gravity and environment loses its right wall (removed, or lifted slowly) and slumps onto a
 // rough run-out floor until the kinetic energy is negligible; the angle is fitted to the top
 // of the slope, its crest and toe discarded.

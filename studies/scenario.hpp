@@ -14,7 +14,7 @@ namespace regolith {
 
 Material materialFrom(const ParamSet& p);
 Environment environmentFrom(const ParamSet& p);  // "environment.*" of a run
-// The rule of MODEL.md §4 with the manifest's fraction and guard.
+// The rule of docs/model.md §4 with the manifest's fraction and guard.
 double timeStepFrom(const ParamSet& p, double min_mass, double kn);
 
 // Walls "floor", "left", "right" of a bin [0, length] x [0, height].

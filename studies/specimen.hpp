@@ -1,6 +1,6 @@
 #pragma once
 // Specimen generation by multi-layer under-compaction (UCM, Jiang, Konrad & Leroueil 2003;
-// PROCEDURES.md §1). A stage: cached by its parameters, shared by every run of a seed.
+// docs/procedures.md §1). A stage: cached by its parameters, shared by every run of a seed.
 #include <string>
 #include <vector>
 

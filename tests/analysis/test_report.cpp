@@ -33,7 +33,7 @@ int count(const std::string& text, const std::string& what) {
 }  // namespace
 
 TEST(Report, RankineMatchesTheProceduresBand) {
-  // PROCEDURES.md §5: z = 0.07 m, gamma(1 g) = 20.9 kN/m^3.
+  // docs/procedures.md §5: z = 0.07 m, gamma(1 g) = 20.9 kN/m^3.
   EXPECT_NEAR(rankinePassive(20.9e3, 0.07, 38.8, 0), 223, 1.0);
   EXPECT_NEAR(rankinePassive(20.9e3 / 6, 0.07, 38.8, 0), 37, 0.5);
   EXPECT_NEAR(rankinePassive(20.9e3, 0.07, 42.6, 200), 330, 1.5);

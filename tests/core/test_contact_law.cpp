@@ -1,4 +1,4 @@
-// The contact evaluator against MODEL.md's numbers and sign conventions (pure, no engine).
+// The contact evaluator against docs/model.md's numbers and sign conventions (pure, no engine).
 #include <gtest/gtest.h>
 
 #include <cmath>
@@ -22,7 +22,7 @@ ContactKinematics still(double overlap, double m_eff = 3e-3) {
 
 TEST(ContactLaw, VdwForceAndRollingStiffnessMatchModelTable) {
   const ContactLaw law = diskLaw(kTable1, kLunar);
-  // MODEL.md §6: A/(6 pi D^3) = 675.9 Pa; F_v = 0.659 / 0.769 / 0.879 N/m; K_r = 8.09.
+  // docs/model.md §6: A/(6 pi D^3) = 675.9 Pa; F_v = 0.659 / 0.769 / 0.879 N/m; K_r = 8.09.
   EXPECT_NEAR(law.vdw_pressure, 675.9, 0.05);
   EXPECT_NEAR(law.vdwForce(0.75e-3), 0.659, 0.0005);
   EXPECT_NEAR(law.vdwForce(0.875e-3), 0.769, 0.0005);
@@ -156,7 +156,7 @@ TEST(ContactLaw, WallLawTakesPerWallSwitches) {
   EXPECT_TRUE(v.rolling);
 }
 
-// The engine works these out once per contact; each must be MODEL.md's value.
+// The engine works these out once per contact; each must be docs/model.md's value.
 TEST(ContactLaw, ContactConstantsAreTheDashpotsWidthAndRollingStiffness) {
   Material m = kTable1;
   m.rolling_damping = 0.3;

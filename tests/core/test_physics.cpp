@@ -1,4 +1,4 @@
-// Engine-level verification cases with known answers (PROCEDURES.md §6), each stepping the
+// Engine-level verification cases with known answers (docs/procedures.md §6), each stepping the
 // full engine: lists, force loop, integration.
 #include <gtest/gtest.h>
 
@@ -148,7 +148,7 @@ TEST(Physics, RollingMomentGrowsWithKrKappaThenCapsAtLoadPlusVdw) {
 }
 
 TEST(Physics, AContactMadeAgainStartsWithoutTheOldOnesHistory) {
-  // MODEL.md §2: at u_n <= 0 a contact is deleted with all its history. A pair that sheared and
+  // docs/model.md §2: at u_n <= 0 a contact is deleted with all its history. A pair that sheared and
   // twisted, parted by less than the skin (so it keeps its slot in the list) and touched again
   // must start from F_s = M = 0, not from what the old contact stored.
   for (const auto& env : {kTerr, kLunar}) {
@@ -216,7 +216,7 @@ double clampedDashpotRestitution(double xi) {
 }
 
 // The same collision by the law alone: the overlap u of two equal disks (m_eff = m/2) from
-// first touch at du/dt = 2 v0, m_eff u'' = -F_n, F_n = kn u - F_v + c_n u' >= -F_v (MODEL.md §2),
+// first touch at du/dt = 2 v0, m_eff u'' = -F_n, F_n = kn u - F_v + c_n u' >= -F_v (docs/model.md §2),
 // integrated by RK4 at a thousandth of a millionth of the contact's half period until u <= 0;
 // returns e, or 0 if the disks are still together after 50 half periods (captured).
 double lawRestitution(const ContactLaw& law, double m_eff, double fv, double v0) {

@@ -81,7 +81,7 @@ TEST(Walls, RemovedWallReleasesItsDisks) {
 }
 
 TEST(TimeStep, RuleAndGuard) {
-  // MODEL.md §4: 0.15 sqrt(m/kn) is about 1.2e-6 s for a 1.5 mm disk (m = 4.59e-3 kg/m).
+  // docs/model.md §4: 0.15 sqrt(m/kn) is about 1.2e-6 s for a 1.5 mm disk (m = 4.59e-3 kg/m).
   const double m = diskMass(0.75e-3);
   EXPECT_NEAR(m, 4.59e-3, 0.005e-3);
   EXPECT_NEAR(stableTimeStep(m, 7.5e7, 0.15), 1.17e-6, 0.01e-6);

@@ -77,7 +77,7 @@ TEST(Manifest, ParsesAndExpandsTheCartesianProduct) {
 }
 
 TEST(Manifest, ARunThatSetsNothingHasTheModelsValues) {
-  // MODEL.md §1-3: Table 1 and the marked choices, as a run resolves them with nothing set.
+  // docs/model.md §1-3: Table 1 and the marked choices, as a run resolves them with nothing set.
   const auto runs = expand(parseManifest("schema = 1\n[study]\nname = \"defaults\"\nscenario = \"cutting\"\n", "test.toml"));
   ASSERT_EQ(runs.size(), 1u);
   const ParamSet& p = runs[0].params;
@@ -100,7 +100,7 @@ TEST(Manifest, ARunThatSetsNothingHasTheModelsValues) {
   EXPECT_EQ(getString(p, "run.environment"), "terrestrial");
 
   // The bin's walls: floor mu 1, sides 0, and neither rolling resistance nor adhesion, even in
-  // vacuum (MODEL.md §3: both are per-wall switches, off unless a wall asks).
+  // vacuum (docs/model.md §3: both are per-wall switches, off unless a wall asks).
   const Environment lunar = builtinEnvironment("lunar");
   World w(m, lunar);
   addBin(w, 0.5, 0.15, getReal(p, "walls.floor_friction"), getReal(p, "walls.side_friction"));

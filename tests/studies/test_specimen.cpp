@@ -1,4 +1,4 @@
-// The specimen (PROCEDURES.md §1): the disks drawn for the target void ratio, and the
+// The specimen (docs/procedures.md §1): the disks drawn for the target void ratio, and the
 // multi-layer under-compaction reaching it layer by layer; and the stepping loop every stage
 // runs in, as far as its progress reports go.
 #include <gtest/gtest.h>
@@ -33,7 +33,7 @@ ParamSet specimenParams(const std::string& extra = "", int seed = 1) {
 }  // namespace
 
 TEST(Specimen, DrawsTheDisksOfTheTargetSolidArea) {
-  // MODEL.md §6: the paper's bin, 0.5 m x 0.15 m at e = 0.22 with d uniform in [1.5, 2] mm,
+  // docs/model.md §6: the paper's bin, 0.5 m x 0.15 m at e = 0.22 with d uniform in [1.5, 2] mm,
   // holds about 25,400 disks: A_s = L H / (1 + e) over the mean disk area pi E[d^2] / 4, with
   // E[d^2] = (a^2 + a b + b^2) / 3.
   const ParamSet p = specimenParams();
@@ -62,7 +62,7 @@ TEST(Specimen, DrawsTheDisksOfTheTargetSolidArea) {
 }
 
 TEST(Specimen, UnderCompactionTakesEachLayerToItsTargetAndTheWholeToE) {
-  // PROCEDURES.md §1 on the tests' 6 cm x 3 cm ground (tests/studies/data/small_consolidation.toml:
+  // docs/procedures.md §1 on the tests' 6 cm x 3 cm ground (tests/studies/data/small_consolidation.toml:
   // 3 layers, frictionless compaction, since a bin this small jams above e = 0.22 with
   // friction). Layer k is compacted until layers 1..k reach e_k = e (1 + U_k), U_k = U_1
   // ((N - k) / (N - 1))^p: with U_1 = 0.15, p = 1, 0.253, 0.2365, then e = 0.22 itself.

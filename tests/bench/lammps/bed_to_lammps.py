@@ -56,8 +56,9 @@ def main(argv=None):
         o.write(f"{a.ylo:.17g} {yhi:.17g} ylo yhi\n")
         o.write(f"{-zh:.17g} {zh:.17g} zlo zhi\n\n")
         o.write("Atoms # sphere\n\n")
+        shift = 1 if min(pid for pid, _, _, _ in rows) == 0 else 0  # LAMMPS ids start at 1
         for pid, x, y, r in rows:
-            o.write(f"{pid} 1 {2.0 * r:.17g} {a.density:.17g} {x:.17g} {y:.17g} 0\n")
+            o.write(f"{pid + shift} 1 {2.0 * r:.17g} {a.density:.17g} {x:.17g} {y:.17g} 0\n")
     print(f"particles={len(rows)}")
     print(f"box=[{a.xlo},{a.xhi}]x[{a.ylo},{yhi:.6g}] rmax={rmax:.6g} ytop={ytop:.6g}")
 
