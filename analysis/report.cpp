@@ -19,6 +19,7 @@
 
 #include "calibration.hpp"
 #include "figures.hpp"
+#include "paper_claims.hpp"
 #include "paper_reference.hpp"
 #include "reductions.hpp"
 #include "results.hpp"
@@ -268,9 +269,10 @@ std::vector<ReportBlock> paperSection(const StudyData& s, const std::string& ref
   }
   out.push_back(para(fmt::format(
       "Published values we hold, from `{}`. Differences are (ours - paper) / paper. "
-      "The paper's cutting forces, moments and energies are shown only in its figures and are "
-      "not held as numbers here, so the peak force is compared with the analytic Rankine band "
-      "instead (docs/procedures.md §5: order and trend should agree, not the values).",
+      "The paper prints its cutting forces, moments and energies only as figures; what it states "
+      "in numbers or words about them is set beside ours row by row below, and the peak force "
+      "is also compared with the analytic Rankine band (docs/procedures.md §5: order and trend "
+      "should agree, not the values).",
       ref)));
 
   // Parameters.
@@ -358,6 +360,32 @@ std::vector<ReportBlock> paperSection(const StudyData& s, const std::string& ref
           {"environment", "g", "sigma_v", "diff", "sigma_h", "diff", "K0", "diff", "e (ours)"},
           rows));
     }
+  }
+
+  // The paper's cutting results, row by row.
+  const fs::path pcut = fs::path(ref) / "paper_cutting.csv";
+  if (fs::exists(pcut) && s.scenario == "cutting" && !s.runs.empty()) {
+    const std::vector<ClaimRow> claims = judgePaperCutting(cuttingOutcomes(s), readCsv(pcut.string()));
+    int holds = 0, fails = 0;
+    std::vector<std::vector<std::string>> rows;
+    for (const ClaimRow& c : claims) {
+      holds += c.verdict == Verdict::Holds;
+      fails += c.verdict == Verdict::DoesNotHold;
+      rows.push_back({c.quantity, c.gravity.empty() ? "-" : c.gravity, c.environment.empty() ? "-" : c.environment,
+                      c.paper, c.ours.empty() ? "-" : c.ours, std::string(name(c.verdict)), c.basis});
+    }
+    const double n_particles = s.runs.front().number("n_particles");
+    out.push_back(heading("The paper's cutting results (paper Section 5)", 3));
+    out.push_back(para(fmt::format(
+        "Each row of `paper_cutting.csv` beside this study: {} hold, {} do not, {} are not measured "
+        "here. Numbers agree when the paper's lies within two standard deviations over seeds of "
+        "ours or within {:.0f} % of itself, whichever is wider; a trend holds when the "
+        "least-squares slope against g has the paper's sign. This study's grounds have {} disks "
+        "and its blade moves at {} m/s (the paper: about 25,400 disks, 0.01 m/s): at another "
+        "scale the verdicts are those of a proxy.",
+        holds, fails, claims.size() - holds - fails, 100 * kRelativeAgreement, num(n_particles, 5),
+        num(s.runs.front().parameter("cutting.speed", kNaN)))));
+    out.push_back(table({"quantity", "g", "environment", "paper", "ours", "verdict", "rule"}, rows));
   }
 
   // Rankine band for the peak force.
