@@ -18,6 +18,7 @@
 #include <nlohmann/json.hpp>
 
 #include "calibration.hpp"
+#include "earthmoving.hpp"
 #include "figures.hpp"
 #include "paper_claims.hpp"
 #include "paper_reference.hpp"
@@ -417,6 +418,89 @@ std::vector<ReportBlock> paperSection(const StudyData& s, const std::string& ref
     out.push_back(
         table({"environment", "g", "peak F_x (N/m)", "Rankine P (N/m)", "ours / P"}, rows));
   }
+  return out;
+}
+
+#ifndef REGOLITH_CALIBRATION_ENVELOPE
+#define REGOLITH_CALIBRATION_ENVELOPE "docs/calibration/studies/biaxial/mohr_coulomb.csv"
+#endif
+
+// The peak force beside the earthmoving equation (earthmoving.hpp) for the blade and depth of
+// each run, with two envelopes: the project's own biaxial calibration and the paper's.
+std::vector<ReportBlock> earthmovingSection(const StudyData& s, const std::string& ref) {
+  std::vector<ReportBlock> out;
+  if (s.runs.empty()) return out;
+  struct Envelope {
+    double phi = kNaN, c_kPa = kNaN;
+  };
+  std::map<std::string, Envelope> ours, paper;
+  const PaperCalibration pc = readPaperCalibration(ref);
+  for (const char* env : {"terrestrial", "lunar"}) paper[env] = {pc.frictionAngle(env), pc.cohesion(env)};
+  const fs::path mc = REGOLITH_CALIBRATION_ENVELOPE;
+  std::string ours_note = "not found";
+  if (fs::exists(mc)) {
+    const Columns c = readColumns(mc.string());
+    const CsvTable t = readCsv(mc.string());
+    for (std::size_t i = 0; i < t.rows.size(); ++i) {
+      // A negative intercept is no cohesion: the envelope through the origin stands in for it.
+      const double coh = c.at("cohesion_kPa")[i];
+      ours[t.rows[i][0]] = coh > 0 ? Envelope{c.at("friction_angle_deg")[i], coh}
+                                   : Envelope{c.at("friction_angle_c0_deg")[i], 0.0};
+    }
+    ours_note = fmt::format("`{}`", mc.filename().string());
+  }
+  const StudyRun& r0 = s.runs.front();
+  const double z = r0.parameter("cutting.depth", kNaN), rho = r0.parameter("material.density", 2600);
+  const double rake = 90.0 - r0.parameter("cutting.attack_angle", 0.0);
+  const double delta = std::atan(r0.parameter("walls.blade_friction", 0.5)) * 180.0 / std::numbers::pi;
+  const auto predict = [&](const Envelope& e, double gamma) {
+    return earthmovingForce({.unit_weight = gamma, .depth = z, .rake_deg = rake, .blade_friction_deg = delta,
+                             .friction_deg = e.phi, .cohesion = 1e3 * e.c_kPa});
+  };
+  std::vector<std::vector<std::string>> rows;
+  for (const auto& env : s.environments)
+    for (double g : s.gravities) {
+      const Stat f = seedStat(s, env, g, "peak_force_N_per_m");
+      if (f.n == 0) continue;
+      const Stat m = seedStat(s, env, g, "mean_force_N_per_m");
+      const double e = ourStress(s, env, g).e;
+      const double gamma = rho * kG * g / (1 + (std::isfinite(e) ? e : 0.22));
+      std::vector<std::string> row{env, gravityLabel(g),
+                                   f.n > 1 ? fmt::format("{} ± {}", num(f.mean), num(f.sd, 2)) : num(f.mean),
+                                   m.n ? num(m.mean) : "-"};
+      for (const auto* envelopes : {&ours, &paper}) {
+        const auto it = envelopes->find(env);
+        if (it == envelopes->end()) {
+          row.insert(row.end(), {"-", "-"});
+          continue;
+        }
+        const EarthmovingForce p = predict(it->second, gamma);
+        row.push_back(fmt::format("{} ({} + {})", num(p.horizontal), num(p.weight_part), num(p.cohesion_part)));
+        row.push_back(num(f.mean / p.horizontal, 3));
+      }
+      rows.push_back(std::move(row));
+    }
+  out.push_back(heading("Peak force beside the earthmoving equation", 3));
+  std::vector<std::string> env_text;
+  for (const char* env : {"terrestrial", "lunar"}) {
+    const auto o = ours.find(env);
+    env_text.push_back(fmt::format("{}: ours phi {} deg, c {} kPa; paper phi {} deg, c {} kPa", env,
+                                   o == ours.end() ? "-" : num(o->second.phi, 3),
+                                   o == ours.end() ? "-" : num(o->second.c_kPa, 2), num(paper[env].phi, 3),
+                                   num(paper[env].c_kPa, 2)));
+  }
+  out.push_back(para(fmt::format(
+      "The horizontal force of the fundamental earthmoving equation (Reece; McKyes 1985) on this "
+      "study's blade: depth {} m, rake {} deg, blade friction delta = atan(mu_blade) = {} deg, no "
+      "adhesion or surcharge, gamma = rho g / (1 + e), the failure plane chosen to minimise the "
+      "force. Envelopes ({}; ours from the project's biaxial calibration, {}, a negative intercept "
+      "read as c = 0 with the envelope through the origin): {}. Predicted force as total (weight "
+      "part + cohesion part), N/m; ratios are the DEM's initial peak over it. The equation knows "
+      "neither the heap's surcharge nor a failure zone that grows at low gravity.",
+      num(z), num(rake), num(delta, 3), "peak Mohr-Coulomb", ours_note, fmt::join(env_text, "; "))));
+  out.push_back(table({"environment", "g", "DEM peak F_x (N/m)", "DEM mean F_x", "equation, our envelope",
+                       "peak / it", "equation, paper's envelope", "peak / it"},
+                      rows));
   return out;
 }
 
@@ -926,8 +1010,10 @@ int runReport(const std::string& dir, const ReportOptions& options) {
     im.text = f.caption;
     b.push_back(im);
   }
-  if (cutting)
+  if (cutting) {
     for (auto& blk : paperSection(s, ref)) b.push_back(std::move(blk));
+    for (auto& blk : earthmovingSection(s, ref)) b.push_back(std::move(blk));
+  }
   else if (s.scenario == "biaxial" || s.scenario == "repose")
     for (auto& blk : calibrationSection(s, ref)) b.push_back(std::move(blk));
   if (s.scenario == "repose") {

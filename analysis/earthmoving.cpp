@@ -1,0 +1,73 @@
+#include "earthmoving.hpp"
+
+#include <cmath>
+#include <limits>
+#include <numbers>
+
+#include <boost/math/tools/minima.hpp>
+
+namespace regolith {
+
+namespace {
+
+constexpr double kDeg = std::numbers::pi / 180.0;
+constexpr double kNaN = std::numeric_limits<double>::quiet_NaN();
+
+double cot(double x) { return std::cos(x) / std::sin(x); }
+
+}  // namespace
+
+EarthmovingForce earthmovingForceAt(const EarthmovingInputs& in, double failure_angle_deg) {
+  EarthmovingForce f;
+  f.failure_angle_deg = failure_angle_deg;
+  const double a = in.rake_deg * kDeg, b = failure_angle_deg * kDeg, phi = in.friction_deg * kDeg;
+  const double delta = in.blade_friction_deg * kDeg;
+  const double bp = b + phi;
+  const double denominator = std::cos(a + delta) + std::sin(a + delta) * cot(bp);
+  if (!(b > 0) || !(bp < std::numbers::pi) || !(denominator > 0)) {
+    f.total = f.horizontal = f.vertical = kNaN;
+    f.weight_part = f.cohesion_part = f.adhesion_part = f.surcharge_part = kNaN;
+    return f;
+  }
+  const double cot_a = std::abs(in.rake_deg - 90.0) < 1e-12 ? 0.0 : cot(a);
+  const double n_gamma = (cot_a + cot(b)) / (2.0 * denominator);
+  const double n_c = (1.0 + cot(b) * cot(bp)) / denominator;
+  const double n_ca = (1.0 - cot_a * cot(bp)) / denominator;
+  const double n_q = (cot_a + cot(b)) / denominator;
+  const double d = in.depth;
+  const double weight = in.unit_weight * d * d * n_gamma, cohesion = in.cohesion * d * n_c;
+  const double adhesion = in.adhesion * d * n_ca, surcharge = in.surcharge * d * n_q;
+  f.total = weight + cohesion + adhesion + surcharge;
+  const double h = std::sin(a + delta), v = std::cos(a + delta);
+  f.horizontal = f.total * h;
+  f.vertical = f.total * v;
+  f.weight_part = weight * h;
+  f.cohesion_part = cohesion * h;
+  f.adhesion_part = adhesion * h;
+  f.surcharge_part = surcharge * h;
+  return f;
+}
+
+EarthmovingForce earthmovingForce(const EarthmovingInputs& in) {
+  const auto total = [&](double b) {
+    const double p = earthmovingForceAt(in, b).total;
+    return std::isfinite(p) ? p : std::numeric_limits<double>::max();
+  };
+  // A scan finds the basin (P runs to infinity at both ends of the admissible range), Brent's
+  // method the minimum in it.
+  double best = 0.1, best_p = total(best);
+  for (double b = 0.1; b <= 89.9; b += 0.1)
+    if (const double p = total(b); p < best_p) best = b, best_p = p;
+  const auto [b, p] = boost::math::tools::brent_find_minima(total, std::max(0.05, best - 0.1),
+                                                             std::min(89.95, best + 0.1), 40);
+  (void)p;
+  return earthmovingForceAt(in, b);
+}
+
+double coulombPassiveCoefficient(double friction_deg, double wall_friction_deg) {
+  const double phi = friction_deg * kDeg, delta = wall_friction_deg * kDeg;
+  const double root = std::sqrt(std::sin(phi + delta) * std::sin(phi) / std::cos(delta));
+  return std::cos(phi) * std::cos(phi) / (std::cos(delta) * (1.0 - root) * (1.0 - root));
+}
+
+}  // namespace regolith

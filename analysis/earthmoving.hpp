@@ -1,0 +1,50 @@
+#pragma once
+// The fundamental earthmoving equation (Reece 1964; McKyes, Soil Cutting and Tillage, 1985):
+// the force on a wide blade cutting a Mohr-Coulomb soil, from a rigid soil wedge in front of
+// it that slides on a plane failure surface. Per metre of blade width:
+//
+//   P = gamma d^2 N_gamma + c d N_c + c_a d N_ca + q d N_q,        D = cos(a + delta) + sin(a + delta) cot(b + phi)
+//   N_gamma = (cot a + cot b) / (2 D)     N_c  = (1 + cot b cot(b + phi)) / D
+//   N_q     = (cot a + cot b) / D         N_ca = (1 - cot a cot(b + phi)) / D
+//
+// with a the blade's rake angle from the horizontal (90 deg: vertical), b the failure plane's
+// angle from the horizontal, chosen to minimise P; P acts at delta from the blade's normal, so
+// the horizontal force (the cutting resistance) is P sin(a + delta). A pure function: no study,
+// no files. The inertial term of the full equation (gamma v^2 d / g N_a) is left out: it is
+// v^2 / (g d) of the weight term, below 1e-3 at the paper's 0.01 m/s even at 1/6 g.
+namespace regolith {
+
+struct EarthmovingInputs {
+  double unit_weight = 0;      // gamma = rho_bulk g, N/m^3
+  double depth = 0;            // d, m
+  double rake_deg = 90;        // a, blade to the horizontal
+  double blade_friction_deg = 0;  // delta, soil on blade
+  double adhesion = 0;         // c_a, Pa
+  double friction_deg = 0;     // phi, soil
+  double cohesion = 0;         // c, Pa
+  double surcharge = 0;        // q on the surface in front of the blade, Pa
+};
+
+struct EarthmovingForce {
+  double failure_angle_deg = 0;  // b
+  double total = 0;              // P, N/m, at delta from the blade normal
+  double horizontal = 0;         // P sin(a + delta): the cutting resistance
+  double vertical = 0;           // P cos(a + delta), positive pressing the blade down
+  // The horizontal force's four parts: weight, cohesion, adhesion, surcharge.
+  double weight_part = 0, cohesion_part = 0, adhesion_part = 0, surcharge_part = 0;
+};
+
+// The force for a given failure plane angle b (degrees); NaN where the wedge cannot stand
+// (b + phi >= 180 deg, or D <= 0).
+EarthmovingForce earthmovingForceAt(const EarthmovingInputs& in, double failure_angle_deg);
+
+// The same for the b that minimises P (the passive failure the soil chooses), found by a scan
+// over 0.1..89.9 deg and Brent's method around its best point.
+EarthmovingForce earthmovingForce(const EarthmovingInputs& in);
+
+// Coulomb's passive earth pressure coefficient for a vertical wall with wall friction delta and a
+// level backfill: the textbook limit of the equation above (c = c_a = q = 0, a = 90 deg), whose
+// thrust is P = gamma d^2 Kp / 2.
+double coulombPassiveCoefficient(double friction_deg, double wall_friction_deg);
+
+}  // namespace regolith

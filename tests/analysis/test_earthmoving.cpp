@@ -1,0 +1,100 @@
+// The earthmoving equation against its textbook limits (Rankine, Coulomb) and against the
+// wedge's equilibrium solved as a linear system.
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <numbers>
+#include <random>
+
+#include <Eigen/Dense>
+
+#include "earthmoving.hpp"
+
+using namespace regolith;
+
+namespace {
+constexpr double kDeg = std::numbers::pi / 180.0;
+double rankineKp(double phi_deg) { return std::pow(std::tan((45.0 + phi_deg / 2.0) * kDeg), 2); }
+}  // namespace
+
+TEST(Earthmoving, ASmoothVerticalBladeMeetsRankinesPassiveWedge) {
+  for (const double phi : {25.0, 38.8, 42.6}) {
+    EarthmovingInputs in{.unit_weight = 20.9e3, .depth = 0.07, .friction_deg = phi};
+    const EarthmovingForce f = earthmovingForce(in);
+    EXPECT_NEAR(f.horizontal, 0.5 * 20.9e3 * 0.07 * 0.07 * rankineKp(phi), 1e-6 * f.horizontal) << phi;
+    EXPECT_NEAR(f.failure_angle_deg, 45.0 - phi / 2.0, 1e-3) << phi;
+    EXPECT_NEAR(f.vertical, 0.0, 1e-9 * f.horizontal);
+    // With cohesion: + 2 c d sqrt(Kp), at the same failure plane.
+    in.cohesion = 200.0;
+    const EarthmovingForce fc = earthmovingForce(in);
+    EXPECT_NEAR(fc.cohesion_part, 2.0 * 200.0 * 0.07 * std::sqrt(rankineKp(phi)), 1e-6 * fc.cohesion_part);
+    EXPECT_NEAR(fc.horizontal, f.horizontal + fc.cohesion_part, 1e-6 * fc.horizontal);
+  }
+  // docs/procedures.md §5's band: 223 N/m terrestrial at 1 g, 1393 N/m lunar at 5 g.
+  EXPECT_NEAR(earthmovingForce({.unit_weight = 20.9e3, .depth = 0.07, .friction_deg = 38.8}).horizontal, 223, 1);
+  EXPECT_NEAR(earthmovingForce({.unit_weight = 5 * 20.9e3, .depth = 0.07, .friction_deg = 42.6, .cohesion = 200})
+                  .horizontal,
+              1393, 1);
+}
+
+TEST(Earthmoving, ARoughVerticalBladeMeetsCoulombsPassiveThrust) {
+  for (const double phi : {30.0, 38.8}) {
+    for (const double delta : {10.0, phi / 2.0, 26.6}) {
+      const EarthmovingForce f = earthmovingForce(
+          {.unit_weight = 20.9e3, .depth = 0.07, .blade_friction_deg = delta, .friction_deg = phi});
+      const double coulomb = 0.5 * 20.9e3 * 0.07 * 0.07 * coulombPassiveCoefficient(phi, delta);
+      EXPECT_NEAR(f.total, coulomb, 1e-6 * coulomb) << phi << " " << delta;
+      EXPECT_NEAR(f.horizontal, coulomb * std::cos(delta * kDeg), 1e-6 * coulomb);
+    }
+  }
+  EXPECT_NEAR(coulombPassiveCoefficient(38.8, 0.0), rankineKp(38.8), 1e-12);
+}
+
+TEST(Earthmoving, WithoutCohesionTheForceIsProportionalToGravity) {
+  EarthmovingInputs in{.unit_weight = 20.9e3 / 6, .depth = 0.07, .rake_deg = 75, .blade_friction_deg = 26.6,
+                       .friction_deg = 41.8};
+  const EarthmovingForce low = earthmovingForce(in);
+  in.unit_weight *= 30;  // 1/6 g -> 5 g
+  const EarthmovingForce high = earthmovingForce(in);
+  EXPECT_NEAR(high.horizontal / low.horizontal, 30.0, 1e-6);
+  EXPECT_NEAR(high.failure_angle_deg, low.failure_angle_deg, 1e-3);
+  // With cohesion the force is no longer proportional: the cohesive part is the same.
+  in.cohesion = 230;
+  const EarthmovingForce hc = earthmovingForce(in);
+  in.unit_weight /= 30;
+  const EarthmovingForce lc = earthmovingForce(in);
+  EXPECT_GT(lc.horizontal / low.horizontal, hc.horizontal / high.horizontal);
+}
+
+// The wedge's two equilibrium equations solved for the blade force P and the soil reaction R
+// at a given failure plane, from the forces' directions alone, against the N factors.
+TEST(Earthmoving, TheNFactorsAreTheWedgesEquilibrium) {
+  std::mt19937_64 rng(3);
+  std::uniform_real_distribution<double> u(0.0, 1.0);
+  for (int k = 0; k < 200; ++k) {
+    const EarthmovingInputs in{.unit_weight = 1e3 + 1e5 * u(rng), .depth = 0.02 + 0.2 * u(rng),
+                               .rake_deg = 45 + 45 * u(rng), .blade_friction_deg = 30 * u(rng),
+                               .adhesion = 500 * u(rng), .friction_deg = 20 + 25 * u(rng),
+                               .cohesion = 2000 * u(rng), .surcharge = 3000 * u(rng)};
+    const double beta = 10 + 50 * u(rng);
+    const double a = in.rake_deg * kDeg, b = beta * kDeg, phi = in.friction_deg * kDeg,
+                 delta = in.blade_friction_deg * kDeg, d = in.depth;
+    const double top = d * (1 / std::tan(a) + 1 / std::tan(b));  // the wedge's surface length
+    const Eigen::Vector2d weight(0, -(0.5 * in.unit_weight * d * top + in.surcharge * top));
+    const Eigen::Vector2d cohesion = -in.cohesion * d / std::sin(b) * Eigen::Vector2d(std::cos(b), std::sin(b));
+    const Eigen::Vector2d adhesion = in.adhesion * d / std::sin(a) * Eigen::Vector2d(std::cos(a), -std::sin(a));
+    Eigen::Matrix2d m;
+    m.col(0) << std::sin(a + delta), std::cos(a + delta);  // P's direction on the wedge
+    m.col(1) << -std::sin(b + phi), std::cos(b + phi);    // R's
+    const Eigen::Vector2d pr = m.colPivHouseholderQr().solve(-(weight + cohesion + adhesion));
+    const EarthmovingForce f = earthmovingForceAt(in, beta);
+    if (pr(1) < 0) continue;  // the plane would have to pull: no wedge
+    EXPECT_NEAR(f.total, pr(0), 1e-9 * std::abs(pr(0))) << k;
+  }
+}
+
+TEST(Earthmoving, AnImpossibleWedgeIsNotANumber) {
+  const EarthmovingInputs in{.unit_weight = 1e4, .depth = 0.1, .friction_deg = 40};
+  EXPECT_TRUE(std::isnan(earthmovingForceAt(in, 150).total));  // b + phi beyond 180 deg
+  EXPECT_TRUE(std::isnan(earthmovingForceAt(in, 0).total));
+}
