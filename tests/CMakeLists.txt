@@ -16,7 +16,8 @@ add_test(NAME bench_smoke
 add_executable(studies_tests studies/test_manifest.cpp studies/test_table_diff.cpp
   studies/test_reductions.cpp studies/test_cutting.cpp
   studies/test_snapshots.cpp studies/test_runner.cpp studies/test_specimen.cpp
-  studies/test_consolidation.cpp studies/test_bench_bed.cpp)
+  studies/test_consolidation.cpp studies/test_bench_bed.cpp
+  studies/test_repose.cpp studies/test_biaxial.cpp)
 # VTK directly: the snapshot test reads its files back with VTK's readers.
 target_link_libraries(studies_tests PRIVATE regolith_studies GTest::gtest_main ${VTK_LIBRARIES})
 target_compile_definitions(studies_tests PRIVATE REGOLITH_SOURCE_DIR="${CMAKE_SOURCE_DIR}")
