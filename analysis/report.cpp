@@ -10,8 +10,10 @@
 #include <map>
 #include <numbers>
 #include <optional>
+#include <set>
 #include <sstream>
 #include <string_view>
+#include <tuple>
 
 #include <fmt/format.h>
 #include <spdlog/spdlog.h>
@@ -449,37 +451,59 @@ std::vector<ReportBlock> earthmovingSection(const StudyData& s, const std::strin
     }
     ours_note = fmt::format("`{}`", mc.filename().string());
   }
-  const StudyRun& r0 = s.runs.front();
-  const double z = r0.parameter("cutting.depth", kNaN), rho = r0.parameter("material.density", 2600);
-  const double rake = 90.0 - r0.parameter("cutting.attack_angle", 0.0);
-  const double delta = std::atan(r0.parameter("walls.blade_friction", 0.5)) * 180.0 / std::numbers::pi;
-  const auto predict = [&](const Envelope& e, double gamma) {
-    return earthmovingForce({.unit_weight = gamma, .depth = z, .rake_deg = rake, .blade_friction_deg = delta,
-                             .friction_deg = e.phi, .cohesion = 1e3 * e.c_kPa});
+  // One row per environment, gravity, blade angle, depth and blade friction: the seeds' peaks
+  // against the equation for that blade.
+  struct Group {
+    std::string env;
+    double g, attack, depth, blade_mu;
+    std::vector<const StudyRun*> runs;
   };
+  std::vector<Group> groups;
+  for (const auto& r : s.runs) {
+    const double attack = r.parameter("cutting.attack_angle", 0.0), depth = r.parameter("cutting.depth", kNaN);
+    const double mu = r.parameter("walls.blade_friction", 0.5);
+    auto it = std::find_if(groups.begin(), groups.end(), [&](const Group& gr) {
+      return gr.env == r.environment && gr.g == r.gravity && gr.attack == attack && gr.depth == depth &&
+             gr.blade_mu == mu;
+    });
+    if (it == groups.end()) it = groups.insert(groups.end(), Group{r.environment, r.gravity, attack, depth, mu, {}});
+    it->runs.push_back(&r);
+  }
+  const auto rank = [&](const std::string& e) {
+    return std::find(s.environments.begin(), s.environments.end(), e) - s.environments.begin();
+  };
+  std::stable_sort(groups.begin(), groups.end(), [&](const Group& a, const Group& b) {
+    return std::tuple(rank(a.env), a.g, a.attack, a.depth) < std::tuple(rank(b.env), b.g, b.attack, b.depth);
+  });
+  const double rho = s.runs.front().parameter("material.density", 2600);
   std::vector<std::vector<std::string>> rows;
-  for (const auto& env : s.environments)
-    for (double g : s.gravities) {
-      const Stat f = seedStat(s, env, g, "peak_force_N_per_m");
-      if (f.n == 0) continue;
-      const Stat m = seedStat(s, env, g, "mean_force_N_per_m");
-      const double e = ourStress(s, env, g).e;
-      const double gamma = rho * kG * g / (1 + (std::isfinite(e) ? e : 0.22));
-      std::vector<std::string> row{env, gravityLabel(g),
-                                   f.n > 1 ? fmt::format("{} ± {}", num(f.mean), num(f.sd, 2)) : num(f.mean),
-                                   m.n ? num(m.mean) : "-"};
-      for (const auto* envelopes : {&ours, &paper}) {
-        const auto it = envelopes->find(env);
-        if (it == envelopes->end()) {
-          row.insert(row.end(), {"-", "-"});
-          continue;
-        }
-        const EarthmovingForce p = predict(it->second, gamma);
-        row.push_back(fmt::format("{} ({} + {})", num(p.horizontal), num(p.weight_part), num(p.cohesion_part)));
-        row.push_back(num(f.mean / p.horizontal, 3));
+  std::set<std::string> blades;
+  for (const Group& gr : groups) {
+    const Stat f = runStat(gr.runs, "peak_force_N_per_m");
+    if (f.n == 0) continue;
+    const Stat m = runStat(gr.runs, "mean_force_N_per_m");
+    const double e = ourStress(s, gr.env, gr.g).e;
+    const double gamma = rho * kG * gr.g / (1 + (std::isfinite(e) ? e : 0.22));
+    const double rake = 90.0 - gr.attack, delta = std::atan(gr.blade_mu) * 180.0 / std::numbers::pi;
+    blades.insert(fmt::format("depth {} m, rake {} deg, delta = atan(mu_blade) = {} deg", num(gr.depth), num(rake),
+                              num(delta, 3)));
+    std::vector<std::string> row{gr.env, gravityLabel(gr.g), num(gr.attack), num(gr.depth),
+                                 f.n > 1 ? fmt::format("{} ± {}", num(f.mean), num(f.sd, 2)) : num(f.mean),
+                                 m.n ? num(m.mean) : "-"};
+    for (const auto* envelopes : {&ours, &paper}) {
+      const auto it = envelopes->find(gr.env);
+      if (it == envelopes->end()) {
+        row.insert(row.end(), {"-", "-"});
+        continue;
       }
-      rows.push_back(std::move(row));
+      const EarthmovingForce p =
+          earthmovingForce({.unit_weight = gamma, .depth = gr.depth, .rake_deg = rake, .blade_friction_deg = delta,
+                            .friction_deg = it->second.phi, .cohesion = 1e3 * it->second.c_kPa});
+      row.push_back(fmt::format("{} ({} + {})", num(p.horizontal), num(p.weight_part), num(p.cohesion_part)));
+      row.push_back(num(f.mean / p.horizontal, 3));
     }
+    rows.push_back(std::move(row));
+  }
   out.push_back(heading("Peak force beside the earthmoving equation", 3));
   std::vector<std::string> env_text;
   for (const char* env : {"terrestrial", "lunar"}) {
@@ -490,16 +514,16 @@ std::vector<ReportBlock> earthmovingSection(const StudyData& s, const std::strin
                                    num(paper[env].c_kPa, 2)));
   }
   out.push_back(para(fmt::format(
-      "The horizontal force of the fundamental earthmoving equation (Reece; McKyes 1985) on this "
-      "study's blade: depth {} m, rake {} deg, blade friction delta = atan(mu_blade) = {} deg, no "
-      "adhesion or surcharge, gamma = rho g / (1 + e), the failure plane chosen to minimise the "
-      "force. Envelopes ({}; ours from the project's biaxial calibration, {}, a negative intercept "
-      "read as c = 0 with the envelope through the origin): {}. Predicted force as total (weight "
-      "part + cohesion part), N/m; ratios are the DEM's initial peak over it. The equation knows "
-      "neither the heap's surcharge nor a failure zone that grows at low gravity.",
-      num(z), num(rake), num(delta, 3), "peak Mohr-Coulomb", ours_note, fmt::join(env_text, "; "))));
-  out.push_back(table({"environment", "g", "DEM peak F_x (N/m)", "DEM mean F_x", "equation, our envelope",
-                       "peak / it", "equation, paper's envelope", "peak / it"},
+      "The horizontal force of the fundamental earthmoving equation (Reece; McKyes 1985) on each "
+      "run's blade ({}), no adhesion or surcharge, gamma = rho g / (1 + e), the failure plane "
+      "chosen to minimise the force. Envelopes (peak Mohr-Coulomb; ours from the project's biaxial "
+      "calibration, {}, a negative intercept read as c = 0 with the envelope through the origin): "
+      "{}. Predicted force as total (weight part + cohesion part), N/m; ratios are the DEM's "
+      "initial peak (mean over seeds) over it. The equation knows neither the heap's surcharge nor "
+      "a failure zone that grows at low gravity.",
+      fmt::join(blades, "; "), ours_note, fmt::join(env_text, "; "))));
+  out.push_back(table({"environment", "g", "attack angle (deg)", "depth (m)", "DEM peak F_x (N/m)", "DEM mean F_x",
+                       "equation, our envelope", "peak / it", "equation, paper's envelope", "peak / it"},
                       rows));
   return out;
 }

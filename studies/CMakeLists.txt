@@ -1,7 +1,7 @@
 find_package(nlohmann_json REQUIRED)
 find_package(tomlplusplus REQUIRED)
 
-add_library(regolith_studies bench.cpp bench_bed.cpp parameters.cpp manifest.cpp expand.cpp scenario.cpp measure.cpp
+add_library(regolith_studies bench.cpp bench_bed.cpp bodies.cpp parameters.cpp manifest.cpp expand.cpp scenario.cpp measure.cpp
   results.cpp specimen.cpp consolidation.cpp table_diff.cpp run_filter.cpp runner.cpp snapshots.cpp
   reductions.cpp cutting.cpp study_tables.cpp study.cpp slurm.cpp repose.cpp biaxial.cpp)
 target_include_directories(regolith_studies PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})

@@ -4,6 +4,7 @@
 
 #include <fmt/format.h>
 
+#include "bodies.hpp"
 #include "manifest.hpp"
 
 namespace regolith {
@@ -24,6 +25,8 @@ int runExpand(const std::string& path) {
     for (const auto& [k, v] : r.swept) {
       std::string s = describe(v);
       if (s.size() > 2 && s.front() == '"') s = s.substr(1, s.size() - 2);
+      if (k == "gravity" && std::holds_alternative<double>(v))
+        if (const auto body = bodyOfGravityFactor(std::get<double>(v))) s = fmt::format("{:.4g} {}", std::get<double>(v), *body);
       row += fmt::format(" {:>14}", s);
     }
     const JobWork work = estimateJobWork(r.params, m.scenario);

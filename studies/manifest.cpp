@@ -12,6 +12,7 @@
 #include <nlohmann/json.hpp>
 #include <toml++/toml.h>
 
+#include "bodies.hpp"
 #include "contact_law.hpp"
 #include "counter_rng.hpp"
 #include "repose.hpp"
@@ -113,6 +114,24 @@ void checkConsistency(const Manifest& m, const ParamSet& p) {
   if (const double xi = getReal(p, "repose.damping_ratio"); xi < 0 && xi != -1.0)
     fail(m.file, where("repose.damping_ratio"), "repose.damping_ratio",
          fmt::format("{} is neither -1 (the material's) nor a ratio in [0, 1]", xi));
+  if (scenarioSettlesUnderGravity(m.scenario)) {
+    // The ground cannot be at rest before its top has had time to fall its own height, which
+    // takes at least sqrt(2 H / g) (longer while gravity ramps up); the consolidation stops at
+    // relax + ramp + max_time. A bound from below: a ground refused here would surely not settle.
+    const double g = kOneG * getReal(p, "run.gravity"), height = getReal(p, "specimen.height");
+    const double before = getReal(p, "consolidation.relax_time") + getReal(p, "consolidation.gravity_ramp_time");
+    const double limit = getReal(p, "consolidation.max_time");
+    const double fall = g > 0 ? std::sqrt(2.0 * height / g) : INFINITY;
+    if (fall > before + limit) {
+      const auto body = bodyOfGravityFactor(getReal(p, "run.gravity"));
+      fail(m.file, where("gravity"), "sweep.gravity",
+           fmt::format("at g = {:.4g} m/s^2{} the {} m ground cannot settle in time: its top needs sqrt(2 H / g) "
+                       "= {:.3g} s to fall its height, and the consolidation stops {} s after gravity is fully on "
+                       "(consolidation.max_time); set consolidation.max_time above {:.3g} s (the settling costs "
+                       "that much simulated time per ground)",
+                       g, body ? " (" + *body + ")" : "", height, fall, limit, fall - before));
+    }
+  }
   if (m.scenario == "cutting") {
     const double depth = getReal(p, "cutting.depth"), height = getReal(p, "specimen.height");
     if (depth >= height - 2 * d_max)
@@ -234,7 +253,16 @@ Manifest parseManifest(const std::string& text, const std::string& file) {
       for (const toml::node& item : *node.as_array()) {
         if (path == "gravity") {
           static const ParamSpec g{"gravity", ParamType::Real, 1.0, Stage::Consolidation, 0.0, 100.0, true, {}, ""};
-          axis.values.push_back(convert(file, key, item, g));
+          if (item.is_string()) {  // a body's name: its surface gravity's factor
+            const Body* body = findBody(*item.value<std::string>());
+            if (!body)
+              fail(file, lineOf(item), key,
+                   fmt::format("'{}' is not a known body ({}); give a factor of 9.8 m/s^2 instead",
+                               *item.value<std::string>(), knownBodyNames()));
+            axis.values.emplace_back(gravityFactor(*body));
+          } else {
+            axis.values.push_back(convert(file, key, item, g));
+          }
         } else if (path == "environment") {
           if (!item.is_string()) fail(file, lineOf(item), key, "expected environment names");
           const std::string name = *item.value<std::string>();

@@ -29,6 +29,7 @@
 #include <omp.h>
 #include <spdlog/spdlog.h>
 
+#include "bodies.hpp"
 #include "build_info.hpp"
 #include "engine_fingerprint.hpp"
 #include "state_hash.hpp"
@@ -241,6 +242,7 @@ int executeRun(const Study& s, const std::string& id, int threads) {
   nlohmann::json swept = nlohmann::json::object();
   for (const auto& [k, v] : run->swept) swept[k] = plain(v);
   rec["swept"] = swept;
+  if (const auto body = bodyOfGravityFactor(getReal(run->params, "run.gravity"))) rec["gravity_body"] = *body;
   // Every attempt at the run, oldest first: a resumed run's provenance names only the binary that
   // finished it, so each attempt keeps its own binary, times and outcome.
   nlohmann::json attempts = nlohmann::json::array();

@@ -3,6 +3,7 @@
 #include <gtest/gtest.h>
 
 #include "paper_claims.hpp"
+#include "study_data.hpp"
 
 using namespace regolith;
 
@@ -74,4 +75,19 @@ TEST(PaperClaims, TheInitialPeakAgainstTheMeanForceAndTheArmDifference) {
   EXPECT_EQ(rows[3].verdict, Verdict::Holds) << rows[3].ours;  // 0.006 and 0.007 m
   EXPECT_EQ(rows[4].verdict, Verdict::NotMeasured);
   EXPECT_EQ(rows[4].paper, "0.86 kPa");
+}
+
+TEST(PaperClaims, OutcomesTakeTheSeedsRowsOfTheSharesTableNotItsMeanAndSd) {
+  StudyData s;
+  s.gravities = {0.1667, 5.0};
+  s.vdw = CsvTable{"vdw_fraction.csv",
+                   {"gravity", "seed", "force_fraction", "moment_fraction", "energy_fraction", "mean_force_fraction"},
+                   {{"0.1667", "1", "0.2", "0.3", "0.1", "0.4"},
+                    {"0.1667", "2", "0.4", "0.3", "0.1", "0.4"},
+                    {"0.1667", "mean", "0.3", "0.3", "0.1", "0.4"},
+                    {"0.1667", "sd", "0.14", "0", "0", "0"},
+                    {"5", "1", "0.05", "0.06", "0.02", "0.03"}}};
+  const CuttingOutcomes o = cuttingOutcomes(s);
+  EXPECT_EQ(o.share.at("force").at(0.1667), (std::vector<double>{0.2, 0.4}));
+  EXPECT_EQ(o.share.at("energy").at(5.0), (std::vector<double>{0.02}));
 }

@@ -9,6 +9,7 @@
 #include <fmt/format.h>
 #include <nlohmann/json.hpp>
 
+#include "bodies.hpp"
 #include "manifest.hpp"
 #include "parameters.hpp"
 #include "scenario.hpp"
@@ -323,4 +324,44 @@ TEST(ManifestDocs, EveryShippedManifestIsValid) {
     }
   }
   EXPECT_GE(n, 8);
+}
+
+TEST(Manifest, GravityMayNameABodyAndResolvesToItsFactor) {
+  const std::string head = "schema = 1\n[study]\nname = \"b\"\nscenario = \"consolidation\"\nroot_seed = 1\n[sweep]\n";
+  const auto runs = expand(parseManifest(head + "gravity = [\"moon\", \"mars\", \"earth\", 0.5]\n", "b.toml"));
+  ASSERT_EQ(runs.size(), 4u);
+  EXPECT_DOUBLE_EQ(getReal(runs[0].params, "run.gravity"), 1.62 / 9.8);
+  EXPECT_DOUBLE_EQ(getReal(runs[1].params, "run.gravity"), 3.71 / 9.8);
+  EXPECT_EQ(getReal(runs[2].params, "run.gravity"), 1.0);
+  // A body and its factor written as a number are the same run.
+  const auto numeric = expand(parseManifest(head + fmt::format("gravity = [{:.17g}]\n", 1.62 / 9.8), "b.toml"));
+  EXPECT_EQ(numeric[0].id, runs[0].id);
+  EXPECT_EQ(bodyOfGravityFactor(1.62 / 9.8), std::optional<std::string>("moon"));
+  EXPECT_EQ(bodyOfGravityFactor(0.5), std::nullopt);
+  expectError(head + "gravity = [\"pluto\"]\n", 7, "sweep.gravity", "not a known body (mercury, venus, earth, moon");
+}
+
+TEST(Manifest, AGroundThatCannotSettleInItsTimeLimitIsRefused) {
+  const std::string head = "schema = 1\n[study]\nname = \"b\"\nscenario = \"cutting\"\nroot_seed = 1\n[sweep]\n"
+                           "gravity = [\"phobos\"]\n";
+  // On Phobos (0.0057 m/s^2) the 0.15 m ground's top needs 7.25 s to fall its height; the
+  // consolidation stops 1 s (the ramp) + 3 s (max_time) after it starts.
+  try {
+    expand(parseManifest(head, "test.toml"));
+    ADD_FAILURE() << "a Phobos ground with a 3 s limit was accepted";
+  } catch (const ManifestError& e) {
+    const std::string msg = e.what();
+    EXPECT_EQ(msg.rfind("test.toml:7: sweep.gravity", 0), 0u) << msg;
+    EXPECT_NE(msg.find("(phobos)"), std::string::npos) << msg;
+    EXPECT_NE(msg.find("set consolidation.max_time above 6.25 s"), std::string::npos) << msg;
+  }
+  EXPECT_NO_THROW(expand(parseManifest(head + "[consolidation]\nmax_time = 6.5\n", "test.toml")));
+  // The Moon's ground falls in 0.43 s: well inside the default limit. A biaxial sample is held
+  // by its walls and does not settle under gravity at all.
+  EXPECT_NO_THROW(expand(parseManifest(
+      "schema = 1\n[study]\nname = \"b\"\nscenario = \"cutting\"\nroot_seed = 1\n[sweep]\ngravity = [\"moon\"]\n",
+      "test.toml")));
+  EXPECT_NO_THROW(expand(parseManifest(
+      "schema = 1\n[study]\nname = \"b\"\nscenario = \"biaxial\"\nroot_seed = 1\n[sweep]\ngravity = [\"phobos\"]\n",
+      "test.toml")));
 }
