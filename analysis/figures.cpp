@@ -6,10 +6,12 @@
 #include <limits>
 #include <map>
 #include <numbers>
+#include <tuple>
 
 #include <fmt/format.h>
 #include <spdlog/spdlog.h>
 
+#include "analytic_cut.hpp"
 #include "charts.hpp"
 #include "colormap.hpp"
 #include "paper_reference.hpp"
@@ -37,6 +39,10 @@ const std::vector<FigureFile>& catalogue() {
       {"gravity_peak_force.png",
        "Initial peak cutting resistance against gravity, both environments with their linear fits "
        "(paper Fig. 14)."},
+      {"gravity_analytic.png",
+       "Initial peak cutting resistance against gravity (points: mean over seeds, sd bars) beside "
+       "the fundamental earthmoving equation for the study's blade and depth (lines: the project's "
+       "calibrated envelope, solid; the paper's, dashed), both environments."},
       {"gravity_peak_moment.png",
        "Bending moment at the initial peak against gravity, with linear fits (paper Fig. 19)."},
       {"gravity_energy.png",
@@ -326,6 +332,51 @@ void gravityFigures(const StudyData& s, const std::string& out, const FigureOpti
     ChartPanel p = gravityPanel(s, q.column, q.title + seedNote(s), q.ylabel, true);
     if (p.series.empty()) continue;
     save(out, q.file, drawCharts({p}, o.panel_width, o.panel_height, 1), written);
+  }
+  if (!s.runs.empty()) {
+    // The DEM's peaks beside the earthmoving equation, for the first run's blade and depth.
+    ChartPanel a;
+    a.title = "initial peak beside the earthmoving equation" + seedNote(s);
+    a.xlabel = "gravity (multiples of 9.8 m/s^2)";
+    a.ylabel = "peak F_x (N/m)";
+    const StudyRun& r0 = s.runs.front();
+    const double rho = r0.parameter("material.density", 2600), e = r0.parameter("specimen.void_ratio", 0.22);
+    const double depth = r0.parameter("cutting.depth", kNaN), attack = r0.parameter("cutting.attack_angle", 0.0);
+    const double mu = r0.parameter("walls.blade_friction", 0.5);
+    const double gmax = s.gravities.back();
+    const auto ours = projectEnvelopes(), paper = paperEnvelopes(o.reference_dir);
+    for (const auto& env : s.environments) {
+      PlotSeries pts;
+      pts.label = env + " DEM";
+      pts.colour = environmentColour(env);
+      pts.line = false;
+      pts.markers = true;
+      for (double g : s.gravities) addMean(pts, g, seedStat(s, env, g, "peak_force_N_per_m"));
+      dropEmptyBars(pts);
+      if (pts.x.empty()) continue;
+      a.series.push_back(pts);
+      for (const auto& [envelopes, which, dashed] :
+           {std::tuple{&ours, "our envelope", false}, std::tuple{&paper, "paper's envelope", true}}) {
+        const auto it = envelopes->find(env);
+        if (it == envelopes->end()) continue;
+        PlotSeries line;
+        line.label = fmt::format("{} equation, {} (phi {:.1f}, c {:.2g} kPa)", env, which, it->second.phi_deg,
+                                 it->second.c_kPa);
+        line.colour = environmentColour(env);
+        line.dashed = dashed;
+        line.width = 1.5;
+        for (int k = 0; k <= 40; ++k) {
+          const double g = gmax * 1.02 * k / 40.0;
+          line.x.push_back(g);
+          line.y.push_back(predictedCut(it->second, rho, g, e, depth, attack, mu).horizontal);
+        }
+        a.series.push_back(line);
+      }
+    }
+    a.fixed_x = true;
+    a.x_min = 0;
+    a.x_max = gmax * 1.05;
+    if (!a.series.empty()) save(out, "gravity_analytic.png", drawCharts({a}, o.panel_width, o.panel_height, 1), written);
   }
   ChartPanel z = gravityPanel(s, "coordination_number", "final coordination number" + seedNote(s),
                               "coordination number Z", false);

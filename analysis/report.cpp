@@ -20,7 +20,7 @@
 #include <nlohmann/json.hpp>
 
 #include "calibration.hpp"
-#include "earthmoving.hpp"
+#include "analytic_cut.hpp"
 #include "figures.hpp"
 #include "paper_claims.hpp"
 #include "paper_reference.hpp"
@@ -423,34 +423,14 @@ std::vector<ReportBlock> paperSection(const StudyData& s, const std::string& ref
   return out;
 }
 
-#ifndef REGOLITH_CALIBRATION_ENVELOPE
-#define REGOLITH_CALIBRATION_ENVELOPE "docs/calibration/studies/biaxial/mohr_coulomb.csv"
-#endif
-
 // The peak force beside the earthmoving equation (earthmoving.hpp) for the blade and depth of
 // each run, with two envelopes: the project's own biaxial calibration and the paper's.
 std::vector<ReportBlock> earthmovingSection(const StudyData& s, const std::string& ref) {
   std::vector<ReportBlock> out;
   if (s.runs.empty()) return out;
-  struct Envelope {
-    double phi = kNaN, c_kPa = kNaN;
-  };
-  std::map<std::string, Envelope> ours, paper;
-  const PaperCalibration pc = readPaperCalibration(ref);
-  for (const char* env : {"terrestrial", "lunar"}) paper[env] = {pc.frictionAngle(env), pc.cohesion(env)};
-  const fs::path mc = REGOLITH_CALIBRATION_ENVELOPE;
-  std::string ours_note = "not found";
-  if (fs::exists(mc)) {
-    const Columns c = readColumns(mc.string());
-    const CsvTable t = readCsv(mc.string());
-    for (std::size_t i = 0; i < t.rows.size(); ++i) {
-      // A negative intercept is no cohesion: the envelope through the origin stands in for it.
-      const double coh = c.at("cohesion_kPa")[i];
-      ours[t.rows[i][0]] = coh > 0 ? Envelope{c.at("friction_angle_deg")[i], coh}
-                                   : Envelope{c.at("friction_angle_c0_deg")[i], 0.0};
-    }
-    ours_note = fmt::format("`{}`", mc.filename().string());
-  }
+  std::string source;
+  const std::map<std::string, Envelope> ours = projectEnvelopes(&source), paper = paperEnvelopes(ref);
+  const std::string ours_note = ours.empty() ? "not found" : "`" + source + "`";
   // One row per environment, gravity, blade angle, depth and blade friction: the seeds' peaks
   // against the equation for that blade.
   struct Group {
@@ -482,8 +462,7 @@ std::vector<ReportBlock> earthmovingSection(const StudyData& s, const std::strin
     const Stat f = runStat(gr.runs, "peak_force_N_per_m");
     if (f.n == 0) continue;
     const Stat m = runStat(gr.runs, "mean_force_N_per_m");
-    const double e = ourStress(s, gr.env, gr.g).e;
-    const double gamma = rho * kG * gr.g / (1 + (std::isfinite(e) ? e : 0.22));
+    const double e = gr.runs.front()->parameter("specimen.void_ratio", 0.22);
     const double rake = 90.0 - gr.attack, delta = std::atan(gr.blade_mu) * 180.0 / std::numbers::pi;
     blades.insert(fmt::format("depth {} m, rake {} deg, delta = atan(mu_blade) = {} deg", num(gr.depth), num(rake),
                               num(delta, 3)));
@@ -496,9 +475,7 @@ std::vector<ReportBlock> earthmovingSection(const StudyData& s, const std::strin
         row.insert(row.end(), {"-", "-"});
         continue;
       }
-      const EarthmovingForce p =
-          earthmovingForce({.unit_weight = gamma, .depth = gr.depth, .rake_deg = rake, .blade_friction_deg = delta,
-                            .friction_deg = it->second.phi, .cohesion = 1e3 * it->second.c_kPa});
+      const EarthmovingForce p = predictedCut(it->second, rho, gr.g, e, gr.depth, gr.attack, gr.blade_mu);
       row.push_back(fmt::format("{} ({} + {})", num(p.horizontal), num(p.weight_part), num(p.cohesion_part)));
       row.push_back(num(f.mean / p.horizontal, 3));
     }
@@ -509,9 +486,9 @@ std::vector<ReportBlock> earthmovingSection(const StudyData& s, const std::strin
   for (const char* env : {"terrestrial", "lunar"}) {
     const auto o = ours.find(env);
     env_text.push_back(fmt::format("{}: ours phi {} deg, c {} kPa; paper phi {} deg, c {} kPa", env,
-                                   o == ours.end() ? "-" : num(o->second.phi, 3),
-                                   o == ours.end() ? "-" : num(o->second.c_kPa, 2), num(paper[env].phi, 3),
-                                   num(paper[env].c_kPa, 2)));
+                                   o == ours.end() ? "-" : num(o->second.phi_deg, 3),
+                                   o == ours.end() ? "-" : num(o->second.c_kPa, 2), num(paper.at(env).phi_deg, 3),
+                                   num(paper.at(env).c_kPa, 2)));
   }
   out.push_back(para(fmt::format(
       "The horizontal force of the fundamental earthmoving equation (Reece; McKyes 1985) on each "
@@ -519,7 +496,7 @@ std::vector<ReportBlock> earthmovingSection(const StudyData& s, const std::strin
       "chosen to minimise the force. Envelopes (peak Mohr-Coulomb; ours from the project's biaxial "
       "calibration, {}, a negative intercept read as c = 0 with the envelope through the origin): "
       "{}. Predicted force as total (weight part + cohesion part), N/m; ratios are the DEM's "
-      "initial peak (mean over seeds) over it. The equation knows neither the heap's surcharge nor "
+      "initial peak (mean over seeds) over it; e is the ground's target void ratio. The equation knows neither the heap's surcharge nor "
       "a failure zone that grows at low gravity.",
       fmt::join(blades, "; "), ours_note, fmt::join(env_text, "; "))));
   out.push_back(table({"environment", "g", "attack angle (deg)", "depth (m)", "DEM peak F_x (N/m)", "DEM mean F_x",

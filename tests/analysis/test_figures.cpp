@@ -128,6 +128,7 @@ TEST(Figures, EveryFigureIsWrittenAtItsSizeAndIsNotBlank) {
       {"gravity_peak_force.png", {400, 260}},
       {"gravity_peak_moment.png", {400, 260}},
       {"gravity_energy.png", {400, 260}},
+      {"gravity_analytic.png", {400, 260}},
       {"coordination.png", {400, 260}},
       {"vdw_share.png", {900, 260}},
       {"initial_stress.png", {900, 325}},
