@@ -13,4 +13,4 @@ vtk_module_autoinit(TARGETS regolith_analysis MODULES ${VTK_LIBRARIES})
 # The paper's published values the report sets beside ours.
 target_compile_definitions(regolith_analysis PRIVATE
   REGOLITH_REFERENCE_DIR="${CMAKE_SOURCE_DIR}/data/paper"
-  REGOLITH_CALIBRATION_ENVELOPE="${CMAKE_SOURCE_DIR}/docs/calibration/studies/biaxial/mohr_coulomb.csv")
+  REGOLITH_CALIBRATION_ENVELOPE="${CMAKE_SOURCE_DIR}/data/records/biaxial/mohr_coulomb.csv")

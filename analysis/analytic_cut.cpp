@@ -9,7 +9,7 @@
 #include "table_diff.hpp"
 
 #ifndef REGOLITH_CALIBRATION_ENVELOPE
-#define REGOLITH_CALIBRATION_ENVELOPE "docs/calibration/studies/biaxial/mohr_coulomb.csv"
+#define REGOLITH_CALIBRATION_ENVELOPE "data/records/biaxial/mohr_coulomb.csv"
 #endif
 
 namespace fs = std::filesystem;

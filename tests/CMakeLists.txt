@@ -33,13 +33,7 @@ add_test(NAME smoke_study
           ${CMAKE_SOURCE_DIR}/manifests/smoke.toml ${CMAKE_SOURCE_DIR}/manifests/reference/smoke)
 set_tests_properties(smoke_study PROPERTIES TIMEOUT 900 RUN_SERIAL TRUE)
 
-# The committed calibration records (docs/calibration/studies) still give their tables.
-add_test(NAME calibration_records
-  COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/studies/records_test.sh $<TARGET_FILE:regolith>
-          ${CMAKE_SOURCE_DIR}/docs/calibration/studies)
-
-# The records of the long runs (data/records): their tables are what their runs give.
-add_test(NAME long_run_records
+add_test(NAME records
   COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/studies/records_test.sh $<TARGET_FILE:regolith>
           ${CMAKE_SOURCE_DIR}/data/records)
 

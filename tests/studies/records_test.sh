@@ -1,5 +1,5 @@
 #!/usr/bin/env bash
-# The calibration records committed in docs/calibration/studies stand behind the README's
+# The calibration records committed in data/records stand behind the README's
 # tables: each study's summary.csv, and every other table committed beside it (mohr_coulomb.csv),
 # must be what `regolith summarize` makes of its run records today (bit for bit), so every
 # row's run must have finished, and `status` must read the study.

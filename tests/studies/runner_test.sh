@@ -198,7 +198,7 @@ for d in "$work/a"/cache/specimen-*/; do
   grep -q "info specimen [0-9a-f]* done: " "$d/log.txt" || { cat "$d/log.txt"; fail "$d: the stage's end is logged"; }
 done
 
-echo "-- a study moved with its records alone resumes (what git keeps of docs/calibration/studies)"
+echo "-- a study moved with its records alone resumes (what git keeps of data/records)"
 mkdir -p "$work/m"
 cp -a "$work/a/$study" "$work/m/"
 find "$work/m" \( -name '*.h5' -o -name .lock -o -name progress.json \) -delete  # and no cache/
