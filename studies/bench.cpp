@@ -4,6 +4,7 @@
 
 #include <chrono>
 #include <cstdio>
+#include <functional>
 
 #include <fmt/format.h>
 #include <spdlog/spdlog.h>
@@ -59,16 +60,23 @@ int runBench(const BenchOptions& o) {
 
   const std::size_t n = world.particles().size();
   const std::int64_t report_every = std::max<std::int64_t>(1, o.steps / 10);
+  const std::string target = o.kernel != "simd" ? "none" : o.simd_target.empty() ? simdTarget() : o.simd_target;
   const auto t0 = std::chrono::steady_clock::now();
-  for (std::int64_t s = 0; s < o.steps; ++s) {
-    world.step();
-    if ((s + 1) % report_every == 0 && s + 1 < o.steps) {
-      const double el = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
-      const double rate = static_cast<double>(n) * (s + 1) / el;
-      spdlog::info("bench: step {}/{}, {:.3g} particle-steps/s, ETA {:.0f} s", s + 1, o.steps, rate,
-                   (o.steps - s - 1) * n / rate);
+  std::function<void()> stepping = [&] {
+    for (std::int64_t s = 0; s < o.steps; ++s) {
+      world.step();
+      if ((s + 1) % report_every == 0 && s + 1 < o.steps) {
+        const double el = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+        const double rate = static_cast<double>(n) * (s + 1) / el;
+        spdlog::info("bench: step {}/{}, {:.3g} particle-steps/s, ETA {:.0f} s", s + 1, o.steps, rate,
+                     (o.steps - s - 1) * n / rate);
+      }
     }
-  }
+  };
+  if (o.simd_target.empty())
+    stepping();
+  else  // the same bits on every target; only the speed may differ
+    withSimdTarget(o.simd_target, [](void* f) { (*static_cast<std::function<void()>*>(f))(); }, &stepping);
   const double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
 
   const auto e = world.energy();
@@ -79,7 +87,7 @@ int runBench(const BenchOptions& o) {
   fmt::print("steps={}\n", o.steps);
   fmt::print("threads={}\n", o.threads);
   fmt::print("kernel={}\n", o.kernel);
-  fmt::print("simd_target={}\n", o.kernel == "simd" ? simdTarget() : std::string("none"));
+  fmt::print("simd_target={}\n", target);
   fmt::print("dt={:g}\n", o.dt);
   fmt::print("skin={:g}\n", world.skin());
   fmt::print("rebuilds={}\n", world.rebuildCount());

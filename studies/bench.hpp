@@ -21,6 +21,7 @@ struct BenchOptions {
   double skin = 0.0;  // 0: the engine's default for the bed
   std::int64_t sort_interval = 2000;
   std::string kernel = "simd";  // the disk–disk kernel: simd | scalar (the reference)
+  std::string simd_target;      // force an instruction set ("AVX2", "AVX3"); empty: the best here
 };
 
 // Runs the workload and prints its figures to stdout; returns the process exit code.

@@ -50,6 +50,8 @@ int main(int argc, char** argv) {
       ->capture_default_str()->check(CLI::IsMember({"terrestrial", "lunar"}));
   cmd_bench->add_option("--kernel", bench.kernel, "disk-disk kernel: simd | scalar (the reference, same bits)")
       ->capture_default_str()->check(CLI::IsMember({"simd", "scalar"}));
+  cmd_bench->add_option("--simd-target", bench.simd_target,
+                        "instruction set of the SIMD kernel (AVX2, AVX3, ...; default: the best this machine runs)");
   cmd_bench->add_option("--dt", bench.dt, "time step, s")->capture_default_str()->check(CLI::PositiveNumber);
   cmd_bench->add_option("--skin", bench.skin, "Verlet skin, m (default 0.1 r_min)")->check(CLI::NonNegativeNumber);
   cmd_bench->add_option("--sort-interval", bench.sort_interval, "steps between spatial re-sorts (0: never)")
