@@ -83,13 +83,15 @@ std::shared_ptr<AnalysisCommands> addAnalysisCommands(CLI::App& app) {
   auto& x = c->excavator_options;
   c->excavator = app.add_subcommand(
       "excavator",
-      "Can a machine cut this study's ground? Traction mu m g against peak resistance x width");
+      "The smallest machine that cuts this study's ground, by the DEM and the earthmoving equation; a given machine's margin");
   c->excavator->add_option("DIR", c->excavator_dir, "cutting study folder")
       ->required()
       ->check(CLI::ExistingDirectory);
-  c->excavator->add_option("--mass", x.mass, "machine mass, kg")
-      ->required()
+  c->excavator->add_option("--mass", x.mass, "a given machine's mass, kg (its margin and deepest cut)")
       ->check(CLI::PositiveNumber);
+  c->excavator->add_option("--safety-factor", x.safety, "demand = factor x peak resistance x width")
+      ->capture_default_str()
+      ->check(CLI::Range(1.0, 100.0));
   c->excavator
       ->add_option("--traction-coefficient", x.mu,
                    "traction coefficient mu (drawbar pull / weight)")

@@ -11,6 +11,8 @@
 #include <fmt/format.h>
 #include <spdlog/spdlog.h>
 
+#include "analytic_cut.hpp"
+#include "bodies.hpp"
 #include "charts.hpp"
 #include "results.hpp"
 #include "study_data.hpp"
@@ -24,6 +26,10 @@ const double kNaN = std::numeric_limits<double>::quiet_NaN();
 
 double availableTraction(double mass_kg, double mu, double gravity_factor) {
   return mu * mass_kg * kStandardGravity * gravity_factor;
+}
+
+double smallestMass(double demand_N, double mu, double gravity_factor) {
+  return demand_N / (mu * kStandardGravity * gravity_factor);
 }
 
 double deepestCutSquareLaw(double z0, double force_per_m, double width, double traction) {
@@ -52,9 +58,11 @@ double deepestCutFromDepths(const std::vector<double>& depths,
 }
 
 int runExcavator(const std::string& dir, const ExcavatorOptions& o) {
-  if (!(o.mass > 0) || !(o.mu > 0) || !(o.width > 0))
+  if (!(o.mass >= 0) || !(o.mu > 0) || !(o.width > 0) || !(o.safety >= 1.0))
     throw std::invalid_argument(
-        "excavator: --mass, --traction-coefficient and --blade-width must be > 0");
+        "excavator: --traction-coefficient and --blade-width must be > 0, --mass >= 0, --safety-factor >= 1");
+  const bool machine = o.mass > 0;
+  const auto envelopes = projectEnvelopes();
   const StudyData s = loadStudy(dir);
   if (s.runs.empty()) throw std::runtime_error(dir + ": no runs in summary.csv");
   const bool has_depth_axis =
@@ -90,41 +98,58 @@ int runExcavator(const std::string& dir, const ExcavatorOptions& o) {
       double ss = 0;
       for (double x : v0) ss += (x - c.peak_force) * (x - c.peak_force);
       c.peak_sd = v0.size() > 1 ? std::sqrt(ss / (v0.size() - 1)) : 0;
-      c.traction = availableTraction(o.mass, o.mu, g);
-      c.demand = c.peak_force * o.width;
+      c.demand = o.safety * c.peak_force * o.width;
+      c.min_mass = smallestMass(c.demand, o.mu, g);
+      c.body = bodyOfGravityFactor(g).value_or("");
+      const StudyRun& r0 = *s.select(env, g).front();
+      const auto e = envelopes.find(env);
+      c.analytic_force = e == envelopes.end()
+                             ? kNaN
+                             : predictedCut(e->second, r0.parameter("material.density", 2600), g,
+                                            r0.parameter("specimen.void_ratio", 0.22), z0,
+                                            r0.parameter("cutting.attack_angle", 0.0),
+                                            r0.parameter("walls.blade_friction", 0.5))
+                                   .horizontal;
+      c.min_mass_analytic = smallestMass(o.safety * c.analytic_force * o.width, o.mu, g);
+      c.traction = machine ? availableTraction(o.mass, o.mu, g) : kNaN;
       c.margin = c.traction - c.demand;
       c.ratio = c.demand > 0 ? c.traction / c.demand : kNaN;
       c.from_depth_axis = zs.size() > 1;
-      c.deepest = c.from_depth_axis ? deepestCutFromDepths(zs, fs_mean, o.width, c.traction)
-                                    : deepestCutSquareLaw(z0, c.peak_force, o.width, c.traction);
+      // The deepest cut the machine holds, with the safety factor on the resistance.
+      c.deepest = !machine ? kNaN
+                  : c.from_depth_axis
+                      ? deepestCutFromDepths(zs, fs_mean, o.safety * o.width, c.traction)
+                      : deepestCutSquareLaw(z0, c.peak_force, o.safety * o.width, c.traction);
       cases.push_back(c);
     }
 
   std::string text = fmt::format(
-      "Excavator check on study '{}' ({}): mass {} kg, traction coefficient {}, blade width {} "
-      "m.\n\n",
-      s.name, s.dir, o.mass, o.mu, o.width);
-  text += fmt::format("{:<12} {:>6} {:>9} {:>13} {:>12} {:>12} {:>12} {:>8} {:>11}  {}\n",
-                      "environment", "g", "depth m", "peak F N/m", "traction N", "demand N",
-                      "margin N", "T/D", "deepest m", "verdict");
+      "Excavator check on study '{}' ({}): {}traction coefficient {}, blade width {} m, safety factor {}.\n\n",
+      s.name, s.dir, machine ? fmt::format("mass {} kg, ", o.mass) : std::string(), o.mu, o.width, o.safety);
+  text += fmt::format("{:<12} {:>14} {:>9} {:>13} {:>12} {:>12} {:>14} {:>12} {:>12} {:>8} {:>11}  {}\n",
+                      "environment", "g", "depth m", "peak F N/m", "equation N/m", "demand N", "min mass kg",
+                      "(equation)", "margin N", "T/D", "deepest m", "verdict");
   for (const auto& c : cases)
     text += fmt::format(
-        "{:<12} {:>6} {:>9.4g} {:>13} {:>12.4g} {:>12.4g} {:>12.4g} {:>8.3g} {:>11.4g}  {}\n",
-        c.environment, gravityLabel(c.gravity), c.depth,
+        "{:<12} {:>14} {:>9.4g} {:>13} {:>12.4g} {:>12.4g} {:>14.4g} {:>12.4g} {:>12.4g} {:>8.3g} {:>11.4g}  {}\n",
+        c.environment, c.body.empty() ? gravityLabel(c.gravity) : gravityLabel(c.gravity) + " " + c.body, c.depth,
         c.peak_sd > 0 ? fmt::format("{:.4g}+/-{:.2g}", c.peak_force, c.peak_sd)
                       : fmt::format("{:.4g}", c.peak_force),
-        c.traction, c.demand, c.margin, c.ratio, c.deepest, c.margin >= 0 ? "can cut" : "stalls");
+        c.analytic_force, c.demand, c.min_mass, c.min_mass_analytic, c.margin, c.ratio, c.deepest,
+        !machine ? "-" : c.margin >= 0 ? "can cut" : "stalls");
   text += fmt::format(
       "\nAssumptions:\n"
       "- Traction T = mu m g at each gravity of the study (g = factor x {} m/s^2): friction on "
       "the\n"
       "  machine's full weight, no slip, no rolling resistance, no down-force from the blade.\n"
-      "- Demand D = initial peak cutting resistance per metre of blade (the study's 2D, "
-      "plane-strain\n"
-      "  value, mean over seeds) x blade width: no edge or side effects (a real 3D blade meets "
-      "more),\n"
+      "- Demand D = safety factor x initial peak cutting resistance per metre of blade (the study's\n"
+      "  2D, plane-strain value, mean over seeds) x blade width: no edge or side effects (a real\n"
+      "  3D blade meets more),\n"
       "  same soil, depth, blade speed and attack angle as the study.\n"
       "- Margin = T - D; the machine can cut where the margin is >= 0 (T/D >= 1).\n"
+      "- Smallest mass = D / (mu g), D with the safety factor; \"(equation)\": the same from the\n"
+      "  fundamental earthmoving equation for the study's blade and depth, with the project's\n"
+      "  calibrated envelope of the environment (no surcharge, no growing failure zone).\n"
       "- Deepest cut: {}.\n",
       kStandardGravity,
       has_depth_axis
@@ -142,34 +167,37 @@ int runExcavator(const std::string& dir, const ExcavatorOptions& o) {
   const std::string out = o.out_dir.empty() ? s.dir : o.out_dir;
   fs::create_directories(out);
   CsvWriter csv((fs::path(out) / "excavator.csv").string(),
-                {"environment", "gravity", "depth_m", "peak_force_N_per_m", "peak_force_sd_N_per_m",
-                 "traction_N", "demand_N", "margin_N", "traction_over_demand", "deepest_cut_m",
-                 "deepest_from"});
+                {"environment", "gravity", "body", "depth_m", "peak_force_N_per_m", "peak_force_sd_N_per_m",
+                 "analytic_force_N_per_m", "safety_factor", "demand_N", "min_mass_kg", "min_mass_analytic_kg",
+                 "traction_N", "margin_N", "traction_over_demand", "deepest_cut_m", "deepest_from"});
   for (const auto& c : cases)
-    csv.row({c.environment, fmtNumber(c.gravity), fmtNumber(c.depth), fmtNumber(c.peak_force),
-             fmtNumber(c.peak_sd), fmtNumber(c.traction), fmtNumber(c.demand), fmtNumber(c.margin),
-             fmtNumber(c.ratio), fmtNumber(c.deepest),
-             c.from_depth_axis ? "depth_axis" : "square_law"});
+    csv.row({c.environment, fmtNumber(c.gravity), c.body, fmtNumber(c.depth), fmtNumber(c.peak_force),
+             fmtNumber(c.peak_sd), fmtNumber(c.analytic_force), fmtNumber(o.safety), fmtNumber(c.demand),
+             fmtNumber(c.min_mass), fmtNumber(c.min_mass_analytic), fmtNumber(c.traction), fmtNumber(c.margin),
+             fmtNumber(c.ratio), fmtNumber(c.deepest), c.from_depth_axis ? "depth_axis" : "square_law"});
   csv.commit();
   writeTextAtomically((fs::path(out) / "excavator.txt").string(), text);
 
   if (o.plot && !cases.empty()) {
     ChartPanel p;
-    p.title = fmt::format("{} kg, mu = {}, blade {} m: traction against cutting resistance", o.mass,
-                          o.mu, o.width);
+    p.title = machine ? fmt::format("{} kg, mu = {}, blade {} m: traction against cutting resistance", o.mass,
+                                    o.mu, o.width)
+                      : fmt::format("blade {} m, safety {}: cutting resistance against gravity", o.width, o.safety);
     p.xlabel = "gravity (multiples of 9.8 m/s^2)";
     p.ylabel = "force (N)";
+    const double gmax = s.gravities.back();
+    if (machine) {
     PlotSeries t;
     t.label = "available traction mu m g";
     t.colour = {0, 0, 0};
     t.width = 2.5;
-    const double gmax = s.gravities.back();
     for (int i = 0; i <= 20; ++i) {
       const double g = gmax * 1.05 * i / 20;
       t.x.push_back(g);
       t.y.push_back(availableTraction(o.mass, o.mu, g));
     }
     p.series.push_back(t);
+    }
     for (const auto& env : s.environments) {
       PlotSeries d;
       d.label = env + ": peak resistance x width";
@@ -186,6 +214,17 @@ int runExcavator(const std::string& dir, const ExcavatorOptions& o) {
         }
       if (!sd) d.yerr.clear();
       if (!d.x.empty()) p.series.push_back(d);
+      PlotSeries a;
+      a.label = env + ": the earthmoving equation x width";
+      a.colour = environmentColour(env);
+      a.dashed = true;
+      a.width = 1.0;
+      for (const auto& c : cases)
+        if (c.environment == env && std::isfinite(c.analytic_force)) {
+          a.x.push_back(c.gravity);
+          a.y.push_back(o.safety * c.analytic_force * o.width);
+        }
+      if (!a.x.empty()) p.series.push_back(a);
     }
     p.fixed_x = true;
     p.x_min = 0;

@@ -1,6 +1,8 @@
 #pragma once
-// `regolith excavator DIR --mass KG --traction-coefficient MU --blade-width M`: can a machine
-// pull its blade through the ground of a cutting study, at each gravity and environment?
+// `regolith excavator DIR --traction-coefficient MU --blade-width M [--safety-factor S] [--mass KG]`:
+// the smallest machine whose traction holds a cutting study's peak resistance, by the DEM and by
+// the earthmoving equation, at each gravity (or body) and environment; and, for a given machine,
+// whether it can cut and how deep.
 #include <string>
 #include <vector>
 
@@ -10,6 +12,9 @@ constexpr double kStandardGravity = 9.8;  // m/s^2 per gravity factor, as in the
 
 // Available traction, N: mu m g (all the weight on the driven running gear).
 double availableTraction(double mass_kg, double mu, double gravity_factor);
+
+// The smallest mass whose traction mu m g meets a demand (N) at a gravity factor.
+double smallestMass(double demand_N, double mu, double gravity_factor);
 
 // Deepest cut when the resistance scales as F(z) = F0 (z / z0)^2 (Rankine, cohesionless):
 // the depth where width * F(z) equals the traction.
@@ -26,13 +31,18 @@ struct ExcavatorCase {
   double gravity = 0;
   double depth = 0;                    // the study's depth (m)
   double peak_force = 0, peak_sd = 0;  // per metre of blade, mean and sd over seeds
-  double traction = 0, demand = 0, margin = 0, ratio = 0;  // N, N, N, traction / demand
+  double traction = 0, demand = 0, margin = 0, ratio = 0;  // N, N, N, traction / demand (NaN without a mass)
   double deepest = 0;                                      // m
   bool from_depth_axis = false;
+  std::string body;                 // the body whose gravity this is, if any
+  double min_mass = 0;              // kg: safety x demand of the DEM's peak / (mu g)
+  double analytic_force = 0;        // N/m: the earthmoving equation, our calibrated envelope
+  double min_mass_analytic = 0;     // kg: the same from the equation
 };
 
 struct ExcavatorOptions {
-  double mass = 0, mu = 0, width = 0;
+  double mass = 0, mu = 0, width = 0;  // mass 0: no given machine, only the smallest one
+  double safety = 1.0;                 // demand = safety x peak x width
   std::string out_dir;  // excavator.csv and excavator.png; default DIR
   bool plot = true;
 };

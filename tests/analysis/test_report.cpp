@@ -185,6 +185,8 @@ TEST(Excavator, TractionAndDepthLaws) {
   EXPECT_NEAR(deepestCutFromDepths({0.02, 0.04}, {100, 300}, 1.0, 1200), 0.08, 1e-12);
   // Shallower than the shallowest: square law down from it.
   EXPECT_NEAR(deepestCutFromDepths({0.02, 0.04}, {100, 300}, 1.0, 25), 0.01, 1e-12);
+  // 408.3 N of demand at 1/6 g with mu 0.5: 500 kg.
+  EXPECT_NEAR(smallestMass(0.5 * 500 * 9.8 * 0.1667, 0.5, 0.1667), 500.0, 1e-9);
 }
 
 TEST(Excavator, CommandWritesTableAndPlot) {
@@ -215,6 +217,25 @@ TEST(Excavator, CommandWritesTableAndPlot) {
   }
   EXPECT_TRUE(fs::exists(o.out_dir + "/excavator.png"));
   EXPECT_THROW(runExcavator(out + "/nowhere", o), std::runtime_error);
+
+  // No machine given, a safety factor of 1.5: the smallest mass, by the DEM and the equation.
+  o.mass = 0;
+  o.safety = 1.5;
+  testing::internal::CaptureStdout();
+  ASSERT_EQ(runExcavator(dir, o), 0);
+  testing::internal::GetCapturedStdout();
+  const Columns m = readColumns(o.out_dir + "/excavator.csv");
+  for (std::size_t i = 0; i < m.at("gravity").size(); ++i) {
+    const double g = m.at("gravity")[i];
+    EXPECT_NEAR(m.at("demand_N")[i], 1.5 * 0.5 * m.at("peak_force_N_per_m")[i], 1e-9);
+    EXPECT_NEAR(m.at("min_mass_kg")[i], m.at("demand_N")[i] / (0.5 * 9.8 * g), 1e-9);
+    EXPECT_NEAR(m.at("min_mass_analytic_kg")[i], 1.5 * 0.5 * m.at("analytic_force_N_per_m")[i] / (0.5 * 9.8 * g),
+                1e-9);
+    EXPECT_GT(m.at("analytic_force_N_per_m")[i], 0.0);
+    EXPECT_TRUE(std::isnan(m.at("traction_N")[i])) << "no machine, no traction";
+  }
+  EXPECT_THROW(runExcavator(dir, ExcavatorOptions{.mass = 0, .mu = 0.5, .width = 0.5, .safety = 0.5}),
+               std::invalid_argument);
   fs::remove_all(out);
 }
 
