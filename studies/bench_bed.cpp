@@ -18,6 +18,8 @@ namespace {
 
 constexpr double kPitch = 2.0e-3;  // the largest diameter: lattice neighbours never overlap
 constexpr int kRows = 98;          // about 0.17 m of lattice, 0.15 m once settled
+// In the cached block's name: a change to how blocks are deposited must not reuse old files.
+constexpr int kProcedureVersion = 1;
 
 // The block's bin width for `disks` on the lattice.
 double blockWidth(std::int64_t disks) {
@@ -79,7 +81,7 @@ BenchBed benchBed(std::int64_t n, std::uint64_t seed, const std::string& cache_d
   bed.block = (n + bed.tiles - 1) / bed.tiles;
   const double w = blockWidth(bed.block);
   std::filesystem::create_directories(cache_dir);
-  bed.block_file = (std::filesystem::path(cache_dir) / fmt::format("block-{}-seed{}.csv", bed.block, seed)).string();
+  bed.block_file = (std::filesystem::path(cache_dir) / fmt::format("block-v{}-{}-seed{}.csv", kProcedureVersion, bed.block, seed)).string();
   const Material material;
   Particles block;
   if (std::filesystem::exists(bed.block_file)) {
