@@ -54,6 +54,7 @@ add_custom_target(git_describe
 add_subdirectory(core)
 add_subdirectory(studies)
 add_subdirectory(analysis)
+add_subdirectory(cli)
 
 enable_testing()
 add_subdirectory(tests)

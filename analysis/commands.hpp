@@ -1,6 +1,6 @@
 #pragma once
 // The analysis subcommands of `regolith` (render, figures, report, excavator), kept here so
-// studies/main.cpp only registers them and dispatches.
+// cli/main.cpp only registers them and dispatches.
 #include <memory>
 
 namespace CLI {

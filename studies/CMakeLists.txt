@@ -7,6 +7,3 @@ add_library(regolith_studies bench.cpp bench_bed.cpp bodies.cpp parameters.cpp m
 target_include_directories(regolith_studies PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(regolith_studies PUBLIC regolith_core spdlog::spdlog
   PRIVATE nlohmann_json::nlohmann_json tomlplusplus::tomlplusplus ${VTK_LIBRARIES})
-
-add_executable(regolith main.cpp)
-target_link_libraries(regolith PRIVATE regolith_studies regolith_analysis CLI11::CLI11)

@@ -33,6 +33,9 @@ add_test(NAME smoke_study
           ${CMAKE_SOURCE_DIR}/manifests/smoke.toml ${CMAKE_SOURCE_DIR}/manifests/reference/smoke)
 set_tests_properties(smoke_study PROPERTIES TIMEOUT 900 RUN_SERIAL TRUE)
 
+# The floors of the house: no part includes a higher one (tests/layering_test.py).
+add_test(NAME layering COMMAND python3 ${CMAKE_CURRENT_SOURCE_DIR}/layering_test.py ${CMAKE_SOURCE_DIR})
+
 add_test(NAME records
   COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/studies/records_test.sh $<TARGET_FILE:regolith>
           ${CMAKE_SOURCE_DIR}/data/records)

@@ -1,0 +1,52 @@
+#!/usr/bin/env python3
+"""The house's floors hold: core includes only core; studies nothing of analysis or cli;
+analysis nothing of cli, and of studies only what it included when this test was written (the
+list below may only shrink: moving what analysis borrows into a shared layer is issue work in
+progress); nothing includes cli. Includes are by bare name, so each name is looked up in the
+folder that holds it. Usage: layering_test.py REPO_ROOT"""
+import pathlib
+import re
+import sys
+
+PARTS = ["core", "studies", "analysis", "cli"]  # bottom to top
+# analysis -> studies includes that remain, file: headers.
+KNOWN = {
+    "analysis/analytic_cut.cpp": {"table_diff.hpp"},
+    "analysis/calibration.cpp": {"reductions.hpp"},
+    "analysis/calibration.hpp": {"reductions.hpp"},
+    "analysis/excavator.cpp": {"results.hpp", "bodies.hpp"},
+    "analysis/figures.cpp": {"reductions.hpp"},
+    "analysis/paper_claims.cpp": {"reductions.hpp"},
+    "analysis/paper_claims.hpp": {"table_diff.hpp"},
+    "analysis/paper_reference.cpp": {"table_diff.hpp"},
+    "analysis/report.cpp": {"reductions.hpp", "results.hpp"},
+    "analysis/run_groups.cpp": {"parameters.hpp", "repose.hpp"},
+    "analysis/study_data.cpp": {"reductions.hpp", "run_filter.hpp", "study.hpp"},
+    "analysis/study_data.hpp": {"table_diff.hpp"},
+}
+
+root = pathlib.Path(sys.argv[1])
+owner = {}
+for part in PARTS:
+    for f in (root / part).glob("*.hpp"):
+        owner.setdefault(f.name, part)
+failures = []
+for part in PARTS:
+    for f in sorted((root / part).glob("*.[ch]pp")):
+        rel = f"{part}/{f.name}"
+        for m in re.finditer(r'^#include "([^"]+)"', f.read_text(), re.M):
+            name = pathlib.Path(m.group(1)).name
+            target = owner.get(name)
+            if target is None or target == part:
+                continue
+            if PARTS.index(target) > PARTS.index(part) or target == "cli":
+                failures.append(f"{rel} includes {name} of {target}/, a higher part")
+            elif part == "analysis" and target == "studies" and name not in KNOWN.get(rel, set()):
+                failures.append(f"{rel} includes {name} of studies/: analysis reads outputs, not the runner")
+for rel, names in KNOWN.items():
+    text = (root / rel).read_text() if (root / rel).exists() else ""
+    for name in names:
+        if f'#include "{name}"' not in text:
+            failures.append(f"{rel} no longer includes {name}: take it off this test's list")
+print("\n".join(failures) or f"layering holds: {', '.join(PARTS)} (bottom to top)")
+sys.exit(1 if failures else 0)
