@@ -52,6 +52,7 @@ add_custom_target(git_describe
   BYPRODUCTS ${CMAKE_BINARY_DIR}/generated/git_info.hpp)
 
 add_subdirectory(core)
+add_subdirectory(tables)
 add_subdirectory(studies)
 add_subdirectory(analysis)
 add_subdirectory(cli)

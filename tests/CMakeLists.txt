@@ -13,8 +13,11 @@ gtest_discover_tests(core_tests DISCOVERY_TIMEOUT 60)
 add_test(NAME bench_smoke
   COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/bench/bench_smoke.sh $<TARGET_FILE:regolith>)
 
-add_executable(studies_tests studies/test_manifest.cpp studies/test_table_diff.cpp
-  studies/test_reductions.cpp studies/test_cutting.cpp
+add_executable(tables_tests tables/test_table_diff.cpp tables/test_reductions.cpp)
+target_link_libraries(tables_tests PRIVATE regolith_tables GTest::gtest_main)
+gtest_discover_tests(tables_tests DISCOVERY_TIMEOUT 60)
+
+add_executable(studies_tests studies/test_manifest.cpp studies/test_cutting.cpp
   studies/test_snapshots.cpp studies/test_runner.cpp studies/test_specimen.cpp
   studies/test_consolidation.cpp studies/test_bench_bed.cpp
   studies/test_repose.cpp studies/test_biaxial.cpp)

@@ -1,28 +1,19 @@
 #!/usr/bin/env python3
-"""The house's floors hold: core includes only core; studies nothing of analysis or cli;
-analysis nothing of cli, and of studies only what it included when this test was written (the
-list below may only shrink: moving what analysis borrows into a shared layer is issue work in
-progress); nothing includes cli. Includes are by bare name, so each name is looked up in the
-folder that holds it. Usage: layering_test.py REPO_ROOT"""
+"""The house's floors hold: core (the engine) and tables (records, tables, statistics) at the
+bottom know nothing of each other or of anything above; studies nothing of analysis or cli;
+analysis nothing of cli, and of studies only the headers listed below, which it still borrows
+(the list may only shrink); nothing includes cli. Includes are by bare name, so each name is
+looked up in the folder that holds it. Usage: layering_test.py REPO_ROOT"""
 import pathlib
 import re
 import sys
 
-PARTS = ["core", "studies", "analysis", "cli"]  # bottom to top
-# analysis -> studies includes that remain, file: headers.
+PARTS = ["core", "tables", "studies", "analysis", "cli"]  # bottom to top (core and tables side by side)
+# analysis -> studies includes that remain (file: headers): study logic analysis still reads.
 KNOWN = {
-    "analysis/analytic_cut.cpp": {"table_diff.hpp"},
-    "analysis/calibration.cpp": {"reductions.hpp"},
-    "analysis/calibration.hpp": {"reductions.hpp"},
-    "analysis/excavator.cpp": {"results.hpp", "bodies.hpp"},
-    "analysis/figures.cpp": {"reductions.hpp"},
-    "analysis/paper_claims.cpp": {"reductions.hpp"},
-    "analysis/paper_claims.hpp": {"table_diff.hpp"},
-    "analysis/paper_reference.cpp": {"table_diff.hpp"},
-    "analysis/report.cpp": {"reductions.hpp", "results.hpp"},
+    "analysis/excavator.cpp": {"bodies.hpp"},
     "analysis/run_groups.cpp": {"parameters.hpp", "repose.hpp"},
-    "analysis/study_data.cpp": {"reductions.hpp", "run_filter.hpp", "study.hpp"},
-    "analysis/study_data.hpp": {"table_diff.hpp"},
+    "analysis/study_data.cpp": {"run_filter.hpp", "study.hpp"},
 }
 
 root = pathlib.Path(sys.argv[1])
@@ -39,7 +30,9 @@ for part in PARTS:
             target = owner.get(name)
             if target is None or target == part:
                 continue
-            if PARTS.index(target) > PARTS.index(part) or target == "cli":
+            if part == "core" and target == "tables" or part == "tables" and target == "core":
+                failures.append(f"{rel} includes {name} of {target}/: core and tables know nothing of each other")
+            elif PARTS.index(target) > PARTS.index(part) or target == "cli":
                 failures.append(f"{rel} includes {name} of {target}/, a higher part")
             elif part == "analysis" and target == "studies" and name not in KNOWN.get(rel, set()):
                 failures.append(f"{rel} includes {name} of studies/: analysis reads outputs, not the runner")
