@@ -13,6 +13,7 @@
 #include "expand.hpp"
 #include "manifest.hpp"
 #include "parameters.hpp"
+#include "peer.hpp"
 #include "runner.hpp"
 #include "slurm.hpp"
 #include "study.hpp"
@@ -114,6 +115,32 @@ int main(int argc, char** argv) {
   cmd_submit->add_option("--account", submit.account, "Slurm account");
   cmd_submit->add_flag("--dry-run", submit.dry_run, "print the run table and the scripts; submit nothing");
 
+  std::string peer_run, peer_ground, peer_out;
+  std::vector<std::string> peer_set;
+  int peer_threads = 1;
+  auto* cmd_peer = app.add_subcommand("peer", "The cutting test handed to LAMMPS and back (docs/peer-cutting.md)");
+  cmd_peer->require_subcommand(1);
+  auto* cmd_peer_export = cmd_peer->add_subcommand(
+      "export", "Write a cutting run's starting ground (LAMMPS data file) and set-up (LAMMPS variables) to --out");
+  auto* cmd_peer_cut = cmd_peer->add_subcommand(
+      "cut", "regolith's cut of a run on a ground given as a LAMMPS data file, parameters overridden with --set");
+  for (auto* c : {cmd_peer_export, cmd_peer_cut}) {
+    c->add_option("RUN_DIR", peer_run, "a cutting run's folder (STUDY/RUN_ID) with its run.json")->required()
+        ->check(CLI::ExistingDirectory);
+    c->add_option("--ground", peer_ground, "LAMMPS data file standing in for the run's consolidated ground")
+        ->check(CLI::ExistingFile);
+    c->add_option("--out", peer_out, "output folder")->required();
+  }
+  std::string peer_series;
+  auto* cmd_peer_series = cmd_peer->add_subcommand(
+      "lammps-series", "Read LAMMPS's series of a run's cut (tests/peer/in.cutting) as ours: --out gets series.csv, result.json");
+  cmd_peer_series->add_option("RUN_DIR", peer_run, "the cutting run the LAMMPS cut reproduces")->required()
+      ->check(CLI::ExistingDirectory);
+  cmd_peer_series->add_option("SERIES", peer_series, "LAMMPS's series CSV")->required()->check(CLI::ExistingFile);
+  cmd_peer_series->add_option("--out", peer_out, "output folder")->required();
+  cmd_peer_cut->add_option("--set", peer_set, "key=value parameter override (repeatable), e.g. material.lever_arm=\"contact_point\"");
+  cmd_peer_cut->add_option("--threads", peer_threads, "OpenMP threads")->capture_default_str()->check(CLI::PositiveNumber);
+
   auto analysis = addAnalysisCommands(app);
 
   try {
@@ -131,6 +158,20 @@ int main(int argc, char** argv) {
     if (*cmd_summarize) return summarizeStudy(summarize_dir);
     if (*cmd_diff) return runDiff(diff_ref, diff_cand, diff);
     if (*cmd_submit) return submitStudy(submit);
+    if (*cmd_peer_export) {
+      exportCutForLammps(loadCuttingRun(peer_run), peer_ground, peer_out);
+      return 0;
+    }
+    if (*cmd_peer_series) {
+      importLammpsSeries(loadCuttingRun(peer_run), peer_series, peer_out);
+      return 0;
+    }
+    if (*cmd_peer_cut) {
+      ParamSet overrides;
+      for (const auto& a : peer_set) overrides.insert(parseParameterAssignment(a, "--set"));
+      runPeerCut(loadCuttingRun(peer_run), peer_ground, overrides, peer_out, peer_threads);
+      return 0;
+    }
     if (*cmd_params) {
       fmt::print("{}", parameterTableMarkdown());
       return 0;

@@ -7,6 +7,7 @@ add_library(regolith_core
   hdf5_io.cpp
   checkpoint.cpp
   bed_io.cpp
+  lammps_data.cpp
   state_hash.cpp
   engine_fingerprint.cpp
   ${CMAKE_BINARY_DIR}/generated/build_info_static.cpp)

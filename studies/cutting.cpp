@@ -87,6 +87,20 @@ SeriesReading seriesReadingFrom(const ParamSet& p) {
           .mean_to = std::min(getReal(p, "cutting.mean_force_to"), getReal(p, "cutting.travel"))};
 }
 
+std::map<std::string, std::string> reductionColumns(const CuttingReductions& red) {
+  return {{"peak_force_N_per_m", fmtNumber(red.peak_force)},
+          {"peak_displacement_m", fmtNumber(red.peak_displacement)},
+          {"peak_moment_Nm_per_m", fmtNumber(red.peak_moment)},
+          {"moment_arm_m", fmtNumber(red.moment_arm)},
+          {"energy_J_per_m", fmtNumber(red.energy)},
+          {"peak_found", red.peak_found ? "true" : "false"},
+          {"max_force_N_per_m", fmtNumber(red.max_force)},
+          {"peak_moment_joint_Nm_per_m", fmtNumber(red.peak_moment_joint)},
+          {"moment_arm_joint_m", fmtNumber(red.moment_arm_joint)},
+          {"mean_force_N_per_m", fmtNumber(red.mean_force)},
+          {"force_sd_N_per_m", fmtNumber(red.force_sd)}};
+}
+
 CuttingReductions reduceSeries(const std::vector<SeriesRow>& rows, const SeriesReading& reading) {
   CuttingReductions r;
   std::vector<double> s, fx, m, mj, e;
@@ -116,6 +130,23 @@ CuttingReductions reduceSeries(const std::vector<SeriesRow>& rows, const SeriesR
   r.mean_force = level.n ? level.mean : NAN;
   r.force_sd = level.n ? level.sd : NAN;
   return r;
+}
+
+void writeSeriesCsv(const std::string& path, const std::vector<SeriesRow>& rows, const CuttingReductions& red) {
+  auto header = seriesColumns();
+  header.insert(header.end(), {"fx_smooth_N_per_m", "moment_tip_smooth_Nm_per_m", "moment_arm_smooth_m",
+                               "moment_joint_smooth_Nm_per_m"});
+  CsvWriter csv(path, header);
+  for (std::size_t i = 0; i < rows.size(); ++i) {
+    const auto& r = rows[i];
+    csv.row({std::to_string(r.step), fmtNumber(r.time), fmtNumber(r.displacement), fmtNumber(r.fx),
+             fmtNumber(r.fy), fmtNumber(r.moment_tip), fmtNumber(r.moment_joint), fmtNumber(r.energy),
+             fmtNumber(r.kinetic), std::to_string(r.contacts), fmtNumber(red.fx_smooth[i]),
+             fmtNumber(red.moment_smooth[i]),
+             fmtNumber(red.fx_smooth[i] > 0 ? red.moment_smooth[i] / red.fx_smooth[i] : 0.0),
+             fmtNumber(red.moment_joint_smooth[i])});
+  }
+  csv.commit();
 }
 
 namespace {
@@ -374,22 +405,7 @@ void runCutting(const ParamSet& p, const std::string& consolidated_h5, const Job
   snapshots.write(w, s_end);
 
   const CuttingReductions red = reduceSeries(rows, seriesReadingFrom(p));
-  {
-    auto header = seriesColumns();
-    header.insert(header.end(), {"fx_smooth_N_per_m", "moment_tip_smooth_Nm_per_m", "moment_arm_smooth_m",
-                                 "moment_joint_smooth_Nm_per_m"});
-    CsvWriter csv(ctx.path("series.csv"), header);
-    for (std::size_t i = 0; i < rows.size(); ++i) {
-      const auto& r = rows[i];
-      csv.row({std::to_string(r.step), fmtNumber(r.time), fmtNumber(r.displacement), fmtNumber(r.fx),
-               fmtNumber(r.fy), fmtNumber(r.moment_tip), fmtNumber(r.moment_joint), fmtNumber(r.energy),
-               fmtNumber(r.kinetic), std::to_string(r.contacts), fmtNumber(red.fx_smooth[i]),
-               fmtNumber(red.moment_smooth[i]),
-               fmtNumber(red.fx_smooth[i] > 0 ? red.moment_smooth[i] / red.fx_smooth[i] : 0.0),
-               fmtNumber(red.moment_joint_smooth[i])});
-    }
-    csv.commit();
-  }
+  writeSeriesCsv(ctx.path("series.csv"), rows, red);
   writeSeriesH5(ctx.path("series.h5"), rows, red, ctx.stamp);
 
   // The ground at the end: affected zone, heap, coordination.
@@ -432,26 +448,15 @@ void runCutting(const ParamSet& p, const std::string& consolidated_h5, const Job
   const double front_slope = front_x.size() >= 3 ? std::atan(-front.slope) * 180.0 / std::numbers::pi : NAN;
 
   writeCheckpoint(w, ctx.path("final.h5"), {{"stage", "cutting-final"}});
-  writeResult(ctx.path("result.json"),
-              {{"n_particles", std::to_string(q.size())},
-               {"peak_force_N_per_m", fmtNumber(red.peak_force)},
-               {"peak_displacement_m", fmtNumber(red.peak_displacement)},
-               {"peak_moment_Nm_per_m", fmtNumber(red.peak_moment)},
-               {"moment_arm_m", fmtNumber(red.moment_arm)},
-               {"energy_J_per_m", fmtNumber(red.energy)},
-               {"coordination_number", fmtNumber(coordinationNumber(w))},
-               {"affected_particles", std::to_string(affected)},
-               {"affected_mean_velocity_m_per_s", fmtNumber(affected_speed)},
-               {"heap_height_m", fmtNumber(heap)},
-               {"heap_front_slope_deg", fmtNumber(front_slope)},
-               {"peak_found", red.peak_found ? "true" : "false"},
-               {"max_force_N_per_m", fmtNumber(red.max_force)},
-               {"final_displacement_m", fmtNumber(s_end)},
-               {"peak_moment_joint_Nm_per_m", fmtNumber(red.peak_moment_joint)},
-               {"moment_arm_joint_m", fmtNumber(red.moment_arm_joint)},
-               {"mean_force_N_per_m", fmtNumber(red.mean_force)},
-               {"force_sd_N_per_m", fmtNumber(red.force_sd)}},
-              loop.particleSteps(), loop.wallSeconds());
+  std::map<std::string, std::string> columns{{"n_particles", std::to_string(q.size())},
+                                             {"coordination_number", fmtNumber(coordinationNumber(w))},
+                                             {"affected_particles", std::to_string(affected)},
+                                             {"affected_mean_velocity_m_per_s", fmtNumber(affected_speed)},
+                                             {"heap_height_m", fmtNumber(heap)},
+                                             {"heap_front_slope_deg", fmtNumber(front_slope)},
+                                             {"final_displacement_m", fmtNumber(s_end)}};
+  columns.merge(reductionColumns(red));
+  writeResult(ctx.path("result.json"), columns, loop.particleSteps(), loop.wallSeconds());
   fs::remove(ctx.path("checkpoint.h5"));
   fs::remove(ctx.path("series.partial.csv"));
 }

@@ -6,6 +6,7 @@
 // Outputs in the run folder: series.csv, series.h5, heap.csv, final.h5, result.json,
 // snapshots/{particles,maps}_NNN.{vtp,vti} indexed by snapshots/{particles,maps}.pvd.
 #include <cstdint>
+#include <map>
 #include <string>
 #include <vector>
 
@@ -67,6 +68,12 @@ struct CuttingReductions {
 // Centred smoothing, initial peak, moments and arms at the peak, W at `energy_at`, the mean
 // force over the window (pure).
 CuttingReductions reduceSeries(const std::vector<SeriesRow>& rows, const SeriesReading& reading);
+
+// The reductions as result.json columns (peak_force_N_per_m, ..., force_sd_N_per_m).
+std::map<std::string, std::string> reductionColumns(const CuttingReductions& red);
+
+// series.csv: the rows, then the smoothed force, moment, arm and joint moment.
+void writeSeriesCsv(const std::string& path, const std::vector<SeriesRow>& rows, const CuttingReductions& red);
 
 // Runs the cut (resuming from ctx's checkpoint if there is one) and writes the outputs.
 void runCutting(const ParamSet& p, const std::string& consolidated_h5, const JobContext& ctx);

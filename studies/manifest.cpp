@@ -306,6 +306,22 @@ std::uint64_t replicateSeed(std::int64_t root_seed, std::int64_t replicate) {
   return splitmix64(splitmix64(static_cast<std::uint64_t>(root_seed)) ^ static_cast<std::uint64_t>(replicate));
 }
 
+std::pair<std::string, Value> parseParameterAssignment(const std::string& assignment, const std::string& where) {
+  const auto eq = assignment.find('=');
+  if (eq == std::string::npos || eq == 0)
+    throw ManifestError(fmt::format("{}: '{}': expected key=value", where, assignment));
+  const std::string key = assignment.substr(0, eq);
+  const ParamSpec* spec = findParameter(key);
+  if (!spec) throw ManifestError(fmt::format("{}: {}: no such parameter (`regolith parameters` lists them)", where, key));
+  toml::table t;
+  try {
+    t = toml::parse("value = " + assignment.substr(eq + 1));
+  } catch (const toml::parse_error& e) {
+    throw ManifestError(fmt::format("{}: {}: '{}' is not a TOML value", where, key, assignment.substr(eq + 1)));
+  }
+  return {key, convert(where, key, *t.get("value"), *spec)};
+}
+
 nlohmann::json toJson(const ParamSet& p) {
   nlohmann::json j = nlohmann::json::object();
   for (const auto& [k, v] : p) std::visit([&](const auto& x) { j[k] = x; }, v);

@@ -52,6 +52,10 @@ std::vector<RunSpec> expand(const Manifest& m);
 // The replicate's RNG seed: a function of the root seed and the replicate index only.
 std::uint64_t replicateSeed(std::int64_t root_seed, std::int64_t replicate);
 
+// `key=value` (value as TOML writes it: 0.5, true, "contact_point"), checked as a manifest
+// line would be: a known parameter, its type, bounds and choices. `where` names the source.
+std::pair<std::string, Value> parseParameterAssignment(const std::string& assignment, const std::string& where);
+
 // A parameter set as JSON (as run.json stores it) and back.
 nlohmann::json toJson(const ParamSet& p);
 ParamSet fromJson(const nlohmann::json& j);

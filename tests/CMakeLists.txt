@@ -4,6 +4,7 @@ add_executable(core_tests
   core/test_physics.cpp
   core/test_neighbor.cpp
   core/test_walls.cpp
+  core/test_lammps_data.cpp
   core/test_determinism.cpp
   core/test_pair_forces.cpp)
 target_link_libraries(core_tests PRIVATE regolith_core GTest::gtest_main)
@@ -20,7 +21,7 @@ gtest_discover_tests(tables_tests DISCOVERY_TIMEOUT 60)
 add_executable(studies_tests studies/test_manifest.cpp studies/test_cutting.cpp
   studies/test_snapshots.cpp studies/test_runner.cpp studies/test_specimen.cpp
   studies/test_consolidation.cpp studies/test_bench_bed.cpp
-  studies/test_repose.cpp studies/test_biaxial.cpp)
+  studies/test_repose.cpp studies/test_biaxial.cpp studies/test_peer.cpp)
 # VTK directly: the snapshot test reads its files back with VTK's readers.
 target_link_libraries(studies_tests PRIVATE regolith_studies GTest::gtest_main ${VTK_LIBRARIES})
 target_compile_definitions(studies_tests PRIVATE REGOLITH_SOURCE_DIR="${CMAKE_SOURCE_DIR}")

@@ -30,6 +30,7 @@
 #include "manifest.hpp"
 #include "results.hpp"
 #include "test_lattice.hpp"
+#include "tiny_cut.hpp"
 
 using namespace regolith;
 using namespace regolith::test_support;
@@ -130,54 +131,17 @@ TEST(Blade, Kinematics) {
 
 namespace {
 
-// A tiny consolidated ground, made once: ~120 disks in a 3 cm x 1.2 cm bin.
-const char* kTiny = R"(schema = 1
-[study]
-name = "tiny-cut"
-scenario = "cutting"
-root_seed = 7
-[specimen]
-length = 0.03
-height = 0.012
-[consolidation]
-max_time = 0.03
-min_time = 0.0
-wall_margin = 0.005
-[cutting]
-depth = 0.005
-speed = 0.05
-acceleration_time = 0.01
-travel = 0.002
-energy_at = 0.0015
-snapshot_interval = 0.001
-blade_above_surface = 0.01
-smoothing_window = 2e-4
-)";
-
-ParamSet tinyParams(const std::string& extra = "") {
-  return expand(parseManifest(std::string(kTiny) + extra, "tiny.toml"))[0].params;
-}
+ParamSet tinyParams(const std::string& extra = "") { return tinyCutParams(extra); }
 
 class CuttingRun : public ::testing::Test {
  protected:
   static void SetUpTestSuite() {
     root_ = fs::temp_directory_path() / fmt::format("regolith-cut-{}", ::getpid());
-    fs::create_directories(root_ / "ground");
-    const ParamSet p = tinyParams();
-    // A loose lattice as the "specimen"; consolidation lets it settle under gravity.
-    Material mat;
-    World w(mat, builtinEnvironment("terrestrial"));
-    const double length = 0.03;
-    addLattice(w, {.rows = 8, .cols = 13, .x0 = 0.6, .shift = 0.2}, mat.density);
-    addBin(w, length, 0.036, 1.0, 0.0);
-    writeCheckpoint(w, (root_ / "specimen.h5").string());
-    JobContext ctx;
-    ctx.dir = (root_ / "ground").string();
-    runConsolidation(p, (root_ / "specimen.h5").string(), ctx);
+    ground_ = makeTinyGround(root_);
   }
   static void TearDownTestSuite() { fs::remove_all(root_); }
 
-  static std::string ground() { return (root_ / "ground" / "consolidated.h5").string(); }
+  static std::string ground() { return ground_; }
   static JobContext context(const std::string& name) {
     JobContext ctx;
     ctx.dir = (root_ / name).string();
@@ -205,6 +169,7 @@ class CuttingRun : public ::testing::Test {
     return rows;
   }
   static inline fs::path root_;
+  static inline std::string ground_;
 };
 
 }  // namespace
