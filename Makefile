@@ -10,7 +10,7 @@ DEB_PACKAGES := cmake g++ make pkg-config libeigen3-dev libhdf5-dev libvtk9-dev 
   libboost-dev libhwy-dev libspdlog-dev libgtest-dev libgmock-dev libtomlplusplus-dev libcli11-dev nlohmann-json3-dev xvfb xauth \
   slurmctld slurmd slurm-client munge
 
-.PHONY: all deps configure build test bench bench-peer bench-scale study figures paper smoke-reference clean
+.PHONY: all deps configure build test bench bench-peer bench-scale peer-cutting study figures paper smoke-reference clean
 
 all: build
 
@@ -75,6 +75,12 @@ bench: build
 # The same side by side with the LAMMPS GRANULAR peer and the scalar kernel (apt-get install lammps).
 bench-peer: build
 	bash tests/bench/compare.sh $(BENCH_N) $(BENCH_STEPS)
+
+# The cutting test in regolith and LAMMPS on the same disks (docs/peer-cutting.md); about an
+# hour on two cores. Skipped, with a message, without LAMMPS (apt-get install lammps).
+peer-cutting: build
+	@bash tests/peer/peer_cutting.sh $(BUILD)/bin/regolith $(BUILD)/peer-cutting 2; rc=$$?; \
+	  if [ $$rc = 77 ]; then echo "make peer-cutting: skipped (no LAMMPS)"; else exit $$rc; fi
 
 # Cost per particle-step and memory per disk at 1e4, 1e5 and 1e6 disks.
 bench-scale: build

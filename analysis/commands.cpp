@@ -6,6 +6,7 @@
 
 #include "excavator.hpp"
 #include "figures.hpp"
+#include "peer_report.hpp"
 #include "render.hpp"
 #include "report.hpp"
 
@@ -28,6 +29,9 @@ struct AnalysisCommands {
   CLI::App* excavator = nullptr;
   std::string excavator_dir;
   ExcavatorOptions excavator_options;
+
+  CLI::App* peer_report = nullptr;
+  std::string peer_dir, peer_out;
 };
 
 std::shared_ptr<AnalysisCommands> addAnalysisCommands(CLI::App& app) {
@@ -101,6 +105,13 @@ std::shared_ptr<AnalysisCommands> addAnalysisCommands(CLI::App& app) {
       ->required()
       ->check(CLI::PositiveNumber);
   c->excavator->add_option("--out", x.out_dir, "folder for excavator.csv/.txt/.png (default DIR)");
+
+  c->peer_report = app.add_subcommand(
+      "peer-report", "Set regolith's and LAMMPS's cuts of the same ground side by side (make peer-cutting)");
+  c->peer_report->add_option("DIR", c->peer_dir, "folder with cases.csv and the cuts it lists")
+      ->required()
+      ->check(CLI::ExistingDirectory);
+  c->peer_report->add_option("--out", c->peer_out, "folder for the tables, figure and peer_cutting.md (default DIR)");
   return c;
 }
 
@@ -133,6 +144,10 @@ int runAnalysisCommand(const AnalysisCommands& c) {
     return runReport(c.report_dir, o);
   }
   if (*c.excavator) return runExcavator(c.excavator_dir, c.excavator_options);
+  if (*c.peer_report) {
+    writePeerReport(c.peer_dir, c.peer_out.empty() ? c.peer_dir : c.peer_out);
+    return 0;
+  }
   return -1;
 }
 

@@ -138,7 +138,8 @@ int main(int argc, char** argv) {
       ->check(CLI::ExistingDirectory);
   cmd_peer_series->add_option("SERIES", peer_series, "LAMMPS's series CSV")->required()->check(CLI::ExistingFile);
   cmd_peer_series->add_option("--out", peer_out, "output folder")->required();
-  cmd_peer_cut->add_option("--set", peer_set, "key=value parameter override (repeatable), e.g. material.lever_arm=\"contact_point\"");
+  for (auto* c : {cmd_peer_export, cmd_peer_cut})
+    c->add_option("--set", peer_set, "key=value parameter override (repeatable), e.g. material.lever_arm=\"contact_point\"");
   cmd_peer_cut->add_option("--threads", peer_threads, "OpenMP threads")->capture_default_str()->check(CLI::PositiveNumber);
 
   auto analysis = addAnalysisCommands(app);
@@ -158,8 +159,13 @@ int main(int argc, char** argv) {
     if (*cmd_summarize) return summarizeStudy(summarize_dir);
     if (*cmd_diff) return runDiff(diff_ref, diff_cand, diff);
     if (*cmd_submit) return submitStudy(submit);
+    const auto peerOverrides = [&] {
+      ParamSet overrides;
+      for (const auto& a : peer_set) overrides.insert(parseParameterAssignment(a, "--set"));
+      return overrides;
+    };
     if (*cmd_peer_export) {
-      exportCutForLammps(loadCuttingRun(peer_run), peer_ground, peer_out);
+      exportCutForLammps(loadCuttingRun(peer_run), peer_ground, peerOverrides(), peer_out);
       return 0;
     }
     if (*cmd_peer_series) {
@@ -167,9 +173,7 @@ int main(int argc, char** argv) {
       return 0;
     }
     if (*cmd_peer_cut) {
-      ParamSet overrides;
-      for (const auto& a : peer_set) overrides.insert(parseParameterAssignment(a, "--set"));
-      runPeerCut(loadCuttingRun(peer_run), peer_ground, overrides, peer_out, peer_threads);
+      runPeerCut(loadCuttingRun(peer_run), peer_ground, peerOverrides(), peer_out, peer_threads);
       return 0;
     }
     if (*cmd_params) {

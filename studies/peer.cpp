@@ -14,6 +14,7 @@
 #include "cutting.hpp"
 #include "lammps_data.hpp"
 #include "manifest.hpp"
+#include "measure.hpp"
 #include "results.hpp"
 #include "scenario.hpp"
 #include "table_diff.hpp"
@@ -86,6 +87,10 @@ std::string lammpsCutVariables(const ParamSet& p, const World& w, std::size_t bl
   var("length", getReal(p, "specimen.length"), "bin length, m (floor y = 0, sides x = 0 and x = length)");
   var("tip_y", blade.a.y(), "blade tip height = top of the left wall, m (blade at x = 0 at the start)");
   var("top_y", blade.b.y(), "blade top end, m");
+  var("height", getReal(p, "specimen.height"), "ground height the specimen was made for, m");
+  var("n_disks", static_cast<double>(w.particles().size()), "disks in the ground");
+  var("d_min", getReal(p, "specimen.d_min"), "smallest diameter of the specimen's uniform distribution, m");
+  var("d_max", getReal(p, "specimen.d_max"), "largest diameter, m");
   var("speed", v, "blade speed, m/s");
   var("accel_time", getReal(p, "cutting.acceleration_time"), "uniform acceleration to the speed, s");
   var("duration", duration, "simulated time of the cut, s");
@@ -157,30 +162,48 @@ void groundFromLammps(const ParamSet& p, const std::string& data_file, const std
   addBin(w, length, 3.0 * height, getReal(p, "walls.floor_friction"), getReal(p, "walls.side_friction"));
   w.setDomain({-margin, -margin}, {length + margin, 3.0 * height});
   w.prepare();
-  writeCheckpoint(w, checkpoint_out, {{"stage", "consolidation"}, {"source", data_file}});
+  writeCheckpoint(w, checkpoint_out, {{"stage", "consolidated"}, {"source", data_file}});
 }
 
-void exportCutForLammps(const CuttingRunRecord& run, const std::string& ground, const fs::path& out) {
+namespace {
+
+ParamSet withOverrides(ParamSet p, const ParamSet& overrides) {
+  for (const auto& [k, v] : overrides) p[k] = v;
+  return p;
+}
+
+}  // namespace
+
+void exportCutForLammps(const CuttingRunRecord& run, const std::string& ground, const ParamSet& overrides,
+                        const fs::path& out) {
   fs::create_directories(out);
+  const ParamSet p = withOverrides(run.params, overrides);
   std::string ground_h5 = run.consolidated_h5.string();
   if (!ground.empty()) {
     ground_h5 = (out / "ground.h5").string();
-    groundFromLammps(run.params, ground, ground_h5);
+    groundFromLammps(p, ground, ground_h5);
   } else if (!fs::exists(ground_h5)) {
     throw std::runtime_error(fmt::format("{}: the run's consolidated ground is not there (run the study first)", ground_h5));
   }
   CuttingSetup setup;
-  const World w = cutStartWorld(run.params, ground_h5, setup);
+  const World w = cutStartWorld(p, ground_h5, setup);
   const auto& q = w.particles();
-  const double length = getReal(run.params, "specimen.length"), height = getReal(run.params, "specimen.height");
+  const double length = getReal(p, "specimen.length"), height = getReal(p, "specimen.height");
   const double margin = 2 * q.maxRadius();
-  writeLammpsData((out / "ground.data").string(), q, getReal(run.params, "material.density"),
+  writeLammpsData((out / "ground.data").string(), q, getReal(p, "material.density"),
                   {.xlo = -margin, .xhi = length + margin, .ylo = -margin,
                    .yhi = 3.0 * height, .zlo = -margin, .zhi = margin},
                   fmt::format("run {} of {} at the start of the cut", run.run_id, run.dir.parent_path().filename().string()));
-  const std::string vars = lammpsCutVariables(run.params, w, setup.blade, cuttingDuration(run.params));
+  const std::string vars = lammpsCutVariables(p, w, setup.blade, cuttingDuration(p));
   writeTextAtomically((out / "cut.vars").string(), vars);
-  spdlog::info("{}: {} disks and the cut's set-up (cut.vars) for LAMMPS", out.string(), q.size());
+  // The ground as the consolidation measures it, so that packings made two ways are compared.
+  const double void_ratio = stripVoidRatios(q, length, 0.0, setup.surface, 1)[0];
+  const nlohmann::json g = {{"source", ground.empty() ? ground_h5 : ground}, {"n_particles", q.size()},
+                            {"surface_m", setup.surface}, {"void_ratio", void_ratio},
+                            {"blade_tip_y_m", setup.tip0.y()}};
+  writeTextAtomically((out / "ground.json").string(), g.dump(2) + "\n");
+  spdlog::info("{}: {} disks (surface {:.4f} m, void ratio {:.4f}) and the cut's set-up (cut.vars) for LAMMPS",
+               out.string(), q.size(), setup.surface, void_ratio);
 }
 
 void runPeerCut(const CuttingRunRecord& run, const std::string& ground, const ParamSet& overrides,
@@ -188,8 +211,7 @@ void runPeerCut(const CuttingRunRecord& run, const std::string& ground, const Pa
   if (fs::exists(out / "result.json"))
     throw std::runtime_error(fmt::format("{}: holds a finished cut; choose another folder", out.string()));
   fs::create_directories(out);
-  ParamSet p = run.params;
-  for (const auto& [k, v] : overrides) p[k] = v;
+  const ParamSet p = withOverrides(run.params, overrides);
   std::string ground_h5 = run.consolidated_h5.string();
   if (!ground.empty()) {
     ground_h5 = (out / "ground.h5").string();

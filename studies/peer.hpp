@@ -31,9 +31,11 @@ double tsujiInputForDampingRatio(double xi);
 // rolling dashpot, stiffness not given as the contact's, a blade with rolling or vdW.
 std::string lammpsCutVariables(const ParamSet& p, const World& w, std::size_t blade_wall, double duration);
 
-// Writes DIR/ground.data (the disks at the start of the cut) and DIR/cut.vars. `ground`: the
-// run's consolidated ground if empty, else a LAMMPS data file standing in for it.
-void exportCutForLammps(const CuttingRunRecord& run, const std::string& ground, const std::filesystem::path& out);
+// Writes DIR/ground.data (the disks at the start of the cut) and DIR/cut.vars (the run's
+// parameters with `overrides` applied). `ground`: the run's consolidated ground if empty, else a
+// LAMMPS data file standing in for it.
+void exportCutForLammps(const CuttingRunRecord& run, const std::string& ground, const ParamSet& overrides,
+                        const std::filesystem::path& out);
 
 // The consolidated world of the run's set-up with the disks of a LAMMPS data file (positions,
 // radii, velocities, spins; no contact history), written as a checkpoint the cut starts from.

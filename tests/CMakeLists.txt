@@ -44,6 +44,11 @@ add_test(NAME records
   COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/studies/records_test.sh $<TARGET_FILE:regolith>
           ${CMAKE_SOURCE_DIR}/data/records)
 
+# make peer-cutting's pipeline on a tiny ground, both codes (skipped without LAMMPS).
+add_test(NAME peer_cutting_smoke
+  COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/peer/peer_smoke.sh $<TARGET_FILE:regolith>)
+set_tests_properties(peer_cutting_smoke PROPERTIES TIMEOUT 600 SKIP_RETURN_CODE 77)
+
 # A real one-node Slurm (needs root; skipped otherwise).
 add_test(NAME slurm_submit
   COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/slurm/slurm_test.sh $<TARGET_FILE:regolith>

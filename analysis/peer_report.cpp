@@ -1,0 +1,232 @@
+#include "peer_report.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <filesystem>
+#include <limits>
+#include <set>
+#include <stdexcept>
+
+#include <fmt/format.h>
+#include <spdlog/spdlog.h>
+
+#include "charts.hpp"
+#include "results.hpp"
+#include "table_diff.hpp"
+
+namespace regolith {
+
+namespace fs = std::filesystem;
+
+const std::vector<std::string>& peerCompared() {
+  static const std::vector<std::string> c = {"peak_force_N_per_m", "max_force_N_per_m", "mean_force_N_per_m",
+                                             "energy_J_per_m", "peak_moment_Nm_per_m"};
+  return c;
+}
+
+namespace {
+
+constexpr double kNaN = std::numeric_limits<double>::quiet_NaN();
+
+const char* kColumns[] = {"gravity", "case", "code", "dir", "description"};
+
+std::size_t columnOf(const CsvTable& t, const std::string& name) {
+  const auto it = std::find(t.header.begin(), t.header.end(), name);
+  if (it == t.header.end()) throw std::runtime_error(fmt::format("{}:1: no column '{}'", t.path, name));
+  return static_cast<std::size_t>(it - t.header.begin());
+}
+
+const PeerCut* find(const std::vector<PeerCut>& cuts, double g, const std::string& case_name, const std::string& code) {
+  for (const auto& c : cuts)
+    if (c.gravity == g && c.case_name == case_name && c.code == code) return &c;
+  return nullptr;
+}
+
+double value(const PeerCut* c, const std::string& v) {
+  if (c == nullptr) return kNaN;
+  const auto it = c->values.find(v);
+  return it == c->values.end() ? kNaN : it->second;
+}
+
+std::string gravityLabel(double g) {
+  if (std::abs(g - 1.0 / 6.0) < 1e-3) return "1/6 g";
+  return fmt::format("{:g} g", g);
+}
+
+std::string fixed(double v, int digits) { return std::isfinite(v) ? fmt::format("{:.{}f}", v, digits) : "-"; }
+
+// Blade travel, smoothed F_x and W of a cut's series.csv.
+struct Curve {
+  std::vector<double> s, fx, w;
+};
+
+Curve readCurve(const std::string& series) {
+  const CsvTable t = readCsv(series);
+  const std::size_t is = columnOf(t, "displacement_m"), ifx = columnOf(t, "fx_smooth_N_per_m"),
+                    iw = columnOf(t, "energy_J_per_m");
+  Curve c;
+  for (const auto& r : t.rows) {
+    c.s.push_back(1e3 * std::stod(r.at(is)));
+    c.fx.push_back(std::stod(r.at(ifx)));
+    c.w.push_back(std::stod(r.at(iw)));
+  }
+  return c;
+}
+
+}  // namespace
+
+std::vector<PeerCut> readPeerCuts(const std::string& folder) {
+  const CsvTable t = readCsv((fs::path(folder) / "cases.csv").string());
+  std::vector<std::size_t> at;
+  for (const char* c : kColumns) at.push_back(columnOf(t, c));
+  std::vector<PeerCut> cuts;
+  for (std::size_t i = 0; i < t.rows.size(); ++i) {
+    const auto& r = t.rows[i];
+    PeerCut c;
+    try {
+      c.gravity = std::stod(r.at(at[0]));
+    } catch (const std::exception&) {
+      throw std::runtime_error(fmt::format("{}:{}: gravity '{}' is not a number", t.path, i + 2, r.at(at[0])));
+    }
+    c.case_name = r.at(at[1]);
+    c.code = r.at(at[2]);
+    c.dir = (fs::path(folder) / r.at(at[3])).string();
+    c.description = r.at(at[4]);
+    const fs::path result = fs::path(c.dir) / "result.json";
+    if (!fs::exists(result))
+      throw std::runtime_error(fmt::format("{}:{}: {} has no result.json (the cut did not finish)", t.path, i + 2, c.dir));
+    const JobResult res = readResult(result.string());
+    for (const auto& v : peerCompared()) {
+      const auto it = res.columns.find(v);
+      c.values[v] = it == res.columns.end() ? kNaN : std::stod(it->second);
+    }
+    cuts.push_back(std::move(c));
+  }
+  return cuts;
+}
+
+double peerRatio(const std::vector<PeerCut>& cuts, double g, const std::string& case_name, const std::string& v) {
+  return value(find(cuts, g, case_name, "regolith"), v) / value(find(cuts, g, case_name, "lammps"), v);
+}
+
+void writePeerReport(const std::string& folder, const std::string& out) {
+  const auto cuts = readPeerCuts(folder);
+  fs::create_directories(out);
+  std::vector<double> gravities;
+  std::vector<std::string> cases;  // in cases.csv's order
+  std::map<std::string, std::string> described;
+  for (const auto& c : cuts) {
+    if (std::find(gravities.begin(), gravities.end(), c.gravity) == gravities.end()) gravities.push_back(c.gravity);
+    if (std::find(cases.begin(), cases.end(), c.case_name) == cases.end()) cases.push_back(c.case_name);
+    described[c.case_name] = c.description;
+  }
+  std::sort(gravities.begin(), gravities.end());
+
+  {
+    std::vector<std::string> h = {"gravity", "case", "code"};
+    h.insert(h.end(), peerCompared().begin(), peerCompared().end());
+    CsvWriter csv((fs::path(out) / "comparison.csv").string(), h);
+    for (const auto& c : cuts) {
+      std::vector<std::string> row = {fmtNumber(c.gravity), c.case_name, c.code};
+      for (const auto& v : peerCompared()) row.push_back(fmtNumber(c.values.at(v)));
+      csv.row(row);
+    }
+    csv.commit();
+  }
+  std::string md = "# regolith and LAMMPS: the cutting test on the same disks\n\n";
+  md += "Written by `regolith peer-report` from the cuts listed in cases.csv. Ratios are regolith / LAMMPS.\n\n";
+  md += "| case | what it changes |\n|---|---|\n";
+  for (const auto& k : cases) md += fmt::format("| {} | {} |\n", k, described[k]);
+  {
+    std::vector<std::string> h = {"gravity", "case"};
+    for (const auto& v : peerCompared()) h.push_back(v + "_ratio");
+    CsvWriter csv((fs::path(out) / "ratios.csv").string(), h);
+    md += "\n## regolith / LAMMPS, case by case\n\n| g | case | peak F_x | max F_x | mean F_x | W | peak M_tip |\n|---|---|---|---|---|---|---|\n";
+    for (double g : gravities)
+      for (const auto& k : cases) {
+        if (!find(cuts, g, k, "regolith") || !find(cuts, g, k, "lammps")) continue;
+        std::vector<std::string> row = {fmtNumber(g), k};
+        std::string line = fmt::format("| {} | {} |", gravityLabel(g), k);
+        for (const auto& v : peerCompared()) {
+          const double r = peerRatio(cuts, g, k, v);
+          row.push_back(fmtNumber(r));
+          line += fmt::format(" {} |", fixed(r, 3));
+        }
+        csv.row(row);
+        md += line + "\n";
+      }
+    csv.commit();
+  }
+  md += "\n## Every cut\n\n| g | case | code | peak F_x (N/m) | max F_x (N/m) | mean F_x (N/m) | W (J/m) | peak M_tip (N m/m) |\n"
+        "|---|---|---|---|---|---|---|---|\n";
+  for (double g : gravities)
+    for (const auto& k : cases)
+      for (const char* code : {"regolith", "lammps"})
+        if (const PeerCut* c = find(cuts, g, k, code)) {
+          md += fmt::format("| {} | {} | {} |", gravityLabel(g), k, code);
+          for (const auto& v : peerCompared()) md += fmt::format(" {} |", fixed(c->values.at(v), 2));
+          md += "\n";
+        }
+
+  // The original gap (regolith on its own ground, LAMMPS on its pour) as the product of three
+  // factors: the contact history the data file drops, the packing, and the codes on one packing.
+  {
+    CsvWriter csv((fs::path(out) / "packing.csv").string(),
+                  {"gravity", "value", "gap", "history", "packing", "codes", "packing_share"});
+    md += "\n## The original gap split\n\nGap = regolith on its own ground (`study`) / LAMMPS on its pour = "
+          "history (study / same, regolith) x packing (same / pour, regolith) x codes (pour, regolith / LAMMPS). "
+          "The packing's share is its part of ln(gap).\n\n"
+          "| g | value | gap | history | packing | codes | packing's share |\n|---|---|---|---|---|---|---|\n";
+    for (double g : gravities)
+      for (const char* v : {"max_force_N_per_m", "mean_force_N_per_m", "energy_J_per_m"}) {
+        const double study = value(find(cuts, g, "study", "regolith"), v), same = value(find(cuts, g, "same", "regolith"), v),
+                     pour = value(find(cuts, g, "pour", "regolith"), v), pour_l = value(find(cuts, g, "pour", "lammps"), v);
+        if (!std::isfinite(study * same * pour * pour_l)) continue;
+        const double gap = study / pour_l, hist = study / same, pack = same / pour, codes = pour / pour_l;
+        const double share = std::abs(std::log(gap)) > 1e-12 ? std::log(pack) / std::log(gap) : kNaN;
+        csv.row({fmtNumber(g), v, fmtNumber(gap), fmtNumber(hist), fmtNumber(pack), fmtNumber(codes), fmtNumber(share)});
+        md += fmt::format("| {} | {} | {} | {} | {} | {} | {} |\n", gravityLabel(g), v, fixed(gap, 3), fixed(hist, 3),
+                          fixed(pack, 3), fixed(codes, 3), fixed(share, 2));
+      }
+    csv.commit();
+  }
+
+  // The figure: both codes on the same ground (case "same"), F_x above, W below.
+  std::vector<ChartPanel> force, energy;
+  for (double g : gravities) {
+    ChartPanel f, e;
+    f.title = fmt::format("{}: F_x, same disks", gravityLabel(g));
+    e.title = fmt::format("{}: W", gravityLabel(g));
+    f.xlabel = e.xlabel = "blade travel (mm)";
+    f.ylabel = "F_x smoothed (N/m)";
+    e.ylabel = "W (J/m)";
+    for (const char* code : {"regolith", "lammps"}) {
+      const PeerCut* c = find(cuts, g, "same", code);
+      if (!c) continue;
+      const Curve k = readCurve((fs::path(c->dir) / "series.csv").string());
+      const Rgb colour = std::string(code) == "regolith" ? Rgb{40, 90, 160} : Rgb{200, 70, 40};
+      PlotSeries line;
+      line.label = code;
+      line.x = k.s;
+      line.colour = colour;
+      line.dashed = std::string(code) == "lammps";
+      line.y = k.fx;
+      f.series.push_back(line);
+      line.y = k.w;
+      e.series.push_back(line);
+    }
+    force.push_back(f);
+    energy.push_back(e);
+  }
+  force.insert(force.end(), energy.begin(), energy.end());
+  if (!gravities.empty()) {
+    writePng((fs::path(out) / "peer_cutting.png").string(),
+             drawCharts(force, 560, 380, static_cast<int>(gravities.size())));
+    md += "\n![F_x and W against blade travel, regolith and LAMMPS on the same disks](peer_cutting.png)\n";
+  }
+  writeTextAtomically((fs::path(out) / "peer_cutting.md").string(), md);
+  spdlog::info("{}: peer comparison of {} cuts (comparison.csv, ratios.csv, packing.csv, peer_cutting.png, peer_cutting.md)",
+               out, cuts.size());
+}
+
+}  // namespace regolith

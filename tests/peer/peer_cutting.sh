@@ -1,0 +1,134 @@
+#!/usr/bin/env bash
+# The cutting test in regolith and in LAMMPS on the very same disks (make peer-cutting,
+# docs/peer-cutting.md). Resumable: every cut that has its result is kept.
+#   tests/peer/peer_cutting.sh [REGOLITH [OUT [JOBS]]]
+#     REGOLITH  default build/bin/regolith;  OUT  default build/peer-cutting;  JOBS  cuts at once (2)
+#   env: MANIFEST (default manifests/peer_cutting.toml), LMP (default lmp), CASES (default all:
+#        "same lever no-rolling no-clamp pour")
+# Per run of the manifest (one per gravity), in OUT/peer/g<gravity>/:
+#   study       the study's own cut, on its consolidated ground (contact history kept)
+#   same        both codes on the exported ground (ground.data: no contact history)
+#   lever       regolith with lever_arm = contact_point (LAMMPS's torque arm r - delta/2)
+#   no-rolling  both codes without rolling resistance (beta = 0)
+#   no-clamp    both codes without the clamp F_n >= 0
+#   pour        both codes on LAMMPS's own poured packing (tests/peer/in.pour)
+# then `regolith peer-report OUT/peer`: comparison.csv, ratios.csv, packing.csv, the figure and
+# peer_cutting.md. Exits 77 (skipped) without LAMMPS.
+set -euo pipefail
+here=$(cd "$(dirname "$0")" && pwd)
+root=$(cd "$here/../.." && pwd)
+regolith=$(realpath "${1:-$root/build/bin/regolith}")
+out=$(realpath -m "${2:-$root/build/peer-cutting}")
+jobs=${3:-2}
+manifest=${MANIFEST:-$root/manifests/peer_cutting.toml}
+lmp=${LMP:-lmp}
+cases=${CASES:-same lever no-rolling no-clamp pour}
+if ! command -v "$lmp" >/dev/null; then
+  echo "peer-cutting: LAMMPS ($lmp) is not installed (apt-get install lammps); skipped" >&2
+  exit 77
+fi
+export OMP_NUM_THREADS=1 OMPI_ALLOW_RUN_AS_ROOT=1 OMPI_ALLOW_RUN_AS_ROOT_CONFIRM=1
+mkdir -p "$out/peer"
+echo "peer-cutting: the study ($manifest) into $out"
+"$regolith" run "$manifest" --out "$out" --jobs "$jobs" --threads 1
+study=$(python3 -c 'import sys,tomllib; print(tomllib.load(open(sys.argv[1],"rb"))["study"]["name"])' "$manifest")
+
+set_of() {  # the parameter overrides of a case (regolith --set, and LAMMPS's cut.vars)
+  case $1 in
+    lever) echo 'material.lever_arm="contact_point"' ;;
+    no-rolling) echo 'material.rolling_beta=0' ;;
+    no-clamp) echo 'material.damping_clamp=false' ;;
+  esac
+}
+describe() {
+  case $1 in
+    study) echo "regolith's own cut of the study run: its consolidated ground with the contact history" ;;
+    same) echo "both codes on the exported ground (a LAMMPS data file: no contact history); the law as mapped" ;;
+    lever) echo "regolith's tangential velocity and torques at the contact point r - delta/2 (LAMMPS's torque arm)" ;;
+    no-rolling) echo "both codes without rolling resistance (material.rolling_beta = 0)" ;;
+    no-clamp) echo "both codes without the clamp of the normal force at >= 0" ;;
+    pour) echo "both codes on LAMMPS's own packing: poured frictionless then settled with the law (tests/peer/in.pour)" ;;
+  esac
+}
+has() { [[ " $cases " == *" $1 "* ]]; }
+
+# Stage 1, serial and quick: exports, the pours (LAMMPS), the job list.
+jobfile="$out/peer/jobs.txt"
+: >"$jobfile"
+echo "gravity,case,code,dir,description" >"$out/peer/cases.csv.partial"
+for run in "$out/$study"/*/; do
+  run=${run%/}
+  [ -f "$run/result.json" ] || continue
+  g=$(python3 -c 'import json,sys; print(json.load(open(sys.argv[1]))["parameters"]["run.gravity"])' "$run/run.json")
+  d="$out/peer/g$g"
+  mkdir -p "$d"
+  ln -sfn "$run" "$d/study"
+  echo "$g,study,regolith,g$g/study,$(describe study)" >>"$out/peer/cases.csv.partial"
+  [ -f "$d/same/ground.data" ] || "$regolith" peer export "$run" --out "$d/same"
+  for c in $cases; do
+    dir="$d/$c"
+    ground="$d/same/ground.data"
+    sets=()
+    s=$(set_of "$c")
+    [ -n "$s" ] && sets=(--set "$s")
+    if [ "$c" = pour ]; then
+      if [ ! -f "$d/pour.data" ]; then
+        echo "peer-cutting: LAMMPS pours g = $g"
+        (cd "$d/same" && "$lmp" -in "$here/in.pour" -var dir "$d/same" -var out "$d/pour.data.partial" \
+          -log "$d/pour.log" -screen none) && mv "$d/pour.data.partial" "$d/pour.data"
+      fi
+      ground="$d/pour.data"
+    fi
+    if [ "$c" != lever ] && [ ! -f "$dir/cut.vars" ]; then
+      "$regolith" peer export "$run" --ground "$ground" "${sets[@]}" --out "$dir"
+    fi
+    mkdir -p "$dir"
+    echo "$g,$c,regolith,g$g/$c/regolith,$(describe "$c")" >>"$out/peer/cases.csv.partial"
+    [ -f "$dir/regolith/result.json" ] ||
+      printf 'regolith\t%s\t%s\t%s\t%s\n' "$run" "$ground" "$dir/regolith" "${s:-}" >>"$jobfile"
+    if [ "$c" = lever ]; then  # LAMMPS's reading is its own: the same cut as case same
+      echo "$g,$c,lammps,g$g/same/lammps,$(describe "$c")" >>"$out/peer/cases.csv.partial"
+    else
+      echo "$g,$c,lammps,g$g/$c/lammps,$(describe "$c")" >>"$out/peer/cases.csv.partial"
+      [ -f "$dir/lammps/result.json" ] || printf 'lammps\t%s\t%s\t%s\t\n' "$run" "$dir" "$dir/lammps" >>"$jobfile"
+    fi
+  done
+done
+mv "$out/peer/cases.csv.partial" "$out/peer/cases.csv"
+
+# Stage 2: the cuts, JOBS at once, LAMMPS's first (the longer).
+one_cut() {
+  local code=$1 run=$2 from=$3 dest=$4 set=$5
+  if [ "$code" = regolith ]; then
+    rm -rf "$dest"
+    if [ -n "$set" ]; then
+      "$regolith" peer cut "$run" --ground "$from" --set "$set" --out "$dest" --threads 1 >"$dest.log" 2>&1
+    else
+      "$regolith" peer cut "$run" --ground "$from" --out "$dest" --threads 1 >"$dest.log" 2>&1
+    fi
+  else
+    "$lmp" -in "$here/in.cutting" -var dir "$from" -var out "$from/lammps_series.partial.csv" \
+      -log "$from/log.lammps" -screen none
+    "$regolith" peer lammps-series "$run" "$from/lammps_series.partial.csv" --out "$dest"
+    mv "$from/lammps_series.partial.csv" "$from/lammps_series.csv"
+  fi
+  echo "peer-cutting: $code $dest done"
+}
+n=$(wc -l <"$jobfile")
+echo "peer-cutting: $n cut(s) to run, $jobs at a time"
+failed=0 running=0
+while IFS=$'\t' read -r code run from dest set; do
+  one_cut "$code" "$run" "$from" "$dest" "$set" &
+  running=$((running + 1))
+  if [ "$running" -ge "$jobs" ]; then
+    wait -n || failed=$((failed + 1))
+    running=$((running - 1))
+  fi
+done < <(sort -r "$jobfile")
+while [ "$running" -gt 0 ]; do
+  wait -n || failed=$((failed + 1))
+  running=$((running - 1))
+done
+[ "$failed" = 0 ] || { echo "peer-cutting: $failed cut(s) failed (their logs are beside them)" >&2; exit 1; }
+"$regolith" peer-report "$out/peer"
+echo "peer-cutting: report in $out/peer/peer_cutting.md"

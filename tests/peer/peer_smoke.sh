@@ -1,0 +1,31 @@
+#!/usr/bin/env bash
+# make peer-cutting's pipeline on a tiny ground (tests/peer/data/tiny_peer.toml), case "same":
+# the study, the export, both codes' cuts and the report. Known answer: at the first row, before
+# anything has moved, the two codes see the very same overlaps, so the blade's F_x, F_y and
+# moment about the tip agree to rounding. Exits 77 (skipped) without LAMMPS.
+#   peer_smoke.sh REGOLITH
+set -euo pipefail
+here=$(cd "$(dirname "$0")" && pwd)
+command -v "${LMP:-lmp}" >/dev/null || { echo "peer_smoke: no LAMMPS; skipped"; exit 77; }
+tmp=$(mktemp -d)
+trap 'rm -rf "$tmp"' EXIT
+MANIFEST="$here/data/tiny_peer.toml" CASES="same" "$here/peer_cutting.sh" "$1" "$tmp" 1 >"$tmp/log" 2>&1 ||
+  { tail -n 30 "$tmp/log"; exit 1; }
+d=$(ls -d "$tmp"/peer/g*/same)
+for f in "$d/regolith/result.json" "$d/lammps/result.json" "$tmp/peer/ratios.csv" "$tmp/peer/comparison.csv" \
+  "$tmp/peer/peer_cutting.png" "$tmp/peer/peer_cutting.md"; do
+  [ -s "$f" ] || { echo "peer_smoke: $f missing"; exit 1; }
+done
+python3 - "$d/regolith/series.csv" "$d/lammps/series.csv" <<'PY'
+import csv, sys
+a, b = (next(csv.DictReader(open(p))) for p in sys.argv[1:3])
+for c in ("fx_N_per_m", "fy_N_per_m", "moment_tip_Nm_per_m", "blade_contacts"):
+    x, y = float(a[c]), float(b[c])
+    if abs(x - y) > 1e-9 * max(abs(x), abs(y), 1e-12):
+        sys.exit(f"peer_smoke: first row {c}: regolith {x!r}, LAMMPS {y!r}")
+if float(a["fx_N_per_m"]) <= 0:
+    sys.exit("peer_smoke: the blade touches nothing at the start; the test checks nothing")
+print("peer_smoke: first rows agree:", {c: a[c] for c in ("fx_N_per_m", "fy_N_per_m", "moment_tip_Nm_per_m", "blade_contacts")})
+PY
+grep -q "| 1 g | same |" "$tmp/peer/peer_cutting.md" || { echo "peer_smoke: no ratio row in the report"; exit 1; }
+echo "peer_smoke: ok"
