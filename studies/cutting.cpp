@@ -79,6 +79,19 @@ World cuttingWorld(const ParamSet& p, const std::string& consolidated_h5, int th
   return w;
 }
 
+void checkCuttingRun(const ParamSet& p, const std::function<void(const std::string&, const std::string&)>& fail) {
+  const double depth = getReal(p, "cutting.depth"), height = getReal(p, "specimen.height");
+  if (depth >= height - 2 * getReal(p, "specimen.d_max"))
+    fail("cutting.depth", fmt::format("the blade tip ({} m deep) must stay above the floor of a {} m ground", depth, height));
+  const double travel = getReal(p, "cutting.travel");
+  if (getReal(p, "cutting.energy_at") > travel)
+    fail("cutting.energy_at", fmt::format("{} m is beyond the blade travel {} m", getReal(p, "cutting.energy_at"), travel));
+  if (getReal(p, "cutting.mean_force_from") >= getReal(p, "cutting.mean_force_to"))
+    fail("cutting.mean_force_from", fmt::format("{} m is not below cutting.mean_force_to ({} m)",
+                                                getReal(p, "cutting.mean_force_from"), getReal(p, "cutting.mean_force_to")));
+  if (travel > 0.8 * getReal(p, "specimen.length")) fail("cutting.travel", "the blade would run into the far wall");
+}
+
 SeriesReading seriesReadingFrom(const ParamSet& p) {
   return {.window = getReal(p, "cutting.smoothing_window"),
           .drop = getReal(p, "cutting.peak_drop"),

@@ -6,6 +6,7 @@
 // Outputs in the run folder: series.csv, series.h5, heap.csv, final.h5, result.json,
 // snapshots/{particles,maps}_NNN.{vtp,vti} indexed by snapshots/{particles,maps}.pvd.
 #include <cstdint>
+#include <functional>
 #include <map>
 #include <string>
 #include <vector>
@@ -77,6 +78,10 @@ void writeSeriesCsv(const std::string& path, const std::vector<SeriesRow>& rows,
 
 // Runs the cut (resuming from ctx's checkpoint if there is one) and writes the outputs.
 void runCutting(const ParamSet& p, const std::string& consolidated_h5, const JobContext& ctx);
+
+// A manifest's cutting run: fail(key, message) where the depth, travel and reading windows do
+// not fit the ground and each other.
+void checkCuttingRun(const ParamSet& p, const std::function<void(const std::string&, const std::string&)>& fail);
 
 // Scenario columns of summary.csv for "cutting", in order.
 const std::vector<std::string>& cuttingColumns();

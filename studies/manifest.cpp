@@ -15,14 +15,13 @@
 #include "bodies.hpp"
 #include "contact_law.hpp"
 #include "counter_rng.hpp"
-#include "repose.hpp"
+#include "scenario_table.hpp"
 #include "world.hpp"
 
 namespace regolith {
 
 namespace {
 
-const std::set<std::string> kScenarios = {"consolidation", "cutting", "repose", "biaxial"};
 const std::set<std::string> kParameterTables = {"material", "walls", "specimen", "time", "consolidation", "cutting", "repose", "biaxial", "output"};
 
 int lineOf(const toml::node& n) { return static_cast<int>(n.source().begin.line); }
@@ -132,22 +131,10 @@ void checkConsistency(const Manifest& m, const ParamSet& p) {
                        g, body ? " (" + *body + ")" : "", height, fall, limit, fall - before));
     }
   }
-  if (m.scenario == "cutting") {
-    const double depth = getReal(p, "cutting.depth"), height = getReal(p, "specimen.height");
-    if (depth >= height - 2 * d_max)
-      fail(m.file, where("cutting.depth"), "cutting.depth",
-           fmt::format("the blade tip ({} m deep) must stay above the floor of a {} m ground", depth, height));
-    const double travel = getReal(p, "cutting.travel");
-    if (getReal(p, "cutting.energy_at") > travel)
-      fail(m.file, where("cutting.energy_at"), "cutting.energy_at",
-           fmt::format("{} m is beyond the blade travel {} m", getReal(p, "cutting.energy_at"), travel));
-    if (getReal(p, "cutting.mean_force_from") >= getReal(p, "cutting.mean_force_to"))
-      fail(m.file, where("cutting.mean_force_from"), "cutting.mean_force_from",
-           fmt::format("{} m is not below cutting.mean_force_to ({} m)", getReal(p, "cutting.mean_force_from"),
-                       getReal(p, "cutting.mean_force_to")));
-    if (travel > 0.8 * getReal(p, "specimen.length"))
-      fail(m.file, where("cutting.travel"), "cutting.travel", "the blade would run into the far wall");
-  }
+  if (const auto& check = scenarioKind(m.scenario).check)
+    check(p, [&](const std::string& key, const std::string& message) {
+      fail(m.file, where(key), key, message);
+    });
 }
 
 }  // namespace
@@ -214,9 +201,9 @@ Manifest parseManifest(const std::string& text, const std::string& file) {
   if (m.name.empty()) fail(file, lineOf(*study), "study.name", "missing");
   if (m.name.find_first_of("/\\ \t") != std::string::npos || m.name == "." || m.name == "..")
     fail(file, m.lines["study.name"], "study.name", "must be a plain folder name");
-  if (!kScenarios.count(m.scenario))
+  if (!findScenario(m.scenario))
     fail(file, m.scenario.empty() ? lineOf(*study) : m.lines["study.scenario"], "study.scenario",
-         fmt::format("'{}' is not one of: consolidation, cutting, repose, biaxial", m.scenario));
+         fmt::format("'{}' is not one of: {}", m.scenario, scenarioNames()));
 
   // [environments.NAME]: built-ins may be redefined, new ones added.
   for (const auto& name : builtinEnvironmentNames()) {
@@ -418,13 +405,9 @@ JobWork estimateJobWork(const ParamSet& p, const std::string& scenario) {
   const double consolidation = getReal(p, "consolidation.max_time");
   JobWork w;
   w.specimen = 0.5 * n * static_cast<double>(getInt(p, "specimen.layers")) * getReal(p, "specimen.max_layer_time") / dt;
-  if (scenario == "cutting") w.run = cuttingDuration(p);
-  if (scenario == "repose") w.run = slumpDuration(p);
-  if (scenario == "cutting" || scenario == "repose") w.consolidation = n * consolidation / dt;
-  if (scenario == "consolidation") w.run = consolidation;
-  if (scenario == "biaxial")
-    w.run = getReal(p, "biaxial.isotropic_max_time") + getReal(p, "biaxial.max_strain") / getReal(p, "biaxial.strain_rate");
-  w.run *= n / dt;
+  const ScenarioKind& kind = scenarioKind(scenario);
+  if (kind.starts_from_ground) w.consolidation = n * consolidation / dt;
+  w.run = kind.run_time(p) * n / dt;
   return w;
 }
 

@@ -4,6 +4,8 @@
 
 #include <fmt/format.h>
 
+#include "scenario_table.hpp"
+
 namespace regolith {
 
 namespace {
@@ -159,7 +161,10 @@ const std::vector<ParamSpec>& environmentParameterTable() {
   return table;
 }
 
-bool scenarioSettlesUnderGravity(const std::string& scenario) { return scenario != "biaxial"; }
+bool scenarioSettlesUnderGravity(const std::string& scenario) {
+  const ScenarioKind* k = findScenario(scenario);
+  return k == nullptr || k->settles_under_gravity;
+}
 
 ParamSet identityParameters(const ParamSet& p) {
   const auto scenario = p.find("study.scenario");

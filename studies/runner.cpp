@@ -39,6 +39,7 @@
 #include "cutting.hpp"
 #include "repose.hpp"
 #include "reductions.hpp"
+#include "scenario_table.hpp"
 #include "study_tables.hpp"
 #include "results.hpp"
 #include "specimen.hpp"
@@ -289,17 +290,8 @@ int executeRun(const Study& s, const std::string& id, int threads) {
     } else if (!s.specimenDone(key)) {
       throw std::runtime_error(fmt::format("specimen {} is not ready", key));
     }
-    if (s.manifest.scenario == "consolidation") {
-      runConsolidation(run->params, specimen.string(), ctx);
-    } else if (s.manifest.scenario == "cutting") {
-      runCutting(run->params, ground, ctx);
-    } else if (s.manifest.scenario == "biaxial") {
-      runBiaxial(run->params, specimen.string(), ctx);
-    } else if (s.manifest.scenario == "repose") {
-      runRepose(run->params, ground, ctx);
-    } else {
-      throw std::runtime_error(fmt::format("scenario '{}' is not implemented yet", s.manifest.scenario));
-    }
+    const ScenarioKind& kind = scenarioKind(s.manifest.scenario);
+    kind.run(run->params, kind.starts_from_ground ? ground : specimen.string(), ctx);
     const JobResult res = readResult(ctx.path("result.json"));
     rec["wall_time_s"] = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
     rec["particle_steps"] = res.particle_steps;
@@ -910,21 +902,14 @@ int summarizeStudy(const std::string& study_dir_s) {
   std::vector<std::string> extra_axes;
   for (const auto& axis : m.sweep)
     if (axis.path != "gravity" && axis.path != "environment" && axis.path != "seed") extra_axes.push_back(axis.path);
-  std::vector<std::string> scenario_cols;
-  if (m.scenario == "consolidation") scenario_cols = consolidationColumns();
-  if (m.scenario == "cutting") scenario_cols = cuttingColumns();
-  if (m.scenario == "repose") scenario_cols = reposeColumns();
-  if (m.scenario == "biaxial") scenario_cols = biaxialColumns();
+  const ScenarioKind& kind = scenarioKind(m.scenario);
+  std::vector<std::string> scenario_cols = kind.columns();
   for (const char* c : {"wall_time_s", "particle_steps_per_s"}) scenario_cols.push_back(c);
   std::vector<std::string> header = {"run_id", "scenario", "gravity", "environment", "seed"};
   header.insert(header.end(), extra_axes.begin(), extra_axes.end());
   header.insert(header.end(), scenario_cols.begin(), scenario_cols.end());
   CsvWriter summary((s.dir / "summary.csv").string(), header);
 
-  struct Group {
-    std::vector<double> sv, sh, k0;
-  };
-  std::map<std::vector<std::string>, Group> groups;
   int rows = 0;
   std::vector<ResultRow> results;
   for (const auto& r : s.runs) {
@@ -942,47 +927,10 @@ int summarizeStudy(const std::string& study_dir_s) {
     ResultRow rr{swept["gravity"], swept["environment"], swept["seed"], {}, res.columns};
     for (const auto& a : extra_axes) rr.extra.push_back(swept[a]);
     results.push_back(rr);
-    if (m.scenario == "consolidation") {
-      std::vector<std::string> key = {swept["environment"], swept["gravity"]};
-      for (const auto& a : extra_axes) key.push_back(swept[a]);
-      auto& g = groups[key];
-      g.sv.push_back(std::stod(res.columns.at("sigma_v_kPa_per_m")));
-      g.sh.push_back(std::stod(res.columns.at("sigma_h_kPa_per_m")));
-      g.k0.push_back(std::stod(res.columns.at("k0")));
-    }
   }
   summary.commit();
 
-  if (m.scenario == "consolidation") {
-    std::vector<std::string> h = {"environment", "gravity"};
-    h.insert(h.end(), extra_axes.begin(), extra_axes.end());
-    for (const char* c : {"n_seeds", "sigma_v_kPa_per_m", "sigma_v_sd", "sigma_h_kPa_per_m", "sigma_h_sd", "k0", "k0_sd"})
-      h.push_back(c);
-    CsvWriter table((s.dir / "initial_stress.csv").string(), h);
-    const auto stats = [](const std::vector<double>& v) {
-      double mean = 0, var = 0;
-      for (double x : v) mean += x;
-      mean /= v.size();
-      for (double x : v) var += (x - mean) * (x - mean);
-      return std::pair{mean, v.size() > 1 ? std::sqrt(var / (v.size() - 1)) : 0.0};
-    };
-    for (const auto& [key, g] : groups) {
-      std::vector<std::string> row = key;
-      row.push_back(std::to_string(g.sv.size()));
-      for (const auto* v : {&g.sv, &g.sh, &g.k0}) {
-        const auto [mean, sd] = stats(*v);
-        row.push_back(fmtNumber(mean));
-        row.push_back(fmtNumber(sd));
-      }
-      table.row(row);
-    }
-    table.commit();
-  }
-  if (m.scenario == "cutting") {
-    writeVdwFractionTable((s.dir / "vdw_fraction.csv").string(), extra_axes, results);
-    writeFitsTable((s.dir / "fits.csv").string(), extra_axes, results);
-  }
-  if (m.scenario == "biaxial") writeMohrCoulombTable((s.dir / "mohr_coulomb.csv").string(), extra_axes, results);
+  if (kind.study_tables) kind.study_tables(s.dir, extra_axes, results);
   spdlog::info("summarize {}: {} of {} runs in summary.csv", s.dir.string(), rows, s.runs.size());
   return 0;
 }

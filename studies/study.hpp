@@ -9,6 +9,7 @@
 #include <nlohmann/json.hpp>
 
 #include "manifest.hpp"
+#include "scenario_table.hpp"
 
 namespace regolith {
 
@@ -36,7 +37,7 @@ struct Study {
   std::filesystem::path consolidatedDir(const std::string& key) const { return cache / ("consolidated-" + key); }
   // Cutting and repose start from a consolidated ground shared by every run of one seed,
   // gravity and environment (the consolidation scenario consolidates within the run).
-  bool cachesConsolidation() const { return manifest.scenario == "cutting" || manifest.scenario == "repose"; }
+  bool cachesConsolidation() const { return scenarioKind(manifest.scenario).starts_from_ground; }
   std::string consolidationKey(const RunSpec& r) const { return stageKey(r.params, Stage::Consolidation); }
   bool consolidationDone(const std::string& key) const {
     return std::filesystem::exists(consolidatedDir(key) / "result.json") &&

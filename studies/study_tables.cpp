@@ -71,6 +71,33 @@ void writeVdwFractionTable(const std::string& path, const std::vector<std::strin
   csv.commit();
 }
 
+void writeInitialStressTable(const std::string& path, const std::vector<std::string>& extra_axes,
+                             const std::vector<ResultRow>& rows) {
+  struct Group {
+    std::vector<double> sv, sh, k0;
+  };
+  std::map<std::vector<std::string>, Group> groups;
+  for (const auto& r : rows) {
+    auto& g = groups[join({r.environment, r.gravity}, r.extra)];
+    g.sv.push_back(std::stod(r.columns.at("sigma_v_kPa_per_m")));
+    g.sh.push_back(std::stod(r.columns.at("sigma_h_kPa_per_m")));
+    g.k0.push_back(std::stod(r.columns.at("k0")));
+  }
+  CsvWriter table(path, join(join({"environment", "gravity"}, extra_axes),
+                             {"n_seeds", "sigma_v_kPa_per_m", "sigma_v_sd", "sigma_h_kPa_per_m", "sigma_h_sd", "k0", "k0_sd"}));
+  for (const auto& [key, g] : groups) {
+    std::vector<std::string> row = key;
+    row.push_back(std::to_string(g.sv.size()));
+    for (const auto* v : {&g.sv, &g.sh, &g.k0}) {
+      const MeanSpread m = meanSpread(*v);
+      row.push_back(fmtNumber(m.mean));
+      row.push_back(fmtNumber(m.sd));
+    }
+    table.row(row);
+  }
+  table.commit();
+}
+
 void writeFitsTable(const std::string& path, const std::vector<std::string>& extra_axes,
                     const std::vector<ResultRow>& rows) {
   CsvWriter csv(path, join(join({"environment"}, extra_axes), {"quantity", "slope", "intercept", "r2", "n"}));

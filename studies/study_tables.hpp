@@ -29,6 +29,11 @@ void writeFitsTable(const std::string& path, const std::vector<std::string>& ext
 void writeMohrCoulombTable(const std::string& path, const std::vector<std::string>& extra_axes,
                            const std::vector<ResultRow>& rows);
 
+// initial_stress.csv: for each environment and gravity (and other axes), sigma_v, sigma_h and K0
+// of the consolidation runs: mean and sample sd over the seeds, n_seeds.
+void writeInitialStressTable(const std::string& path, const std::vector<std::string>& extra_axes,
+                             const std::vector<ResultRow>& rows);
+
 // The quantities both cutting tables use, in order.
 const std::vector<std::string>& cuttingMeasures();
 

@@ -13,6 +13,7 @@
 #include "manifest.hpp"
 #include "parameters.hpp"
 #include "scenario.hpp"
+#include "scenario_table.hpp"
 #include "world.hpp"
 
 using namespace regolith;
@@ -298,6 +299,32 @@ TEST(Manifest, ErrorsNameFileLineAndKey) {
               "sweep.material.frict", "unknown parameter");
   expectError(withLine("[material]\nfriction = 0.7\n"), 10, "sweep.material.friction", "set it in one place");
   expectError("schema = 1\n[study]\nname = \"x\"\nscenario = \"digging\"\n", 4, "study.scenario", "digging");
+}
+
+// The scenario table is the one list: every entry is a scenario a manifest may name, with the
+// stage its runs start from, and a name outside it is refused with the table's names.
+TEST(Manifest, EveryScenarioOfTheTableIsOneAManifestMayName) {
+  const std::set<std::string> from_ground = {"cutting", "repose"};
+  std::set<std::string> names;
+  for (const ScenarioKind& k : scenarioTable()) {
+    names.insert(k.name);
+    const Manifest m = parseManifest(fmt::format("schema = 1\n[study]\nname = \"s\"\nscenario = \"{}\"\n", k.name), "s.toml");
+    const auto runs = expand(m);
+    ASSERT_EQ(runs.size(), 1u) << k.name;
+    EXPECT_EQ(k.starts_from_ground, from_ground.count(k.name) == 1) << k.name;
+    EXPECT_EQ(k.settles_under_gravity, k.name != "biaxial") << k.name;
+    EXPECT_FALSE(k.columns().empty()) << k.name;
+    EXPECT_GT(k.run_time(runs[0].params), 0.0) << k.name;
+    EXPECT_TRUE(static_cast<bool>(k.run)) << k.name;
+  }
+  EXPECT_EQ(names, (std::set<std::string>{"consolidation", "cutting", "repose", "biaxial"}));
+  EXPECT_EQ(findScenario("digging"), nullptr);
+  try {
+    scenarioKind("digging");
+    ADD_FAILURE() << "digging accepted";
+  } catch (const std::invalid_argument& e) {
+    for (const auto& n : names) EXPECT_NE(std::string(e.what()).find(n), std::string::npos) << e.what();
+  }
 }
 
 TEST(ManifestDocs, ReadmeTableIsTheParameterTable) {

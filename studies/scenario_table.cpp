@@ -1,0 +1,86 @@
+#include "scenario_table.hpp"
+
+#include <stdexcept>
+
+#include <fmt/format.h>
+
+#include "biaxial.hpp"
+#include "consolidation.hpp"
+#include "cutting.hpp"
+#include "manifest.hpp"
+#include "repose.hpp"
+
+namespace regolith {
+
+namespace fs = std::filesystem;
+
+const std::vector<ScenarioKind>& scenarioTable() {
+  static const std::vector<ScenarioKind> table = {
+      {.name = "consolidation",
+       .starts_from_ground = false,
+       .settles_under_gravity = true,
+       .columns = consolidationColumns,
+       .run_time = [](const ParamSet& p) { return getReal(p, "consolidation.max_time"); },
+       .check = {},
+       .run = [](const ParamSet& p, const std::string& specimen, const JobContext& ctx) { runConsolidation(p, specimen, ctx); },
+       .study_tables =
+           [](const fs::path& dir, const std::vector<std::string>& axes, const std::vector<ResultRow>& rows) {
+             writeInitialStressTable((dir / "initial_stress.csv").string(), axes, rows);
+           }},
+      {.name = "cutting",
+       .starts_from_ground = true,
+       .settles_under_gravity = true,
+       .columns = cuttingColumns,
+       .run_time = cuttingDuration,
+       .check = checkCuttingRun,
+       .run = runCutting,
+       .study_tables =
+           [](const fs::path& dir, const std::vector<std::string>& axes, const std::vector<ResultRow>& rows) {
+             writeVdwFractionTable((dir / "vdw_fraction.csv").string(), axes, rows);
+             writeFitsTable((dir / "fits.csv").string(), axes, rows);
+           }},
+      {.name = "repose",
+       .starts_from_ground = true,
+       .settles_under_gravity = true,
+       .columns = reposeColumns,
+       .run_time = slumpDuration,
+       .check = {},
+       .run = runRepose,
+       .study_tables = {}},
+      {.name = "biaxial",
+       .starts_from_ground = false,
+       .settles_under_gravity = false,  // a weightless sample between platens
+       .columns = biaxialColumns,
+       .run_time =
+           [](const ParamSet& p) {
+             return getReal(p, "biaxial.isotropic_max_time") +
+                    getReal(p, "biaxial.max_strain") / getReal(p, "biaxial.strain_rate");
+           },
+       .check = {},
+       .run = runBiaxial,
+       .study_tables =
+           [](const fs::path& dir, const std::vector<std::string>& axes, const std::vector<ResultRow>& rows) {
+             writeMohrCoulombTable((dir / "mohr_coulomb.csv").string(), axes, rows);
+           }},
+  };
+  return table;
+}
+
+const ScenarioKind* findScenario(const std::string& name) {
+  for (const auto& k : scenarioTable())
+    if (k.name == name) return &k;
+  return nullptr;
+}
+
+std::string scenarioNames() {
+  std::string s;
+  for (const auto& k : scenarioTable()) s += (s.empty() ? "" : ", ") + k.name;
+  return s;
+}
+
+const ScenarioKind& scenarioKind(const std::string& name) {
+  if (const ScenarioKind* k = findScenario(name)) return *k;
+  throw std::invalid_argument(fmt::format("scenario '{}' is not one of: {}", name, scenarioNames()));
+}
+
+}  // namespace regolith
