@@ -1,0 +1,37 @@
+#!/usr/bin/env bash
+# Runs the paper-size reproduction (issue: the paper at its own scale) outside the checkout, one
+# step after another, each a resumable `regolith run` that does nothing for finished runs. The
+# binary is copied first, so the checkout can be rebuilt while the queue runs (engine changes
+# keep the bits; the copied binary stays the one that started). The order puts the runs that
+# say most soonest: one whole cut (1/6 g, terrestrial, seed 1: the shared specimen, its
+# consolidated ground and the cut), its lunar twin, then 5 g, the ground's initial state at the
+# other gravities, and the rest of the sweep. Runs nice, 2 threads, one job at a time (a paper
+# cut on 2 threads beats two on one each while the specimen, which everything waits on, runs).
+# Copy finished records into the repository with tools/copy_records.sh DIR/paper (and
+# DIR/consolidation).
+# Usage: tools/paper_queue.sh [DIR [REGOLITH]]   (default ../runs, build/bin/regolith)
+set -uo pipefail
+cd "$(dirname "$0")/.."
+dir=$(realpath -m "${1:-../runs}")
+mkdir -p "$dir/bin" "$dir/manifests"
+cp "${2:-build/bin/regolith}" "$dir/bin/regolith"
+cp manifests/paper.toml manifests/consolidation.toml "$dir/manifests/"
+export OMP_WAIT_POLICY=PASSIVE
+log="$dir/paper.log"
+step() {
+  echo "$(date -u +%FT%TZ) paper queue: $*" | tee -a "$log"
+  nice -n 10 "$dir/bin/regolith" run "$@" --out "$dir" --jobs 1 --threads 2 >> "$log" 2>&1
+  local rc=$?
+  [ "$rc" = 130 ] && { echo "paper queue: interrupted" | tee -a "$log"; exit 130; }
+  [ "$rc" = 0 ] || echo "paper queue: $1 ended with exit $rc; going on" | tee -a "$log"
+}
+m="$dir/manifests"
+step "$m/paper.toml" --only seed=1,gravity=0.1667,environment=terrestrial
+step "$m/paper.toml" --only seed=1,gravity=0.1667
+step "$m/paper.toml" --only seed=1,gravity=5
+step "$m/consolidation.toml"
+step "$m/paper.toml" --only seed=1
+step "$m/paper.toml" --only gravity=0.1667
+step "$m/paper.toml" --only gravity=5
+step "$m/paper.toml"
+echo "$(date -u +%FT%TZ) paper queue: all done" | tee -a "$log"
