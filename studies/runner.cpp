@@ -217,6 +217,41 @@ int executeStage(const Study& s, const std::string& kind, const std::string& key
   }
 }
 
+// A run's record as it starts: who runs it, on what, with which parameters.
+nlohmann::json runRecordAtStart(const Study& s, const RunSpec& run, int threads) {
+  nlohmann::json rec = {{"run_id", run.id},
+                        {"study", s.manifest.name},
+                        {"scenario", s.manifest.scenario},
+                        {"status", "running"},
+                        {"started", nowIso()},
+                        {"specimen", s.specimenKey(run)},
+                        {"consolidated", s.cachesConsolidation() ? s.consolidationKey(run) : ""},
+                        {"provenance", provenance(threads, &run.params)},
+                        {"parameters", toJson(run.params)}};
+  nlohmann::json swept = nlohmann::json::object();
+  for (const auto& [k, v] : run.swept) swept[k] = plain(v);
+  rec["swept"] = swept;
+  if (const auto body = bodyOfGravityFactor(getReal(run.params, "run.gravity"))) rec["gravity_body"] = *body;
+  return rec;
+}
+
+// The attempts an earlier record `old` lists, with its own last one where it does not list it:
+// one still "running" was cut off (its process died without a word).
+nlohmann::json earlierAttempts(const nlohmann::json& old) {
+  nlohmann::json attempts = nlohmann::json::array();
+  if (old.is_null() || !old.contains("started")) return attempts;
+  const bool listed = old.contains("attempts") && old["attempts"].is_array();
+  if (listed) attempts = old["attempts"];
+  if (old.value("status", "") == "running") {
+    nlohmann::json cut = attemptOf(old);
+    cut["status"] = "cut off";
+    attempts.push_back(cut);
+  } else if (!listed) {  // written before run.json listed attempts
+    attempts.push_back(attemptOf(old));
+  }
+  return attempts;
+}
+
 int executeRun(const Study& s, const std::string& id, int threads) {
   const RunSpec* run = s.findRun(id);
   if (!run) throw std::runtime_error(fmt::format("no run {} in {}", id, s.dir.string()));
@@ -231,34 +266,12 @@ int executeRun(const Study& s, const std::string& id, int threads) {
     throw std::runtime_error(fmt::format("{}: holds a run with other parameters; refusing to touch it", dir.string()));
 
   const std::string key = s.specimenKey(*run);
-  nlohmann::json rec = {{"run_id", run->id},
-                        {"study", s.manifest.name},
-                        {"scenario", s.manifest.scenario},
-                        {"status", "running"},
-                        {"started", nowIso()},
-                        {"specimen", key},
-                        {"consolidated", s.cachesConsolidation() ? s.consolidationKey(*run) : ""},
-                        {"provenance", provenance(threads, &run->params)},
-                        {"parameters", toJson(run->params)}};
-  nlohmann::json swept = nlohmann::json::object();
-  for (const auto& [k, v] : run->swept) swept[k] = plain(v);
-  rec["swept"] = swept;
-  if (const auto body = bodyOfGravityFactor(getReal(run->params, "run.gravity"))) rec["gravity_body"] = *body;
+  nlohmann::json rec = runRecordAtStart(s, *run, threads);
   // Every attempt at the run, oldest first: a resumed run's provenance names only the binary that
   // finished it, so each attempt keeps its own binary, times and outcome.
-  nlohmann::json attempts = nlohmann::json::array();
-  if (!old.is_null() && old.contains("started")) {
+  nlohmann::json attempts = earlierAttempts(old);
+  if (!old.is_null() && old.contains("started"))
     rec["first_started"] = old.value("first_started", old["started"].get<std::string>());
-    const bool listed = old.contains("attempts") && old["attempts"].is_array();
-    if (listed) attempts = old["attempts"];
-    if (old.value("status", "") == "running") {  // its process died without a word
-      nlohmann::json cut = attemptOf(old);
-      cut["status"] = "cut off";
-      attempts.push_back(cut);
-    } else if (!listed) {  // written before run.json listed attempts
-      attempts.push_back(attemptOf(old));
-    }
-  }
   const auto finish = [&](const std::string& status) {
     rec["status"] = status;
     rec["ended"] = nowIso();
@@ -269,7 +282,7 @@ int executeRun(const Study& s, const std::string& id, int threads) {
   };
   rec["attempts"] = attempts;
   writeJson(dir / "run.json", rec);
-  spdlog::info("run {} started (attempt {}) by {}: {}", run->id, attempts.size() + 1, jobOrigin(threads), swept.dump());
+  spdlog::info("run {} started (attempt {}) by {}: {}", run->id, attempts.size() + 1, jobOrigin(threads), rec["swept"].dump());
 
   JobContext ctx = jobContext(dir, run->params, threads);
   ctx.stamp = {{"program", "regolith"},
@@ -519,79 +532,89 @@ int reuseFinishedRuns(const Study& s, const std::vector<const RunSpec*>& runs, c
   return copied;
 }
 
-int runStudy(const RunOptions& o) {
-  // The whole manifest is validated (by prepareStudyDir) before anything runs.
-  const fs::path study_dir = prepareStudyDir(o.manifest, o.out);
-  const Study s{study_dir};
-  const Manifest& m = s.manifest;
+namespace {
 
-  std::vector<Job> jobs;
+int countJobs(const std::vector<Job>& jobs, Job::State st) {
+  return static_cast<int>(std::count_if(jobs.begin(), jobs.end(), [&](const Job& j) { return j.state == st; }));
+}
+
+// What `run` was asked to do: the selected runs and the jobs they need, in order (stages first).
+struct StudyPlan {
   std::vector<const RunSpec*> selected;
-  for (const auto& r : s.runs)
-    if (matchesFilter(r, o.only)) selected.push_back(&r);
-  if (!o.reuse.empty())
-    spdlog::info("reused {} finished run(s) of {} (the same run ids and parameters), copied in", reuseFinishedRuns(s, selected, o.reuse),
-                 fmt::join(o.reuse, ", "));
-  // The stages only the unfinished runs need: a finished study moved with its records alone
-  // (no stage cache) has nothing to make again.
-  std::vector<const RunSpec*> unfinished;
-  std::set<const RunSpec*> finished;  // each run.json read once
-  for (const RunSpec* r : selected)
-    if (s.runDone(*r))
-      finished.insert(r);
-    else
-      unfinished.push_back(r);
-  // The specimen job of a run whose ground is made is left out (nothing left reads it); the
-  // ground jobs stay in, done or not, as the runs' prerequisites.
+  std::vector<Job> jobs;
+  std::size_t specimens = 0, grounds = 0;
+};
+
+// The stage jobs the unfinished runs need: a finished study moved with its records alone (no
+// stage cache) has nothing to make again. The specimen job of a run whose ground is made is left
+// out (nothing left reads it); the ground jobs stay in, done or not, as the runs' prerequisites.
+void addStageJobs(const Study& s, const std::vector<const RunSpec*>& unfinished, StudyPlan& plan) {
   const NeededStages needed = neededStages(s, unfinished);
   for (const auto& [key, r] : needed.specimens) {
     Job j{.name = "specimen:" + key, .dir = s.specimenDir(key), .label = "specimen " + key.substr(0, 6),
-          .work = estimateJobWork(r->params, m.scenario).specimen};
+          .work = estimateJobWork(r->params, s.manifest.scenario).specimen};
     if (s.specimenDone(key)) j.state = Job::Done;
-    jobs.push_back(j);
+    plan.jobs.push_back(j);
   }
   for (const auto& [key, r] : needed.consolidations) {
     std::string label = "ground " + key.substr(0, 6);
     for (const auto& [k, v] : r->swept)
       if (k == "gravity" || k == "environment" || k == "seed") label += fmt::format(" {}={}", k, plain(v));
     Job j{.name = "consolidation:" + key, .dir = s.consolidatedDir(key), .label = label,
-          .needs = "specimen:" + s.specimenKey(*r), .work = estimateJobWork(r->params, m.scenario).consolidation};
+          .needs = "specimen:" + s.specimenKey(*r), .work = estimateJobWork(r->params, s.manifest.scenario).consolidation};
     if (s.consolidationDone(key)) j.state = Job::Done;
-    jobs.push_back(j);
+    plan.jobs.push_back(j);
   }
+  plan.specimens = needed.specimens.size();
+  plan.grounds = needed.consolidations.size();
+}
+
+// The axes whose value differs among the selected runs: the progress line names only those.
+std::vector<std::string> varyingAxes(const std::vector<const RunSpec*>& selected) {
   std::vector<std::string> varying;
-  if (!selected.empty())
-    for (const auto& [k, v0] : selected.front()->swept) {
-      std::set<std::string> values;
-      for (const RunSpec* r : selected)
-        for (const auto& [k2, v] : r->swept)
-          if (k2 == k) values.insert(plain(v));
-      if (values.size() > 1) varying.push_back(k);
-    }
-  for (const RunSpec* r : selected) {
+  if (selected.empty()) return varying;
+  for (const auto& [k, v0] : selected.front()->swept) {
+    std::set<std::string> values;
+    for (const RunSpec* r : selected)
+      for (const auto& [k2, v] : r->swept)
+        if (k2 == k) values.insert(plain(v));
+    if (values.size() > 1) varying.push_back(k);
+  }
+  return varying;
+}
+
+StudyPlan planStudy(const Study& s, const RunOptions& o) {
+  StudyPlan plan;
+  for (const auto& r : s.runs)
+    if (matchesFilter(r, o.only)) plan.selected.push_back(&r);
+  if (!o.reuse.empty())
+    spdlog::info("reused {} finished run(s) of {} (the same run ids and parameters), copied in",
+                 reuseFinishedRuns(s, plan.selected, o.reuse), fmt::join(o.reuse, ", "));
+  std::vector<const RunSpec*> unfinished;
+  std::set<const RunSpec*> finished;  // each run.json read once
+  for (const RunSpec* r : plan.selected)
+    if (s.runDone(*r))
+      finished.insert(r);
+    else
+      unfinished.push_back(r);
+  addStageJobs(s, unfinished, plan);
+  const std::vector<std::string> varying = varyingAxes(plan.selected);
+  for (const RunSpec* r : plan.selected) {
     std::string label = "run " + r->id.substr(0, 6);
     for (const auto& [k, v] : r->swept) label += fmt::format(" {}={}", k, plain(v));
     Job j{.name = "run:" + r->id, .dir = s.runDir(*r), .label = label, .short_label = progressLabel(*r, varying),
-          .needs = s.prerequisite(*r), .work = estimateJobWork(r->params, m.scenario).run};
+          .needs = s.prerequisite(*r), .work = estimateJobWork(r->params, s.manifest.scenario).run};
     if (finished.count(r)) j.state = Job::Done;
-    jobs.push_back(j);
+    plan.jobs.push_back(j);
   }
-  const auto count = [&](Job::State st) {
-    return static_cast<int>(std::count_if(jobs.begin(), jobs.end(), [&](const Job& j) { return j.state == st; }));
-  };
-  const int total = static_cast<int>(jobs.size()), done_at_start = count(Job::Done);
-  for (auto& j : jobs)
+  for (auto& j : plan.jobs)
     if (j.state == Job::Done) j.first_fraction = 1.0;  // nothing of it is left to this runner
-  const int ncpu = static_cast<int>(std::max(1u, std::thread::hardware_concurrency()));
-  const int pending = total - done_at_start;
-  int njobs = o.jobs > 0 ? o.jobs : (o.threads > 0 ? std::max(1, ncpu / o.threads) : std::clamp(pending, 1, ncpu));
-  const int threads = o.threads > 0 ? o.threads : std::max(1, ncpu / njobs);
-  spdlog::info(
-      "study {}: {} runs ({} selected), {} specimen(s), {} consolidated ground(s); {} job(s) to do, {} at a time x {} "
-      "thread(s); out {}",
-      m.name, s.runs.size(), selected.size(), needed.specimens.size(), needed.consolidations.size(), pending, njobs,
-      threads, study_dir.string());
+  return plan;
+}
 
+// Finished runs made by another binary: whether they belong with this binary's, from the
+// engine fingerprints their records carry.
+void warnAboutOtherMakers(const Study& s) {
   for (const auto& [maker, n] : finishedRunMakers(s)) {
     const std::string other = maker.binary.substr(0, 7), mine = buildInfo().git_commit.substr(0, 7);
     const bool another_binary = maker.binary != buildInfo().git_commit;
@@ -623,28 +646,154 @@ int runStudy(const RunOptions& o) {
                    "covered by it)",
                    n, other, mine, thisEngine());
   }
+}
+
+// How many jobs at once, with how many threads each (0 in the options: fill the machine).
+struct CoreShare {
+  int jobs = 1, threads = 1;
+};
+CoreShare shareCores(const RunOptions& o, int pending, int ncpu) {
+  CoreShare c;
+  c.jobs = o.jobs > 0 ? o.jobs : (o.threads > 0 ? std::max(1, ncpu / o.threads) : std::clamp(pending, 1, ncpu));
+  c.threads = o.threads > 0 ? o.threads : std::max(1, ncpu / c.jobs);
+  return c;
+}
+
+// Other work on the machine as the study starts: said, and where the jobs' threads would
+// outnumber the free cores they sleep at barriers instead of spinning.
+void fitToBusyMachine(const CoreShare& c, int ncpu) {
   const auto cpu_line = [] {
     std::string line;
     if (std::ifstream in("/proc/stat"); in) std::getline(in, line);
     return line;
   };
-  int busy = 0;
-  if (pending > 0) {
-    const std::string before = cpu_line();
-    std::this_thread::sleep_for(std::chrono::milliseconds(200));
-    busy = busyCores(before, cpu_line(), ncpu);
-  }
-  if (busy > 0 && njobs * threads + busy > ncpu)
+  const std::string before = cpu_line();
+  std::this_thread::sleep_for(std::chrono::milliseconds(200));
+  const int busy = busyCores(before, cpu_line(), ncpu);
+  if (busy > 0 && c.jobs * c.threads + busy > ncpu)
     spdlog::warn("the machine is already busy ({} of its {} cores at work as the study starts): {} job(s) x {} "
                  "thread(s) share the cores with that work; --jobs and --threads leave it room (results are the "
                  "same for any thread count)",
-                 busy, ncpu, njobs, threads);
+                 busy, ncpu, c.jobs, c.threads);
   const int free_cores = std::max(1, ncpu - busy);
-  if (pending > 0 && passiveWaitNeeded(njobs, threads, free_cores, std::getenv("OMP_WAIT_POLICY") != nullptr)) {
+  if (passiveWaitNeeded(c.jobs, c.threads, free_cores, std::getenv("OMP_WAIT_POLICY") != nullptr)) {
     setenv("OMP_WAIT_POLICY", "PASSIVE", 1);  // the jobs inherit it
     spdlog::info("{} jobs x {} threads exceed the {} free cores: the jobs' threads sleep at barriers "
-                 "(OMP_WAIT_POLICY=PASSIVE) instead of spinning", njobs, threads, free_cores);
+                 "(OMP_WAIT_POLICY=PASSIVE) instead of spinning", c.jobs, c.threads, free_cores);
   }
+}
+
+// The jobs' processes that ended: done, interrupted (checkpointed), held by another runner, or
+// failed with the reason their record gives.
+void reapJobs(std::vector<Job>& jobs, bool tty) {
+  for (auto& j : jobs) {
+    if (j.state != Job::Running) continue;
+    int status = 0;
+    if (waitpid(j.pid, &status, WNOHANG) != j.pid) continue;
+    const int code = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
+    if (code == 0) {
+      j.state = Job::Done;
+    } else if (code == 3) {
+      j.state = Job::Interrupted;
+      j.reason = "interrupted (checkpoint written; run again to resume)";
+    } else if (code == 4) {
+      holdJob(j);
+    } else {
+      j.state = Job::Failed;
+      const auto rec = readJson(j.dir / (j.name.rfind("run:", 0) == 0 ? "run.json" : "stage.json"));
+      if (!rec.is_null() && rec.contains("reason")) j.reason = rec["reason"].get<std::string>();
+      else if (WIFSIGNALED(status)) j.reason = fmt::format("killed by signal {}", WTERMSIG(status));
+      else j.reason = fmt::format("exit code {}", code);
+      spdlog::error("{} failed: {} (log: {})", j.label, j.reason, (j.dir / "log.txt").string());
+    }
+    if (!tty && j.state != Job::Held)
+      spdlog::info("{}: {}", j.label,
+                   j.state == Job::Done ? "done" : j.state == Job::Interrupted ? "interrupted" : "FAILED");
+  }
+  // A job whose prerequisite failed cannot start.
+  for (auto& j : jobs)
+    if (j.state == Job::Pending && !j.needs.empty())
+      for (const auto& sp : jobs)
+        if (sp.name == j.needs && (sp.state == Job::Failed || sp.state == Job::Skipped)) {
+          j.state = Job::Skipped;
+          j.reason = fmt::format("its {} failed", sp.name.substr(0, sp.name.find(':')));
+        }
+}
+
+// Starts what is ready, up to `c.jobs` at once. Without --threads (`fixed_threads` false), the
+// cores are shared among the jobs that can run now: a lone job (the specimen, typically) gets
+// them all. Thread counts never change results.
+void startReadyJobs(std::vector<Job>& jobs, const Study& s, const CoreShare& c, bool fixed_threads, bool tty) {
+  const auto ready = [&](const Job& j) {
+    if (j.state != Job::Pending) return false;
+    if (j.needs.empty()) return true;
+    // (A prerequisite not in the list is never one left to make: neededStages.)
+    const auto sp = std::find_if(jobs.begin(), jobs.end(), [&](const Job& x) { return x.name == j.needs; });
+    return sp == jobs.end() || sp->state == Job::Done;
+  };
+  int running = countJobs(jobs, Job::Running), busy = 0;
+  for (const auto& j : jobs)
+    if (j.state == Job::Running) busy += j.threads;
+  int waiting = static_cast<int>(std::count_if(jobs.begin(), jobs.end(), ready));
+  for (auto& j : jobs) {
+    if (running >= c.jobs || busy >= c.jobs * c.threads) break;
+    if (!ready(j)) continue;
+    if (jobFinished(s, j)) {  // made meanwhile by another runner on this study: nothing to spawn
+      j.state = Job::Done;
+      j.first_fraction = 1.0;  // none of it was this runner's work
+      --waiting;
+      if (!tty) spdlog::info("{}: done by another runner", j.label);
+      continue;
+    }
+    const int free = c.jobs * c.threads - busy;
+    j.threads = fixed_threads ? c.threads : std::max(1, free / std::max(1, std::min(waiting, c.jobs - running)));
+    j.pid = spawnJob(s.dir, j, j.threads);
+    j.state = Job::Running;
+    ++running;
+    --waiting;
+    busy += j.threads;
+  }
+}
+
+// The progress line: jobs done of all, what runs now and how far, particle-steps/s, the ETA.
+// Reads each running (or held) job's progress.json into its Job.
+std::string progressLine(std::vector<Job>& jobs, EtaEstimate& eta_estimate, double elapsed) {
+  double rate = 0;
+  std::string current;
+  std::vector<JobShare> shares;
+  for (auto& j : jobs) {
+    // A held job's progress is its holder's (another pid): shown, and counted in the ETA, which
+    // is so the study's with both runners on it; its rate is the other runner's to show.
+    const bool held = j.state == Job::Held;
+    if (j.state == Job::Running || held) {
+      const auto pj = readJson(j.dir / "progress.json");
+      if (held ? pj.is_object() : progressIsFrom(pj, j.pid)) {
+        j.fraction = pj.value("fraction", 0.0);
+        j.rate = held ? 0.0 : pj.value("rate", 0.0);
+        j.phase = pj.value("phase", "");
+        if (j.first_fraction < 0) j.first_fraction = j.fraction;
+      }
+      rate += j.rate;
+      current += fmt::format(" | {} {} {:.0f}%{}", (j.short_label.empty() ? j.label : j.short_label).substr(0, 80),
+                             j.phase, 100 * j.fraction, held ? " (other runner)" : "");
+    }
+    // Progress made since this runner started (for the ETA): a resumed job's earlier part is not.
+    const bool finished = j.state != Job::Pending && j.state != Job::Running && j.state != Job::Interrupted && !held;
+    shares.push_back({j.work, std::max(0.0, j.first_fraction), finished ? 1.0 : j.fraction});
+  }
+  const double eta = eta_estimate.update(elapsed, shareDone(shares));
+  const int held = countJobs(jobs, Job::Held);
+  return fmt::format("{}/{} done, {} running, {} failed{}{} | {:.3g} particle-steps/s | ETA {}",
+                     countJobs(jobs, Job::Done), jobs.size(), countJobs(jobs, Job::Running),
+                     countJobs(jobs, Job::Failed) + countJobs(jobs, Job::Skipped),
+                     held ? fmt::format(", {} held by another runner", held) : "", current, rate,
+                     eta >= 0 ? duration(eta) : "?");
+}
+
+// Runs the jobs to the end (or to a stop signal, when running jobs are asked to checkpoint):
+// reaps, starts, asks after held jobs, and shows progress (redrawn in place on a terminal, a
+// log line every 30 s otherwise). Returns whether it was stopped.
+bool scheduleJobs(std::vector<Job>& jobs, const Study& s, const CoreShare& c, bool fixed_threads) {
   installStopHandlers();
   const bool tty = isatty(STDERR_FILENO);
   // On a terminal the progress line is redrawn in place: a log line first clears it, so as
@@ -652,43 +801,11 @@ int runStudy(const RunOptions& o) {
   if (tty) spdlog::set_pattern(std::string("\r\033[K") + kConsoleLogPattern);
   const auto t0 = std::chrono::steady_clock::now();
   auto last_line = t0 - std::chrono::hours(1);
-  EtaEstimate eta_estimate;
   auto last_held_check = t0 - std::chrono::hours(1);  // the first pass asks at once
+  EtaEstimate eta_estimate;
   bool stopping = false;
   for (;;) {
-    // Reap finished jobs.
-    for (auto& j : jobs) {
-      if (j.state != Job::Running) continue;
-      int status = 0;
-      if (waitpid(j.pid, &status, WNOHANG) != j.pid) continue;
-      const int code = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
-      if (code == 0) {
-        j.state = Job::Done;
-      } else if (code == 3) {
-        j.state = Job::Interrupted;
-        j.reason = "interrupted (checkpoint written; run again to resume)";
-      } else if (code == 4) {
-        holdJob(j);
-      } else {
-        j.state = Job::Failed;
-        const auto rec = readJson(j.dir / (j.name.rfind("run:", 0) == 0 ? "run.json" : "stage.json"));
-        if (!rec.is_null() && rec.contains("reason")) j.reason = rec["reason"].get<std::string>();
-        else if (WIFSIGNALED(status)) j.reason = fmt::format("killed by signal {}", WTERMSIG(status));
-        else j.reason = fmt::format("exit code {}", code);
-        spdlog::error("{} failed: {} (log: {})", j.label, j.reason, (j.dir / "log.txt").string());
-      }
-      if (!tty && j.state != Job::Held)
-        spdlog::info("{}: {}", j.label,
-                     j.state == Job::Done ? "done" : j.state == Job::Interrupted ? "interrupted" : "FAILED");
-    }
-    // A job whose prerequisite failed cannot start.
-    for (auto& j : jobs)
-      if (j.state == Job::Pending && !j.needs.empty())
-        for (const auto& sp : jobs)
-          if (sp.name == j.needs && (sp.state == Job::Failed || sp.state == Job::Skipped)) {
-            j.state = Job::Skipped;
-            j.reason = fmt::format("its {} failed", sp.name.substr(0, sp.name.find(':')));
-          }
+    reapJobs(jobs, tty);
     if (const auto now = std::chrono::steady_clock::now(); now - last_held_check >= std::chrono::seconds(2)) {
       last_held_check = now;
       pollHeldJobs(jobs, s, tty);
@@ -699,81 +816,18 @@ int runStudy(const RunOptions& o) {
       for (auto& j : jobs)
         if (j.state == Job::Running) kill(j.pid, SIGTERM);
     }
-    // Start what is ready. Without --threads, the machine's cores are shared among the jobs
-    // that can run now: a lone job (the specimen, typically) gets them all. Thread counts
-    // never change results.
-    const auto ready = [&](const Job& j) {
-      if (j.state != Job::Pending) return false;
-      if (j.needs.empty()) return true;
-      // (A prerequisite not in the list is never one left to make: neededStages.)
-      const auto sp = std::find_if(jobs.begin(), jobs.end(), [&](const Job& x) { return x.name == j.needs; });
-      return sp == jobs.end() || sp->state == Job::Done;
-    };
-    int running = count(Job::Running), busy = 0;
-    for (const auto& j : jobs)
-      if (j.state == Job::Running) busy += j.threads;
-    int waiting = static_cast<int>(std::count_if(jobs.begin(), jobs.end(), ready));
-    for (auto& j : jobs) {
-      if (stopping || running >= njobs || busy >= njobs * threads) break;
-      if (!ready(j)) continue;
-      if (jobFinished(s, j)) {  // made meanwhile by another runner on this study: nothing to spawn
-        j.state = Job::Done;
-        j.first_fraction = 1.0;  // none of it was this runner's work
-        --waiting;
-        if (!tty) spdlog::info("{}: done by another runner", j.label);
-        continue;
-      }
-      const int free = njobs * threads - busy;
-      j.threads = o.threads > 0 ? threads : std::max(1, free / std::max(1, std::min(waiting, njobs - running)));
-      j.pid = spawnJob(study_dir, j, j.threads);
-      j.state = Job::Running;
-      ++running;
-      --waiting;
-      busy += j.threads;
-    }
-    if (count(Job::Running) == 0 && (stopping || count(Job::Pending) == 0)) {
+    if (!stopping) startReadyJobs(jobs, s, c, fixed_threads, tty);
+    if (countJobs(jobs, Job::Running) == 0 && (stopping || countJobs(jobs, Job::Pending) == 0)) {
       // Before leaving, ask the held jobs once more: one the other runner finished is done here
       // too, and one it let go undone is taken back (it is work left in this study).
-      if (stopping || count(Job::Held) == 0) break;
+      if (stopping || countJobs(jobs, Job::Held) == 0) break;
       pollHeldJobs(jobs, s, tty);
       last_held_check = std::chrono::steady_clock::now();
-      if (count(Job::Pending) == 0) break;
+      if (countJobs(jobs, Job::Pending) == 0) break;
       continue;
     }
-
-    // Progress.
-    double rate = 0;
-    std::string current;
-    std::vector<JobShare> shares;
-    for (auto& j : jobs) {
-      // A held job's progress is its holder's (another pid): shown, and counted in the ETA, which
-      // is so the study's with both runners on it; its rate is the other runner's to show.
-      const bool held = j.state == Job::Held;
-      if (j.state == Job::Running || held) {
-        const auto pj = readJson(j.dir / "progress.json");
-        if (held ? pj.is_object() : progressIsFrom(pj, j.pid)) {
-          j.fraction = pj.value("fraction", 0.0);
-          j.rate = held ? 0.0 : pj.value("rate", 0.0);
-          j.phase = pj.value("phase", "");
-          if (j.first_fraction < 0) j.first_fraction = j.fraction;
-        }
-        rate += j.rate;
-        current += fmt::format(" | {} {} {:.0f}%{}", (j.short_label.empty() ? j.label : j.short_label).substr(0, 80),
-                               j.phase, 100 * j.fraction, held ? " (other runner)" : "");
-      }
-      // Progress made since this runner started (for the ETA): a resumed job's earlier part is not.
-      const bool finished =
-          j.state != Job::Pending && j.state != Job::Running && j.state != Job::Interrupted && !held;
-      shares.push_back({j.work, std::max(0.0, j.first_fraction), finished ? 1.0 : j.fraction});
-    }
-    const double elapsed = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
-    const double eta = eta_estimate.update(elapsed, shareDone(shares));
-    const int held = count(Job::Held);
-    const std::string line = fmt::format(
-        "{}/{} done, {} running, {} failed{}{} | {:.3g} particle-steps/s | ETA {}", count(Job::Done), total,
-        count(Job::Running), count(Job::Failed) + count(Job::Skipped),
-        held ? fmt::format(", {} held by another runner", held) : "", current, rate, eta >= 0 ? duration(eta) : "?");
     const auto now = std::chrono::steady_clock::now();
+    const std::string line = progressLine(jobs, eta_estimate, std::chrono::duration<double>(now - t0).count());
     if (tty) {
       fmt::print(stderr, "\r\033[K{}", line.substr(0, 200));
       std::fflush(stderr);
@@ -787,22 +841,91 @@ int runStudy(const RunOptions& o) {
     fmt::print(stderr, "\n");
     spdlog::set_pattern(kConsoleLogPattern);
   }
+  return stopping;
+}
+
+}  // namespace
+
+int runStudy(const RunOptions& o) {
+  // The whole manifest is validated (by prepareStudyDir) before anything runs.
+  const fs::path study_dir = prepareStudyDir(o.manifest, o.out);
+  const Study s{study_dir};
+  const Manifest& m = s.manifest;
+  StudyPlan plan = planStudy(s, o);
+  std::vector<Job>& jobs = plan.jobs;
+  const int total = static_cast<int>(jobs.size()), pending = total - countJobs(jobs, Job::Done);
+  const int ncpu = static_cast<int>(std::max(1u, std::thread::hardware_concurrency()));
+  const CoreShare cores = shareCores(o, pending, ncpu);
+  spdlog::info(
+      "study {}: {} runs ({} selected), {} specimen(s), {} consolidated ground(s); {} job(s) to do, {} at a time x {} "
+      "thread(s); out {}",
+      m.name, s.runs.size(), plan.selected.size(), plan.specimens, plan.grounds, pending, cores.jobs, cores.threads,
+      study_dir.string());
+  warnAboutOtherMakers(s);
+  if (pending > 0) fitToBusyMachine(cores, ncpu);
+  const bool stopped = scheduleJobs(jobs, s, cores, o.threads > 0);
 
   summarizeStudy(study_dir.string());
-  const int failed = count(Job::Failed) + count(Job::Skipped);
+  const int failed = countJobs(jobs, Job::Failed) + countJobs(jobs, Job::Skipped);
   spdlog::info("study {}: {} of {} jobs done, {} failed, {} held by another runner, {} interrupted, {} not started; "
                "tables in {}",
-               m.name, count(Job::Done), total, failed, count(Job::Held), count(Job::Interrupted), count(Job::Pending),
-               study_dir.string());
+               m.name, countJobs(jobs, Job::Done), total, failed, countJobs(jobs, Job::Held),
+               countJobs(jobs, Job::Interrupted), countJobs(jobs, Job::Pending), study_dir.string());
   for (const auto& j : jobs)
     if (j.state == Job::Failed || j.state == Job::Skipped) spdlog::warn("  {}: {}", j.label, j.reason);
-  if (count(Job::Interrupted)) spdlog::info("interrupted jobs resume from their checkpoints when the study is run again");
-  if (stopping) return 130;
+  if (countJobs(jobs, Job::Interrupted))
+    spdlog::info("interrupted jobs resume from their checkpoints when the study is run again");
+  if (stopped) return 130;
   if (failed) return 1;
   // Runs still held: the study is not complete yet, so a script's `run && report` waits for
   // the runner that holds them (the last runner to finish exits 0).
-  return count(Job::Held) ? kExitHeldByAnother : 0;
+  return countJobs(jobs, Job::Held) ? kExitHeldByAnother : 0;
 }
+
+namespace {
+
+// A job's state for `status`, from its folder: done, running (another process holds its lock:
+// its progress), pending (resumes or restarts), failed (the reason).
+std::pair<std::string, std::string> jobState(const fs::path& dir, const std::string& json, bool done) {
+  if (done) return {"done", ""};
+  if (isLockedByOther(dir)) {
+    const auto pj = readJson(dir / "progress.json");
+    return {"running", pj.is_null() ? "" : fmt::format("{} {:.0f}%", pj.value("phase", ""), 100 * pj.value("fraction", 0.0))};
+  }
+  const auto rec = readJson(dir / json);
+  if (rec.is_null()) return {"pending", ""};
+  const std::string st = rec.value("status", "pending");
+  if (st == "failed") return {"failed", rec.value("reason", "")};
+  if (st == "interrupted" || st == "running")
+    return {"pending", fs::exists(dir / "checkpoint.h5") ? "resumes from its checkpoint" : "restarts"};
+  return {st, ""};
+}
+
+// The finished runs by binary, by engine fingerprint and by their engine's match with this one.
+void printRunMakers(const Study& s) {
+  std::map<std::string, int> by_binary, by_engine, by_match;
+  for (const auto& [maker, n] : finishedRunMakers(s)) {
+    by_binary[maker.binary.substr(0, 7)] += n;
+    by_engine[maker.engine] += n;
+    const auto [match, own] = maker.verdict;
+    by_match[match == EngineMatch::Unknown
+                 ? std::string("unknown")
+                 : fmt::format("{} on {}", match == EngineMatch::Same ? "same" : "other",
+                               own ? "own material" : "default material")] += n;
+  }
+  const auto counts = [](const std::map<std::string, int>& m) {
+    std::string out;
+    for (const auto& [k, n] : m) out += fmt::format(" {} ({})", k, n);
+    return out;
+  };
+  if (!by_binary.empty()) {
+    fmt::print("finished runs by binary:{}\n", counts(by_binary));
+    fmt::print("finished runs by engine fingerprint:{} (this binary: {})\n", counts(by_engine), thisEngine());
+    fmt::print("finished runs by engine against this binary's:{}\n", counts(by_match));
+  }
+}
+
+}  // namespace
 
 int studyStatus(const std::string& study_dir_s) {
   const Study s{fs::path(study_dir_s)};
@@ -820,26 +943,12 @@ int studyStatus(const std::string& study_dir_s) {
   const PendingWork work = pendingWork(s);
   std::set<std::string> to_make(work.specimens.begin(), work.specimens.end());
   to_make.insert(work.consolidations.begin(), work.consolidations.end());
-  const auto state_of = [&](const fs::path& dir, const std::string& json, bool done) -> std::pair<std::string, std::string> {
-    if (done) return {"done", ""};
-    if (isLockedByOther(dir)) {
-      const auto pj = readJson(dir / "progress.json");
-      return {"running", pj.is_null() ? "" : fmt::format("{} {:.0f}%", pj.value("phase", ""), 100 * pj.value("fraction", 0.0))};
-    }
-    const auto rec = readJson(dir / json);
-    if (rec.is_null()) return {"pending", ""};
-    const std::string st = rec.value("status", "pending");
-    if (st == "failed") return {"failed", rec.value("reason", "")};
-    if (st == "interrupted" || st == "running")
-      return {"pending", fs::exists(dir / "checkpoint.h5") ? "resumes from its checkpoint" : "restarts"};
-    return {st, ""};
-  };
   const auto stage_state = [&](const std::string& job, const fs::path& dir, bool done) -> std::pair<std::string, std::string> {
     // A stage whose runs are all done (a study moved with its records alone), or a specimen
     // whose grounds are all made, is not made again.
     if (!done && !to_make.count(job) && !isLockedByOther(dir))
       return {"not needed", "(what reads it is done) "};
-    return state_of(dir, "stage.json", done);
+    return jobState(dir, "stage.json", done);
   };
   for (const auto& r : s.runs) {
     const std::string key = s.specimenKey(r);
@@ -861,32 +970,13 @@ int studyStatus(const std::string& study_dir_s) {
       ++tally["ground " + st];
     }
   for (const auto& r : s.runs) {
-    const auto [st, why] = state_of(s.runDir(r), "run.json", s.runDone(r));
+    const auto [st, why] = jobState(s.runDir(r), "run.json", s.runDone(r));
     std::string sweep;
     for (const auto& [k, v] : r.swept) sweep += fmt::format("{}={} ", k, plain(v));
     fmt::print("{:<14} {:<12} {}{}{}\n", r.id, st, sweep, why, scheduler("run:" + r.id));
     ++tally["run " + st];
   }
-  std::map<std::string, int> by_binary, by_engine, by_match;
-  for (const auto& [maker, n] : finishedRunMakers(s)) {
-    by_binary[maker.binary.substr(0, 7)] += n;
-    by_engine[maker.engine] += n;
-    const auto [match, own] = maker.verdict;
-    by_match[match == EngineMatch::Unknown
-                 ? std::string("unknown")
-                 : fmt::format("{} on {}", match == EngineMatch::Same ? "same" : "other",
-                               own ? "own material" : "default material")] += n;
-  }
-  const auto counts = [](const std::map<std::string, int>& m) {
-    std::string out;
-    for (const auto& [k, n] : m) out += fmt::format(" {} ({})", k, n);
-    return out;
-  };
-  if (!by_binary.empty()) {
-    fmt::print("finished runs by binary:{}\n", counts(by_binary));
-    fmt::print("finished runs by engine fingerprint:{} (this binary: {})\n", counts(by_engine), thisEngine());
-    fmt::print("finished runs by engine against this binary's:{}\n", counts(by_match));
-  }
+  printRunMakers(s);
   std::string line;
   for (const auto& [k, n] : tally) line += fmt::format("{}: {}  ", k, n);
   fmt::print("{}\n", line);
