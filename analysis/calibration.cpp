@@ -11,6 +11,7 @@
 
 #include "reductions.hpp"
 #include "run_groups.hpp"
+#include "scenario_views.hpp"
 
 namespace regolith {
 namespace {
@@ -297,8 +298,9 @@ bool ChoiceEffect::pairsAlone() const { return differsFromZero(difference) && !d
 
 std::vector<ChoiceEffect> choiceEffects(const StudyData& s) {
   std::vector<ChoiceEffect> out;
-  const bool biaxial = s.scenario == "biaxial";
-  if (!biaxial && s.scenario != "repose") return out;
+  const Calibrates calibrates = scenarioView(s.scenario).calibrates;
+  if (calibrates == Calibrates::nothing) return out;
+  const bool biaxial = calibrates == Calibrates::biaxial_strength;
   // What a choice is judged on; NaN where a run has none (a repose run that did not settle).
   const auto judged = [&](const StudyRun& r) { return biaxial ? r.number("peak_deviator_kPa") : trendAngle(r); };
   for (const auto& axis : otherAxes(s, {dampingAxis(s), kLiftFroudeAxis, kConfiningAxis})) {
@@ -323,7 +325,7 @@ std::vector<ChoiceEffect> choiceEffects(const StudyData& s) {
         const auto partner = at_reference.find(key(r));
         if (partner == at_reference.end()) continue;
         std::string context = r.environment;
-        if (scenarioFeelsGravity(s.scenario)) context += ", g = " + gravityLabel(r.gravity);
+        if (scenarioView(s.scenario).feels_gravity) context += ", g = " + gravityLabel(r.gravity);
         for (const auto& a : context_axes) context += ", " + axisLabel(a, r.summary.at(a));
         ChoicePair p{.context = context, .seed = r.seed, .at_reference = judged(*partner->second), .at_value = judged(r)};
         p.difference = biaxial ? 100 * (p.at_value - p.at_reference) / p.at_reference : p.at_value - p.at_reference;

@@ -18,6 +18,7 @@
 #include "reductions.hpp"
 #include "render.hpp"
 #include "run_groups.hpp"
+#include "scenario_views.hpp"
 
 namespace fs = std::filesystem;
 
@@ -1060,30 +1061,46 @@ void meanOverSeries(const std::vector<std::vector<double>>& series, std::vector<
   }
 }
 
+namespace {
+
+// Draws one figure (or set); one that fails is skipped with a warning, never an error.
+template <typename Draw>
+void guarded(const char* what, Draw&& draw) {
+  try {
+    draw();
+  } catch (const std::exception& e) {
+    spdlog::warn("figures: {} skipped: {}", what, e.what());
+  }
+}
+
+}  // namespace
+
+void cuttingFigures(const StudyData& s, const std::string& out_dir, const FigureOptions& o,
+                    std::vector<FigureFile>& written) {
+  guarded("evolution", [&] { evolutionFigures(s, out_dir, o, written); });
+  guarded("gravity", [&] { gravityFigures(s, out_dir, o, written); });
+  guarded("vdW share", [&] { vdwFigure(s, out_dir, o, written); });
+  guarded("initial stress", [&] { stressFigure(s, out_dir, o, written); });
+  guarded("heap", [&] { heapFigure(s, out_dir, o, written); });
+  if (o.fields) guarded("field maps", [&] { fieldFigures(s, out_dir, o, written); });
+}
+
+void reposeFigures(const StudyData& s, const std::string& out_dir, const FigureOptions& o,
+                   std::vector<FigureFile>& written) {
+  guarded("repose", [&] { reposeFigure(s, out_dir, o, written); });
+}
+
+void biaxialFigures(const StudyData& s, const std::string& out_dir, const FigureOptions& o,
+                    std::vector<FigureFile>& written) {
+  guarded("biaxial stress-strain", [&] { biaxialStressStrainFigure(s, out_dir, o, written); });
+  guarded("biaxial envelope", [&] { biaxialEnvelopeFigure(s, out_dir, o, written); });
+}
+
 std::vector<FigureFile> writeFigures(const StudyData& s, const std::string& out_dir,
                                      const FigureOptions& o) {
   fs::create_directories(out_dir);
   std::vector<FigureFile> written;
-  auto guarded = [&](const char* what, auto&& f) {
-    try {
-      f();
-    } catch (const std::exception& e) {
-      spdlog::warn("figures: {} skipped: {}", what, e.what());
-    }
-  };
-  if (s.scenario == "biaxial") {
-    guarded("biaxial stress-strain", [&] { biaxialStressStrainFigure(s, out_dir, o, written); });
-    guarded("biaxial envelope", [&] { biaxialEnvelopeFigure(s, out_dir, o, written); });
-  } else if (s.scenario == "repose") {
-    guarded("repose", [&] { reposeFigure(s, out_dir, o, written); });
-  } else {  // cutting, and what the cutting figures may make of other studies
-    guarded("evolution", [&] { evolutionFigures(s, out_dir, o, written); });
-    guarded("gravity", [&] { gravityFigures(s, out_dir, o, written); });
-    guarded("vdW share", [&] { vdwFigure(s, out_dir, o, written); });
-    guarded("initial stress", [&] { stressFigure(s, out_dir, o, written); });
-    guarded("heap", [&] { heapFigure(s, out_dir, o, written); });
-    if (o.fields) guarded("field maps", [&] { fieldFigures(s, out_dir, o, written); });
-  }
+  scenarioView(s.scenario).figures(s, out_dir, o, written);
   // Report order, not drawing order.
   std::vector<FigureFile> ordered;
   for (const auto& c : catalogue())
@@ -1103,7 +1120,7 @@ int runFigures(const std::string& dir, const std::string& out_dir, const FigureO
   const StudyData s = onlyRuns(loadStudy(dir), options.only);
   if (!options.only.empty() && s.runs.empty())
     throw std::runtime_error(fmt::format("{}: no finished run matches --only {}", dir, options.only));
-  if (s.scenario != "cutting" && s.scenario != "biaxial" && s.scenario != "repose")
+  if (!findScenarioView(s.scenario))
     spdlog::warn("figures: scenario '{}' has no figures of its own; the cutting study's are tried",
                  s.scenario);
   const std::string out = out_dir.empty() ? (fs::path(s.dir) / "figures").string() : out_dir;

@@ -29,6 +29,15 @@ struct FigureOptions {
 std::vector<FigureFile> writeFigures(const StudyData& study, const std::string& out_dir,
                                      const FigureOptions& options = {});
 
+// Each scenario's figures (scenario_views), added to `written`: the paper's Figs. 7-23 and the
+// initial stress for cutting studies, the slope for repose, stress-strain and envelope for biaxial.
+void cuttingFigures(const StudyData& s, const std::string& out_dir, const FigureOptions& o,
+                    std::vector<FigureFile>& written);
+void reposeFigures(const StudyData& s, const std::string& out_dir, const FigureOptions& o,
+                   std::vector<FigureFile>& written);
+void biaxialFigures(const StudyData& s, const std::string& out_dir, const FigureOptions& o,
+                    std::vector<FigureFile>& written);
+
 // The figures the report lists for a study (those present in `figures_dir`).
 std::vector<FigureFile> listFigures(const std::string& figures_dir);
 

@@ -27,6 +27,7 @@
 #include "reductions.hpp"
 #include "results.hpp"
 #include "run_groups.hpp"
+#include "scenario_views.hpp"
 #include "study_data.hpp"
 
 namespace fs = std::filesystem;
@@ -147,7 +148,7 @@ ReportBlock runsTable(const StudyData& s) {
                             {"settled", "settled", 0},
                             {"n_particles", "disks", 0},
                             {"wall_time_s", "wall (s)", 1}};
-  const bool gravity = scenarioFeelsGravity(s.scenario);
+  const bool gravity = scenarioView(s.scenario).feels_gravity;
   std::vector<std::string> header{"run", "environment", "g", "seed"};
   if (!gravity) header.erase(header.begin() + 2);
   std::vector<const C*> present;
@@ -187,8 +188,6 @@ ReportBlock runsTable(const StudyData& s) {
   return table(header, rows);
 }
 
-namespace {
-
 // Cutting runs with no initial peak: named, with what their peak columns hold instead.
 std::optional<ReportBlock> peaksNotFoundNote(const StudyData& s) {
   std::vector<std::string> runs;
@@ -219,6 +218,8 @@ std::optional<ReportBlock> stoodRunsNote(const StudyData& s) {
       "stands.",
       runs.size(), s.runs.size(), fmt::join(runs, "; ")));
 }
+
+namespace {
 
 ReportBlock csvTable(const CsvTable& t, double percent_from = -1) {
   std::vector<std::vector<std::string>> rows;
@@ -262,6 +263,8 @@ Stress ourStress(const StudyData& s, const std::string& env, double g) {
   st.sv = mean(sv), st.sh = mean(sh), st.k0 = mean(k0), st.e = mean(e);
   return st;
 }
+
+}  // namespace
 
 std::vector<ReportBlock> paperSection(const StudyData& s, const std::string& ref) {
   std::vector<ReportBlock> out;
@@ -367,7 +370,7 @@ std::vector<ReportBlock> paperSection(const StudyData& s, const std::string& ref
 
   // The paper's cutting results, row by row.
   const fs::path pcut = fs::path(ref) / "paper_cutting.csv";
-  if (fs::exists(pcut) && s.scenario == "cutting" && !s.runs.empty()) {
+  if (fs::exists(pcut) && !s.runs.empty()) {
     const std::vector<ClaimRow> claims = judgePaperCutting(cuttingOutcomes(s), readCsv(pcut.string()));
     int holds = 0, fails = 0;
     std::vector<std::vector<std::string>> rows;
@@ -511,7 +514,7 @@ std::vector<ReportBlock> calibrationSection(const StudyData& s, const std::strin
   std::vector<ReportBlock> out;
   out.push_back(heading("Against the paper (Jiang et al. 2013, 2017)"));
   const PaperCalibration paper = readPaperCalibration(ref);
-  const bool repose = s.scenario == "repose";
+  const bool repose = scenarioView(s.scenario).calibrates == Calibrates::repose_angle;
   if (repose && std::find(s.environments.begin(), s.environments.end(), "terrestrial") == s.environments.end()) {
     out.push_back(para(fmt::format(
         "This study has no terrestrial runs. The paper's {} deg at xi = {} is terrestrial, and it "
@@ -586,6 +589,8 @@ std::vector<ReportBlock> calibrationSection(const StudyData& s, const std::strin
   }
   return out;
 }
+
+namespace {
 
 std::string meanSd(const MeanSpread& m, int decimals) {
   if (m.n == 0) return "";
@@ -878,7 +883,7 @@ std::vector<ReportBlock> choiceEffectSection(const StudyData& s) {
   std::vector<ReportBlock> out;
   const auto effects = choiceEffects(s);
   if (effects.empty()) return out;
-  const bool biaxial = s.scenario == "biaxial";
+  const bool biaxial = scenarioView(s.scenario).calibrates == Calibrates::biaxial_strength;
   const std::string what = biaxial ? "peak deviator" : "angle", unit = biaxial ? "kPa" : "deg", du = biaxial ? "%" : "deg";
   out.push_back(heading("Model choices, run by run"));
   out.push_back(para(fmt::format(
@@ -923,6 +928,18 @@ std::vector<ReportBlock> choiceEffectSection(const StudyData& s) {
   return out;
 }
 
+std::optional<ReportBlock> cutSetupNote(const StudyData& s) {
+  if (s.runs.empty()) return std::nullopt;
+  const StudyRun& r = s.runs.front();
+  return para(fmt::format(
+      "Cut: depth {} m, blade speed {} m/s, energy evaluated at s = {} m, bin {} m x {} m, disks "
+      "{}-{} mm.",
+      num(r.parameter("cutting.depth", kNaN)), num(r.parameter("cutting.speed", kNaN)),
+      num(r.parameter("cutting.energy_at", kNaN)), num(r.parameter("specimen.length", kNaN)),
+      num(r.parameter("specimen.height", kNaN)), num(1e3 * r.parameter("specimen.d_min", kNaN)),
+      num(1e3 * r.parameter("specimen.d_max", kNaN))));
+}
+
 int runReport(const std::string& dir, const ReportOptions& options) {
   const StudyData s = loadStudy(dir);
   const std::string ref = referenceDir(options.reference_dir);
@@ -934,6 +951,7 @@ int runReport(const std::string& dir, const ReportOptions& options) {
     figures = writeFigures(s, figdir.string(), fo);
   }
 
+  const ScenarioView& view = scenarioView(s.scenario);
   std::vector<ReportBlock> b;
   b.push_back(heading(fmt::format("Study `{}`", s.name), 1));
   std::vector<std::string> gl;
@@ -944,7 +962,7 @@ int runReport(const std::string& dir, const ReportOptions& options) {
       "Folder `{}`; report written {} by `regolith report`. Error bars in the figures are +/- one "
       "sample standard deviation over the seeds (none with one seed).",
       s.scenario, s.runs.size(),
-      scenarioFeelsGravity(s.scenario)
+      view.feels_gravity
           ? fmt::format("gravity {} (multiples of 9.8 m/s^2)", fmt::join(gl, ", "))
           : std::string("no gravity (the walls hold the sample)"),
       fmt::join(s.environments, ", "),
@@ -957,17 +975,8 @@ int runReport(const std::string& dir, const ReportOptions& options) {
     b.push_back(para(fmt::format("The values called the paper's below and in the figures are read from `{}` "
                                  "(`--reference`), not the paper's own (`data/paper`).",
                                  ref)));
-  const bool cutting = s.scenario == "cutting";
-  if (cutting && !s.runs.empty()) {
-    const StudyRun& r = s.runs.front();
-    b.push_back(para(fmt::format(
-        "Cut: depth {} m, blade speed {} m/s, energy evaluated at s = {} m, bin {} m x {} m, disks "
-        "{}-{} mm.",
-        num(r.parameter("cutting.depth", kNaN)), num(r.parameter("cutting.speed", kNaN)),
-        num(r.parameter("cutting.energy_at", kNaN)), num(r.parameter("specimen.length", kNaN)),
-        num(r.parameter("specimen.height", kNaN)), num(1e3 * r.parameter("specimen.d_min", kNaN)),
-        num(1e3 * r.parameter("specimen.d_max", kNaN)))));
-  }
+  if (view.setup)
+    if (auto blk = view.setup(s)) b.push_back(std::move(*blk));
   if (!s.manifest_text.empty()) {
     b.push_back(heading("Manifest"));
     ReportBlock c;
@@ -977,19 +986,10 @@ int runReport(const std::string& dir, const ReportOptions& options) {
     b.push_back(c);
   }
   b.push_back(heading("Runs"));
-  b.push_back(para(cutting ? "From `summary.csv`; s is the blade displacement of the initial peak. F_x and the "
-                             "moments are smoothed over `cutting.smoothing_window` of travel by a window "
-                             "centred on each row (narrowed near the start, never cut off at one side). M is "
-                             "about the blade tip, M joint about its top end; each arm is its moment over the "
-                             "peak force. Mean F_x and its sd are the unsmoothed force over the travel "
-                             "window `cutting.mean_force_from` to `mean_force_to`, a level that no single "
-                             "stick-slip event swings."
-                           : "From `summary.csv`."));
+  b.push_back(para(view.runs_note));
   b.push_back(runsTable(s));
-  if (s.scenario == "repose")
-    if (auto blk = stoodRunsNote(s)) b.push_back(std::move(*blk));
-  if (cutting)
-    if (auto blk = peaksNotFoundNote(s)) b.push_back(std::move(*blk));
+  if (view.runs_caveat)
+    if (auto blk = view.runs_caveat(s)) b.push_back(std::move(*blk));
   if (s.vdw) {
     b.push_back(heading("vdW share"));
     b.push_back(
@@ -1011,16 +1011,8 @@ int runReport(const std::string& dir, const ReportOptions& options) {
     im.text = f.caption;
     b.push_back(im);
   }
-  if (cutting) {
-    for (auto& blk : paperSection(s, ref)) b.push_back(std::move(blk));
-    for (auto& blk : earthmovingSection(s, ref)) b.push_back(std::move(blk));
-  }
-  else if (s.scenario == "biaxial" || s.scenario == "repose")
-    for (auto& blk : calibrationSection(s, ref)) b.push_back(std::move(blk));
-  if (s.scenario == "repose") {
-    for (auto& blk : dampingTrendSection(s)) b.push_back(std::move(blk));
-    for (auto& blk : gravityTrendSection(s)) b.push_back(std::move(blk));
-  }
+  if (view.sections)
+    for (auto& blk : view.sections(s, ref)) b.push_back(std::move(blk));
   for (auto& blk : choiceEffectSection(s)) b.push_back(std::move(blk));
   // The last `regolith excavator` check of this study, when one was run into DIR.
   const fs::path exc = fs::path(s.dir) / "excavator.txt";

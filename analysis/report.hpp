@@ -1,6 +1,7 @@
 #pragma once
 // `regolith report DIR`: DIR/report.md and DIR/report.html (images inline) with the manifest
 // summary, the study tables, every figure and this study beside the paper's values we hold.
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -56,6 +57,18 @@ std::vector<ReportBlock> gravityTrendSection(const StudyData& s);
 // beside the runs at the axis's first value that match them in all else, the mean difference
 // and its t test (calibration.hpp's choiceEffects). Empty otherwise.
 std::vector<ReportBlock> choiceEffectSection(const StudyData& s);
+
+// The scenarios' own parts of the report (scenario_views holds which scenario has which).
+// Cutting: the cut's set-up in one line; the runs with no initial peak, named; the paper's
+// cutting results row by row with the Table 2 stresses; the earthmoving equations beside ours.
+std::optional<ReportBlock> cutSetupNote(const StudyData& s);
+std::optional<ReportBlock> peaksNotFoundNote(const StudyData& s);
+std::vector<ReportBlock> paperSection(const StudyData& s, const std::string& ref);
+std::vector<ReportBlock> earthmovingSection(const StudyData& s, const std::string& ref);
+// Repose: the runs whose face stood, named. Repose and biaxial: each choice of the swept model
+// parameters beside the paper's angle or envelope, and which comes closest.
+std::optional<ReportBlock> stoodRunsNote(const StudyData& s);
+std::vector<ReportBlock> calibrationSection(const StudyData& s, const std::string& ref);
 
 int runReport(const std::string& dir, const ReportOptions& options);
 

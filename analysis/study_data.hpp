@@ -69,10 +69,6 @@ Stat runStat(const std::vector<const StudyRun*>& runs, const std::string& column
 // "0.1667" -> "1/6"; other gravities as they print.
 std::string gravityLabel(double g);
 
-// Whether the scenario's runs feel run.gravity: a biaxial sample is held by its walls alone,
-// so its records' gravity (the default 1) says nothing.
-inline bool scenarioFeelsGravity(const std::string& scenario) { return scenario != "biaxial"; }
-
 // The collection (.pvd) entries: (timestep, file path).
 std::vector<std::pair<double, std::string>> readCollection(const std::string& pvd_path);
 

@@ -5,6 +5,7 @@
 #include <cmath>
 #include <filesystem>
 #include <fstream>
+#include <set>
 #include <sstream>
 
 #include "excavator.hpp"
@@ -12,6 +13,7 @@
 #include "fixture.hpp"
 #include "report.hpp"
 #include "results.hpp"
+#include "scenario_views.hpp"
 #include "study_data.hpp"
 #include "table_diff.hpp"
 
@@ -72,6 +74,33 @@ TEST(Report, RunsTableNamesEachSweptAxisAboveItsValues) {
   }
   EXPECT_EQ(t.header[4], "biaxial.confining_kPa");
   EXPECT_EQ(t.header[6], "material.stiffness_is");
+}
+
+// The analysis's scenario table: one view per scenario the runner has, each with its figures and
+// report parts; only the biaxial sample is held without gravity; repose and biaxial are what the
+// calibration holds against the paper; a scenario the table does not know gets the cutting
+// figures tried and a plain report.
+TEST(ScenarioViews, EachScenarioHasItsFiguresAndReportParts) {
+  std::set<std::string> names;
+  for (const ScenarioView& v : scenarioViews()) {
+    names.insert(v.name);
+    EXPECT_TRUE(static_cast<bool>(v.figures)) << v.name;
+    EXPECT_FALSE(v.runs_note.empty()) << v.name;
+    EXPECT_EQ(v.feels_gravity, v.name != "biaxial") << v.name;
+    EXPECT_EQ(&scenarioView(v.name), &v);
+  }
+  EXPECT_EQ(names, (std::set<std::string>{"consolidation", "cutting", "repose", "biaxial"}));
+  EXPECT_EQ(scenarioView("repose").calibrates, Calibrates::repose_angle);
+  EXPECT_EQ(scenarioView("biaxial").calibrates, Calibrates::biaxial_strength);
+  EXPECT_EQ(scenarioView("cutting").calibrates, Calibrates::nothing);
+  EXPECT_TRUE(static_cast<bool>(scenarioView("cutting").sections));
+  EXPECT_TRUE(static_cast<bool>(scenarioView("cutting").setup));
+  EXPECT_FALSE(static_cast<bool>(scenarioView("consolidation").sections));
+  EXPECT_EQ(findScenarioView("digging"), nullptr);
+  const ScenarioView& unknown = scenarioView("digging");
+  EXPECT_TRUE(unknown.feels_gravity);
+  EXPECT_FALSE(static_cast<bool>(unknown.sections));
+  EXPECT_FALSE(static_cast<bool>(unknown.setup));
 }
 
 TEST(Report, BiaxialStudyClaimsNoGravity) {
