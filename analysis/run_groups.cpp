@@ -4,8 +4,7 @@
 #include <cmath>
 #include <limits>
 
-#include "parameters.hpp"
-#include "repose.hpp"
+#include "repose_reading.hpp"
 
 namespace regolith {
 
@@ -15,8 +14,8 @@ bool settled(const StudyRun& r) {
 }
 
 bool faceStood(const StudyRun& r) {
-  const double d_min = std::get<double>(findParameter("specimen.d_min")->default_value);
-  return reposeFaceStood(r.number("runout_m"), r.parameter("specimen.d_min", d_min));  // no run-out: NaN, false
+  // No run-out or no d_min in the record: NaN, not stood.
+  return reposeFaceStood(r.number("runout_m"), r.parameter("specimen.d_min", std::numeric_limits<double>::quiet_NaN()));
 }
 
 bool angleCounts(const StudyRun& r) { return settled(r) && !faceStood(r); }

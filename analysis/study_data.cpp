@@ -14,8 +14,8 @@
 #include <nlohmann/json.hpp>
 
 #include "reductions.hpp"
+#include "results.hpp"
 #include "run_filter.hpp"
-#include "study.hpp"
 
 namespace fs = std::filesystem;
 

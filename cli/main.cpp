@@ -14,6 +14,7 @@
 #include "manifest.hpp"
 #include "parameters.hpp"
 #include "peer.hpp"
+#include "run_filter.hpp"
 #include "runner.hpp"
 #include "slurm.hpp"
 #include "study.hpp"
@@ -181,6 +182,9 @@ int main(int argc, char** argv) {
       return 0;
     }
   } catch (const ManifestError& e) {
+    spdlog::error("{}", e.what());
+    return 2;
+  } catch (const OnlyFilterError& e) {
     spdlog::error("{}", e.what());
     return 2;
   } catch (const std::exception& e) {

@@ -1,8 +1,8 @@
 find_package(nlohmann_json REQUIRED)
 find_package(tomlplusplus REQUIRED)
 
-add_library(regolith_studies bench.cpp bench_bed.cpp bodies.cpp parameters.cpp manifest.cpp expand.cpp scenario.cpp measure.cpp
-  specimen.cpp consolidation.cpp run_filter.cpp runner.cpp snapshots.cpp
+add_library(regolith_studies bench.cpp bench_bed.cpp parameters.cpp manifest.cpp expand.cpp scenario.cpp measure.cpp
+  specimen.cpp consolidation.cpp runner.cpp snapshots.cpp
   cutting.cpp peer.cpp study_tables.cpp study.cpp slurm.cpp repose.cpp biaxial.cpp scenario_table.cpp)
 target_include_directories(regolith_studies PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(regolith_studies PUBLIC regolith_core regolith_tables spdlog::spdlog

@@ -73,8 +73,6 @@ double slumpProgress(double clock_fraction, double gate_bottom, double heap_top)
   return std::clamp(std::max(clock_fraction, cleared), 0.0, 0.99);
 }
 
-bool reposeFaceStood(double runout_m, double d_min) { return runout_m < d_min; }
-
 ParamSet slumpParameters(const ParamSet& p) {
   // repose.damping_ratio damps the slump alone: one packing per seed, made with the material's
   // ratios, slumps at each value (a paired comparison; material.damping_ratio changes the packing).

@@ -10,6 +10,7 @@
 
 #include "measure.hpp"
 #include "parameters.hpp"
+#include "repose_reading.hpp"
 #include "scenario.hpp"
 
 namespace regolith {
@@ -42,19 +43,6 @@ double slumpDuration(const ParamSet& p);
 // ends at 0.7-0.9 of it; the larger of the two is shown. `gate_bottom`, `heap_top` in m from the
 // floor; for a gate removed at once pass heap_top = 0: the clock's share alone.
 double slumpProgress(double clock_fraction, double gate_bottom, double heap_top);
-
-// A slump that left no slope: the disks spread less than one smallest diameter past the gate,
-// so the face stood as the gate rose. A cohesive soil stands up to a critical height (Rankine:
-// 4c/gamma tan(45 deg + phi/2)), which grows as gravity falls; such a slump gives no angle of
-// repose. The run-out alone decides: a fit may still find a few points on the flat top's
-// rough edge (repose-lunar, 1/6 g, seed 3: 3 points, 4.5 deg at R^2 0.45), which is no slope.
-bool reposeFaceStood(double runout_m, double d_min);
-
-// The slump's viscous damping ratio: repose.damping_ratio where it is set (>= 0), else (-1, the
-// default) the material's. The packing is made at the material's either way.
-inline double slumpDampingRatio(double repose_xi, double material_xi) {
-  return repose_xi >= 0 ? repose_xi : material_xi;
-}
 
 // The parameters the slump steps with: the run's, with repose.damping_ratio in place of the
 // material's xi_n, and of its xi_s too where repose.damping_scope is "normal_and_shear" (Table 1

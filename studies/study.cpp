@@ -74,26 +74,6 @@ PendingWork pendingWork(const Study& s) {
   return w;
 }
 
-namespace {
-
-// A string of a run record's provenance; "unknown" where it has none.
-std::string provenanceField(const nlohmann::json& run_record, const char* key) {
-  const std::string unknown = kUnknownMaker;
-  if (!run_record.is_object() || !run_record.contains("provenance") || !run_record["provenance"].is_object())
-    return unknown;
-  const auto& p = run_record["provenance"];
-  const std::string v = p.contains(key) && p[key].is_string() ? p[key].get<std::string>() : "";
-  return v.empty() ? unknown : v;
-}
-
-}  // namespace
-
-std::string recordedBinary(const nlohmann::json& run_record) { return provenanceField(run_record, "git_commit"); }
-
-std::string recordedEngine(const nlohmann::json& run_record) {
-  return provenanceField(run_record, "engine_fingerprint");
-}
-
 const std::string& thisEngine() {
   static const std::string f = hexHash(engineFingerprint());
   return f;

@@ -82,14 +82,6 @@ struct PendingWork {
 };
 PendingWork pendingWork(const Study& s);
 
-// What recordedBinary and recordedEngine give where a record does not say.
-inline constexpr const char* kUnknownMaker = "unknown";
-
-// The binary that made a run: its run.json's git commit, "unknown" where the record has none.
-std::string recordedBinary(const nlohmann::json& run_record);
-// The engine fingerprint (core/engine_fingerprint.hpp) of the binary that made a run, as hex;
-// "unknown" for records written before run.json carried it.
-std::string recordedEngine(const nlohmann::json& run_record);
 
 // This binary's engine fingerprint (hex) of the default material in both built-in environments,
 // as `regolith --version` prints it and every record's `provenance.engine_fingerprint` holds.

@@ -68,4 +68,19 @@ JobResult readResult(const std::string& path) {
   return r;
 }
 
+std::string provenanceField(const nlohmann::json& run_record, const char* key) {
+  const std::string unknown = kUnknownMaker;
+  if (!run_record.is_object() || !run_record.contains("provenance") || !run_record["provenance"].is_object())
+    return unknown;
+  const auto& p = run_record["provenance"];
+  const std::string v = p.contains(key) && p[key].is_string() ? p[key].get<std::string>() : "";
+  return v.empty() ? unknown : v;
+}
+
+std::string recordedBinary(const nlohmann::json& run_record) { return provenanceField(run_record, "git_commit"); }
+
+std::string recordedEngine(const nlohmann::json& run_record) {
+  return provenanceField(run_record, "engine_fingerprint");
+}
+
 }  // namespace regolith

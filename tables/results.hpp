@@ -5,6 +5,8 @@
 #include <string>
 #include <vector>
 
+#include <nlohmann/json_fwd.hpp>
+
 namespace regolith {
 
 // Shortest text that reads back to the same double (deterministic across runs).
@@ -35,5 +37,17 @@ struct JobResult {
   double particle_steps = 0, wall_seconds = 0;
 };
 JobResult readResult(const std::string& path);
+
+// What recordedBinary and recordedEngine give where a record does not say.
+inline constexpr const char* kUnknownMaker = "unknown";
+
+// A string of a run record's provenance ("git_commit", "engine_fingerprint", ...); "unknown"
+// where it has none.
+std::string provenanceField(const nlohmann::json& run_record, const char* key);
+// The binary that made a run: its run.json's git commit, "unknown" where the record has none.
+std::string recordedBinary(const nlohmann::json& run_record);
+// The engine fingerprint (core/engine_fingerprint.hpp) of the binary that made a run, as hex;
+// "unknown" for records written before run.json carried it.
+std::string recordedEngine(const nlohmann::json& run_record);
 
 }  // namespace regolith

@@ -1,21 +1,13 @@
 #!/usr/bin/env python3
 """The house's floors hold: core (the engine) and tables (records, tables, statistics) at the
 bottom know nothing of each other or of anything above; studies nothing of analysis or cli;
-analysis nothing of cli, and of studies only the headers listed below, which it still borrows
-(the list may only shrink); nothing includes cli. Includes are by bare name, so each name is
-looked up in the folder that holds it. Usage: layering_test.py REPO_ROOT"""
+analysis nothing of studies (it reads outputs) or cli; nothing includes cli. Includes are by
+bare name, so each name is looked up in the folder that holds it. Usage: layering_test.py REPO_ROOT"""
 import pathlib
 import re
 import sys
 
 PARTS = ["core", "tables", "studies", "analysis", "cli"]  # bottom to top (core and tables side by side)
-# analysis -> studies includes that remain (file: headers): study logic analysis still reads.
-KNOWN = {
-    "analysis/excavator.cpp": {"bodies.hpp"},
-    "analysis/run_groups.cpp": {"parameters.hpp", "repose.hpp"},
-    "analysis/study_data.cpp": {"run_filter.hpp", "study.hpp"},
-}
-
 root = pathlib.Path(sys.argv[1])
 owner = {}
 for part in PARTS:
@@ -34,12 +26,7 @@ for part in PARTS:
                 failures.append(f"{rel} includes {name} of {target}/: core and tables know nothing of each other")
             elif PARTS.index(target) > PARTS.index(part) or target == "cli":
                 failures.append(f"{rel} includes {name} of {target}/, a higher part")
-            elif part == "analysis" and target == "studies" and name not in KNOWN.get(rel, set()):
+            elif part == "analysis" and target == "studies":
                 failures.append(f"{rel} includes {name} of studies/: analysis reads outputs, not the runner")
-for rel, names in KNOWN.items():
-    text = (root / rel).read_text() if (root / rel).exists() else ""
-    for name in names:
-        if f'#include "{name}"' not in text:
-            failures.append(f"{rel} no longer includes {name}: take it off this test's list")
 print("\n".join(failures) or f"layering holds: {', '.join(PARTS)} (bottom to top)")
 sys.exit(1 if failures else 0)

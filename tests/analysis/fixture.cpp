@@ -330,8 +330,9 @@ std::string writeReposeStudy(const std::string& out, const std::vector<double>& 
       (study / "summary.csv").string(),
       {"run_id", "scenario", "gravity", "environment", "seed", axis, "n_particles",
        "repose_angle_deg", "repose_fit_r2", "settle_time_s", "fit_points", "runout_m", "settled"});
-  const std::string damping =
-      axis == "material.damping_ratio" ? "" : ", \"material.damping_ratio\": 0.4";
+  // d_min is every record's (the runs' parameters are resolved): a run-out under it is a stood face.
+  const std::string damping = std::string(", \"specimen.d_min\": 0.0015") +
+                              (axis == "material.damping_ratio" ? "" : ", \"material.damping_ratio\": 0.4");
   int k = 0;
   for (double g : gravities)
     for (std::size_t vi = 0; vi < values.size(); ++vi)

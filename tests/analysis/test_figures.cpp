@@ -17,7 +17,7 @@
 #include "figures.hpp"
 #include "fixture.hpp"
 #include "image.hpp"
-#include "manifest.hpp"
+#include "run_filter.hpp"
 #include "paper_reference.hpp"
 #include "pixels.hpp"
 #include "study_data.hpp"
@@ -278,7 +278,7 @@ TEST(StudySlices, OnlyKeepsTheMatchingRunsAndTheirAxes) {
   EXPECT_EQ(by_id.runs[0].id, s.runs[3].id);
   EXPECT_EQ(onlyRuns(s, "").runs.size(), 12u);
   EXPECT_TRUE(onlyRuns(s, "gravity=5").runs.empty());
-  EXPECT_THROW(onlyRuns(s, "repose.lift_froude=0.018"), ManifestError);  // not a column here
+  EXPECT_THROW(onlyRuns(s, "repose.lift_froude=0.018"), OnlyFilterError);  // not a column here
   fs::remove_all(out);
 }
 

@@ -124,7 +124,7 @@ while IFS=$'\t' read -r code run from dest set; do
     wait -n || failed=$((failed + 1))
     running=$((running - 1))
   fi
-done < <(sort -r "$jobfile")
+done < <(sort "$jobfile")  # "lammps" sorts before "regolith"
 while [ "$running" -gt 0 ]; do
   wait -n || failed=$((failed + 1))
   running=$((running - 1))

@@ -139,7 +139,7 @@ TEST(RunFilter, ARunMatchesEveryTermAndNumbersByValue) {
   EXPECT_FALSE(matchesOnlyFilter("ab12cd", value_of, parseOnlyFilter("b12")));  // a prefix, not a substring
   EXPECT_FALSE(matchesOnlyFilter("ab12cd", value_of, parseOnlyFilter("gravity=1,environment=terrestrial")));
   EXPECT_FALSE(matchesOnlyFilter("ab12cd", value_of, parseOnlyFilter("environment=lunar2")));
-  EXPECT_THROW(matchesOnlyFilter("ab12cd", value_of, parseOnlyFilter("seed=1")), ManifestError);
+  EXPECT_THROW(matchesOnlyFilter("ab12cd", value_of, parseOnlyFilter("seed=1")), OnlyFilterError);
 }
 
 TEST(RunRecord, TheBinaryIsTheProvenancesCommitElseUnknown) {

@@ -5,8 +5,6 @@
 
 #include <fmt/format.h>
 
-#include "manifest.hpp"
-
 namespace regolith {
 
 std::vector<OnlyTerm> parseOnlyFilter(const std::string& filter) {
@@ -33,7 +31,7 @@ bool matchesOnlyFilter(const std::string& run_id,
       continue;
     }
     const std::optional<std::string> have = value_of(t.axis);
-    if (!have) throw ManifestError(fmt::format("--only: '{}' is not a sweep axis", t.axis));
+    if (!have) throw OnlyFilterError(fmt::format("--only: '{}' is not a sweep axis", t.axis));
     char* end = nullptr;
     const double a = std::strtod(have->c_str(), &end), b = std::strtod(t.value.c_str(), nullptr);
     if (!(*have == t.value || (end && *end == 0 && !have->empty() && a == b))) return false;
