@@ -11,6 +11,7 @@
 #include <spdlog/spdlog.h>
 
 #include "charts.hpp"
+#include "reductions.hpp"
 #include "results.hpp"
 #include "table_diff.hpp"
 
@@ -109,6 +110,22 @@ double peerRatio(const std::vector<PeerCut>& cuts, double g, const std::string& 
   return value(find(cuts, g, case_name, "regolith"), v) / value(find(cuts, g, case_name, "lammps"), v);
 }
 
+PeerSpread peerSpread(const std::vector<PeerCut>& cuts, double g, const std::string& v) {
+  std::vector<double> own;
+  for (const auto& c : cuts)
+    if (c.gravity == g && c.code == "regolith" && (c.case_name == "same" || c.case_name.rfind("nudge", 0) == 0))
+      own.push_back(value(&c, v));
+  PeerSpread s;
+  const MeanSpread m = meanSpread(own);
+  s.n = m.n;
+  s.mean = m.mean;
+  s.sd = m.sd;
+  s.min = own.empty() ? kNaN : *std::min_element(own.begin(), own.end());
+  s.max = own.empty() ? kNaN : *std::max_element(own.begin(), own.end());
+  s.lammps = value(find(cuts, g, "same", "lammps"), v);
+  return s;
+}
+
 void writePeerReport(const std::string& folder, const std::string& out) {
   const auto cuts = readPeerCuts(folder);
   fs::create_directories(out);
@@ -187,6 +204,30 @@ void writePeerReport(const std::string& folder, const std::string& out) {
         csv.row({fmtNumber(g), v, fmtNumber(gap), fmtNumber(hist), fmtNumber(pack), fmtNumber(codes), fmtNumber(share)});
         md += fmt::format("| {} | {} | {} | {} | {} | {} | {} |\n", gravityLabel(g), v, fixed(gap, 3), fixed(hist, 3),
                           fixed(pack, 3), fixed(codes, 3), fixed(share, 2));
+      }
+    csv.commit();
+  }
+
+  // regolith against itself, where nudged cuts were run: how far one code's cut parts from
+  // itself under a change far below any physical one, beside how far LAMMPS's does.
+  if (std::any_of(cases.begin(), cases.end(), [](const std::string& k) { return k.rfind("nudge", 0) == 0; })) {
+    CsvWriter csv((fs::path(out) / "spread.csv").string(),
+                  {"gravity", "value", "regolith_n", "regolith_mean", "regolith_sd", "regolith_min", "regolith_max",
+                   "lammps", "lammps_over_mean", "lammps_inside"});
+    md += "\n## regolith against itself\n\nregolith's cut of the exported ground (`same`) and the nudged cuts "
+          "(`nudge-*`: the blade speed changed by 2e-9 or 1e-6 of itself), n cuts: their mean, sample sd and "
+          "range, beside LAMMPS's cut of the same ground.\n\n"
+          "| g | value | n | regolith mean +/- sd | regolith range | LAMMPS | LAMMPS / mean | inside the range |\n"
+          "|---|---|---|---|---|---|---|---|\n";
+    for (double g : gravities)
+      for (const auto& v : peerCompared()) {
+        const PeerSpread s = peerSpread(cuts, g, v);
+        if (s.n < 2) continue;
+        csv.row({fmtNumber(g), v, std::to_string(s.n), fmtNumber(s.mean), fmtNumber(s.sd), fmtNumber(s.min),
+                 fmtNumber(s.max), fmtNumber(s.lammps), fmtNumber(s.lammps / s.mean), s.lammpsInside() ? "true" : "false"});
+        md += fmt::format("| {} | {} | {} | {} +/- {} | {}-{} | {} | {} | {} |\n", gravityLabel(g), v, s.n,
+                          fixed(s.mean, 2), fixed(s.sd, 2), fixed(s.min, 2), fixed(s.max, 2), fixed(s.lammps, 2),
+                          fixed(s.lammps / s.mean, 3), s.lammpsInside() ? "yes" : "no");
       }
     csv.commit();
   }

@@ -25,10 +25,21 @@ std::vector<PeerCut> readPeerCuts(const std::string& folder);
 double peerRatio(const std::vector<PeerCut>& cuts, double gravity, const std::string& case_name,
                  const std::string& value);
 
+// regolith against itself: its cut on the exported ground (case "same") and the cuts whose case
+// name starts with "nudge" (the same cut, the blade speed changed in its 9th digit or so), which
+// part chaotically; beside them LAMMPS's cut of case "same". n = 0 where regolith has none.
+struct PeerSpread {
+  std::size_t n = 0;
+  double mean = 0, sd = 0, min = 0, max = 0;  // over regolith's cuts (sd: sample, 0 for one)
+  double lammps = 0;                           // NaN without LAMMPS's cut
+  bool lammpsInside() const { return lammps >= min && lammps <= max; }
+};
+PeerSpread peerSpread(const std::vector<PeerCut>& cuts, double gravity, const std::string& value);
+
 // Writes OUT/comparison.csv (every cut), OUT/ratios.csv (regolith / LAMMPS per gravity and
 // case), OUT/packing.csv (the original gap split into packing and law), OUT/peer_cutting.png
-// (F_x and W against blade travel, both codes on the same ground, a panel per gravity) and
-// OUT/peer_cutting.md.
+// (F_x and W against blade travel, both codes on the same ground, a panel per gravity),
+// OUT/spread.csv (peerSpread, where nudged cuts exist) and OUT/peer_cutting.md.
 void writePeerReport(const std::string& folder, const std::string& out);
 
 }  // namespace regolith

@@ -63,7 +63,8 @@ target_link_libraries(analysis_fixture PUBLIC regolith_studies fmt::fmt)
 add_executable(make_analysis_fixture analysis/make_fixture.cpp)
 target_link_libraries(make_analysis_fixture PRIVATE analysis_fixture)
 add_executable(analysis_tests analysis/test_render.cpp analysis/test_figures.cpp
-  analysis/test_report.cpp analysis/test_calibration.cpp analysis/test_paper_claims.cpp analysis/test_earthmoving.cpp)
+  analysis/test_report.cpp analysis/test_calibration.cpp analysis/test_paper_claims.cpp analysis/test_earthmoving.cpp
+  analysis/test_peer_report.cpp)
 target_link_libraries(analysis_tests PRIVATE regolith_analysis analysis_fixture GTest::gtest_main)
 target_compile_definitions(analysis_tests PRIVATE
   ANALYSIS_TEST_DATA="${CMAKE_CURRENT_SOURCE_DIR}/analysis/data")

@@ -4,7 +4,7 @@
 #   tests/peer/peer_cutting.sh [REGOLITH [OUT [JOBS]]]
 #     REGOLITH  default build/bin/regolith;  OUT  default build/peer-cutting;  JOBS  cuts at once (2)
 #   env: MANIFEST (default manifests/peer_cutting.toml), LMP (default lmp), CASES (default all:
-#        "same lever no-rolling no-clamp pour")
+#        "same lever no-rolling no-clamp pour nudge-1 nudge-2 nudge-3")
 # Per run of the manifest (one per gravity), in OUT/peer/g<gravity>/:
 #   study       the study's own cut, on its consolidated ground (contact history kept)
 #   same        both codes on the exported ground (ground.data: no contact history)
@@ -12,6 +12,8 @@
 #   no-rolling  both codes without rolling resistance (beta = 0)
 #   no-clamp    both codes without the clamp F_n >= 0
 #   pour        both codes on LAMMPS's own poured packing (tests/peer/in.pour)
+#   nudge-1..3  regolith on the exported ground with the blade speed x (1 + 2e-9), x (1 - 2e-9),
+#               x (1 + 1e-6): how far the cut parts from itself (chaos), beside LAMMPS's `same`
 # then `regolith peer-report OUT/peer`: comparison.csv, ratios.csv, packing.csv, the figure and
 # peer_cutting.md. Exits 77 (skipped) without LAMMPS.
 set -euo pipefail
@@ -22,7 +24,7 @@ out=$(realpath -m "${2:-$root/build/peer-cutting}")
 jobs=${3:-2}
 manifest=${MANIFEST:-$root/manifests/peer_cutting.toml}
 lmp=${LMP:-lmp}
-cases=${CASES:-same lever no-rolling no-clamp pour}
+cases=${CASES:-same lever no-rolling no-clamp pour nudge-1 nudge-2 nudge-3}
 if ! command -v "$lmp" >/dev/null; then
   echo "peer-cutting: LAMMPS ($lmp) is not installed (apt-get install lammps); skipped" >&2
   exit 77
@@ -33,13 +35,18 @@ echo "peer-cutting: the study ($manifest) into $out"
 "$regolith" run "$manifest" --out "$out" --jobs "$jobs" --threads 1
 study=$(python3 -c 'import sys,tomllib; print(tomllib.load(open(sys.argv[1],"rb"))["study"]["name"])' "$manifest")
 
-set_of() {  # the parameter overrides of a case (regolith --set, and LAMMPS's cut.vars)
+set_of() {  # the parameter overrides of a case (regolith --set, and LAMMPS's cut.vars); $2 the run
   case $1 in
     lever) echo 'material.lever_arm="contact_point"' ;;
     no-rolling) echo 'material.rolling_beta=0' ;;
     no-clamp) echo 'material.damping_clamp=false' ;;
+    nudge-*)
+      python3 -c 'import json,sys; v=json.load(open(sys.argv[1]))["parameters"]["cutting.speed"]
+f={"nudge-1":1+2e-9,"nudge-2":1-2e-9,"nudge-3":1+1e-6}[sys.argv[2]]
+print("cutting.speed=%.10g" % (v*f))' "$2/run.json" "$1" ;;
   esac
 }
+own_reading() { [ "$1" = lever ] || [[ "$1" == nudge-* ]]; }  # LAMMPS's cut is case same's
 describe() {
   case $1 in
     study) echo "regolith's own cut of the study run: its consolidated ground with the contact history" ;;
@@ -48,6 +55,7 @@ describe() {
     no-rolling) echo "both codes without rolling resistance (material.rolling_beta = 0)" ;;
     no-clamp) echo "both codes without the clamp of the normal force at >= 0" ;;
     pour) echo "both codes on LAMMPS's own packing: poured frictionless then settled with the law (tests/peer/in.pour)" ;;
+    nudge-*) echo "regolith on the exported ground with the blade speed nudged ($(set_of "$1" "$2")): the cut's own chaotic spread" ;;
   esac
 }
 has() { [[ " $cases " == *" $1 "* ]]; }
@@ -69,7 +77,7 @@ for run in "$out/$study"/*/; do
     dir="$d/$c"
     ground="$d/same/ground.data"
     sets=()
-    s=$(set_of "$c")
+    s=$(set_of "$c" "$run")
     [ -n "$s" ] && sets=(--set "$s")
     if [ "$c" = pour ]; then
       if [ ! -f "$d/pour.data" ]; then
@@ -79,17 +87,17 @@ for run in "$out/$study"/*/; do
       fi
       ground="$d/pour.data"
     fi
-    if [ "$c" != lever ] && [ ! -f "$dir/cut.vars" ]; then
+    if ! own_reading "$c" && [ ! -f "$dir/cut.vars" ]; then
       "$regolith" peer export "$run" --ground "$ground" "${sets[@]}" --out "$dir"
     fi
     mkdir -p "$dir"
-    echo "$g,$c,regolith,g$g/$c/regolith,$(describe "$c")" >>"$out/peer/cases.csv.partial"
+    echo "$g,$c,regolith,g$g/$c/regolith,$(describe "$c" "$run")" >>"$out/peer/cases.csv.partial"
     [ -f "$dir/regolith/result.json" ] ||
       printf 'regolith\t%s\t%s\t%s\t%s\n' "$run" "$ground" "$dir/regolith" "${s:-}" >>"$jobfile"
-    if [ "$c" = lever ]; then  # LAMMPS's reading is its own: the same cut as case same
-      echo "$g,$c,lammps,g$g/same/lammps,$(describe "$c")" >>"$out/peer/cases.csv.partial"
+    if own_reading "$c"; then  # LAMMPS's reading is its own: the same cut as case same
+      echo "$g,$c,lammps,g$g/same/lammps,$(describe "$c" "$run")" >>"$out/peer/cases.csv.partial"
     else
-      echo "$g,$c,lammps,g$g/$c/lammps,$(describe "$c")" >>"$out/peer/cases.csv.partial"
+      echo "$g,$c,lammps,g$g/$c/lammps,$(describe "$c" "$run")" >>"$out/peer/cases.csv.partial"
       [ -f "$dir/lammps/result.json" ] || printf 'lammps\t%s\t%s\t%s\t\n' "$run" "$dir" "$dir/lammps" >>"$jobfile"
     fi
   done

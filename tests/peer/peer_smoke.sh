@@ -1,24 +1,31 @@
 #!/usr/bin/env bash
-# make peer-cutting's pipeline on a tiny ground (tests/peer/data/tiny_peer.toml), case "same":
-# the study, the export, both codes' cuts and the report. Known answer: at the first row, before
-# anything has moved, the two codes see the very same overlaps, so the blade's F_x, F_y and
-# moment about the tip agree to rounding. Exits 77 (skipped) without LAMMPS.
+# make peer-cutting's pipeline on a tiny ground (tests/peer/data/tiny_peer.toml), cases "same" and
+# "nudge-1": the study, the export, both codes' cuts, a nudged cut and the report. Known answers:
+# at the first row, before anything has moved, the two codes see the very same overlaps, so the
+# blade's F_x, F_y and moment about the tip agree to rounding, and the nudged cut's first row is
+# the same cut's; the report sets regolith's two cuts (n = 2) beside LAMMPS's. Exits 77
+# (skipped) without LAMMPS.
 #   peer_smoke.sh REGOLITH
 set -euo pipefail
 here=$(cd "$(dirname "$0")" && pwd)
 command -v "${LMP:-lmp}" >/dev/null || { echo "peer_smoke: no LAMMPS; skipped"; exit 77; }
 tmp=$(mktemp -d)
 trap 'rm -rf "$tmp"' EXIT
-MANIFEST="$here/data/tiny_peer.toml" CASES="same" "$here/peer_cutting.sh" "$1" "$tmp" 1 >"$tmp/log" 2>&1 ||
+MANIFEST="$here/data/tiny_peer.toml" CASES="same nudge-1" "$here/peer_cutting.sh" "$1" "$tmp" 1 >"$tmp/log" 2>&1 ||
   { tail -n 30 "$tmp/log"; exit 1; }
 d=$(ls -d "$tmp"/peer/g*/same)
 for f in "$d/regolith/result.json" "$d/lammps/result.json" "$tmp/peer/ratios.csv" "$tmp/peer/comparison.csv" \
-  "$tmp/peer/peer_cutting.png" "$tmp/peer/peer_cutting.md"; do
+  "$tmp/peer/peer_cutting.png" "$tmp/peer/peer_cutting.md" "$tmp/peer/spread.csv" "${d%/same}/nudge-1/regolith/result.json"; do
   [ -s "$f" ] || { echo "peer_smoke: $f missing"; exit 1; }
 done
-python3 - "$d/regolith/series.csv" "$d/lammps/series.csv" <<'PY'
+python3 - "$d/regolith/series.csv" "$d/lammps/series.csv" "${d%/same}/nudge-1/regolith/series.csv" "$tmp/peer/spread.csv" <<'PY'
 import csv, sys
-a, b = (next(csv.DictReader(open(p))) for p in sys.argv[1:3])
+a, b, n = (next(csv.DictReader(open(p))) for p in sys.argv[1:4])
+if a != n:
+    sys.exit(f"peer_smoke: the nudged cut's first row is not the same cut's: {n} against {a}")
+spread = list(csv.DictReader(open(sys.argv[4])))
+if not spread or any(r["regolith_n"] != "2" for r in spread):
+    sys.exit(f"peer_smoke: spread.csv should hold regolith's 2 cuts per value: {spread}")
 for c in ("fx_N_per_m", "fy_N_per_m", "moment_tip_Nm_per_m", "blade_contacts"):
     x, y = float(a[c]), float(b[c])
     if abs(x - y) > 1e-9 * max(abs(x), abs(y), 1e-12):
