@@ -110,6 +110,10 @@ double peerRatio(const std::vector<PeerCut>& cuts, double g, const std::string& 
   return value(find(cuts, g, case_name, "regolith"), v) / value(find(cuts, g, case_name, "lammps"), v);
 }
 
+Rgb peerCodeColour(const std::string& code) {
+  return code == "regolith" ? Rgb{0.16, 0.35, 0.63} : Rgb{0.78, 0.27, 0.16};
+}
+
 PeerSpread peerSpread(const std::vector<PeerCut>& cuts, double g, const std::string& v) {
   std::vector<double> own;
   for (const auto& c : cuts)
@@ -192,7 +196,7 @@ void writePeerReport(const std::string& folder, const std::string& out) {
                   {"gravity", "value", "gap", "history", "packing", "codes", "packing_share"});
     md += "\n## The original gap split\n\nGap = regolith on its own ground (`study`) / LAMMPS on its pour = "
           "history (study / same, regolith) x packing (same / pour, regolith) x codes (pour, regolith / LAMMPS). "
-          "The packing's share is its part of ln(gap).\n\n"
+          "The packing's share is its part of ln(gap), shown where the gap exceeds 5 %.\n\n"
           "| g | value | gap | history | packing | codes | packing's share |\n|---|---|---|---|---|---|---|\n";
     for (double g : gravities)
       for (const char* v : {"max_force_N_per_m", "mean_force_N_per_m", "energy_J_per_m"}) {
@@ -200,7 +204,8 @@ void writePeerReport(const std::string& folder, const std::string& out) {
                      pour = value(find(cuts, g, "pour", "regolith"), v), pour_l = value(find(cuts, g, "pour", "lammps"), v);
         if (!std::isfinite(study * same * pour * pour_l)) continue;
         const double gap = study / pour_l, hist = study / same, pack = same / pour, codes = pour / pour_l;
-        const double share = std::abs(std::log(gap)) > 1e-12 ? std::log(pack) / std::log(gap) : kNaN;
+        // A share of a gap within 5 % of none is a ratio of two small logarithms: not shown.
+        const double share = std::abs(std::log(gap)) > std::log(1.05) ? std::log(pack) / std::log(gap) : kNaN;
         csv.row({fmtNumber(g), v, fmtNumber(gap), fmtNumber(hist), fmtNumber(pack), fmtNumber(codes), fmtNumber(share)});
         md += fmt::format("| {} | {} | {} | {} | {} | {} | {} |\n", gravityLabel(g), v, fixed(gap, 3), fixed(hist, 3),
                           fixed(pack, 3), fixed(codes, 3), fixed(share, 2));
@@ -245,7 +250,7 @@ void writePeerReport(const std::string& folder, const std::string& out) {
       const PeerCut* c = find(cuts, g, "same", code);
       if (!c) continue;
       const Curve k = readCurve((fs::path(c->dir) / "series.csv").string());
-      const Rgb colour = std::string(code) == "regolith" ? Rgb{40, 90, 160} : Rgb{200, 70, 40};
+      const Rgb colour = peerCodeColour(code);
       PlotSeries line;
       line.label = code;
       line.x = k.s;

@@ -6,6 +6,8 @@
 #include <string>
 #include <vector>
 
+#include "colormap.hpp"
+
 namespace regolith {
 
 struct PeerCut {
@@ -35,6 +37,9 @@ struct PeerSpread {
   bool lammpsInside() const { return lammps >= min && lammps <= max; }
 };
 PeerSpread peerSpread(const std::vector<PeerCut>& cuts, double gravity, const std::string& value);
+
+// The figure's colour of each code's curves ("regolith", "lammps").
+Rgb peerCodeColour(const std::string& code);
 
 // Writes OUT/comparison.csv (every cut), OUT/ratios.csv (regolith / LAMMPS per gravity and
 // case), OUT/packing.csv (the original gap split into packing and law), OUT/peer_cutting.png

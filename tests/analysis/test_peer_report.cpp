@@ -1,9 +1,18 @@
 // The regolith-LAMMPS comparison's reductions (analysis/peer_report), on cuts with known values.
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
+#include <filesystem>
+#include <fstream>
+#include <iterator>
 
+#include "image.hpp"
 #include "peer_report.hpp"
+#include "pixels.hpp"
+#include "results.hpp"
+
+namespace fs = std::filesystem;
 
 using namespace regolith;
 
@@ -41,4 +50,44 @@ TEST(PeerReport, SpreadIsRegolithsSameAndNudgedCutsBesideLammps) {
                                     1, "energy_J_per_m");
   EXPECT_FALSE(far.lammpsInside());
   EXPECT_EQ(peerSpread(cuts, 2, "energy_J_per_m").n, 0u);
+}
+
+// The report from a folder of two cuts: its tables, and a figure with both codes' curves drawn
+// (a colour on a white panel that no curve drawn in it would leave blank).
+TEST(PeerReport, TheFigureDrawsBothCodesCurves) {
+  const fs::path dir = fs::temp_directory_path() / "regolith-peer-report-test";
+  fs::remove_all(dir);
+  for (const char* code : {"regolith", "lammps"}) {
+    const fs::path d = dir / "g1" / "same" / code;
+    fs::create_directories(d);
+    const double scale = std::string(code) == "regolith" ? 1.0 : 1.1;
+    writeResult((d / "result.json").string(),
+                {{"peak_force_N_per_m", fmtNumber(100 * scale)}, {"max_force_N_per_m", fmtNumber(120 * scale)},
+                 {"mean_force_N_per_m", fmtNumber(80 * scale)}, {"energy_J_per_m", fmtNumber(7 * scale)},
+                 {"peak_moment_Nm_per_m", fmtNumber(2 * scale)}},
+                1, 1);
+    CsvWriter series((d / "series.csv").string(), {"displacement_m", "fx_smooth_N_per_m", "energy_J_per_m"});
+    for (int i = 0; i <= 90; ++i) {
+      const double s = 1e-3 * i, f = scale * (80 + 20 * std::sin(i / 5.0));
+      series.row({fmtNumber(s), fmtNumber(f), fmtNumber(scale * 80 * s)});
+    }
+    series.commit();
+  }
+  CsvWriter cases((dir / "cases.csv").string(), {"gravity", "case", "code", "dir", "description"});
+  cases.row({"1", "same", "regolith", "g1/same/regolith", "both on one ground"});
+  cases.row({"1", "same", "lammps", "g1/same/lammps", "both on one ground"});
+  cases.commit();
+  writePeerReport(dir.string(), (dir / "report").string());
+  for (const char* code : {"regolith", "lammps"}) {  // colours in [0, 1], far from the white panel
+    const Rgb c = peerCodeColour(code);
+    EXPECT_TRUE(std::all_of(c.begin(), c.end(), [](double v) { return v >= 0 && v <= 1; })) << code;
+    EXPECT_LT(*std::min_element(c.begin(), c.end()), 0.7) << code;
+  }
+  const RgbImage im = readPng((dir / "report" / "peer_cutting.png").string());
+  EXPECT_GT(pixels::countNear(im, peerCodeColour("regolith"), 40), 200);
+  EXPECT_GT(pixels::countNear(im, peerCodeColour("lammps"), 40), 200);
+  std::ifstream md(dir / "report" / "peer_cutting.md");
+  const std::string text((std::istreambuf_iterator<char>(md)), std::istreambuf_iterator<char>());
+  EXPECT_NE(text.find("| 1 g | same | 0.909 | 0.909 | 0.909 | 0.909 | 0.909 |"), std::string::npos) << text;
+  fs::remove_all(dir);
 }
