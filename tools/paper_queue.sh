@@ -10,6 +10,8 @@
 # Copy finished records into the repository with tools/copy_records.sh DIR/paper (and
 # DIR/consolidation).
 # Usage: tools/paper_queue.sh [DIR [REGOLITH]]   (default ../runs, build/bin/regolith)
+#   env THREADS (default 2): 1 while other work holds a core (two threads that sleep at barriers
+#   lose their turn to it); a run stopped and started again with other threads keeps its bits.
 set -uo pipefail
 cd "$(dirname "$0")/.."
 dir=$(realpath -m "${1:-../runs}")
@@ -20,7 +22,7 @@ export OMP_WAIT_POLICY=PASSIVE
 log="$dir/paper.log"
 step() {
   echo "$(date -u +%FT%TZ) paper queue: $*" | tee -a "$log"
-  nice -n 10 "$dir/bin/regolith" run "$@" --out "$dir" --jobs 1 --threads 2 >> "$log" 2>&1
+  nice -n 10 "$dir/bin/regolith" run "$@" --out "$dir" --jobs 1 --threads "${THREADS:-2}" >> "$log" 2>&1
   local rc=$?
   [ "$rc" = 130 ] && { echo "paper queue: interrupted" | tee -a "$log"; exit 130; }
   [ "$rc" = 0 ] || echo "paper queue: $1 ended with exit $rc; going on" | tee -a "$log"
