@@ -83,6 +83,9 @@ void runCutting(const ParamSet& p, const std::string& consolidated_h5, const Job
 // not fit the ground and each other.
 void checkCuttingRun(const ParamSet& p, const std::function<void(const std::string&, const std::string&)>& fail);
 
+// The scenario's name in manifests and run records.
+inline constexpr const char* kCuttingScenario = "cutting";
+
 // Scenario columns of summary.csv for "cutting", in order.
 const std::vector<std::string>& cuttingColumns();
 

@@ -33,7 +33,7 @@ CuttingRunRecord loadCuttingRun(const fs::path& run_dir) {
   } catch (const nlohmann::json::exception& e) {
     throw std::runtime_error(fmt::format("{}: not JSON: {}", record.string(), e.what()));
   }
-  if (j.value("scenario", "") != "cutting")
+  if (j.value("scenario", "") != kCuttingScenario)
     throw std::runtime_error(fmt::format("{}: scenario '{}', not a cutting run", record.string(), j.value("scenario", "")));
   if (!j.contains("parameters") || !j.contains("consolidated"))
     throw std::runtime_error(fmt::format("{}: no parameters or consolidated ground recorded", record.string()));

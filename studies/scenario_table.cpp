@@ -27,7 +27,7 @@ const std::vector<ScenarioKind>& scenarioTable() {
            [](const fs::path& dir, const std::vector<std::string>& axes, const std::vector<ResultRow>& rows) {
              writeInitialStressTable((dir / "initial_stress.csv").string(), axes, rows);
            }},
-      {.name = "cutting",
+      {.name = kCuttingScenario,
        .starts_from_ground = true,
        .settles_under_gravity = true,
        .columns = cuttingColumns,
