@@ -15,6 +15,8 @@ cp "$src/manifest.toml" "$dest/"
 for run in "$src"/*/; do
   id=$(basename "$run")
   [ -f "$run/result.json" ] && grep -q '"status": "done"' "$run/run.json" 2>/dev/null || continue
+  # A run copied in from these records (run --reuse) is already here, as it was made.
+  [ -f "$dest/$id/run.json" ] && grep -q '"reused_from"' "$run/run.json" && continue
   mkdir -p "$dest/$id"
   cp "$run/run.json" "$run/result.json" "$dest/$id/"
   for f in "$run"/*.csv; do [ -f "$f" ] && cp "$f" "$dest/$id/"; done
