@@ -61,11 +61,25 @@ LeverArm leverArmByName(std::string_view n) {
   throw std::invalid_argument(fmt::format("unknown lever_arm '{}' (radius | contact_point)", n));
 }
 
+LimitNormal limitNormalByName(std::string_view n) {
+  if (n == "elastic") return LimitNormal::Elastic;
+  if (n == "total") return LimitNormal::Total;
+  throw std::invalid_argument(fmt::format("unknown limit_normal '{}' (elastic | total)", n));
+}
+
+SlidingCap slidingCapByName(std::string_view n) {
+  if (n == "spring") return SlidingCap::Spring;
+  if (n == "spring_and_dashpot") return SlidingCap::SpringAndDashpot;
+  throw std::invalid_argument(fmt::format("unknown sliding_cap '{}' (spring | spring_and_dashpot)", n));
+}
+
 std::string_view name(CommonRadius c) { return c == CommonRadius::Harmonic ? "harmonic" : "mean"; }
 std::string_view name(StiffnessReading s) {
   return s == StiffnessReading::Contact ? "contact" : "per_ball";
 }
 std::string_view name(LeverArm a) { return a == LeverArm::Radius ? "radius" : "contact_point"; }
+std::string_view name(LimitNormal l) { return l == LimitNormal::Elastic ? "elastic" : "total"; }
+std::string_view name(SlidingCap c) { return c == SlidingCap::Spring ? "spring" : "spring_and_dashpot"; }
 
 ContactLaw diskLaw(const Material& m, const Environment& env) {
   ContactLaw law;
@@ -83,6 +97,8 @@ ContactLaw diskLaw(const Material& m, const Environment& env) {
   law.clamp = m.damping_clamp;
   law.common_radius = m.common_radius;
   law.lever_shift = m.lever_arm == LeverArm::ContactPoint ? 0.5 : 0.0;
+  law.limit_on_total_normal = m.limit_normal == LimitNormal::Total;
+  law.cap_spring_and_dashpot = m.sliding_cap == SlidingCap::SpringAndDashpot;
   return law;
 }
 

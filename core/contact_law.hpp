@@ -16,6 +16,15 @@ enum class StiffnessReading { Contact, PerBall };
 // middle of the overlap (r - u_n/2), where a pair turning rigidly has no relative tangential
 // velocity and the pair's two torques conserve angular momentum (docs/model.md: "the contact points").
 enum class LeverArm { Radius, ContactPoint };
+// The normal force the sliding and rolling limits scale with: the spring's kn u_n (= F_n + F_v,
+// the strength of Jiang et al.'s law, the default), or the spring and the dashpot together
+// after the clamp, |F_n + F_v| (LAMMPS GRANULAR's Fncrit for a Hooke contact).
+enum class LimitNormal { Elastic, Total };
+// What the Coulomb limit caps: the tangential spring alone, the shear dashpot off while
+// sliding (PFC's slip mode, the default); or the spring and the dashpot together, the spring
+// set back so that their sum sits on the limit (LAMMPS's linear_history). With the default a
+// sticking contact may carry |spring + dashpot| above mu times its normal force.
+enum class SlidingCap { Spring, SpringAndDashpot };
 
 // Material parameters with the defaults of docs/model.md (Table 1 and the marked choices).
 struct Material {
@@ -32,6 +41,8 @@ struct Material {
   StiffnessReading stiffness_is = StiffnessReading::Contact;
   bool damping_clamp = true;      // F_n >= -F_v: the dashpot never pulls harder than adhesion
   LeverArm lever_arm = LeverArm::Radius;
+  LimitNormal limit_normal = LimitNormal::Elastic;
+  SlidingCap sliding_cap = SlidingCap::Spring;
   double thickness = 1.0;         // disk thickness t, m
 };
 
@@ -50,9 +61,13 @@ std::vector<std::string> builtinEnvironmentNames();
 CommonRadius commonRadiusByName(std::string_view name);
 StiffnessReading stiffnessReadingByName(std::string_view name);
 LeverArm leverArmByName(std::string_view name);
+LimitNormal limitNormalByName(std::string_view name);
+SlidingCap slidingCapByName(std::string_view name);
 std::string_view name(CommonRadius c);
 std::string_view name(StiffnessReading s);
 std::string_view name(LeverArm a);
+std::string_view name(LimitNormal l);
+std::string_view name(SlidingCap c);
 
 // Surface of a rigid wall: per-wall friction and switches (docs/model.md §3).
 struct WallSurface {
@@ -74,6 +89,11 @@ struct ContactLaw {
   // A disk's lever arm at a contact is r - lever_shift * u_n: 0 on the rim, 0.5 at the contact
   // point. 0 leaves r - 0 * u_n = r to the bit.
   double lever_shift = 0;
+  bool limit_on_total_normal = false;   // LimitNormal::Total
+  bool cap_spring_and_dashpot = false;  // SlidingCap::SpringAndDashpot
+
+  // The SIMD kernel carries the default readings only; the others take the scalar law.
+  bool simdReads() const { return !limit_on_total_normal && !cap_spring_and_dashpot; }
 
   double leverArm(double r, double overlap) const { return r - lever_shift * overlap; }
   double commonRadius(double ri, double rj) const {
@@ -145,12 +165,26 @@ inline ContactForces evaluate(const ContactLaw& law, const ContactKinematics& k,
   double fn = f_elastic - f_vdw - c.cn * k.vn;
   if (law.clamp && fn < -f_vdw) fn = -f_vdw;
 
-  // Tangential: incremental spring, strength from the overlap (mu kn u_n = mu (F_n + F_v)).
+  // The normal force the limits scale with (LimitNormal); the elastic one is kn u_n itself.
+  const double f_limit = law.limit_on_total_normal ? std::abs(fn + f_vdw) : f_elastic;
+
+  // Tangential: incremental spring, strength mu kn u_n = mu (F_n + F_v) by default.
   double fs = h.fs - law.ks * k.vt * dt;
-  const double fs_max = law.mu * f_elastic;
+  const double fs_max = law.mu * f_limit;
   bool sliding = false;
   double fs_total;
-  if (std::abs(fs) > fs_max) {
+  if (law.cap_spring_and_dashpot) {
+    fs_total = fs - c.cs * k.vt;
+    if (std::abs(fs_total) > fs_max) {
+      sliding = true;
+      if (fs == 0.0) {
+        fs_total = 0.0;  // as LAMMPS: a spring at rest gives no sliding force
+      } else {
+        fs_total = std::copysign(fs_max, fs_total);
+        fs = fs_total + c.cs * k.vt;
+      }
+    }
+  } else if (std::abs(fs) > fs_max) {
     fs = std::copysign(fs_max, fs);
     sliding = true;
     fs_total = fs;  // PFC "slip" mode: no shear dashpot while sliding
@@ -159,11 +193,11 @@ inline ContactForces evaluate(const ContactLaw& law, const ContactKinematics& k,
   }
   h.fs = fs;
 
-  // Rolling: elastic-perfectly plastic moment, K_r = kn B^2/12, cap kn u_n B/6.
+  // Rolling: elastic-perfectly plastic moment, K_r = kn B^2/12, cap kn u_n B/6 (by default).
   double mr_total = 0.0;
   if (law.rolling) {
     double mr = h.mr + c.kr_kappa * k.dw * dt;
-    const double mr_max = f_elastic * c.b / 6.0;
+    const double mr_max = f_limit * c.b / 6.0;
     bool rolling_plastic = false;
     if (std::abs(mr) > mr_max) {
       mr = std::copysign(mr_max, mr);

@@ -58,13 +58,15 @@ PairKernel pairKernelByName(std::string_view name);  // "scalar" | "simd"; throw
 std::string_view name(PairKernel k);
 
 // Slots [begin, end) for a step of length dt (0: forces read, history kept as it is).
+// `pairForces` takes the scalar law for the readings the SIMD path does not carry.
 void pairForcesScalar(const ContactLaw& law, const PairSlotsView& v, double dt, std::size_t begin,
                       std::size_t end);
 void pairForcesSimd(const ContactLaw& law, const PairSlotsView& v, double dt, std::size_t begin,
                     std::size_t end);
 inline void pairForces(PairKernel k, const ContactLaw& law, const PairSlotsView& v, double dt,
                        std::size_t begin, std::size_t end) {
-  (k == PairKernel::Simd ? pairForcesSimd : pairForcesScalar)(law, v, dt, begin, end);
+  const bool simd = k == PairKernel::Simd && law.simdReads();
+  (simd ? pairForcesSimd : pairForcesScalar)(law, v, dt, begin, end);
 }
 
 // The instruction set the SIMD path runs on this machine ("AVX2", "AVX3", ...) and its width.

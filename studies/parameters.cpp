@@ -37,6 +37,16 @@ const std::vector<ParamSpec>& parameterTable() {
        {"radius", "contact_point"},
        "where the tangential velocity and torques are taken: each disk's rim r, or the contact point r - u_n/2",
        true},
+      {"material.limit_normal", T::String, std::string("elastic"), S::Specimen, {}, {}, false,
+       {"elastic", "total"},
+       "the normal force the sliding and rolling limits scale with: the spring's kn u_n, or spring and dashpot "
+       "after the clamp (LAMMPS's reading)",
+       true},
+      {"material.sliding_cap", T::String, std::string("spring"), S::Specimen, {}, {}, false,
+       {"spring", "spring_and_dashpot"},
+       "what the Coulomb limit caps: the tangential spring (no shear dashpot while sliding), or spring and dashpot "
+       "together (LAMMPS's reading)",
+       true},
       // walls (docs/model.md §3)
       {"walls.floor_friction", T::Real, 1.0, S::Consolidation, 0.0, 100.0, false, {}, "bin floor mu"},
       {"walls.side_friction", T::Real, 0.0, S::Consolidation, 0.0, 100.0, false, {}, "bin sides mu"},
@@ -180,6 +190,14 @@ ParamSet identityParameters(const ParamSet& p) {
     if (!before_it_existed && !unread) kept.emplace(path, v);
   }
   return kept;
+}
+
+ParamSet withParametersAddedSince(ParamSet p) {
+  for (const auto& spec : parameterTable()) {
+    if (spec.legacy_value) p.try_emplace(spec.path, *spec.legacy_value);
+    else if (spec.omit_at_default) p.try_emplace(spec.path, spec.default_value);
+  }
+  return p;
 }
 
 const ParamSpec* findParameter(const std::string& path) {

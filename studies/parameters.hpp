@@ -58,6 +58,11 @@ bool scenarioSettlesUnderGravity(const std::string& scenario);
 // that does not settle under gravity the consolidation parameters added with a legacy_value.
 ParamSet identityParameters(const ParamSet& p);
 
+// A record written before a parameter was added lacks it: the set with each such parameter
+// given the value that reproduces the behaviour of then (its legacy_value, or its default where
+// it is omitted at its default). Parameters the record has are kept as they are.
+ParamSet withParametersAddedSince(ParamSet p);
+
 double getReal(const ParamSet& p, const std::string& path);
 std::int64_t getInt(const ParamSet& p, const std::string& path);
 const std::string& getString(const ParamSet& p, const std::string& path);

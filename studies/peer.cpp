@@ -40,7 +40,7 @@ CuttingRunRecord loadCuttingRun(const fs::path& run_dir) {
   CuttingRunRecord r;
   r.dir = run_dir;
   r.run_id = j.value("run_id", run_dir.filename().string());
-  r.params = fromJson(j["parameters"]);
+  r.params = withParametersAddedSince(fromJson(j["parameters"]));
   // The study's cache sits beside the study folder (Study::cache).
   r.consolidated_h5 = fs::absolute(run_dir).lexically_normal().parent_path().parent_path() / "cache" /
                       ("consolidated-" + j["consolidated"].get<std::string>()) / "consolidated.h5";

@@ -25,6 +25,8 @@ Material materialFrom(const ParamSet& p) {
   m.common_radius = commonRadiusByName(getString(p, "material.common_radius"));
   m.damping_clamp = getBool(p, "material.damping_clamp");
   m.lever_arm = leverArmByName(getString(p, "material.lever_arm"));
+  m.limit_normal = limitNormalByName(getString(p, "material.limit_normal"));
+  m.sliding_cap = slidingCapByName(getString(p, "material.sliding_cap"));
   return m;
 }
 

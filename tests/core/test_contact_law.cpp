@@ -104,6 +104,91 @@ TEST(ContactLaw, TangentialSpringOpposesSlipAndIsCappedByOverlap) {
   }
 }
 
+TEST(ContactLaw, LimitsScaleWithTheTotalNormalForceInLammpsReading) {
+  // limit_normal = total: the sliding and rolling limits scale with spring + dashpot after the
+  // clamp (LAMMPS's Fncrit), so an approaching contact is stronger and a separating one weaker.
+  for (const auto& env : {kTerrestrial, kLunar}) {
+    Material m = kTable1;
+    m.limit_normal = LimitNormal::Total;
+    const ContactLaw law = diskLaw(m, env), elastic = diskLaw(kTable1, env);
+    EXPECT_TRUE(law.limit_on_total_normal);
+    EXPECT_FALSE(elastic.limit_on_total_normal);
+    const double u = 2e-8, m_eff = 3e-3, dt = 1e-6;
+    const double cn = 2 * 0.4 * std::sqrt(m_eff * law.kn);
+    for (const double vn : {-0.01, 0.002}) {
+      auto k = still(u, m_eff);
+      k.vn = vn;
+      k.vt = 10.0;   // far past the Coulomb limit
+      k.dw = 1e4;    // far past the rolling limit
+      const double total = law.kn * u - cn * vn;  // F_n + F_v, above 0 here
+      ContactHistory h, he;
+      const auto f = evaluate(law, k, h, dt);
+      EXPECT_TRUE(f.sliding);
+      EXPECT_NEAR(f.fs, -law.mu * total, 1e-12 * law.mu * total) << env.name << " vn " << vn;
+      EXPECT_NEAR(f.mr, total * law.beta * kR / 6.0, 1e-12 * total * kR) << env.name;
+      const auto fe = evaluate(elastic, k, he, dt);  // the default: kn u_n whatever the dashpot
+      EXPECT_DOUBLE_EQ(fe.fs, -elastic.mu * elastic.kn * u);
+      EXPECT_DOUBLE_EQ(fe.mr, elastic.kn * u * elastic.beta * kR / 6.0);
+    }
+    // Separating fast, the clamp holds F_n at -F_v: nothing is left to resist sliding.
+    auto k = still(1e-9, m_eff);
+    k.vn = 10.0;
+    k.vt = 1.0;
+    ContactHistory h;
+    EXPECT_EQ(evaluate(law, k, h, dt).fs, 0.0) << env.name;
+  }
+}
+
+TEST(ContactLaw, SpringAndDashpotTogetherSitOnTheLimitInLammpsReading) {
+  // sliding_cap = spring_and_dashpot: |spring - c_s v_t| is capped at mu F, the spring set back
+  // so that the sum sits there (LAMMPS's linear_history). The default caps the spring alone, so
+  // a sticking contact whose dashpot pushes the sum past the limit carries more than mu F.
+  Material m = kTable1;
+  m.sliding_cap = SlidingCap::SpringAndDashpot;
+  const ContactLaw law = diskLaw(m, kTerrestrial), spring = diskLaw(kTable1, kTerrestrial);
+  const double u = 2e-8, m_eff = 3e-3, dt = 1e-7;
+  const double cs = 2 * 0.4 * std::sqrt(m_eff * law.ks);
+  const double limit = law.mu * law.kn * u;  // 1.5 N
+  auto k = still(u, m_eff);
+  k.vt = 0.5 * limit / cs;  // the dashpot alone is half the limit; the spring grows by ks vt dt
+  ContactHistory h{-0.8 * limit, 0.0}, hs = h;
+  // The default: the spring (-0.8 limit - ks vt dt) is under the limit, the sum is not.
+  const auto fs = evaluate(spring, k, hs, dt);
+  const double spring_now = -0.8 * limit - law.ks * k.vt * dt;
+  EXPECT_FALSE(fs.sliding);
+  EXPECT_DOUBLE_EQ(hs.fs, spring_now);
+  EXPECT_DOUBLE_EQ(fs.fs, spring_now - cs * k.vt);
+  EXPECT_GT(std::abs(fs.fs), 1.2 * limit);
+  // LAMMPS's reading: the sum sits on the limit, the spring is what is left beside the dashpot.
+  const auto fl = evaluate(law, k, h, dt);
+  EXPECT_TRUE(fl.sliding);
+  EXPECT_DOUBLE_EQ(fl.fs, -limit);
+  EXPECT_DOUBLE_EQ(h.fs, -limit + cs * k.vt);
+  // Under the limit both readings are the same spring and dashpot, to the bit.
+  k.vt = 1e-3;
+  ContactHistory a, b;
+  const auto ga = evaluate(law, k, a, dt), gb = evaluate(spring, k, b, dt);
+  EXPECT_FALSE(ga.sliding);
+  EXPECT_EQ(ga.fs, gb.fs);
+  EXPECT_EQ(a.fs, b.fs);
+  // A spring at rest gives no sliding force (as LAMMPS's rescale of a zero history).
+  k.vt = 1e3;
+  ContactHistory rest;
+  EXPECT_EQ(evaluate(law, k, rest, 0.0).fs, 0.0);
+}
+
+TEST(ContactLaw, ReadingsAreNamedAsTheManifestWritesThem) {
+  for (const auto l : {LimitNormal::Elastic, LimitNormal::Total}) EXPECT_EQ(limitNormalByName(name(l)), l);
+  for (const auto c : {SlidingCap::Spring, SlidingCap::SpringAndDashpot}) EXPECT_EQ(slidingCapByName(name(c)), c);
+  EXPECT_THROW(limitNormalByName("spring"), std::invalid_argument);
+  EXPECT_THROW(slidingCapByName("total"), std::invalid_argument);
+  EXPECT_TRUE(diskLaw(kTable1, kLunar).simdReads());
+  Material m = kTable1;
+  m.sliding_cap = SlidingCap::SpringAndDashpot;
+  EXPECT_FALSE(diskLaw(m, kLunar).simdReads());
+  EXPECT_FALSE(wallLaw(m, kLunar, WallSurface{0.5, false, false}).simdReads());
+}
+
 TEST(ContactLaw, SlidingStrengthGrowsWithAdhesion) {
   // Under the same pressing force P, the vacuum contact resists mu (P + F_v), not mu P.
   const double p = 0.5;

@@ -179,7 +179,7 @@ TEST(EngineFingerprint, IsFixedAndMovesWithEveryPartOfTheLawItStepsThrough) {
   EXPECT_EQ(engineFingerprint(), f);  // a pure function of the engine
   // Each of these changes the fingerprint only if the workload reaches the branch it acts in:
   // the sliding cap, the normal dashpot, its clamp against the vdW pull, the rolling spring's
-  // increment and its width, the shear spring, the reading of the stiffness and the lever arm.
+  // increment and its width, the shear spring, the reading of the stiffness, the lever arm, and LAMMPS's readings of the limits.
   const auto with = [](auto set) {
     Material m;
     set(m);
@@ -194,6 +194,8 @@ TEST(EngineFingerprint, IsFixedAndMovesWithEveryPartOfTheLawItStepsThrough) {
       {"ks", with([](Material& m) { m.ks = 4.0e7; })},
       {"stiffness_is", with([](Material& m) { m.stiffness_is = StiffnessReading::PerBall; })},
       {"lever_arm", with([](Material& m) { m.lever_arm = LeverArm::ContactPoint; })},
+      {"limit_normal", with([](Material& m) { m.limit_normal = LimitNormal::Total; })},
+      {"sliding_cap", with([](Material& m) { m.sliding_cap = SlidingCap::SpringAndDashpot; })},
   };
   for (const auto& [what, material] : changed) EXPECT_NE(engineFingerprint(material), f) << what;
 }

@@ -184,6 +184,30 @@ TEST(PairForces, SimdLanesEqualTheScalarLawBitForBitOnEveryTarget) {
   }
 }
 
+TEST(PairForces, ReadingsTheSimdPathDoesNotCarryTakeTheScalarLaw) {
+  // LAMMPS's readings (limit_normal = total, sliding_cap = spring_and_dashpot) are not in the
+  // SIMD path: asked for SIMD, the loop runs the scalar law, and the reading does act there.
+  Material total, both;
+  total.limit_normal = LimitNormal::Total;
+  both.limit_normal = LimitNormal::Total;
+  both.sliding_cap = SlidingCap::SpringAndDashpot;
+  for (const Material& m : {total, both}) {
+    for (const char* env : {"terrestrial", "lunar"}) {
+      const ContactLaw law = diskLaw(m, builtinEnvironment(env));
+      const ContactLaw jiang = diskLaw(Material{}, builtinEnvironment(env));
+      ASSERT_FALSE(law.simdReads());
+      const Slots start = randomSlots(law, m, 1001, 7);
+      Slots scalar = start, asked_simd = start, default_law = start;
+      PairSlotsView sv = scalar.view(), av = asked_simd.view(), dv = default_law.view();
+      pairForcesScalar(law, sv, 1e-6, 0, 1001);
+      pairForces(PairKernel::Simd, law, av, 1e-6, 0, 1001);
+      pairForces(PairKernel::Simd, jiang, dv, 1e-6, 0, 1001);
+      EXPECT_TRUE(bits(asked_simd) == bits(scalar)) << env;
+      EXPECT_FALSE(bits(default_law) == bits(scalar)) << env << ": the reading changed nothing";
+    }
+  }
+}
+
 TEST(PairForces, KernelNamesRoundTrip) {
   EXPECT_EQ(pairKernelByName("simd"), PairKernel::Simd);
   EXPECT_EQ(pairKernelByName("scalar"), PairKernel::Scalar);

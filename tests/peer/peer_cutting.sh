@@ -4,11 +4,14 @@
 #   tests/peer/peer_cutting.sh [REGOLITH [OUT [JOBS]]]
 #     REGOLITH  default build/bin/regolith;  OUT  default build/peer-cutting;  JOBS  cuts at once (2)
 #   env: MANIFEST (default manifests/peer_cutting.toml), LMP (default lmp), CASES (default all:
-#        "same lever no-rolling no-clamp pour nudge-1 nudge-2 nudge-3")
+#        "same lever limit-total cap-total lammps-law no-rolling no-clamp pour nudge-1 nudge-2 nudge-3")
 # Per run of the manifest (one per gravity), in OUT/peer/g<gravity>/:
 #   study       the study's own cut, on its consolidated ground (contact history kept)
 #   same        both codes on the exported ground (ground.data: no contact history)
 #   lever       regolith with lever_arm = contact_point (LAMMPS's torque arm r - delta/2)
+#   limit-total regolith with limit_normal = total (LAMMPS's Fncrit: spring + dashpot)
+#   cap-total   regolith with sliding_cap = spring_and_dashpot (LAMMPS's linear_history cap)
+#   lammps-law  regolith with all three of LAMMPS's readings at once
 #   no-rolling  both codes without rolling resistance (beta = 0)
 #   no-clamp    both codes without the clamp F_n >= 0
 #   pour        both codes on LAMMPS's own poured packing (tests/peer/in.pour)
@@ -24,7 +27,7 @@ out=$(realpath -m "${2:-$root/build/peer-cutting}")
 jobs=${3:-2}
 manifest=${MANIFEST:-$root/manifests/peer_cutting.toml}
 lmp=${LMP:-lmp}
-cases=${CASES:-same lever no-rolling no-clamp pour nudge-1 nudge-2 nudge-3}
+cases=${CASES:-same lever limit-total cap-total lammps-law no-rolling no-clamp pour nudge-1 nudge-2 nudge-3}
 if ! command -v "$lmp" >/dev/null; then
   echo "peer-cutting: LAMMPS ($lmp) is not installed (apt-get install lammps); skipped" >&2
   exit 77
@@ -35,9 +38,12 @@ echo "peer-cutting: the study ($manifest) into $out"
 "$regolith" run "$manifest" --out "$out" --jobs "$jobs" --threads 1
 study=$(python3 -c 'import sys,tomllib; print(tomllib.load(open(sys.argv[1],"rb"))["study"]["name"])' "$manifest")
 
-set_of() {  # the parameter overrides of a case (regolith --set, and LAMMPS's cut.vars); $2 the run
+set_of() {  # the parameter overrides of a case, ';' between two (regolith --set, and LAMMPS's cut.vars); $2 the run
   case $1 in
     lever) echo 'material.lever_arm="contact_point"' ;;
+    limit-total) echo 'material.limit_normal="total"' ;;
+    cap-total) echo 'material.sliding_cap="spring_and_dashpot"' ;;
+    lammps-law) echo 'material.lever_arm="contact_point";material.limit_normal="total";material.sliding_cap="spring_and_dashpot"' ;;
     no-rolling) echo 'material.rolling_beta=0' ;;
     no-clamp) echo 'material.damping_clamp=false' ;;
     nudge-*)
@@ -46,12 +52,21 @@ f={"nudge-1":1+2e-9,"nudge-2":1-2e-9,"nudge-3":1+1e-6}[sys.argv[2]]
 print("cutting.speed=%.10g" % (v*f))' "$2/run.json" "$1" ;;
   esac
 }
-own_reading() { [ "$1" = lever ] || [[ "$1" == nudge-* ]]; }  # LAMMPS's cut is case same's
+own_reading() {  # regolith read LAMMPS's way (or nudged): LAMMPS's cut is case same's
+  case $1 in lever | limit-total | cap-total | lammps-law | nudge-*) return 0 ;; *) return 1 ;; esac
+}
+set_args() {  # --set KEY=VALUE for each override of a case
+  local IFS=';' a
+  for a in $1; do printf -- '--set\n%s\n' "$a"; done
+}
 describe() {
   case $1 in
     study) echo "regolith's own cut of the study run: its consolidated ground with the contact history" ;;
     same) echo "both codes on the exported ground (a LAMMPS data file: no contact history); the law as mapped" ;;
     lever) echo "regolith's tangential velocity and torques at the contact point r - delta/2 (LAMMPS's torque arm)" ;;
+    limit-total) echo "regolith's sliding and rolling limits on spring + dashpot, as LAMMPS's Fncrit (material.limit_normal = total)" ;;
+    cap-total) echo "regolith's Coulomb limit on spring + dashpot together, as LAMMPS's linear_history (material.sliding_cap = spring_and_dashpot)" ;;
+    lammps-law) echo "regolith with LAMMPS's three readings at once: contact-point arms, limits on the total normal force, spring + dashpot capped" ;;
     no-rolling) echo "both codes without rolling resistance (material.rolling_beta = 0)" ;;
     no-clamp) echo "both codes without the clamp of the normal force at >= 0" ;;
     pour) echo "both codes on LAMMPS's own packing: poured frictionless then settled with the law (tests/peer/in.pour)" ;;
@@ -78,7 +93,7 @@ for run in "$out/$study"/*/; do
     ground="$d/same/ground.data"
     sets=()
     s=$(set_of "$c" "$run")
-    [ -n "$s" ] && sets=(--set "$s")
+    [ -n "$s" ] && mapfile -t sets < <(set_args "$s")
     if [ "$c" = pour ]; then
       if [ ! -f "$d/pour.data" ]; then
         echo "peer-cutting: LAMMPS pours g = $g"
@@ -109,11 +124,9 @@ one_cut() {
   local code=$1 run=$2 from=$3 dest=$4 set=$5
   if [ "$code" = regolith ]; then
     rm -rf "$dest"
-    if [ -n "$set" ]; then
-      "$regolith" peer cut "$run" --ground "$from" --set "$set" --out "$dest" --threads 1 >"$dest.log" 2>&1
-    else
-      "$regolith" peer cut "$run" --ground "$from" --out "$dest" --threads 1 >"$dest.log" 2>&1
-    fi
+    local sets=()
+    [ -n "$set" ] && mapfile -t sets < <(set_args "$set")
+    "$regolith" peer cut "$run" --ground "$from" "${sets[@]}" --out "$dest" --threads 1 >"$dest.log" 2>&1
   else
     "$lmp" -in "$here/in.cutting" -var dir "$from" -var out "$from/lammps_series.partial.csv" \
       -log "$from/log.lammps" -screen none

@@ -168,6 +168,29 @@ TEST(Manifest, ParametersAddedLaterKeepEarlierIdsAtTheirDefault) {
   EXPECT_FALSE(sameIdentity(stored(slow[0].params), runs[0].params));
   EXPECT_FALSE(sameIdentity(stored(runs[1].params), runs[0].params));
   EXPECT_FALSE(sameIdentity(nlohmann::json{{"seed", nullptr}}, runs[0].params));  // unreadable: not this run
+  // A record from before gets back the values that reproduce the behaviour of then.
+  EXPECT_EQ(withParametersAddedSince(before), runs[0].params);
+  EXPECT_EQ(withParametersAddedSince(slow[0].params), slow[0].params);
+}
+
+TEST(Manifest, LammpsReadingsOfTheLimitsAreSwitchesOffByDefault) {
+  const auto runs = expand(parseManifest(kGood, "test.toml"));
+  const Material m = materialFrom(runs[0].params);
+  EXPECT_EQ(m.limit_normal, LimitNormal::Elastic);
+  EXPECT_EQ(m.sliding_cap, SlidingCap::Spring);
+  const auto lammps = expand(parseManifest(
+      std::string(kGood) + "[material]\nlimit_normal = \"total\"\nsliding_cap = \"spring_and_dashpot\"\n", "l.toml"));
+  const Material l = materialFrom(lammps[0].params);
+  EXPECT_EQ(l.limit_normal, LimitNormal::Total);
+  EXPECT_EQ(l.sliding_cap, SlidingCap::SpringAndDashpot);
+  EXPECT_NE(lammps[0].id, runs[0].id);
+  try {
+    parseManifest(std::string(kGood) + "[material]\nsliding_cap = \"dashpot\"\n", "bad.toml");
+    FAIL() << "an unknown reading was taken";
+  } catch (const std::exception& e) {
+    EXPECT_NE(std::string(e.what()).find("sliding_cap"), std::string::npos) << e.what();
+    EXPECT_NE(std::string(e.what()).find("bad.toml"), std::string::npos) << e.what();
+  }
 }
 
 TEST(Manifest, ANewDefaultBehaviourGetsNewIdsAndLeavesTheSpecimenAlone) {
