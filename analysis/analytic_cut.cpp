@@ -1,12 +1,12 @@
-#include "analytic_cut.hpp"
+#include "analysis/analytic_cut.hpp"
 
 #include <cmath>
 #include <filesystem>
 #include <numbers>
 
-#include "paper_reference.hpp"
-#include "study_data.hpp"
-#include "table_diff.hpp"
+#include "analysis/paper_reference.hpp"
+#include "analysis/study_data.hpp"
+#include "tables/table_diff.hpp"
 
 #ifndef REGOLITH_CALIBRATION_ENVELOPE
 #define REGOLITH_CALIBRATION_ENVELOPE "data/records/biaxial/mohr_coulomb.csv"

@@ -5,7 +5,7 @@
 #include <map>
 #include <string>
 
-#include "earthmoving.hpp"
+#include "analysis/earthmoving.hpp"
 
 namespace regolith {
 

@@ -1,4 +1,4 @@
-#include "calibration.hpp"
+#include "analysis/calibration.hpp"
 
 #include <algorithm>
 #include <cmath>
@@ -9,9 +9,9 @@
 #include <boost/math/distributions/students_t.hpp>
 #include <fmt/format.h>
 
-#include "reductions.hpp"
-#include "run_groups.hpp"
-#include "scenario_views.hpp"
+#include "tables/reductions.hpp"
+#include "analysis/run_groups.hpp"
+#include "analysis/scenario_views.hpp"
 
 namespace regolith {
 namespace {

@@ -6,9 +6,9 @@
 #include <string>
 #include <vector>
 
-#include "paper_reference.hpp"
-#include "reductions.hpp"
-#include "study_data.hpp"
+#include "analysis/paper_reference.hpp"
+#include "tables/reductions.hpp"
+#include "analysis/study_data.hpp"
 
 namespace regolith {
 

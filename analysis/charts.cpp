@@ -1,4 +1,4 @@
-#include "charts.hpp"
+#include "analysis/charts.hpp"
 
 #include <algorithm>
 #include <cmath>
@@ -22,7 +22,7 @@
 #include <vtkTable.h>
 #include <vtkTextProperty.h>
 
-#include "headless.hpp"
+#include "analysis/headless.hpp"
 
 namespace regolith {
 namespace {

@@ -4,8 +4,8 @@
 #include <string>
 #include <vector>
 
-#include "colormap.hpp"
-#include "image.hpp"
+#include "analysis/colormap.hpp"
+#include "analysis/image.hpp"
 
 namespace regolith {
 

@@ -1,4 +1,4 @@
-#include "colormap.hpp"
+#include "analysis/colormap.hpp"
 
 #include <algorithm>
 #include <cmath>

@@ -1,14 +1,14 @@
-#include "commands.hpp"
+#include "analysis/commands.hpp"
 
 #include <string>
 
 #include <CLI/CLI.hpp>
 
-#include "excavator.hpp"
-#include "figures.hpp"
-#include "peer_report.hpp"
-#include "render.hpp"
-#include "report.hpp"
+#include "analysis/excavator.hpp"
+#include "analysis/figures.hpp"
+#include "analysis/peer_report.hpp"
+#include "analysis/render.hpp"
+#include "analysis/report.hpp"
 
 namespace regolith {
 

@@ -1,4 +1,4 @@
-#include "earthmoving.hpp"
+#include "analysis/earthmoving.hpp"
 
 #include <cmath>
 #include <limits>

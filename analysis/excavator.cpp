@@ -1,4 +1,4 @@
-#include "excavator.hpp"
+#include "analysis/excavator.hpp"
 
 #include <algorithm>
 #include <cmath>
@@ -11,11 +11,11 @@
 #include <fmt/format.h>
 #include <spdlog/spdlog.h>
 
-#include "analytic_cut.hpp"
-#include "bodies.hpp"
-#include "charts.hpp"
-#include "results.hpp"
-#include "study_data.hpp"
+#include "analysis/analytic_cut.hpp"
+#include "tables/bodies.hpp"
+#include "analysis/charts.hpp"
+#include "tables/results.hpp"
+#include "analysis/study_data.hpp"
 
 namespace fs = std::filesystem;
 

@@ -1,4 +1,4 @@
-#include "figures.hpp"
+#include "analysis/figures.hpp"
 
 #include <algorithm>
 #include <cmath>
@@ -11,14 +11,14 @@
 #include <fmt/format.h>
 #include <spdlog/spdlog.h>
 
-#include "analytic_cut.hpp"
-#include "charts.hpp"
-#include "colormap.hpp"
-#include "paper_reference.hpp"
-#include "reductions.hpp"
-#include "render.hpp"
-#include "run_groups.hpp"
-#include "scenario_views.hpp"
+#include "analysis/analytic_cut.hpp"
+#include "analysis/charts.hpp"
+#include "analysis/colormap.hpp"
+#include "analysis/paper_reference.hpp"
+#include "tables/reductions.hpp"
+#include "analysis/render.hpp"
+#include "analysis/run_groups.hpp"
+#include "analysis/scenario_views.hpp"
 
 namespace fs = std::filesystem;
 

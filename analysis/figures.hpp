@@ -5,9 +5,9 @@
 #include <string>
 #include <vector>
 
-#include "charts.hpp"
-#include "paper_reference.hpp"
-#include "study_data.hpp"
+#include "analysis/charts.hpp"
+#include "analysis/paper_reference.hpp"
+#include "analysis/study_data.hpp"
 
 namespace regolith {
 

@@ -1,4 +1,4 @@
-#include "headless.hpp"
+#include "analysis/headless.hpp"
 
 #include <X11/Xlib.h>
 #include <fcntl.h>

@@ -1,4 +1,4 @@
-#include "image.hpp"
+#include "analysis/image.hpp"
 
 #include <algorithm>
 #include <cstdio>

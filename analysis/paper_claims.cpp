@@ -1,4 +1,4 @@
-#include "paper_claims.hpp"
+#include "analysis/paper_claims.hpp"
 
 #include <algorithm>
 #include <cmath>
@@ -7,8 +7,8 @@
 
 #include <fmt/format.h>
 
-#include "reductions.hpp"
-#include "study_data.hpp"
+#include "tables/reductions.hpp"
+#include "analysis/study_data.hpp"
 
 namespace regolith {
 

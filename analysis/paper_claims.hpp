@@ -7,7 +7,7 @@
 #include <string>
 #include <vector>
 
-#include "table_diff.hpp"
+#include "tables/table_diff.hpp"
 
 namespace regolith {
 

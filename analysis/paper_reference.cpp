@@ -1,11 +1,11 @@
-#include "paper_reference.hpp"
+#include "analysis/paper_reference.hpp"
 
 #include <cmath>
 #include <filesystem>
 #include <string_view>
 
-#include "study_data.hpp"
-#include "table_diff.hpp"
+#include "analysis/study_data.hpp"
+#include "tables/table_diff.hpp"
 
 #ifndef REGOLITH_REFERENCE_DIR
 #define REGOLITH_REFERENCE_DIR "data/paper"

@@ -1,4 +1,4 @@
-#include "peer_report.hpp"
+#include "analysis/peer_report.hpp"
 
 #include <algorithm>
 #include <cmath>
@@ -10,10 +10,10 @@
 #include <fmt/format.h>
 #include <spdlog/spdlog.h>
 
-#include "charts.hpp"
-#include "reductions.hpp"
-#include "results.hpp"
-#include "table_diff.hpp"
+#include "analysis/charts.hpp"
+#include "tables/reductions.hpp"
+#include "tables/results.hpp"
+#include "tables/table_diff.hpp"
 
 namespace regolith {
 

@@ -6,7 +6,7 @@
 #include <string>
 #include <vector>
 
-#include "colormap.hpp"
+#include "analysis/colormap.hpp"
 
 namespace regolith {
 

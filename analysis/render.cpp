@@ -1,4 +1,4 @@
-#include "render.hpp"
+#include "analysis/render.hpp"
 
 #include <algorithm>
 #include <cmath>
@@ -41,8 +41,8 @@
 #include <vtkXMLPolyDataReader.h>
 #include <nlohmann/json.hpp>
 
-#include "colormap.hpp"
-#include "headless.hpp"
+#include "analysis/colormap.hpp"
+#include "analysis/headless.hpp"
 
 namespace fs = std::filesystem;
 

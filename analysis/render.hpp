@@ -3,7 +3,7 @@
 // gridded void-ratio map), a viridis colour map and bar, the blade and the bin, equal axes.
 #include <string>
 
-#include "image.hpp"
+#include "analysis/image.hpp"
 
 namespace regolith {
 

@@ -1,4 +1,4 @@
-#include "report.hpp"
+#include "analysis/report.hpp"
 
 #include <algorithm>
 #include <chrono>
@@ -19,16 +19,16 @@
 #include <spdlog/spdlog.h>
 #include <nlohmann/json.hpp>
 
-#include "calibration.hpp"
-#include "analytic_cut.hpp"
-#include "figures.hpp"
-#include "paper_claims.hpp"
-#include "paper_reference.hpp"
-#include "reductions.hpp"
-#include "results.hpp"
-#include "run_groups.hpp"
-#include "scenario_views.hpp"
-#include "study_data.hpp"
+#include "analysis/calibration.hpp"
+#include "analysis/analytic_cut.hpp"
+#include "analysis/figures.hpp"
+#include "analysis/paper_claims.hpp"
+#include "analysis/paper_reference.hpp"
+#include "tables/reductions.hpp"
+#include "tables/results.hpp"
+#include "analysis/run_groups.hpp"
+#include "analysis/scenario_views.hpp"
+#include "analysis/study_data.hpp"
 
 namespace fs = std::filesystem;
 

@@ -1,10 +1,10 @@
-#include "run_groups.hpp"
+#include "analysis/run_groups.hpp"
 
 #include <algorithm>
 #include <cmath>
 #include <limits>
 
-#include "repose_reading.hpp"
+#include "tables/repose_reading.hpp"
 
 namespace regolith {
 

@@ -6,7 +6,7 @@
 #include <string>
 #include <vector>
 
-#include "study_data.hpp"
+#include "analysis/study_data.hpp"
 
 namespace regolith {
 

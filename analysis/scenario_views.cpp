@@ -1,4 +1,4 @@
-#include "scenario_views.hpp"
+#include "analysis/scenario_views.hpp"
 
 namespace regolith {
 

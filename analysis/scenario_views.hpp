@@ -10,9 +10,9 @@
 #include <string>
 #include <vector>
 
-#include "figures.hpp"
-#include "report.hpp"
-#include "study_data.hpp"
+#include "analysis/figures.hpp"
+#include "analysis/report.hpp"
+#include "analysis/study_data.hpp"
 
 namespace regolith {
 

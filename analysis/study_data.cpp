@@ -1,4 +1,4 @@
-#include "study_data.hpp"
+#include "analysis/study_data.hpp"
 
 #include <algorithm>
 #include <cmath>
@@ -13,9 +13,9 @@
 #include <spdlog/spdlog.h>
 #include <nlohmann/json.hpp>
 
-#include "reductions.hpp"
-#include "results.hpp"
-#include "run_filter.hpp"
+#include "tables/reductions.hpp"
+#include "tables/results.hpp"
+#include "tables/run_filter.hpp"
 
 namespace fs = std::filesystem;
 

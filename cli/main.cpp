@@ -7,18 +7,18 @@
 #include <spdlog/sinks/stdout_color_sinks.h>
 #include <spdlog/spdlog.h>
 
-#include "bench.hpp"
-#include "commands.hpp"  // analysis/: render, figures, report, excavator
-#include "build_info.hpp"
-#include "expand.hpp"
-#include "manifest.hpp"
-#include "parameters.hpp"
-#include "peer.hpp"
-#include "run_filter.hpp"
-#include "runner.hpp"
-#include "slurm.hpp"
-#include "study.hpp"
-#include "table_diff.hpp"
+#include "studies/bench.hpp"
+#include "analysis/commands.hpp"  // analysis/: render, figures, report, excavator
+#include "core/build_info.hpp"
+#include "studies/expand.hpp"
+#include "studies/manifest.hpp"
+#include "studies/parameters.hpp"
+#include "studies/peer.hpp"
+#include "tables/run_filter.hpp"
+#include "studies/runner.hpp"
+#include "studies/slurm.hpp"
+#include "studies/study.hpp"
+#include "tables/table_diff.hpp"
 
 int main(int argc, char** argv) {
   using namespace regolith;

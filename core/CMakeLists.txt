@@ -12,7 +12,7 @@ add_library(regolith_core
   engine_fingerprint.cpp
   ${CMAKE_BINARY_DIR}/generated/build_info_static.cpp)
 add_dependencies(regolith_core git_describe)
-target_include_directories(regolith_core PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}
+target_include_directories(regolith_core PUBLIC ${PROJECT_SOURCE_DIR}
   PRIVATE ${CMAKE_BINARY_DIR}/generated ${HDF5_INCLUDE_DIRS})
 target_include_directories(regolith_core SYSTEM PUBLIC ${HDF5_INCLUDE_DIRS})
 target_compile_definitions(regolith_core PUBLIC ${HDF5_DEFINITIONS})

@@ -1,4 +1,4 @@
-#include "bed_io.hpp"
+#include "core/bed_io.hpp"
 
 #include <charconv>
 #include <cstdio>

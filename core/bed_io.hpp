@@ -2,7 +2,7 @@
 // A bed of disks as CSV (`id,x,y,radius`, metres): the benchmark beds.
 #include <string>
 
-#include "particles.hpp"
+#include "core/particles.hpp"
 
 namespace regolith {
 

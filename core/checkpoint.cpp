@@ -1,12 +1,12 @@
-#include "checkpoint.hpp"
+#include "core/checkpoint.hpp"
 
 #include <filesystem>
 #include <stdexcept>
 
 #include <fmt/format.h>
 
-#include "build_info.hpp"
-#include "hdf5_io.hpp"
+#include "core/build_info.hpp"
+#include "core/hdf5_io.hpp"
 
 namespace regolith {
 

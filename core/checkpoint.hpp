@@ -4,7 +4,7 @@
 #include <map>
 #include <string>
 
-#include "world.hpp"
+#include "core/world.hpp"
 
 namespace regolith {
 

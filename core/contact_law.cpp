@@ -1,4 +1,4 @@
-#include "contact_law.hpp"
+#include "core/contact_law.hpp"
 
 #include <numbers>
 #include <stdexcept>

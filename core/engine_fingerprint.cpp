@@ -1,12 +1,12 @@
-#include "engine_fingerprint.hpp"
+#include "core/engine_fingerprint.hpp"
 
 #include <algorithm>
 #include <cmath>
 #include <numbers>
 
-#include "counter_rng.hpp"
-#include "state_hash.hpp"
-#include "world.hpp"
+#include "core/counter_rng.hpp"
+#include "core/state_hash.hpp"
+#include "core/world.hpp"
 
 namespace regolith {
 

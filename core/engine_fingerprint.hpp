@@ -8,8 +8,8 @@
 // still computes the same. The scenarios' own code (studies/) is not covered.
 #include <cstdint>
 
-#include "contact_law.hpp"
-#include "world.hpp"
+#include "core/contact_law.hpp"
+#include "core/world.hpp"
 
 namespace regolith {
 

@@ -1,4 +1,4 @@
-#include "hdf5_io.hpp"
+#include "core/hdf5_io.hpp"
 
 namespace regolith::h5 {
 

@@ -1,4 +1,4 @@
-#include "lammps_data.hpp"
+#include "core/lammps_data.hpp"
 
 #include <cctype>
 #include <filesystem>

@@ -4,7 +4,7 @@
 #include <string>
 #include <vector>
 
-#include "particles.hpp"
+#include "core/particles.hpp"
 
 namespace regolith {
 

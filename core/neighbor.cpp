@@ -1,4 +1,4 @@
-#include "neighbor.hpp"
+#include "core/neighbor.hpp"
 
 #include <algorithm>
 #include <cmath>

@@ -6,7 +6,7 @@
 #include <cstdint>
 #include <vector>
 
-#include "particles.hpp"
+#include "core/particles.hpp"
 
 namespace regolith {
 

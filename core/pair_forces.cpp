@@ -1,13 +1,13 @@
 // The disk–disk slot kernel, scalar and SIMD (see pair_forces.hpp for why they agree to the
 // bit). Highway compiles this file once per instruction set (foreach_target.h) and picks the
 // best one the machine runs at the first call.
-#include "pair_forces.hpp"
+#include "core/pair_forces.hpp"
 
 #include <algorithm>
 #include <stdexcept>
 
 #undef HWY_TARGET_INCLUDE
-#define HWY_TARGET_INCLUDE "pair_forces.cpp"
+#define HWY_TARGET_INCLUDE "core/pair_forces.cpp"
 #include <hwy/foreach_target.h>  // IWYU pragma: keep
 #include <hwy/highway.h>
 

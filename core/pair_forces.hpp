@@ -18,7 +18,7 @@
 #include <string_view>
 #include <vector>
 
-#include "contact_law.hpp"
+#include "core/contact_law.hpp"
 
 namespace regolith {
 

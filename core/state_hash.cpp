@@ -1,4 +1,4 @@
-#include "state_hash.hpp"
+#include "core/state_hash.hpp"
 
 #include <algorithm>
 #include <cstring>

@@ -4,7 +4,7 @@
 #include <cstdint>
 #include <string>
 
-#include "particles.hpp"
+#include "core/particles.hpp"
 
 namespace regolith {
 

@@ -4,7 +4,7 @@
 
 #include <Eigen/Core>
 
-#include "contact_law.hpp"
+#include "core/contact_law.hpp"
 
 namespace regolith {
 

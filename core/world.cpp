@@ -1,4 +1,4 @@
-#include "world.hpp"
+#include "core/world.hpp"
 
 #include <algorithm>
 #include <cmath>

@@ -16,11 +16,11 @@
 #include <string>
 #include <vector>
 
-#include "contact_law.hpp"
-#include "neighbor.hpp"
-#include "pair_forces.hpp"
-#include "particles.hpp"
-#include "wall.hpp"
+#include "core/contact_law.hpp"
+#include "core/neighbor.hpp"
+#include "core/pair_forces.hpp"
+#include "core/particles.hpp"
+#include "core/wall.hpp"
 
 namespace regolith {
 

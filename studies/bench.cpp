@@ -1,4 +1,4 @@
-#include "bench.hpp"
+#include "studies/bench.hpp"
 
 #include <sys/resource.h>
 
@@ -9,10 +9,10 @@
 #include <fmt/format.h>
 #include <spdlog/spdlog.h>
 
-#include "bed_io.hpp"
-#include "bench_bed.hpp"
-#include "state_hash.hpp"
-#include "world.hpp"
+#include "core/bed_io.hpp"
+#include "studies/bench_bed.hpp"
+#include "core/state_hash.hpp"
+#include "core/world.hpp"
 
 namespace regolith {
 

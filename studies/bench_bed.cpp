@@ -1,4 +1,4 @@
-#include "bench_bed.hpp"
+#include "studies/bench_bed.hpp"
 
 #include <algorithm>
 #include <cmath>
@@ -8,9 +8,9 @@
 #include <fmt/format.h>
 #include <spdlog/spdlog.h>
 
-#include "bed_io.hpp"
-#include "counter_rng.hpp"
-#include "world.hpp"
+#include "core/bed_io.hpp"
+#include "core/counter_rng.hpp"
+#include "core/world.hpp"
 
 namespace regolith {
 

@@ -1,4 +1,4 @@
-#include "biaxial.hpp"
+#include "studies/biaxial.hpp"
 
 #include <algorithm>
 #include <cmath>
@@ -9,10 +9,10 @@
 
 #include <fmt/format.h>
 
-#include "checkpoint.hpp"
-#include "reductions.hpp"
-#include "results.hpp"
-#include "table_diff.hpp"
+#include "core/checkpoint.hpp"
+#include "tables/reductions.hpp"
+#include "tables/results.hpp"
+#include "tables/table_diff.hpp"
 
 namespace regolith {
 

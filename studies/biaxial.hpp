@@ -10,8 +10,8 @@
 #include <string>
 #include <vector>
 
-#include "parameters.hpp"
-#include "scenario.hpp"
+#include "studies/parameters.hpp"
+#include "studies/scenario.hpp"
 
 namespace regolith {
 

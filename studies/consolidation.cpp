@@ -1,4 +1,4 @@
-#include "consolidation.hpp"
+#include "studies/consolidation.hpp"
 
 #include <cmath>
 #include <filesystem>
@@ -8,8 +8,8 @@
 #include <fmt/format.h>
 #include <fmt/os.h>
 
-#include "checkpoint.hpp"
-#include "results.hpp"
+#include "core/checkpoint.hpp"
+#include "tables/results.hpp"
 
 namespace regolith {
 

@@ -3,9 +3,9 @@
 #include <string>
 #include <vector>
 
-#include "measure.hpp"
-#include "parameters.hpp"
-#include "scenario.hpp"
+#include "studies/measure.hpp"
+#include "studies/parameters.hpp"
+#include "studies/scenario.hpp"
 
 namespace regolith {
 

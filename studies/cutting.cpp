@@ -1,4 +1,4 @@
-#include "cutting.hpp"
+#include "studies/cutting.hpp"
 
 #include <algorithm>
 #include <cmath>
@@ -9,15 +9,15 @@
 
 #include <fmt/format.h>
 
-#include "checkpoint.hpp"
-#include "consolidation.hpp"
-#include "hdf5_io.hpp"
-#include "manifest.hpp"
-#include "measure.hpp"
-#include "reductions.hpp"
-#include "results.hpp"
-#include "snapshots.hpp"
-#include "table_diff.hpp"
+#include "core/checkpoint.hpp"
+#include "studies/consolidation.hpp"
+#include "core/hdf5_io.hpp"
+#include "studies/manifest.hpp"
+#include "studies/measure.hpp"
+#include "tables/reductions.hpp"
+#include "tables/results.hpp"
+#include "studies/snapshots.hpp"
+#include "tables/table_diff.hpp"
 
 namespace regolith {
 

@@ -1,11 +1,11 @@
-#include "expand.hpp"
+#include "studies/expand.hpp"
 
 #include <set>
 
 #include <fmt/format.h>
 
-#include "bodies.hpp"
-#include "manifest.hpp"
+#include "tables/bodies.hpp"
+#include "studies/manifest.hpp"
 
 namespace regolith {
 

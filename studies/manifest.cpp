@@ -1,4 +1,4 @@
-#include "manifest.hpp"
+#include "studies/manifest.hpp"
 
 #include <algorithm>
 #include <cmath>
@@ -12,11 +12,11 @@
 #include <nlohmann/json.hpp>
 #include <toml++/toml.h>
 
-#include "bodies.hpp"
-#include "contact_law.hpp"
-#include "counter_rng.hpp"
-#include "scenario_table.hpp"
-#include "world.hpp"
+#include "tables/bodies.hpp"
+#include "core/contact_law.hpp"
+#include "core/counter_rng.hpp"
+#include "studies/scenario_table.hpp"
+#include "core/world.hpp"
 
 namespace regolith {
 

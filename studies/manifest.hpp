@@ -9,7 +9,7 @@
 
 #include <nlohmann/json_fwd.hpp>
 
-#include "parameters.hpp"
+#include "studies/parameters.hpp"
 
 namespace regolith {
 

@@ -1,4 +1,4 @@
-#include "measure.hpp"
+#include "studies/measure.hpp"
 
 #include <algorithm>
 #include <cmath>

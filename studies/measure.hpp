@@ -3,7 +3,7 @@
 // (1/A) sum_c f_i l_j), the free surface, coordination number, a line through the origin.
 #include <vector>
 
-#include "world.hpp"
+#include "core/world.hpp"
 
 namespace regolith {
 

@@ -1,10 +1,10 @@
-#include "parameters.hpp"
+#include "studies/parameters.hpp"
 
 #include <stdexcept>
 
 #include <fmt/format.h>
 
-#include "scenario_table.hpp"
+#include "studies/scenario_table.hpp"
 
 namespace regolith {
 

@@ -1,4 +1,4 @@
-#include "peer.hpp"
+#include "studies/peer.hpp"
 
 #include <cmath>
 #include <fstream>
@@ -9,15 +9,15 @@
 #include <nlohmann/json.hpp>
 #include <spdlog/spdlog.h>
 
-#include "checkpoint.hpp"
-#include "consolidation.hpp"
-#include "cutting.hpp"
-#include "lammps_data.hpp"
-#include "manifest.hpp"
-#include "measure.hpp"
-#include "results.hpp"
-#include "scenario.hpp"
-#include "table_diff.hpp"
+#include "core/checkpoint.hpp"
+#include "studies/consolidation.hpp"
+#include "studies/cutting.hpp"
+#include "core/lammps_data.hpp"
+#include "studies/manifest.hpp"
+#include "studies/measure.hpp"
+#include "tables/results.hpp"
+#include "studies/scenario.hpp"
+#include "tables/table_diff.hpp"
 
 namespace regolith {
 

@@ -7,8 +7,8 @@
 #include <string>
 #include <vector>
 
-#include "parameters.hpp"
-#include "world.hpp"
+#include "studies/parameters.hpp"
+#include "core/world.hpp"
 
 namespace regolith {
 

@@ -1,4 +1,4 @@
-#include "repose.hpp"
+#include "studies/repose.hpp"
 
 #include <algorithm>
 #include <cmath>
@@ -8,10 +8,10 @@
 #include <fmt/format.h>
 #include <spdlog/spdlog.h>
 
-#include "checkpoint.hpp"
-#include "consolidation.hpp"
-#include "reductions.hpp"
-#include "results.hpp"
+#include "core/checkpoint.hpp"
+#include "studies/consolidation.hpp"
+#include "tables/reductions.hpp"
+#include "tables/results.hpp"
 
 namespace regolith {
 

@@ -8,10 +8,10 @@
 #include <string>
 #include <vector>
 
-#include "measure.hpp"
-#include "parameters.hpp"
-#include "repose_reading.hpp"
-#include "scenario.hpp"
+#include "studies/measure.hpp"
+#include "studies/parameters.hpp"
+#include "tables/repose_reading.hpp"
+#include "studies/scenario.hpp"
 
 namespace regolith {
 

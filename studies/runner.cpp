@@ -1,4 +1,4 @@
-#include "runner.hpp"
+#include "studies/runner.hpp"
 
 #include <fcntl.h>
 #include <signal.h>
@@ -29,22 +29,22 @@
 #include <omp.h>
 #include <spdlog/spdlog.h>
 
-#include "bodies.hpp"
-#include "build_info.hpp"
-#include "engine_fingerprint.hpp"
-#include "state_hash.hpp"
-#include "consolidation.hpp"
-#include "run_filter.hpp"
-#include "biaxial.hpp"
-#include "cutting.hpp"
-#include "repose.hpp"
-#include "reductions.hpp"
-#include "scenario_table.hpp"
-#include "study_tables.hpp"
-#include "results.hpp"
-#include "specimen.hpp"
-#include "slurm.hpp"
-#include "study.hpp"
+#include "tables/bodies.hpp"
+#include "core/build_info.hpp"
+#include "core/engine_fingerprint.hpp"
+#include "core/state_hash.hpp"
+#include "studies/consolidation.hpp"
+#include "tables/run_filter.hpp"
+#include "studies/biaxial.hpp"
+#include "studies/cutting.hpp"
+#include "studies/repose.hpp"
+#include "tables/reductions.hpp"
+#include "studies/scenario_table.hpp"
+#include "studies/study_tables.hpp"
+#include "tables/results.hpp"
+#include "studies/specimen.hpp"
+#include "studies/slurm.hpp"
+#include "studies/study.hpp"
 
 extern char** environ;
 

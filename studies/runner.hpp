@@ -15,9 +15,9 @@
 
 #include <nlohmann/json.hpp>
 
-#include "manifest.hpp"
-#include "study.hpp"
-#include "windowed_rate.hpp"
+#include "studies/manifest.hpp"
+#include "studies/study.hpp"
+#include "studies/windowed_rate.hpp"
 
 namespace regolith {
 

@@ -1,11 +1,11 @@
-#include "scenario.hpp"
+#include "studies/scenario.hpp"
 
 #include <algorithm>
 
 #include <fmt/format.h>
 #include <spdlog/spdlog.h>
 
-#include "checkpoint.hpp"
+#include "core/checkpoint.hpp"
 
 namespace regolith {
 

@@ -6,9 +6,9 @@
 #include <map>
 #include <string>
 
-#include "parameters.hpp"
-#include "windowed_rate.hpp"
-#include "world.hpp"
+#include "studies/parameters.hpp"
+#include "studies/windowed_rate.hpp"
+#include "core/world.hpp"
 
 namespace regolith {
 

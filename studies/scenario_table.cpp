@@ -1,14 +1,14 @@
-#include "scenario_table.hpp"
+#include "studies/scenario_table.hpp"
 
 #include <stdexcept>
 
 #include <fmt/format.h>
 
-#include "biaxial.hpp"
-#include "consolidation.hpp"
-#include "cutting.hpp"
-#include "manifest.hpp"
-#include "repose.hpp"
+#include "studies/biaxial.hpp"
+#include "studies/consolidation.hpp"
+#include "studies/cutting.hpp"
+#include "studies/manifest.hpp"
+#include "studies/repose.hpp"
 
 namespace regolith {
 

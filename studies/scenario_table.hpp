@@ -9,9 +9,9 @@
 #include <string>
 #include <vector>
 
-#include "parameters.hpp"
-#include "scenario.hpp"
-#include "study_tables.hpp"
+#include "studies/parameters.hpp"
+#include "studies/scenario.hpp"
+#include "studies/study_tables.hpp"
 
 namespace regolith {
 

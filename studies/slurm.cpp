@@ -1,4 +1,4 @@
-#include "slurm.hpp"
+#include "studies/slurm.hpp"
 
 #include <sys/wait.h>
 
@@ -12,8 +12,8 @@
 #include <fmt/format.h>
 #include <spdlog/spdlog.h>
 
-#include "results.hpp"
-#include "study.hpp"
+#include "tables/results.hpp"
+#include "studies/study.hpp"
 
 namespace regolith {
 

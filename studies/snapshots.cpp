@@ -1,4 +1,4 @@
-#include "snapshots.hpp"
+#include "studies/snapshots.hpp"
 
 #include <algorithm>
 #include <array>
@@ -30,7 +30,7 @@
 #include <vtkXMLImageDataWriter.h>
 #include <vtkXMLPolyDataWriter.h>
 
-#include "results.hpp"
+#include "tables/results.hpp"
 
 namespace regolith {
 

@@ -6,7 +6,7 @@
 #include <string>
 #include <vector>
 
-#include "particles.hpp"
+#include "core/particles.hpp"
 
 namespace regolith {
 

@@ -1,4 +1,4 @@
-#include "specimen.hpp"
+#include "studies/specimen.hpp"
 
 #include <algorithm>
 #include <cmath>
@@ -9,10 +9,10 @@
 #include <fmt/format.h>
 #include <nlohmann/json.hpp>
 
-#include "checkpoint.hpp"
-#include "counter_rng.hpp"
-#include "measure.hpp"
-#include "results.hpp"
+#include "core/checkpoint.hpp"
+#include "core/counter_rng.hpp"
+#include "studies/measure.hpp"
+#include "tables/results.hpp"
 
 namespace regolith {
 

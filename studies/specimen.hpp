@@ -4,8 +4,8 @@
 #include <string>
 #include <vector>
 
-#include "parameters.hpp"
-#include "scenario.hpp"
+#include "studies/parameters.hpp"
+#include "studies/scenario.hpp"
 
 namespace regolith {
 

@@ -1,14 +1,14 @@
-#include "study.hpp"
+#include "studies/study.hpp"
 
 #include <fstream>
 #include <mutex>
 #include <set>
 #include <sstream>
 
-#include "engine_fingerprint.hpp"
-#include "results.hpp"
-#include "scenario.hpp"
-#include "state_hash.hpp"
+#include "core/engine_fingerprint.hpp"
+#include "tables/results.hpp"
+#include "studies/scenario.hpp"
+#include "core/state_hash.hpp"
 
 namespace regolith {
 

@@ -8,8 +8,8 @@
 
 #include <nlohmann/json.hpp>
 
-#include "manifest.hpp"
-#include "scenario_table.hpp"
+#include "studies/manifest.hpp"
+#include "studies/scenario_table.hpp"
 
 namespace regolith {
 

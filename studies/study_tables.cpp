@@ -1,12 +1,12 @@
-#include "study_tables.hpp"
+#include "studies/study_tables.hpp"
 
 #include <cmath>
 #include <algorithm>
 #include <set>
 
-#include "biaxial.hpp"
-#include "reductions.hpp"
-#include "results.hpp"
+#include "studies/biaxial.hpp"
+#include "tables/reductions.hpp"
+#include "tables/results.hpp"
 
 namespace regolith {
 

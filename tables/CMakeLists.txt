@@ -5,5 +5,5 @@
 find_package(nlohmann_json REQUIRED)
 add_library(regolith_tables table_diff.cpp results.cpp reductions.cpp run_filter.cpp bodies.cpp)
 # (repose_reading.hpp is header-only.)
-target_include_directories(regolith_tables PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
+target_include_directories(regolith_tables PUBLIC ${PROJECT_SOURCE_DIR})
 target_link_libraries(regolith_tables PUBLIC fmt::fmt nlohmann_json::nlohmann_json)

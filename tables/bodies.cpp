@@ -1,4 +1,4 @@
-#include "bodies.hpp"
+#include "tables/bodies.hpp"
 
 #include <fmt/format.h>
 

@@ -1,4 +1,4 @@
-#include "reductions.hpp"
+#include "tables/reductions.hpp"
 
 #include <algorithm>
 #include <cmath>

@@ -1,4 +1,4 @@
-#include "results.hpp"
+#include "tables/results.hpp"
 
 #include <atomic>
 #include <filesystem>

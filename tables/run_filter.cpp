@@ -1,4 +1,4 @@
-#include "run_filter.hpp"
+#include "tables/run_filter.hpp"
 
 #include <cstdlib>
 #include <sstream>

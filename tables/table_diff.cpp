@@ -1,4 +1,4 @@
-#include "table_diff.hpp"
+#include "tables/table_diff.hpp"
 
 #include <algorithm>
 #include <charconv>

@@ -58,7 +58,7 @@ set_tests_properties(slurm_submit PROPERTIES TIMEOUT 1200 RUN_SERIAL TRUE SKIP_R
 # Analysis (render, figures, report, excavator) on a synthetic study written with the project's
 # own writers; everything draws off-screen under a private Xvfb when there is no display.
 add_library(analysis_fixture STATIC analysis/fixture.cpp)
-target_include_directories(analysis_fixture PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/analysis)
+target_include_directories(analysis_fixture PUBLIC ${PROJECT_SOURCE_DIR})
 target_link_libraries(analysis_fixture PUBLIC regolith_studies fmt::fmt)
 add_executable(make_analysis_fixture analysis/make_fixture.cpp)
 target_link_libraries(make_analysis_fixture PRIVATE analysis_fixture)

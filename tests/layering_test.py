@@ -1,32 +1,55 @@
 #!/usr/bin/env python3
 """The house's floors hold: core (the engine) and tables (records, tables, statistics) at the
 bottom know nothing of each other or of anything above; studies nothing of analysis or cli;
-analysis nothing of studies (it reads outputs) or cli; nothing includes cli. Includes are by
-bare name, so each name is looked up in the folder that holds it. Usage: layering_test.py REPO_ROOT"""
+analysis nothing of studies (it reads outputs) or cli; nothing includes cli. Every include of
+the project's own headers is rooted at its part ("core/world.hpp"), so the part an include
+reaches is written in it; a bare name that is one of the project's headers is refused too.
+Usage: layering_test.py REPO_ROOT"""
 import pathlib
 import re
 import sys
 
 PARTS = ["core", "tables", "studies", "analysis", "cli"]  # bottom to top (core and tables side by side)
+GENERATED = {"git_info.hpp"}  # written into the build tree by CMake
 root = pathlib.Path(sys.argv[1])
-owner = {}
-for part in PARTS:
-    for f in (root / part).glob("*.hpp"):
-        owner.setdefault(f.name, part)
+headers = {f.name for part in PARTS for f in (root / part).glob("*.hpp")}
+headers |= {f.name for f in (root / "tests").rglob("*.hpp")}
+
+
+def check(rel, part, text, failures):
+    for m in re.finditer(r'^#include "([^"]+)"', text, re.M):
+        path = m.group(1)
+        first, _, rest = path.partition("/")
+        if not rest:
+            if path in headers and path not in GENERATED:
+                failures.append(f'{rel} includes "{path}": the project\'s includes are rooted at their part')
+            continue
+        target = first
+        if target == "tests":
+            if part != "tests":
+                failures.append(f"{rel} includes {path}: only tests include the tests' helpers")
+            continue
+        if target not in PARTS:
+            failures.append(f'{rel} includes "{path}", in no part of the house')
+            continue
+        if not (root / path).is_file():
+            failures.append(f'{rel} includes "{path}", which does not exist')
+            continue
+        if part == "tests" or target == part:
+            continue
+        if {part, target} == {"core", "tables"}:
+            failures.append(f"{rel} includes {path}: core and tables know nothing of each other")
+        elif PARTS.index(target) > PARTS.index(part) or target == "cli":
+            failures.append(f"{rel} includes {path} of {target}/, a higher part")
+        elif part == "analysis" and target == "studies":
+            failures.append(f"{rel} includes {path} of studies/: analysis reads outputs, not the runner")
+
+
 failures = []
 for part in PARTS:
-    for f in sorted((root / part).glob("*.[ch]pp")):
-        rel = f"{part}/{f.name}"
-        for m in re.finditer(r'^#include "([^"]+)"', f.read_text(), re.M):
-            name = pathlib.Path(m.group(1)).name
-            target = owner.get(name)
-            if target is None or target == part:
-                continue
-            if part == "core" and target == "tables" or part == "tables" and target == "core":
-                failures.append(f"{rel} includes {name} of {target}/: core and tables know nothing of each other")
-            elif PARTS.index(target) > PARTS.index(part) or target == "cli":
-                failures.append(f"{rel} includes {name} of {target}/, a higher part")
-            elif part == "analysis" and target == "studies":
-                failures.append(f"{rel} includes {name} of studies/: analysis reads outputs, not the runner")
-print("\n".join(failures) or f"layering holds: {', '.join(PARTS)} (bottom to top)")
+    for f in sorted((root / part).glob("*.[ch]pp")) + sorted((root / part).glob("*.in")):
+        check(f"{part}/{f.name}", part, f.read_text(), failures)
+for f in sorted((root / "tests").rglob("*.[ch]pp")):
+    check(str(f.relative_to(root)), "tests", f.read_text(), failures)
+print("\n".join(failures) or f"layering holds: {', '.join(PARTS)} (bottom to top), every include rooted")
 sys.exit(1 if failures else 0)

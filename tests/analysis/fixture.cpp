@@ -1,4 +1,4 @@
-#include "fixture.hpp"
+#include "tests/analysis/fixture.hpp"
 
 #include <algorithm>
 #include <cmath>
@@ -12,9 +12,9 @@
 
 #include <fmt/format.h>
 
-#include "results.hpp"
-#include "snapshots.hpp"
-#include "table_diff.hpp"
+#include "tables/results.hpp"
+#include "studies/snapshots.hpp"
+#include "tables/table_diff.hpp"
 
 namespace fs = std::filesystem;
 

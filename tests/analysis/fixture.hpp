@@ -5,7 +5,7 @@
 #include <string>
 #include <vector>
 
-#include "table_diff.hpp"  // CsvTable
+#include "tables/table_diff.hpp"  // CsvTable
 
 namespace regolith::fixture {
 

@@ -4,7 +4,7 @@
 #include <cstdio>
 #include <string>
 
-#include "fixture.hpp"
+#include "tests/analysis/fixture.hpp"
 
 int main(int argc, char** argv) {
   if (argc < 2) {

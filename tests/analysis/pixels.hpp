@@ -3,8 +3,8 @@
 #include <algorithm>
 #include <cstdlib>
 
-#include "colormap.hpp"
-#include "image.hpp"
+#include "analysis/colormap.hpp"
+#include "analysis/image.hpp"
 
 namespace regolith::pixels {
 

@@ -10,9 +10,9 @@
 
 #include <fmt/format.h>
 
-#include "calibration.hpp"
-#include "report.hpp"
-#include "run_groups.hpp"
+#include "analysis/calibration.hpp"
+#include "analysis/report.hpp"
+#include "analysis/run_groups.hpp"
 
 using namespace regolith;
 

@@ -8,7 +8,7 @@
 
 #include <Eigen/Dense>
 
-#include "earthmoving.hpp"
+#include "analysis/earthmoving.hpp"
 
 using namespace regolith;
 

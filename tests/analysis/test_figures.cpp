@@ -13,14 +13,14 @@
 
 #include <fmt/format.h>
 
-#include "charts.hpp"
-#include "figures.hpp"
-#include "fixture.hpp"
-#include "image.hpp"
-#include "run_filter.hpp"
-#include "paper_reference.hpp"
-#include "pixels.hpp"
-#include "study_data.hpp"
+#include "analysis/charts.hpp"
+#include "analysis/figures.hpp"
+#include "tests/analysis/fixture.hpp"
+#include "analysis/image.hpp"
+#include "tables/run_filter.hpp"
+#include "analysis/paper_reference.hpp"
+#include "tests/analysis/pixels.hpp"
+#include "analysis/study_data.hpp"
 
 namespace fs = std::filesystem;
 using namespace regolith;

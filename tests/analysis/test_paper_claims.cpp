@@ -2,8 +2,8 @@
 // each rule's answer is known.
 #include <gtest/gtest.h>
 
-#include "paper_claims.hpp"
-#include "study_data.hpp"
+#include "analysis/paper_claims.hpp"
+#include "analysis/study_data.hpp"
 
 using namespace regolith;
 

@@ -7,10 +7,10 @@
 #include <fstream>
 #include <iterator>
 
-#include "image.hpp"
-#include "peer_report.hpp"
-#include "pixels.hpp"
-#include "results.hpp"
+#include "analysis/image.hpp"
+#include "analysis/peer_report.hpp"
+#include "tests/analysis/pixels.hpp"
+#include "tables/results.hpp"
 
 namespace fs = std::filesystem;
 

@@ -7,12 +7,12 @@
 #include <filesystem>
 #include <stdexcept>
 
-#include "colormap.hpp"
-#include "fixture.hpp"
-#include "headless.hpp"
-#include "image.hpp"
-#include "pixels.hpp"
-#include "render.hpp"
+#include "analysis/colormap.hpp"
+#include "tests/analysis/fixture.hpp"
+#include "analysis/headless.hpp"
+#include "analysis/image.hpp"
+#include "tests/analysis/pixels.hpp"
+#include "analysis/render.hpp"
 
 namespace fs = std::filesystem;
 using namespace regolith;

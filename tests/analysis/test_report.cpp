@@ -8,14 +8,14 @@
 #include <set>
 #include <sstream>
 
-#include "excavator.hpp"
-#include "figures.hpp"
-#include "fixture.hpp"
-#include "report.hpp"
-#include "results.hpp"
-#include "scenario_views.hpp"
-#include "study_data.hpp"
-#include "table_diff.hpp"
+#include "analysis/excavator.hpp"
+#include "analysis/figures.hpp"
+#include "tests/analysis/fixture.hpp"
+#include "analysis/report.hpp"
+#include "tables/results.hpp"
+#include "analysis/scenario_views.hpp"
+#include "analysis/study_data.hpp"
+#include "tables/table_diff.hpp"
 
 namespace fs = std::filesystem;
 using namespace regolith;

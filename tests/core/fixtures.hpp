@@ -4,7 +4,7 @@
 #include <numbers>
 #include <random>
 
-#include "world.hpp"
+#include "core/world.hpp"
 
 namespace regolith::testing {
 

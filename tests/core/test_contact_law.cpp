@@ -3,7 +3,7 @@
 
 #include <cmath>
 
-#include "contact_law.hpp"
+#include "core/contact_law.hpp"
 
 using namespace regolith;
 

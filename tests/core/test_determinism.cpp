@@ -8,11 +8,11 @@
 
 #include <unistd.h>
 
-#include "checkpoint.hpp"
-#include "engine_fingerprint.hpp"
-#include "fixtures.hpp"
-#include "state_hash.hpp"
-#include "world.hpp"
+#include "core/checkpoint.hpp"
+#include "core/engine_fingerprint.hpp"
+#include "tests/core/fixtures.hpp"
+#include "core/state_hash.hpp"
+#include "core/world.hpp"
 
 using namespace regolith;
 

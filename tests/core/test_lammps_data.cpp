@@ -4,7 +4,7 @@
 #include <filesystem>
 #include <fstream>
 
-#include "lammps_data.hpp"
+#include "core/lammps_data.hpp"
 
 namespace regolith {
 namespace {

@@ -3,7 +3,7 @@
 
 #include <random>
 
-#include "neighbor.hpp"
+#include "core/neighbor.hpp"
 
 using namespace regolith;
 

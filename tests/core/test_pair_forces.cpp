@@ -9,7 +9,7 @@
 #include <numbers>
 #include <random>
 
-#include "pair_forces.hpp"
+#include "core/pair_forces.hpp"
 
 using namespace regolith;
 

@@ -8,9 +8,9 @@
 #include <set>
 #include <utility>
 
-#include "fixtures.hpp"
-#include "neighbor.hpp"
-#include "world.hpp"
+#include "tests/core/fixtures.hpp"
+#include "core/neighbor.hpp"
+#include "core/world.hpp"
 
 using namespace regolith;
 using regolith::testing::diskMass;

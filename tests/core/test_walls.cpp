@@ -1,8 +1,8 @@
 // Signs of every disk–wall force and moment term, and wall kinematics.
 #include <gtest/gtest.h>
 
-#include "fixtures.hpp"
-#include "world.hpp"
+#include "tests/core/fixtures.hpp"
+#include "core/world.hpp"
 
 using namespace regolith;
 using regolith::testing::diskMass;

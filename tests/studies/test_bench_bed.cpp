@@ -10,8 +10,8 @@
 
 #include <unistd.h>
 
-#include "bench_bed.hpp"
-#include "neighbor.hpp"
+#include "studies/bench_bed.hpp"
+#include "core/neighbor.hpp"
 
 using namespace regolith;
 

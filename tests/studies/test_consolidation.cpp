@@ -10,14 +10,14 @@
 #include <functional>
 #include <random>
 
-#include "checkpoint.hpp"
-#include "consolidation.hpp"
-#include "manifest.hpp"
-#include "measure.hpp"
-#include "results.hpp"
-#include "specimen.hpp"
-#include "table_diff.hpp"
-#include "test_lattice.hpp"
+#include "core/checkpoint.hpp"
+#include "studies/consolidation.hpp"
+#include "studies/manifest.hpp"
+#include "studies/measure.hpp"
+#include "tables/results.hpp"
+#include "studies/specimen.hpp"
+#include "tables/table_diff.hpp"
+#include "tests/studies/test_lattice.hpp"
 
 using namespace regolith;
 using namespace regolith::test_support;

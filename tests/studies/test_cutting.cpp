@@ -24,13 +24,13 @@
 #include <vtkXMLImageDataReader.h>
 #include <vtkXMLPolyDataReader.h>
 
-#include "checkpoint.hpp"
-#include "consolidation.hpp"
-#include "cutting.hpp"
-#include "manifest.hpp"
-#include "results.hpp"
-#include "test_lattice.hpp"
-#include "tiny_cut.hpp"
+#include "core/checkpoint.hpp"
+#include "studies/consolidation.hpp"
+#include "studies/cutting.hpp"
+#include "studies/manifest.hpp"
+#include "tables/results.hpp"
+#include "tests/studies/test_lattice.hpp"
+#include "tests/studies/tiny_cut.hpp"
 
 using namespace regolith;
 using namespace regolith::test_support;

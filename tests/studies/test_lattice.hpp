@@ -2,7 +2,7 @@
 // The studies tests' stand-in for a specimen: a loose staggered lattice of disks.
 #include <functional>
 
-#include "world.hpp"
+#include "core/world.hpp"
 
 namespace regolith::test_support {
 

@@ -9,12 +9,12 @@
 #include <fmt/format.h>
 #include <nlohmann/json.hpp>
 
-#include "bodies.hpp"
-#include "manifest.hpp"
-#include "parameters.hpp"
-#include "scenario.hpp"
-#include "scenario_table.hpp"
-#include "world.hpp"
+#include "tables/bodies.hpp"
+#include "studies/manifest.hpp"
+#include "studies/parameters.hpp"
+#include "studies/scenario.hpp"
+#include "studies/scenario_table.hpp"
+#include "core/world.hpp"
 
 using namespace regolith;
 

@@ -14,15 +14,15 @@
 
 #include <fmt/format.h>
 
-#include "checkpoint.hpp"
-#include "consolidation.hpp"
-#include "cutting.hpp"
-#include "lammps_data.hpp"
-#include "manifest.hpp"
-#include "peer.hpp"
-#include "results.hpp"
-#include "test_lattice.hpp"
-#include "tiny_cut.hpp"
+#include "core/checkpoint.hpp"
+#include "studies/consolidation.hpp"
+#include "studies/cutting.hpp"
+#include "core/lammps_data.hpp"
+#include "studies/manifest.hpp"
+#include "studies/peer.hpp"
+#include "tables/results.hpp"
+#include "tests/studies/test_lattice.hpp"
+#include "tests/studies/tiny_cut.hpp"
 
 using namespace regolith;
 using namespace regolith::test_support;

@@ -11,13 +11,13 @@
 #include <numbers>
 #include <tuple>
 
-#include "checkpoint.hpp"
-#include "consolidation.hpp"
-#include "manifest.hpp"
-#include "results.hpp"
-#include "test_lattice.hpp"
-#include "repose.hpp"
-#include "table_diff.hpp"
+#include "core/checkpoint.hpp"
+#include "studies/consolidation.hpp"
+#include "studies/manifest.hpp"
+#include "tables/results.hpp"
+#include "tests/studies/test_lattice.hpp"
+#include "studies/repose.hpp"
+#include "tables/table_diff.hpp"
 
 using namespace regolith;
 using namespace regolith::test_support;

@@ -13,11 +13,11 @@
 #include <thread>
 #include <vector>
 
-#include "manifest.hpp"
-#include "results.hpp"
-#include "run_filter.hpp"
-#include "runner.hpp"
-#include "study.hpp"
+#include "studies/manifest.hpp"
+#include "tables/results.hpp"
+#include "tables/run_filter.hpp"
+#include "studies/runner.hpp"
+#include "studies/study.hpp"
 
 using namespace regolith;
 

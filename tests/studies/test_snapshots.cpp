@@ -1,4 +1,4 @@
-#include "snapshots.hpp"
+#include "studies/snapshots.hpp"
 
 #include <cmath>
 #include <cstdlib>

@@ -12,10 +12,10 @@
 
 #include <fmt/format.h>
 
-#include "manifest.hpp"
-#include "scenario.hpp"
-#include "specimen.hpp"
-#include "world.hpp"
+#include "studies/manifest.hpp"
+#include "studies/scenario.hpp"
+#include "studies/specimen.hpp"
+#include "core/world.hpp"
 
 using namespace regolith;
 namespace fs = std::filesystem;

@@ -4,11 +4,11 @@
 #include <filesystem>
 #include <string>
 
-#include "checkpoint.hpp"
-#include "consolidation.hpp"
-#include "manifest.hpp"
-#include "scenario.hpp"
-#include "test_lattice.hpp"
+#include "core/checkpoint.hpp"
+#include "studies/consolidation.hpp"
+#include "studies/manifest.hpp"
+#include "studies/scenario.hpp"
+#include "tests/studies/test_lattice.hpp"
 
 namespace regolith::test_support {
 

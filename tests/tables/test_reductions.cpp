@@ -5,7 +5,7 @@
 #include <algorithm>
 #include <cmath>
 
-#include "reductions.hpp"
+#include "tables/reductions.hpp"
 
 using namespace regolith;
 

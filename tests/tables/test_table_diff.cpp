@@ -9,7 +9,7 @@
 
 #include <unistd.h>
 
-#include "table_diff.hpp"
+#include "tables/table_diff.hpp"
 
 using namespace regolith;
 namespace fs = std::filesystem;
