@@ -14,7 +14,7 @@
 
 namespace fs = std::filesystem;
 
-namespace regolith {
+namespace regolith::analysis {
 
 std::map<std::string, Envelope> projectEnvelopes(std::string* source) {
   std::map<std::string, Envelope> out;
@@ -22,7 +22,7 @@ std::map<std::string, Envelope> projectEnvelopes(std::string* source) {
   if (source) *source = file.filename().string();
   if (!fs::exists(file)) return out;
   const Columns c = readColumns(file.string());
-  const CsvTable t = readCsv(file.string());
+  const tables::CsvTable t = tables::readCsv(file.string());
   for (std::size_t i = 0; i < t.rows.size(); ++i) {
     const double coh = c.at("cohesion_kPa")[i];
     out[t.rows[i][0]] = coh > 0 ? Envelope{c.at("friction_angle_deg")[i], coh}
@@ -48,4 +48,4 @@ EarthmovingForce predictedCut(const Envelope& e, double rho, double g_factor, do
                            .cohesion = 1e3 * e.c_kPa});
 }
 
-}  // namespace regolith
+}  // namespace regolith::analysis

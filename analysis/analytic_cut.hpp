@@ -7,7 +7,7 @@
 
 #include "analysis/earthmoving.hpp"
 
-namespace regolith {
+namespace regolith::analysis {
 
 struct Envelope {
   double phi_deg = 0, c_kPa = 0;
@@ -26,4 +26,4 @@ std::map<std::string, Envelope> paperEnvelopes(const std::string& reference_dir)
 EarthmovingForce predictedCut(const Envelope& e, double rho, double g_factor, double void_ratio, double depth,
                               double attack_deg, double blade_mu);
 
-}  // namespace regolith
+}  // namespace regolith::analysis

@@ -9,11 +9,11 @@
 #include <boost/math/distributions/students_t.hpp>
 #include <fmt/format.h>
 
-#include "tables/reductions.hpp"
 #include "analysis/run_groups.hpp"
 #include "analysis/scenario_views.hpp"
+#include "tables/reductions.hpp"
 
-namespace regolith {
+namespace regolith::analysis {
 namespace {
 
 // The runs grouped by the choice they made, every environment and gravity together.
@@ -86,7 +86,7 @@ std::vector<ChoiceScore> scoreRepose(const StudyData& s, const PaperCalibration&
     }
     c.n = at_paper.size();
     if (!at_paper.empty()) {
-      const auto m = meanSpread(at_paper);
+      const auto m = tables::meanSpread(at_paper);
       c.angle_deg = m.mean;
       c.angle_sd = m.sd;
     }
@@ -97,7 +97,7 @@ std::vector<ChoiceScore> scoreRepose(const StudyData& s, const PaperCalibration&
 namespace {
 
 // Student's t of a mean over seeds: mean / (sd / sqrt(n)); NaN under 2 values.
-double meanT(const MeanSpread& m) {
+double meanT(const tables::MeanSpread& m) {
   if (m.n < 2) return std::numeric_limits<double>::quiet_NaN();
   const double se = m.sd / std::sqrt(static_cast<double>(m.n));
   if (se > 0) return m.mean / se;
@@ -113,14 +113,14 @@ double trendAngle(const StudyRun& r) {
 
 // The mean and sd over seeds at each of `xs`, from each seed's own map (x -> angle).
 template <class Seed>
-std::map<double, MeanSpread> overSeeds(const std::vector<double>& xs, const std::vector<Seed>& seeds,
+std::map<double, tables::MeanSpread> overSeeds(const std::vector<double>& xs, const std::vector<Seed>& seeds,
                                        std::map<double, double> Seed::*by_x) {
-  std::map<double, MeanSpread> out;
+  std::map<double, tables::MeanSpread> out;
   for (double x : xs) {
     std::vector<double> a;
     for (const auto& st : seeds)
       if (auto it = (st.*by_x).find(x); it != (st.*by_x).end()) a.push_back(it->second);
-    out[x] = meanSpread(a);
+    out[x] = tables::meanSpread(a);
   }
   return out;
 }
@@ -148,7 +148,7 @@ double twoSidedTCritical(std::size_t n) {
   return n < 2 ? std::numeric_limits<double>::infinity() : studentTQuantile(0.975, n - 1);
 }
 
-bool differsFromZero(const MeanSpread& m) { return m.n >= 2 && std::abs(meanT(m)) > twoSidedTCritical(m.n); }
+bool differsFromZero(const tables::MeanSpread& m) { return m.n >= 2 && std::abs(meanT(m)) > twoSidedTCritical(m.n); }
 
 }  // namespace
 
@@ -184,14 +184,14 @@ std::vector<GravityTrend> gravityTrends(const StudyData& s) {
         y.push_back(st.angle_by_gravity[grav]);
         gravities.insert(grav);
       }
-      st.fit = linearFit(x, y);
+      st.fit = tables::linearFit(x, y);
       t.seeds.push_back(std::move(st));
     }
     if (t.seeds.empty()) continue;
     t.gravities.assign(gravities.begin(), gravities.end());
     std::vector<double> slopes;
     for (const auto& st : t.seeds) slopes.push_back(st.fit.slope);
-    t.slope = meanSpread(slopes);
+    t.slope = tables::meanSpread(slopes);
     t.angle_by_gravity = overSeeds(t.gravities, t.seeds, &SeedGravityTrend::angle_by_gravity);
     out.push_back(std::move(t));
   }
@@ -212,14 +212,14 @@ SeedTrend seedTrend(const std::vector<const StudyRun*>& runs, const std::string&
     x.push_back(xi);
     y.push_back(a);
   }
-  if (!y.empty()) st.angle = meanSpread(y);
-  if (x.size() >= SeedTrend::kMinDampings) st.fit = linearFit(x, y);
+  if (!y.empty()) st.angle = tables::meanSpread(y);
+  if (x.size() >= SeedTrend::kMinDampings) st.fit = tables::linearFit(x, y);
   return st;
 }
 
 }  // namespace
 
-double slopeUpperBound(const MeanSpread& slope) {
+double slopeUpperBound(const tables::MeanSpread& slope) {
   if (slope.n < 2) return std::numeric_limits<double>::infinity();
   return slope.mean + slopeTCritical(slope.n) * slope.sd / std::sqrt(static_cast<double>(slope.n));
 }
@@ -246,13 +246,13 @@ std::vector<PooledDampingTrend> pooledDampingTrends(const StudyData& s) {
         }
       if (slopes.empty()) continue;
       t.series += slopes.size();
-      ps.mean = meanSpread(slopes).mean;
+      ps.mean = tables::meanSpread(slopes).mean;
       means.push_back(ps.mean);
       t.seeds.push_back(std::move(ps));
     }
     if (gravities.size() < 2) continue;
     t.gravities.assign(gravities.begin(), gravities.end());
-    t.slope = meanSpread(means);
+    t.slope = tables::meanSpread(means);
     out.push_back(std::move(t));
   }
   return out;
@@ -275,7 +275,7 @@ std::vector<DampingTrend> dampingTrends(const StudyData& s) {
     std::vector<double> slopes;
     for (const auto& st : t.seeds)
       if (st.has_fit()) slopes.push_back(st.fit.slope);
-    if (!slopes.empty()) t.slope = meanSpread(slopes);
+    if (!slopes.empty()) t.slope = tables::meanSpread(slopes);
     t.angle_by_damping = overSeeds(t.dampings, t.seeds, &SeedTrend::angle_by_damping);
     out.push_back(std::move(t));
   }
@@ -333,15 +333,15 @@ std::vector<ChoiceEffect> choiceEffects(const StudyData& s) {
         e.pairs.push_back(std::move(p));
       }
       if (d.empty()) continue;
-      e.difference = meanSpread(d);
+      e.difference = tables::meanSpread(d);
       std::vector<double> seed_means;
       for (const auto& seed : s.seeds) {
         std::vector<double> ds;
         for (const auto& p : e.pairs)
           if (p.seed == seed) ds.push_back(p.difference);
-        if (!ds.empty()) seed_means.push_back(meanSpread(ds).mean);
+        if (!ds.empty()) seed_means.push_back(tables::meanSpread(ds).mean);
       }
-      e.seed_difference = meanSpread(seed_means);
+      e.seed_difference = tables::meanSpread(seed_means);
       out.push_back(std::move(e));
     }
   }
@@ -381,4 +381,4 @@ ClosestChoices closestChoices(const std::vector<ChoiceScore>& scores, bool repos
   return c;
 }
 
-}  // namespace regolith
+}  // namespace regolith::analysis

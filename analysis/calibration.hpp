@@ -7,10 +7,10 @@
 #include <vector>
 
 #include "analysis/paper_reference.hpp"
-#include "tables/reductions.hpp"
 #include "analysis/study_data.hpp"
+#include "tables/reductions.hpp"
 
-namespace regolith {
+namespace regolith::analysis {
 
 // The deviator q = sigma_1 - sigma_3 at the peak that the Mohr-Coulomb envelope (phi, c) gives
 // at confining stress sigma_3: sigma_1 = sigma_3 N + 2 c sqrt(N), N = tan^2(45 deg + phi/2).
@@ -43,8 +43,8 @@ std::vector<ChoiceScore> scoreRepose(const StudyData& s, const PaperCalibration&
 struct SeedTrend {
   std::string seed;
   std::map<double, double> angle_by_damping;  // settled runs only
-  MeanSpread angle;                           // over its dampings
-  LinearFit fit;                              // angle (deg) against the damping ratio
+  tables::MeanSpread angle;                           // over its dampings
+  tables::LinearFit fit;                              // angle (deg) against the damping ratio
   bool has_fit() const { return fit.n >= kMinDampings; }
   static constexpr std::size_t kMinDampings = 3;
 };
@@ -52,8 +52,8 @@ struct DampingTrend {
   std::string label;              // "terrestrial, g = 5" and any other axes
   std::vector<double> dampings;   // every damping a seed has, ascending
   std::vector<SeedTrend> seeds;   // in the study's order of seeds
-  MeanSpread slope;               // of the seeds' fitted slopes (deg per unit damping)
-  std::map<double, MeanSpread> angle_by_damping;  // over seeds
+  tables::MeanSpread slope;               // of the seeds' fitted slopes (deg per unit damping)
+  std::map<double, tables::MeanSpread> angle_by_damping;  // over seeds
   // Student's t of the mean slope over the seeds: mean / (sd / sqrt(n)).
   double slopeT() const;
   // The mean slope is above zero at one-sided 95 % confidence: slopeT() over the t
@@ -69,7 +69,7 @@ std::vector<DampingTrend> dampingTrends(const StudyData& s);
 // The one-sided upper confidence bound of a mean slope at DampingTrend::kConfidence:
 // mean + t sd / sqrt(n), n - 1 degrees of freedom; infinite under 2 values. A rise steeper
 // than this is ruled out: what a trend that was not detected still says.
-double slopeUpperBound(const MeanSpread& slope);
+double slopeUpperBound(const tables::MeanSpread& slope);
 
 // The rise with damping at every gravity together (the paper's angle does not depend on
 // gravity, so its rise is one effect): each seed's fitted slopes at the gravities it has,
@@ -86,7 +86,7 @@ struct PooledDampingTrend {
   std::vector<double> gravities;       // those with a fitted slope, ascending
   std::vector<PooledSeedSlope> seeds;  // seeds with a fitted slope, in the study's order
   std::size_t series = 0;              // seed-gravity slopes averaged
-  MeanSpread slope;                    // of the seeds' means (deg per unit damping)
+  tables::MeanSpread slope;                    // of the seeds' means (deg per unit damping)
   double slopeT() const;
   bool rises() const;  // as DampingTrend::rises
 };
@@ -101,14 +101,14 @@ struct SeedGravityTrend {
   std::string seed;
   std::vector<double> dampings;            // those averaged: the seed has each at every gravity
   std::map<double, double> angle_by_gravity;  // mean over `dampings`
-  LinearFit fit;                           // angle (deg) against log10 g
+  tables::LinearFit fit;                           // angle (deg) against log10 g
 };
 struct GravityTrend {
   std::string label;               // "terrestrial" and any other axes
   std::vector<double> gravities;   // every gravity a seed has, ascending
   std::vector<SeedGravityTrend> seeds;  // seeds with at least 2 gravities, in the study's order
-  MeanSpread slope;                // of the seeds' slopes (deg per decade of g)
-  std::map<double, MeanSpread> angle_by_gravity;  // over seeds
+  tables::MeanSpread slope;                // of the seeds' slopes (deg per decade of g)
+  std::map<double, tables::MeanSpread> angle_by_gravity;  // over seeds
   // Student's t of the mean slope over the seeds: mean / (sd / sqrt(n)).
   double slopeT() const;
   // The |t| a dependence must pass: two-sided 95 % (n - 1 degrees of freedom); infinite under 2 seeds.
@@ -136,8 +136,8 @@ struct ChoiceEffect {
   std::string axis, reference, value;
   bool relative = false;          // differences in % (biaxial), else in degrees
   std::vector<ChoicePair> pairs;  // in the study's order of runs
-  MeanSpread difference;          // of the pairs' differences
-  MeanSpread seed_difference;     // of each seed's mean difference, over the seeds
+  tables::MeanSpread difference;          // of the pairs' differences
+  tables::MeanSpread seed_difference;     // of each seed's mean difference, over the seeds
   double t() const;               // mean / (sd / sqrt(n)); NaN under 2 pairs
   double tCritical() const;       // two-sided 95 %, n - 1 degrees of freedom; infinite under 2
   double seedT() const;           // the same over the seeds' means
@@ -167,4 +167,4 @@ struct ClosestChoices {
 };
 ClosestChoices closestChoices(const std::vector<ChoiceScore>& scores, bool repose, const PaperCalibration& paper);
 
-}  // namespace regolith
+}  // namespace regolith::analysis

@@ -24,7 +24,7 @@
 
 #include "analysis/headless.hpp"
 
-namespace regolith {
+namespace regolith::analysis {
 namespace {
 
 vtkSmartPointer<vtkTable> xyTable(const std::vector<double>& x, const std::vector<double>& y) {
@@ -207,4 +207,4 @@ Rgb paperColour(const std::string& environment) {
   return {0.80, 0.12, 0.15};                              // red
 }
 
-}  // namespace regolith
+}  // namespace regolith::analysis

@@ -7,7 +7,7 @@
 #include "analysis/colormap.hpp"
 #include "analysis/image.hpp"
 
-namespace regolith {
+namespace regolith::analysis {
 
 struct PlotSeries {
   enum class Marker { circle, diamond, cross, square };
@@ -44,4 +44,4 @@ Rgb environmentColour(const std::string& environment);
 // The paper's values (reds, apart from the viridis of our series), per environment.
 Rgb paperColour(const std::string& environment);
 
-}  // namespace regolith
+}  // namespace regolith::analysis

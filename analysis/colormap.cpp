@@ -5,7 +5,7 @@
 
 #include <vtkLookupTable.h>
 
-namespace regolith {
+namespace regolith::analysis {
 namespace {
 // matplotlib's viridis at t = 0, 1/8, ..., 1.
 constexpr unsigned char kViridis[9][3] = {{68, 1, 84},    {72, 40, 120},  {62, 73, 137},
@@ -51,4 +51,4 @@ Rgb seriesColour(int i, int n) {
   return viridis(n <= 1 ? 0.0 : 0.85 * static_cast<double>(i) / (n - 1));
 }
 
-}  // namespace regolith
+}  // namespace regolith::analysis

@@ -4,7 +4,7 @@
 
 class vtkLookupTable;
 
-namespace regolith {
+namespace regolith::analysis {
 
 using Rgb = std::array<double, 3>;  // components in [0, 1]
 
@@ -18,4 +18,4 @@ vtkLookupTable* newViridisTable(double lo, double hi, int bands);
 // The colour of series i of n (viridis without its lightest end, which is hard to see on white).
 Rgb seriesColour(int i, int n);
 
-}  // namespace regolith
+}  // namespace regolith::analysis

@@ -9,8 +9,9 @@
 #include "analysis/peer_report.hpp"
 #include "analysis/render.hpp"
 #include "analysis/report.hpp"
+#include "tables/table_diff.hpp"
 
-namespace regolith {
+namespace regolith::analysis {
 
 struct AnalysisCommands {
   CLI::App* render = nullptr;
@@ -32,6 +33,10 @@ struct AnalysisCommands {
 
   CLI::App* peer_report = nullptr;
   std::string peer_dir, peer_out;
+
+  CLI::App* diff = nullptr;
+  std::string diff_reference, diff_candidate;
+  tables::DiffOptions diff_options;
 };
 
 std::shared_ptr<AnalysisCommands> addAnalysisCommands(CLI::App& app) {
@@ -112,6 +117,13 @@ std::shared_ptr<AnalysisCommands> addAnalysisCommands(CLI::App& app) {
       ->required()
       ->check(CLI::ExistingDirectory);
   c->peer_report->add_option("--out", c->peer_out, "folder for the tables, figure and peer_cutting.md (default DIR)");
+
+  c->diff = app.add_subcommand("diff", "Compare two summary tables within tolerances (exit 1 on differences)");
+  c->diff->add_option("REFERENCE", c->diff_reference, "reference CSV")->required();
+  c->diff->add_option("CANDIDATE", c->diff_candidate, "candidate CSV")->required();
+  c->diff->add_option("--rtol", c->diff_options.rtol, "relative tolerance")->capture_default_str();
+  c->diff->add_option("--atol", c->diff_options.atol, "absolute tolerance")->capture_default_str();
+  c->diff->add_option("--columns", c->diff_options.columns, "compare only these columns")->delimiter(',');
   return c;
 }
 
@@ -144,6 +156,7 @@ int runAnalysisCommand(const AnalysisCommands& c) {
     return runReport(c.report_dir, o);
   }
   if (*c.excavator) return runExcavator(c.excavator_dir, c.excavator_options);
+  if (*c.diff) return tables::runDiff(c.diff_reference, c.diff_candidate, c.diff_options);
   if (*c.peer_report) {
     writePeerReport(c.peer_dir, c.peer_out.empty() ? c.peer_dir : c.peer_out);
     return 0;
@@ -151,4 +164,4 @@ int runAnalysisCommand(const AnalysisCommands& c) {
   return -1;
 }
 
-}  // namespace regolith
+}  // namespace regolith::analysis

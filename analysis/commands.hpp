@@ -1,5 +1,6 @@
 #pragma once
-// The analysis subcommands of `regolith` (render, figures, report, excavator), kept here so
+// The analysis subcommands of `regolith` (render, figures, report, excavator, peer-report, and
+// diff, the gate CI compares summary tables with), kept here so
 // cli/main.cpp only registers them and dispatches.
 #include <memory>
 
@@ -7,7 +8,7 @@ namespace CLI {
 class App;
 }
 
-namespace regolith {
+namespace regolith::analysis {
 
 struct AnalysisCommands;
 
@@ -17,4 +18,4 @@ std::shared_ptr<AnalysisCommands> addAnalysisCommands(CLI::App& app);
 // Runs the analysis subcommand that was given; -1 when none of them was.
 int runAnalysisCommand(const AnalysisCommands& commands);
 
-}  // namespace regolith
+}  // namespace regolith::analysis

@@ -6,7 +6,7 @@
 
 #include <boost/math/tools/minima.hpp>
 
-namespace regolith {
+namespace regolith::analysis {
 
 namespace {
 
@@ -70,4 +70,4 @@ double coulombPassiveCoefficient(double friction_deg, double wall_friction_deg) 
   return std::cos(phi) * std::cos(phi) / (std::cos(delta) * (1.0 - root) * (1.0 - root));
 }
 
-}  // namespace regolith
+}  // namespace regolith::analysis

@@ -12,14 +12,14 @@
 #include <spdlog/spdlog.h>
 
 #include "analysis/analytic_cut.hpp"
-#include "tables/bodies.hpp"
 #include "analysis/charts.hpp"
-#include "tables/results.hpp"
 #include "analysis/study_data.hpp"
+#include "tables/bodies.hpp"
+#include "tables/results.hpp"
 
 namespace fs = std::filesystem;
 
-namespace regolith {
+namespace regolith::analysis {
 namespace {
 const double kNaN = std::numeric_limits<double>::quiet_NaN();
 }
@@ -100,7 +100,7 @@ int runExcavator(const std::string& dir, const ExcavatorOptions& o) {
       c.peak_sd = v0.size() > 1 ? std::sqrt(ss / (v0.size() - 1)) : 0;
       c.demand = o.safety * c.peak_force * o.width;
       c.min_mass = smallestMass(c.demand, o.mu, g);
-      c.body = bodyOfGravityFactor(g).value_or("");
+      c.body = tables::bodyOfGravityFactor(g).value_or("");
       const StudyRun& r0 = *s.select(env, g).front();
       const auto e = envelopes.find(env);
       c.analytic_force = e == envelopes.end()
@@ -166,17 +166,17 @@ int runExcavator(const std::string& dir, const ExcavatorOptions& o) {
 
   const std::string out = o.out_dir.empty() ? s.dir : o.out_dir;
   fs::create_directories(out);
-  CsvWriter csv((fs::path(out) / "excavator.csv").string(),
+  tables::CsvWriter csv((fs::path(out) / "excavator.csv").string(),
                 {"environment", "gravity", "body", "depth_m", "peak_force_N_per_m", "peak_force_sd_N_per_m",
                  "analytic_force_N_per_m", "safety_factor", "demand_N", "min_mass_kg", "min_mass_analytic_kg",
                  "traction_N", "margin_N", "traction_over_demand", "deepest_cut_m", "deepest_from"});
   for (const auto& c : cases)
-    csv.row({c.environment, fmtNumber(c.gravity), c.body, fmtNumber(c.depth), fmtNumber(c.peak_force),
-             fmtNumber(c.peak_sd), fmtNumber(c.analytic_force), fmtNumber(o.safety), fmtNumber(c.demand),
-             fmtNumber(c.min_mass), fmtNumber(c.min_mass_analytic), fmtNumber(c.traction), fmtNumber(c.margin),
-             fmtNumber(c.ratio), fmtNumber(c.deepest), c.from_depth_axis ? "depth_axis" : "square_law"});
+    csv.row({c.environment, tables::fmtNumber(c.gravity), c.body, tables::fmtNumber(c.depth), tables::fmtNumber(c.peak_force),
+             tables::fmtNumber(c.peak_sd), tables::fmtNumber(c.analytic_force), tables::fmtNumber(o.safety), tables::fmtNumber(c.demand),
+             tables::fmtNumber(c.min_mass), tables::fmtNumber(c.min_mass_analytic), tables::fmtNumber(c.traction), tables::fmtNumber(c.margin),
+             tables::fmtNumber(c.ratio), tables::fmtNumber(c.deepest), c.from_depth_axis ? "depth_axis" : "square_law"});
   csv.commit();
-  writeTextAtomically((fs::path(out) / "excavator.txt").string(), text);
+  tables::writeTextAtomically((fs::path(out) / "excavator.txt").string(), text);
 
   if (o.plot && !cases.empty()) {
     ChartPanel p;
@@ -236,4 +236,4 @@ int runExcavator(const std::string& dir, const ExcavatorOptions& o) {
   return 0;
 }
 
-}  // namespace regolith
+}  // namespace regolith::analysis

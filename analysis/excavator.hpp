@@ -6,7 +6,7 @@
 #include <string>
 #include <vector>
 
-namespace regolith {
+namespace regolith::analysis {
 
 constexpr double kStandardGravity = 9.8;  // m/s^2 per gravity factor, as in the paper
 
@@ -49,4 +49,4 @@ struct ExcavatorOptions {
 
 int runExcavator(const std::string& dir, const ExcavatorOptions& options);
 
-}  // namespace regolith
+}  // namespace regolith::analysis

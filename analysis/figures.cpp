@@ -15,14 +15,14 @@
 #include "analysis/charts.hpp"
 #include "analysis/colormap.hpp"
 #include "analysis/paper_reference.hpp"
-#include "tables/reductions.hpp"
 #include "analysis/render.hpp"
 #include "analysis/run_groups.hpp"
 #include "analysis/scenario_views.hpp"
+#include "tables/reductions.hpp"
 
 namespace fs = std::filesystem;
 
-namespace regolith {
+namespace regolith::analysis {
 namespace {
 const double kNaN = std::numeric_limits<double>::quiet_NaN();
 
@@ -207,7 +207,7 @@ void evolutionFigures(const StudyData& s, const std::string& out, const FigureOp
           if (d.empty() || y.empty()) continue;
           if (x.empty()) x = d;
           std::vector<double> yi(x.size());
-          for (std::size_t i = 0; i < x.size(); ++i) yi[i] = q.scale * interpolateAt(d, y, x[i]);
+          for (std::size_t i = 0; i < x.size(); ++i) yi[i] = q.scale * tables::interpolateAt(d, y, x[i]);
           ys.push_back(std::move(yi));
         }
         if (ys.empty()) continue;
@@ -230,7 +230,7 @@ void evolutionFigures(const StudyData& s, const std::string& out, const FigureOp
 }
 
 // Fit y = a g + b per environment: fits.csv when it has the quantity, else least squares here.
-LinearFit fitFor(const StudyData& s, const std::string& env, const std::string& quantity) {
+tables::LinearFit fitFor(const StudyData& s, const std::string& env, const std::string& quantity) {
   if (s.fits) {
     const auto& h = s.fits->header;
     auto idx = [&](const char* n) { return std::find(h.begin(), h.end(), n) - h.begin(); };
@@ -239,7 +239,7 @@ LinearFit fitFor(const StudyData& s, const std::string& env, const std::string& 
     if (in < static_cast<long>(h.size()))
       for (const auto& row : s.fits->rows)
         if (row[ie] == env && row[iq] == quantity) {
-          LinearFit f;
+          tables::LinearFit f;
           f.slope = std::stod(row[ia]);
           f.intercept = std::stod(row[ib]);
           f.r2 = std::stod(row[ir]);
@@ -254,7 +254,7 @@ LinearFit fitFor(const StudyData& s, const std::string& env, const std::string& 
       y.push_back(r.number(quantity));
     }
   if (x.size() < 2) return {};
-  return linearFit(x, y);
+  return tables::linearFit(x, y);
 }
 
 // A point at the mean with its sd bar; none where there were no values.
@@ -290,7 +290,7 @@ ChartPanel gravityPanel(const StudyData& s, const std::string& column, const std
     if (pts.x.empty()) continue;
     p.series.push_back(pts);
     if (fit) {
-      const LinearFit f = fitFor(s, env, column);
+      const tables::LinearFit f = fitFor(s, env, column);
       if (f.n >= 2) {
         PlotSeries line;
         line.label = fmt::format("{} fit: {:.4g} g {} {:.3g} (R^2 {:.3f})", env, f.slope,
@@ -1055,7 +1055,7 @@ void meanOverSeries(const std::vector<std::vector<double>>& series, std::vector<
       sd.push_back(kNaN);
       continue;
     }
-    const MeanSpread m = meanSpread(v);
+    const tables::MeanSpread m = tables::meanSpread(v);
     mean.push_back(m.mean);
     sd.push_back(m.sd);
   }
@@ -1129,4 +1129,4 @@ int runFigures(const std::string& dir, const std::string& out_dir, const FigureO
   return written.empty() ? 1 : 0;
 }
 
-}  // namespace regolith
+}  // namespace regolith::analysis

@@ -9,7 +9,7 @@
 #include "analysis/paper_reference.hpp"
 #include "analysis/study_data.hpp"
 
-namespace regolith {
+namespace regolith::analysis {
 
 struct FigureFile {
   std::string name;     // file name inside the figures folder
@@ -67,4 +67,4 @@ ChartPanel reposePanel(const StudyData& s, const ReposeAxis& axis, const PaperCa
 
 int runFigures(const std::string& dir, const std::string& out_dir, const FigureOptions& options);
 
-}  // namespace regolith
+}  // namespace regolith::analysis

@@ -18,7 +18,7 @@
 #include <fmt/format.h>
 #include <spdlog/spdlog.h>
 
-namespace regolith {
+namespace regolith::analysis {
 namespace {
 
 volatile sig_atomic_t g_xvfb_pid = 0;
@@ -139,4 +139,4 @@ void stopXvfb() {
   waitpid(pid, &status, 0);
 }
 
-}  // namespace regolith
+}  // namespace regolith::analysis

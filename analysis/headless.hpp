@@ -4,7 +4,7 @@
 // a private Xvfb for the life of the process, and stops it (by pid) at exit or on a signal.
 #include <string>
 
-namespace regolith {
+namespace regolith::analysis {
 
 // Returns the display in use (":N"). Starts Xvfb when $DISPLAY is unset or cannot be opened, or
 // when REGOLITH_XVFB=1. Throws std::runtime_error when no X server can be had.
@@ -16,4 +16,4 @@ bool ownsXvfb();
 // Stops the Xvfb this process started (no-op otherwise); also run at exit.
 void stopXvfb();
 
-}  // namespace regolith
+}  // namespace regolith::analysis

@@ -14,7 +14,7 @@
 #include <vtkUnsignedCharArray.h>
 #include <vtkWindowToImageFilter.h>
 
-namespace regolith {
+namespace regolith::analysis {
 
 RgbImage blankImage(int width, int height, std::uint8_t grey) {
   RgbImage im;
@@ -137,4 +137,4 @@ RegionStats regionStats(const RgbImage& image, int x0, int y0, int x1, int y1) {
   return s;
 }
 
-}  // namespace regolith
+}  // namespace regolith::analysis

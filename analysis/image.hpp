@@ -7,7 +7,7 @@
 
 class vtkRenderWindow;
 
-namespace regolith {
+namespace regolith::analysis {
 
 // Rows top to bottom (as in the PNG file), 3 bytes per pixel.
 struct RgbImage {
@@ -43,4 +43,4 @@ struct RegionStats {
 };
 RegionStats regionStats(const RgbImage& image, int x0, int y0, int x1, int y1);
 
-}  // namespace regolith
+}  // namespace regolith::analysis

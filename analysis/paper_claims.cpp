@@ -7,10 +7,10 @@
 
 #include <fmt/format.h>
 
-#include "tables/reductions.hpp"
 #include "analysis/study_data.hpp"
+#include "tables/reductions.hpp"
 
-namespace regolith {
+namespace regolith::analysis {
 
 namespace {
 
@@ -21,7 +21,7 @@ std::string num(double v, int sig = 3) {
   return fmt::format("{:.{}g}", v, sig);
 }
 
-std::string stat(const MeanSpread& m, int sig = 3) {
+std::string stat(const tables::MeanSpread& m, int sig = 3) {
   if (m.n == 0) return "-";
   if (m.n == 1) return fmt::format("{} (n = 1)", num(m.mean, sig));
   return fmt::format("{} ± {} (n = {})", num(m.mean, sig), num(m.sd, 2), m.n);
@@ -36,13 +36,13 @@ const CuttingOutcomes::BySeed* valuesAt(const std::map<double, CuttingOutcomes::
 }
 
 // Mean over seeds of a column at (env, g); n = 0 when there is none.
-MeanSpread columnAt(const CuttingOutcomes& o, const std::string& column, const std::string& env, double g) {
+tables::MeanSpread columnAt(const CuttingOutcomes& o, const std::string& column, const std::string& env, double g) {
   const auto c = o.column.find(column);
   if (c == o.column.end()) return {};
   const auto e = c->second.find(env);
   if (e == c->second.end()) return {};
   const auto* v = valuesAt(e->second, g);
-  return v ? meanSpread(*v) : MeanSpread{};
+  return v ? tables::meanSpread(*v) : tables::MeanSpread{};
 }
 
 // (g, mean) of a column for one environment at every gravity that has it.
@@ -50,7 +50,7 @@ std::vector<std::pair<double, double>> curve(const CuttingOutcomes& o, const std
                                              const std::string& env) {
   std::vector<std::pair<double, double>> out;
   for (double g : o.gravities)
-    if (const MeanSpread m = columnAt(o, column, env, g); m.n > 0) out.emplace_back(g, m.mean);
+    if (const tables::MeanSpread m = columnAt(o, column, env, g); m.n > 0) out.emplace_back(g, m.mean);
   return out;
 }
 
@@ -58,16 +58,16 @@ std::vector<std::pair<double, double>> curve(const CuttingOutcomes& o, const std
 std::vector<std::pair<double, double>> additional(const CuttingOutcomes& o, const std::string& column) {
   std::vector<std::pair<double, double>> out;
   for (double g : o.gravities) {
-    const MeanSpread t = columnAt(o, column, "terrestrial", g), l = columnAt(o, column, "lunar", g);
+    const tables::MeanSpread t = columnAt(o, column, "terrestrial", g), l = columnAt(o, column, "lunar", g);
     if (t.n > 0 && l.n > 0) out.emplace_back(g, l.mean - t.mean);
   }
   return out;
 }
 
-LinearFit fitOf(const std::vector<std::pair<double, double>>& c) {
+tables::LinearFit fitOf(const std::vector<std::pair<double, double>>& c) {
   std::vector<double> x, y;
   for (const auto& [g, v] : c) x.push_back(g), y.push_back(v);
-  return linearFit(x, y);
+  return tables::linearFit(x, y);
 }
 
 std::string listOf(const std::vector<std::pair<double, double>>& c, int sig = 3) {
@@ -87,7 +87,7 @@ ClaimRow notMeasured(ClaimRow row, std::string why) {
 // "increases" / "decreases" with gravity: the sign of a least-squares slope over >= 2 gravities.
 ClaimRow trend(ClaimRow row, const std::vector<std::pair<double, double>>& c, int sign, const std::string& what) {
   if (c.size() < 2) return notMeasured(std::move(row), "needs both environments at two gravities or more");
-  const LinearFit f = fitOf(c);
+  const tables::LinearFit f = fitOf(c);
   row.ours = fmt::format("{} ({}); slope {} per g", what, listOf(c), num(f.slope));
   row.verdict = verdictOf(sign * f.slope > 0);
   row.basis = fmt::format("least-squares slope against g {} 0", sign > 0 ? ">" : "<");
@@ -99,7 +99,7 @@ std::pair<int, int> countAbove(const CuttingOutcomes& o, const std::string& colu
                                const std::string& b) {
   int above = 0, total = 0;
   for (double g : o.gravities) {
-    const MeanSpread ma = columnAt(o, column, a, g), mb = columnAt(o, column, b, g);
+    const tables::MeanSpread ma = columnAt(o, column, a, g), mb = columnAt(o, column, b, g);
     if (ma.n == 0 || mb.n == 0) continue;
     ++total;
     if (ma.mean > mb.mean) ++above;
@@ -150,7 +150,7 @@ CuttingOutcomes cuttingOutcomes(const StudyData& s) {
   return o;
 }
 
-std::vector<ClaimRow> judgePaperCutting(const CuttingOutcomes& o, const CsvTable& paper) {
+std::vector<ClaimRow> judgePaperCutting(const CuttingOutcomes& o, const tables::CsvTable& paper) {
   const auto& h = paper.header;
   const auto col = [&](const char* c) {
     const auto it = std::find(h.begin(), h.end(), c);
@@ -178,7 +178,7 @@ std::vector<ClaimRow> judgePaperCutting(const CuttingOutcomes& o, const CsvTable
         out.push_back(notMeasured(row, "no pair of lunar and terrestrial runs at this gravity"));
         continue;
       }
-      const MeanSpread m = meanSpread(*v);
+      const tables::MeanSpread m = tables::meanSpread(*v);
       const double p = paper_value;
       const double band = std::max(2.0 * m.sd, kRelativeAgreement * std::abs(p));
       row.ours = stat(m);
@@ -192,7 +192,7 @@ std::vector<ClaimRow> judgePaperCutting(const CuttingOutcomes& o, const CsvTable
       std::vector<std::string> parts;
       std::vector<double> diffs;
       for (const char* env : kEnvs) {
-        const MeanSpread a = columnAt(o, "moment_arm_m", env, g1), b = columnAt(o, "moment_arm_m", env, g2);
+        const tables::MeanSpread a = columnAt(o, "moment_arm_m", env, g1), b = columnAt(o, "moment_arm_m", env, g2);
         if (a.n == 0 || b.n == 0) continue;
         diffs.push_back(a.mean - b.mean);
         parts.push_back(fmt::format("{} {} m", env, num(a.mean - b.mean, 2)));
@@ -235,7 +235,7 @@ std::vector<ClaimRow> judgePaperCutting(const CuttingOutcomes& o, const CsvTable
           measured = false;
           break;
         }
-        const LinearFit f = fitOf(c);
+        const tables::LinearFit f = fitOf(c);
         const double top = std::max_element(c.begin(), c.end(), [](auto a, auto b) { return a.second < b.second; })->second;
         parts.push_back(fmt::format("{}: R² {}, intercept {} ({} % of the largest)", env, num(f.r2),
                                     num(f.intercept), num(100 * f.intercept / top, 2)));
@@ -292,7 +292,7 @@ std::vector<ClaimRow> judgePaperCutting(const CuttingOutcomes& o, const CsvTable
         continue;
       }
       const double g0 = o.gravities.front();
-      const MeanSpread at = columnAt(o, "heap_front_slope_deg", "terrestrial", g0),
+      const tables::MeanSpread at = columnAt(o, "heap_front_slope_deg", "terrestrial", g0),
                        al = columnAt(o, "heap_front_slope_deg", "lunar", g0);
       const bool steeper_low = fitOf(t).slope < 0 && fitOf(l).slope < 0;
       row.ours = fmt::format("front slope (deg) terrestrial {}; lunar {}", listOf(t), listOf(l));
@@ -304,7 +304,7 @@ std::vector<ClaimRow> judgePaperCutting(const CuttingOutcomes& o, const CsvTable
       int n = 0;
       const bool below = row.paper.find("below") != std::string::npos;
       for (const char* env : kEnvs) {
-        const MeanSpread p = columnAt(o, "peak_force_N_per_m", env, *g), m = columnAt(o, "mean_force_N_per_m", env, *g);
+        const tables::MeanSpread p = columnAt(o, "peak_force_N_per_m", env, *g), m = columnAt(o, "mean_force_N_per_m", env, *g);
         if (p.n == 0 || m.n == 0) continue;
         ++n;
         const double ratio = p.mean / m.mean;
@@ -330,4 +330,4 @@ std::vector<ClaimRow> judgePaperCutting(const CuttingOutcomes& o, const CsvTable
   return out;
 }
 
-}  // namespace regolith
+}  // namespace regolith::analysis

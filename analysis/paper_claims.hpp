@@ -9,7 +9,7 @@
 
 #include "tables/table_diff.hpp"
 
-namespace regolith {
+namespace regolith::analysis {
 
 struct StudyData;
 
@@ -40,6 +40,6 @@ struct ClaimRow {
 inline constexpr double kRelativeAgreement = 0.25;
 
 // One row per row of the paper's table (quantity, gravity, environment, value, unit, ...).
-std::vector<ClaimRow> judgePaperCutting(const CuttingOutcomes& o, const CsvTable& paper);
+std::vector<ClaimRow> judgePaperCutting(const CuttingOutcomes& o, const tables::CsvTable& paper);
 
-}  // namespace regolith
+}  // namespace regolith::analysis

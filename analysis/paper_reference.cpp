@@ -13,7 +13,7 @@
 
 namespace fs = std::filesystem;
 
-namespace regolith {
+namespace regolith::analysis {
 
 double PaperCalibration::frictionAngle(const std::string& environment) const {
   return environment == "lunar" ? phi_lunar_deg : phi_terrestrial_deg;
@@ -34,7 +34,7 @@ PaperCalibration readPaperCalibration(const std::string& reference_dir) {
   const fs::path file = fs::path(referenceDir(reference_dir)) / "paper_calibration.csv";
   if (!fs::exists(file)) return p;
   // Columns: test, environment, quantity, value, unit, note.
-  for (const auto& row : readCsv(file.string()).rows) {
+  for (const auto& row : tables::readCsv(file.string()).rows) {
     if (row.size() < 4) continue;
     const double v = toNumber(row[3]);
     if (!std::isfinite(v)) continue;  // e.g. "none significant"
@@ -54,4 +54,4 @@ PaperCalibration readPaperCalibration(const std::string& reference_dir) {
   return p;
 }
 
-}  // namespace regolith
+}  // namespace regolith::analysis

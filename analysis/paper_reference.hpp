@@ -4,7 +4,7 @@
 // when the file is missing).
 #include <string>
 
-namespace regolith {
+namespace regolith::analysis {
 
 struct PaperCalibration {
   // Peak Mohr-Coulomb envelopes of the biaxial tests.
@@ -25,4 +25,4 @@ std::string referenceDir(const std::string& reference_dir);
 // Values found in DIR/paper_calibration.csv replace the built-in ones.
 PaperCalibration readPaperCalibration(const std::string& reference_dir);
 
-}  // namespace regolith
+}  // namespace regolith::analysis

@@ -15,7 +15,7 @@
 #include "tables/results.hpp"
 #include "tables/table_diff.hpp"
 
-namespace regolith {
+namespace regolith::analysis {
 
 namespace fs = std::filesystem;
 
@@ -31,7 +31,7 @@ constexpr double kNaN = std::numeric_limits<double>::quiet_NaN();
 
 const char* kColumns[] = {"gravity", "case", "code", "dir", "description"};
 
-std::size_t columnOf(const CsvTable& t, const std::string& name) {
+std::size_t columnOf(const tables::CsvTable& t, const std::string& name) {
   const auto it = std::find(t.header.begin(), t.header.end(), name);
   if (it == t.header.end()) throw std::runtime_error(fmt::format("{}:1: no column '{}'", t.path, name));
   return static_cast<std::size_t>(it - t.header.begin());
@@ -62,7 +62,7 @@ struct Curve {
 };
 
 Curve readCurve(const std::string& series) {
-  const CsvTable t = readCsv(series);
+  const tables::CsvTable t = tables::readCsv(series);
   const std::size_t is = columnOf(t, "displacement_m"), ifx = columnOf(t, "fx_smooth_N_per_m"),
                     iw = columnOf(t, "energy_J_per_m");
   Curve c;
@@ -77,7 +77,7 @@ Curve readCurve(const std::string& series) {
 }  // namespace
 
 std::vector<PeerCut> readPeerCuts(const std::string& folder) {
-  const CsvTable t = readCsv((fs::path(folder) / "cases.csv").string());
+  const tables::CsvTable t = tables::readCsv((fs::path(folder) / "cases.csv").string());
   std::vector<std::size_t> at;
   for (const char* c : kColumns) at.push_back(columnOf(t, c));
   std::vector<PeerCut> cuts;
@@ -96,7 +96,7 @@ std::vector<PeerCut> readPeerCuts(const std::string& folder) {
     const fs::path result = fs::path(c.dir) / "result.json";
     if (!fs::exists(result))
       throw std::runtime_error(fmt::format("{}:{}: {} has no result.json (the cut did not finish)", t.path, i + 2, c.dir));
-    const JobResult res = readResult(result.string());
+    const tables::JobResult res = tables::readResult(result.string());
     for (const auto& v : peerCompared()) {
       const auto it = res.columns.find(v);
       c.values[v] = it == res.columns.end() ? kNaN : std::stod(it->second);
@@ -120,7 +120,7 @@ PeerSpread peerSpread(const std::vector<PeerCut>& cuts, double g, const std::str
     if (c.gravity == g && c.code == "regolith" && (c.case_name == "same" || c.case_name.rfind("nudge", 0) == 0))
       own.push_back(value(&c, v));
   PeerSpread s;
-  const MeanSpread m = meanSpread(own);
+  const tables::MeanSpread m = tables::meanSpread(own);
   s.n = m.n;
   s.mean = m.mean;
   s.sd = m.sd;
@@ -146,10 +146,10 @@ void writePeerReport(const std::string& folder, const std::string& out) {
   {
     std::vector<std::string> h = {"gravity", "case", "code"};
     h.insert(h.end(), peerCompared().begin(), peerCompared().end());
-    CsvWriter csv((fs::path(out) / "comparison.csv").string(), h);
+    tables::CsvWriter csv((fs::path(out) / "comparison.csv").string(), h);
     for (const auto& c : cuts) {
-      std::vector<std::string> row = {fmtNumber(c.gravity), c.case_name, c.code};
-      for (const auto& v : peerCompared()) row.push_back(fmtNumber(c.values.at(v)));
+      std::vector<std::string> row = {tables::fmtNumber(c.gravity), c.case_name, c.code};
+      for (const auto& v : peerCompared()) row.push_back(tables::fmtNumber(c.values.at(v)));
       csv.row(row);
     }
     csv.commit();
@@ -161,16 +161,16 @@ void writePeerReport(const std::string& folder, const std::string& out) {
   {
     std::vector<std::string> h = {"gravity", "case"};
     for (const auto& v : peerCompared()) h.push_back(v + "_ratio");
-    CsvWriter csv((fs::path(out) / "ratios.csv").string(), h);
+    tables::CsvWriter csv((fs::path(out) / "ratios.csv").string(), h);
     md += "\n## regolith / LAMMPS, case by case\n\n| g | case | peak F_x | max F_x | mean F_x | W | peak M_tip |\n|---|---|---|---|---|---|---|\n";
     for (double g : gravities)
       for (const auto& k : cases) {
         if (!find(cuts, g, k, "regolith") || !find(cuts, g, k, "lammps")) continue;
-        std::vector<std::string> row = {fmtNumber(g), k};
+        std::vector<std::string> row = {tables::fmtNumber(g), k};
         std::string line = fmt::format("| {} | {} |", gravityLabel(g), k);
         for (const auto& v : peerCompared()) {
           const double r = peerRatio(cuts, g, k, v);
-          row.push_back(fmtNumber(r));
+          row.push_back(tables::fmtNumber(r));
           line += fmt::format(" {} |", fixed(r, 3));
         }
         csv.row(row);
@@ -192,7 +192,7 @@ void writePeerReport(const std::string& folder, const std::string& out) {
   // The original gap (regolith on its own ground, LAMMPS on its pour) as the product of three
   // factors: the contact history the data file drops, the packing, and the codes on one packing.
   {
-    CsvWriter csv((fs::path(out) / "packing.csv").string(),
+    tables::CsvWriter csv((fs::path(out) / "packing.csv").string(),
                   {"gravity", "value", "gap", "history", "packing", "codes", "packing_share"});
     md += "\n## The original gap split\n\nGap = regolith on its own ground (`study`) / LAMMPS on its pour = "
           "history (study / same, regolith) x packing (same / pour, regolith) x codes (pour, regolith / LAMMPS). "
@@ -206,7 +206,7 @@ void writePeerReport(const std::string& folder, const std::string& out) {
         const double gap = study / pour_l, hist = study / same, pack = same / pour, codes = pour / pour_l;
         // A share of a gap within 5 % of none is a ratio of two small logarithms: not shown.
         const double share = std::abs(std::log(gap)) > std::log(1.05) ? std::log(pack) / std::log(gap) : kNaN;
-        csv.row({fmtNumber(g), v, fmtNumber(gap), fmtNumber(hist), fmtNumber(pack), fmtNumber(codes), fmtNumber(share)});
+        csv.row({tables::fmtNumber(g), v, tables::fmtNumber(gap), tables::fmtNumber(hist), tables::fmtNumber(pack), tables::fmtNumber(codes), tables::fmtNumber(share)});
         md += fmt::format("| {} | {} | {} | {} | {} | {} | {} |\n", gravityLabel(g), v, fixed(gap, 3), fixed(hist, 3),
                           fixed(pack, 3), fixed(codes, 3), fixed(share, 2));
       }
@@ -216,7 +216,7 @@ void writePeerReport(const std::string& folder, const std::string& out) {
   // regolith against itself, where nudged cuts were run: how far one code's cut parts from
   // itself under a change far below any physical one, beside how far LAMMPS's does.
   if (std::any_of(cases.begin(), cases.end(), [](const std::string& k) { return k.rfind("nudge", 0) == 0; })) {
-    CsvWriter csv((fs::path(out) / "spread.csv").string(),
+    tables::CsvWriter csv((fs::path(out) / "spread.csv").string(),
                   {"gravity", "value", "regolith_n", "regolith_mean", "regolith_sd", "regolith_min", "regolith_max",
                    "lammps", "lammps_over_mean", "lammps_inside"});
     md += "\n## regolith against itself\n\nregolith's cut of the exported ground (`same`) and the nudged cuts "
@@ -228,8 +228,8 @@ void writePeerReport(const std::string& folder, const std::string& out) {
       for (const auto& v : peerCompared()) {
         const PeerSpread s = peerSpread(cuts, g, v);
         if (s.n < 2) continue;
-        csv.row({fmtNumber(g), v, std::to_string(s.n), fmtNumber(s.mean), fmtNumber(s.sd), fmtNumber(s.min),
-                 fmtNumber(s.max), fmtNumber(s.lammps), fmtNumber(s.lammps / s.mean), s.lammpsInside() ? "true" : "false"});
+        csv.row({tables::fmtNumber(g), v, std::to_string(s.n), tables::fmtNumber(s.mean), tables::fmtNumber(s.sd), tables::fmtNumber(s.min),
+                 tables::fmtNumber(s.max), tables::fmtNumber(s.lammps), tables::fmtNumber(s.lammps / s.mean), s.lammpsInside() ? "true" : "false"});
         md += fmt::format("| {} | {} | {} | {} +/- {} | {}-{} | {} | {} | {} |\n", gravityLabel(g), v, s.n,
                           fixed(s.mean, 2), fixed(s.sd, 2), fixed(s.min, 2), fixed(s.max, 2), fixed(s.lammps, 2),
                           fixed(s.lammps / s.mean, 3), s.lammpsInside() ? "yes" : "no");
@@ -270,9 +270,9 @@ void writePeerReport(const std::string& folder, const std::string& out) {
              drawCharts(force, 560, 380, static_cast<int>(gravities.size())));
     md += "\n![F_x and W against blade travel, regolith and LAMMPS on the same disks](peer_cutting.png)\n";
   }
-  writeTextAtomically((fs::path(out) / "peer_cutting.md").string(), md);
+  tables::writeTextAtomically((fs::path(out) / "peer_cutting.md").string(), md);
   spdlog::info("{}: peer comparison of {} cuts (comparison.csv, ratios.csv, packing.csv, peer_cutting.png, peer_cutting.md)",
                out, cuts.size());
 }
 
-}  // namespace regolith
+}  // namespace regolith::analysis

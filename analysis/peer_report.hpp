@@ -8,7 +8,7 @@
 
 #include "analysis/colormap.hpp"
 
-namespace regolith {
+namespace regolith::analysis {
 
 struct PeerCut {
   double gravity = 0;
@@ -47,4 +47,4 @@ Rgb peerCodeColour(const std::string& code);
 // OUT/spread.csv (peerSpread, where nudged cuts exist) and OUT/peer_cutting.md.
 void writePeerReport(const std::string& folder, const std::string& out);
 
-}  // namespace regolith
+}  // namespace regolith::analysis

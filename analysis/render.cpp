@@ -46,7 +46,7 @@
 
 namespace fs = std::filesystem;
 
-namespace regolith {
+namespace regolith::analysis {
 
 Field parseField(const std::string& name) {
   if (name == "displacement") return Field::displacement;
@@ -550,4 +550,4 @@ int runRender(const std::string& snapshot, const std::string& out, const RenderO
   return 0;
 }
 
-}  // namespace regolith
+}  // namespace regolith::analysis

@@ -5,7 +5,7 @@
 
 #include "analysis/image.hpp"
 
-namespace regolith {
+namespace regolith::analysis {
 
 enum class Field { displacement, velocity, void_ratio, coordination };
 Field parseField(const std::string& name);  // throws std::invalid_argument
@@ -43,4 +43,4 @@ int runRender(const std::string& snapshot, const std::string& out, const RenderO
 void parseSize(const std::string& text, int& width, int& height);
 void parseRange(const std::string& text, double& lo, double& hi);
 
-}  // namespace regolith
+}  // namespace regolith::analysis

@@ -19,20 +19,20 @@
 #include <spdlog/spdlog.h>
 #include <nlohmann/json.hpp>
 
-#include "analysis/calibration.hpp"
 #include "analysis/analytic_cut.hpp"
+#include "analysis/calibration.hpp"
 #include "analysis/figures.hpp"
 #include "analysis/paper_claims.hpp"
 #include "analysis/paper_reference.hpp"
-#include "tables/reductions.hpp"
-#include "tables/results.hpp"
 #include "analysis/run_groups.hpp"
 #include "analysis/scenario_views.hpp"
 #include "analysis/study_data.hpp"
+#include "tables/reductions.hpp"
+#include "tables/results.hpp"
 
 namespace fs = std::filesystem;
 
-namespace regolith {
+namespace regolith::analysis {
 namespace {
 const double kNaN = std::numeric_limits<double>::quiet_NaN();
 constexpr double kG = 9.8;  // m/s^2 per gravity factor, as in the paper
@@ -221,7 +221,7 @@ std::optional<ReportBlock> stoodRunsNote(const StudyData& s) {
 
 namespace {
 
-ReportBlock csvTable(const CsvTable& t, double percent_from = -1) {
+ReportBlock csvTable(const tables::CsvTable& t, double percent_from = -1) {
   std::vector<std::vector<std::string>> rows;
   for (const auto& r : t.rows) {
     std::vector<std::string> row;
@@ -245,7 +245,7 @@ Stress ourStress(const StudyData& s, const std::string& env, double g) {
     const fs::path p = fs::path(s.cacheDir()) / ("consolidated-" + r->consolidated) / "result.json";
     if (r->consolidated.empty() || !fs::exists(p)) continue;
     try {
-      const JobResult jr = readResult(p.string());
+      const tables::JobResult jr = tables::readResult(p.string());
       auto get = [&](const char* k) {
         auto it = jr.columns.find(k);
         return it == jr.columns.end() ? kNaN : toNumber(it->second);
@@ -259,7 +259,7 @@ Stress ourStress(const StudyData& s, const std::string& env, double g) {
     }
   }
   Stress st;
-  auto mean = [](const std::vector<double>& v) { return v.empty() ? kNaN : meanSpread(v).mean; };
+  auto mean = [](const std::vector<double>& v) { return v.empty() ? kNaN : tables::meanSpread(v).mean; };
   st.sv = mean(sv), st.sh = mean(sh), st.k0 = mean(k0), st.e = mean(e);
   return st;
 }
@@ -284,7 +284,7 @@ std::vector<ReportBlock> paperSection(const StudyData& s, const std::string& ref
   // Parameters.
   const fs::path pp = fs::path(ref) / "paper_parameters.csv";
   if (fs::exists(pp) && !s.runs.empty()) {
-    const CsvTable t = readCsv(pp.string());
+    const tables::CsvTable t = tables::readCsv(pp.string());
     const std::map<std::string, std::string> ours{{"e", "specimen.void_ratio"},
                                                   {"rho", "material.density"},
                                                   {"kn", "material.kn"},
@@ -336,7 +336,7 @@ std::vector<ReportBlock> paperSection(const StudyData& s, const std::string& ref
   const fs::path ps = fs::path(ref) / "paper_initial_stress.csv";
   if (fs::exists(ps)) {
     const Columns c = readColumns(ps.string());
-    const CsvTable t = readCsv(ps.string());
+    const tables::CsvTable t = tables::readCsv(ps.string());
     std::vector<std::vector<std::string>> rows;
     for (std::size_t i = 0; i < t.rows.size(); ++i) {
       const std::string env = t.rows[i][0];
@@ -371,7 +371,7 @@ std::vector<ReportBlock> paperSection(const StudyData& s, const std::string& ref
   // The paper's cutting results, row by row.
   const fs::path pcut = fs::path(ref) / "paper_cutting.csv";
   if (fs::exists(pcut) && !s.runs.empty()) {
-    const std::vector<ClaimRow> claims = judgePaperCutting(cuttingOutcomes(s), readCsv(pcut.string()));
+    const std::vector<ClaimRow> claims = judgePaperCutting(cuttingOutcomes(s), tables::readCsv(pcut.string()));
     int holds = 0, fails = 0;
     std::vector<std::vector<std::string>> rows;
     for (const ClaimRow& c : claims) {
@@ -592,7 +592,7 @@ std::vector<ReportBlock> calibrationSection(const StudyData& s, const std::strin
 
 namespace {
 
-std::string meanSd(const MeanSpread& m, int decimals) {
+std::string meanSd(const tables::MeanSpread& m, int decimals) {
   if (m.n == 0) return "";
   if (m.n == 1) return fmt::format("{:.{}f}", m.mean, decimals);
   return fmt::format("{:.{}f} +/- {:.{}f}", m.mean, decimals, m.sd, decimals);
@@ -608,7 +608,7 @@ std::string angleCell(const std::map<double, double>& angle_by_x, double x) {
 // seeds' mean slope (in `slope`'s unit) with its t test and verdict; with one seed, a line
 // saying there is no scatter to weigh it against.
 void trendBlocks(std::vector<ReportBlock>& out, const std::string& label, const std::vector<std::string>& header,
-                 const std::vector<std::vector<std::string>>& rows, const MeanSpread& slope, const std::string& unit,
+                 const std::vector<std::vector<std::string>>& rows, const tables::MeanSpread& slope, const std::string& unit,
                  const std::string& test, const std::string& verdict) {
   if (!label.empty()) out.push_back(heading(label, 3));
   out.push_back(table(header, rows));
@@ -622,7 +622,7 @@ void trendBlocks(std::vector<ReportBlock>& out, const std::string& label, const 
 
 // Whether a trend rises; where it was not detected, how steep a rise is still ruled out (the
 // one-sided upper bound of the seeds' mean slope; `slope` in deg per 0.1 of damping).
-std::string riseVerdict(bool rises, const MeanSpread& slope) {
+std::string riseVerdict(bool rises, const tables::MeanSpread& slope) {
   if (rises) return "it rises with damping";
   std::string v = fmt::format("no rise at {:.0f} % confidence", 100 * DampingTrend::kConfidence);
   if (slope.n >= 2)
@@ -662,7 +662,7 @@ std::vector<ReportBlock> dampingTrendSection(const StudyData& s) {
     }
     std::vector<std::string> across{"mean +/- sd"};
     for (double xi : t.dampings) across.push_back(meanSd(t.angle_by_damping.at(xi), 1));
-    MeanSpread slope = t.slope;
+    tables::MeanSpread slope = t.slope;
     slope.mean *= 0.1;
     slope.sd *= 0.1;
     across.insert(across.end(), {"", meanSd(slope, 2), ""});
@@ -685,7 +685,7 @@ std::vector<ReportBlock> dampingTrendSection(const StudyData& s) {
       row.push_back(fmt::format("{:+.2f}", 0.1 * ps.mean));
       rows.push_back(std::move(row));
     }
-    MeanSpread slope = t.slope;
+    tables::MeanSpread slope = t.slope;
     slope.mean *= 0.1;
     slope.sd *= 0.1;
     const std::string label = t.label + ", every gravity together";
@@ -906,8 +906,8 @@ std::vector<ReportBlock> choiceEffectSection(const StudyData& s) {
     out.push_back(table({"runs", "seed", fmt::format("{} ({})", ref, unit), fmt::format("{} ({})", val, unit),
                          fmt::format("difference ({})", du)},
                         rows));
-    const MeanSpread& d = e.difference;
-    const MeanSpread& sd = e.seed_difference;
+    const tables::MeanSpread& d = e.difference;
+    const tables::MeanSpread& sd = e.seed_difference;
     const std::string by_seed =
         sd.n >= 2 ? fmt::format("; seed by seed {:+.2f} +/- {:.2f} {} over {} seeds (|t| = {:.2f} against {:.2f})",
                                 sd.mean, sd.sd, du, sd.n, std::abs(e.seedT()), e.seedTCritical())
@@ -1033,10 +1033,10 @@ int runReport(const std::string& dir, const ReportOptions& options) {
 
   const std::string md = (fs::path(s.dir) / "report.md").string();
   const std::string html = (fs::path(s.dir) / "report.html").string();
-  writeTextAtomically(md, toMarkdown(b));
-  writeTextAtomically(html, toHtml(b, s.dir));
+  tables::writeTextAtomically(md, toMarkdown(b));
+  tables::writeTextAtomically(html, toHtml(b, s.dir));
   spdlog::info("wrote {} and {} ({} figures)", md, html, figures.size());
   return 0;
 }
 
-}  // namespace regolith
+}  // namespace regolith::analysis

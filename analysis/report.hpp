@@ -5,7 +5,7 @@
 #include <string>
 #include <vector>
 
-namespace regolith {
+namespace regolith::analysis {
 
 // One piece of the report, rendered to Markdown and to HTML alike.
 struct ReportBlock {
@@ -72,4 +72,4 @@ std::vector<ReportBlock> calibrationSection(const StudyData& s, const std::strin
 
 int runReport(const std::string& dir, const ReportOptions& options);
 
-}  // namespace regolith
+}  // namespace regolith::analysis

@@ -6,7 +6,7 @@
 
 #include "tables/repose_reading.hpp"
 
-namespace regolith {
+namespace regolith::analysis {
 
 bool settled(const StudyRun& r) {
   auto it = r.summary.find("settled");
@@ -15,7 +15,7 @@ bool settled(const StudyRun& r) {
 
 bool faceStood(const StudyRun& r) {
   // No run-out or no d_min in the record: NaN, not stood.
-  return reposeFaceStood(r.number("runout_m"), r.parameter("specimen.d_min", std::numeric_limits<double>::quiet_NaN()));
+  return tables::reposeFaceStood(r.number("runout_m"), r.parameter("specimen.d_min", std::numeric_limits<double>::quiet_NaN()));
 }
 
 bool angleCounts(const StudyRun& r) { return settled(r) && !faceStood(r); }
@@ -48,7 +48,7 @@ std::string dampingAxis(const StudyData& s) {
 
 double slumpDamping(const StudyRun& r) {
   // repose.damping_ratio is absent from older runs' run.json: the material's, then.
-  return slumpDampingRatio(r.parameter(kSlumpDampingAxis, -1.0),
+  return tables::slumpDampingRatio(r.parameter(kSlumpDampingAxis, -1.0),
                            r.parameter(kDampingAxis, std::numeric_limits<double>::quiet_NaN()));
 }
 
@@ -98,4 +98,4 @@ std::vector<RunGroup> groupRuns(const StudyData& s, const std::vector<std::strin
   return groups;
 }
 
-}  // namespace regolith
+}  // namespace regolith::analysis

@@ -8,7 +8,7 @@
 
 #include "analysis/study_data.hpp"
 
-namespace regolith {
+namespace regolith::analysis {
 
 // The swept axes the calibration figures and scores plot along.
 inline constexpr const char* kConfiningAxis = "biaxial.confining_kPa";
@@ -54,4 +54,4 @@ struct RunGroup {
 std::vector<RunGroup> groupRuns(const StudyData& s, const std::vector<std::string>& plotted,
                                 bool by_gravity);
 
-}  // namespace regolith
+}  // namespace regolith::analysis

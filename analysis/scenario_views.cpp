@@ -1,6 +1,6 @@
 #include "analysis/scenario_views.hpp"
 
-namespace regolith {
+namespace regolith::analysis {
 
 namespace {
 
@@ -85,4 +85,4 @@ const ScenarioView& scenarioView(const std::string& scenario) {
   return unknown;
 }
 
-}  // namespace regolith
+}  // namespace regolith::analysis

@@ -14,7 +14,7 @@
 #include "analysis/report.hpp"
 #include "analysis/study_data.hpp"
 
-namespace regolith {
+namespace regolith::analysis {
 
 // What a scenario's runs are held against among the paper's calibration values.
 enum class Calibrates { nothing, repose_angle, biaxial_strength };
@@ -40,4 +40,4 @@ const ScenarioView* findScenarioView(const std::string& scenario);  // nullptr: 
 // it (runFigures says so) and the plain report.
 const ScenarioView& scenarioView(const std::string& scenario);
 
-}  // namespace regolith
+}  // namespace regolith::analysis

@@ -19,7 +19,7 @@
 
 namespace fs = std::filesystem;
 
-namespace regolith {
+namespace regolith::analysis {
 namespace {
 const double kNaN = std::numeric_limits<double>::quiet_NaN();
 
@@ -45,21 +45,21 @@ void indexAxes(StudyData& s) {
 
 // An aggregate table (pooled over seeds) under --only terms: its rows on the filtered values
 // where it has every filtered axis as a column; dropped where it pools over one of them.
-std::optional<CsvTable> onlyRows(const std::optional<CsvTable>& t, const std::vector<OnlyTerm>& terms) {
+std::optional<tables::CsvTable> onlyRows(const std::optional<tables::CsvTable>& t, const std::vector<tables::OnlyTerm>& terms) {
   if (!t) return t;
   const auto& h = t->header;
-  for (const OnlyTerm& term : terms)
+  for (const tables::OnlyTerm& term : terms)
     if (term.axis.empty() || std::find(h.begin(), h.end(), term.axis) == h.end()) {
       spdlog::info("--only: {} pools over {}; left out", fs::path(t->path).filename().string(),
                    term.axis.empty() ? "runs" : term.axis);
       return std::nullopt;
     }
-  CsvTable out{t->path, h, {}};
+  tables::CsvTable out{t->path, h, {}};
   for (const auto& row : t->rows) {
     const auto value_of = [&](const std::string& axis) -> std::optional<std::string> {
       return row[std::find(h.begin(), h.end(), axis) - h.begin()];
     };
-    if (matchesOnlyFilter("", value_of, terms)) out.rows.push_back(row);
+    if (tables::matchesOnlyFilter("", value_of, terms)) out.rows.push_back(row);
   }
   return out;
 }
@@ -73,7 +73,7 @@ double toNumber(const std::string& s) {
 }
 
 Columns readColumns(const std::string& path) {
-  const CsvTable t = readCsv(path);
+  const tables::CsvTable t = tables::readCsv(path);
   Columns c;
   for (std::size_t j = 0; j < t.header.size(); ++j) {
     auto& col = c[t.header[j]];
@@ -117,7 +117,7 @@ StudyData loadStudy(const std::string& dir_in) {
   if (!fs::exists(summary))
     throw std::runtime_error(s.dir +
                              ": no summary.csv (not a study folder, or not summarized yet)");
-  s.summary = readCsv(summary.string());
+  s.summary = tables::readCsv(summary.string());
   const auto& h = s.summary.header;
   auto col = [&](const std::string& name) {
     auto it = std::find(h.begin(), h.end(), name);
@@ -144,7 +144,7 @@ StudyData loadStudy(const std::string& dir_in) {
         std::ifstream in(rj);
         const auto j = nlohmann::json::parse(in);
         r.consolidated = j.value("consolidated", "");
-        r.binary = recordedBinary(j);
+        r.binary = tables::recordedBinary(j);
         if (j.contains("parameters"))
           for (const auto& [k, v] : j["parameters"].items())
             if (v.is_number()) r.parameters[k] = v.get<double>();
@@ -155,10 +155,10 @@ StudyData loadStudy(const std::string& dir_in) {
     s.runs.push_back(std::move(r));
   }
   indexAxes(s);
-  if (fs::exists(dir / "vdw_fraction.csv")) s.vdw = readCsv((dir / "vdw_fraction.csv").string());
-  if (fs::exists(dir / "fits.csv")) s.fits = readCsv((dir / "fits.csv").string());
+  if (fs::exists(dir / "vdw_fraction.csv")) s.vdw = tables::readCsv((dir / "vdw_fraction.csv").string());
+  if (fs::exists(dir / "fits.csv")) s.fits = tables::readCsv((dir / "fits.csv").string());
   if (fs::exists(dir / "mohr_coulomb.csv"))
-    s.mohr_coulomb = readCsv((dir / "mohr_coulomb.csv").string());
+    s.mohr_coulomb = tables::readCsv((dir / "mohr_coulomb.csv").string());
   if (fs::exists(dir / "manifest.toml")) {
     std::ifstream in(dir / "manifest.toml");
     std::stringstream ss;
@@ -182,7 +182,7 @@ std::vector<std::pair<std::string, int>> runBinaries(const StudyData& s) {
 }
 
 StudyData onlyRuns(const StudyData& s, const std::string& filter) {
-  const std::vector<OnlyTerm> terms = parseOnlyFilter(filter);
+  const std::vector<tables::OnlyTerm> terms = tables::parseOnlyFilter(filter);
   if (terms.empty()) return s;
   const auto& h = s.summary.header;
   StudyData out = s;
@@ -194,7 +194,7 @@ StudyData onlyRuns(const StudyData& s, const std::string& filter) {
       if (std::find(h.begin(), h.end(), axis) == h.end()) return std::nullopt;
       return r.summary.at(axis);
     };
-    if (!matchesOnlyFilter(r.id, value_of, terms)) continue;
+    if (!tables::matchesOnlyFilter(r.id, value_of, terms)) continue;
     out.runs.push_back(r);
     out.summary.rows.push_back(s.summary.rows[i]);
   }
@@ -221,7 +221,7 @@ Stat runStat(const std::vector<const StudyRun*>& runs, const std::string& column
     st.mean = st.sd = kNaN;
     return st;
   }
-  const MeanSpread m = meanSpread(v);
+  const tables::MeanSpread m = tables::meanSpread(v);
   st.mean = m.mean;
   st.sd = m.sd;
   st.n = m.n;
@@ -248,4 +248,4 @@ std::vector<std::pair<double, std::string>> readCollection(const std::string& pv
   return out;
 }
 
-}  // namespace regolith
+}  // namespace regolith::analysis

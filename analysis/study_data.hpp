@@ -8,7 +8,7 @@
 
 #include "tables/table_diff.hpp"
 
-namespace regolith {
+namespace regolith::analysis {
 
 // The number a CSV cell holds; NaN when it holds none.
 double toNumber(const std::string& s);
@@ -31,14 +31,14 @@ struct StudyRun {
 
 struct StudyData {
   std::string dir, name, scenario;
-  CsvTable summary;
+  tables::CsvTable summary;
   std::vector<StudyRun> runs;             // in summary.csv order
   std::vector<double> gravities;          // sorted
   std::vector<std::string> environments;  // terrestrial first, then lunar, then others
   std::vector<std::string> seeds;
   std::vector<std::string> extra_axes;  // summary columns of other swept parameters (dotted)
-  std::optional<CsvTable> vdw, fits;
-  std::optional<CsvTable> mohr_coulomb;  // biaxial studies: the fitted peak envelopes
+  std::optional<tables::CsvTable> vdw, fits;
+  std::optional<tables::CsvTable> mohr_coulomb;  // biaxial studies: the fitted peak envelopes
   std::string manifest_text;
   std::string cacheDir() const;  // DIR/../cache
   std::vector<const StudyRun*> select(const std::string& environment, double gravity) const;
@@ -72,4 +72,4 @@ std::string gravityLabel(double g);
 // The collection (.pvd) entries: (timestep, file path).
 std::vector<std::pair<double, std::string>> readCollection(const std::string& pvd_path);
 
-}  // namespace regolith
+}  // namespace regolith::analysis

@@ -9,7 +9,7 @@
 
 #include <fmt/format.h>
 
-namespace regolith {
+namespace regolith::core {
 
 Particles loadBedCsv(const std::string& path, double density, double thickness) {
   std::ifstream in(path);
@@ -54,4 +54,4 @@ void saveBedCsv(const std::string& path, const Particles& p) {
   std::filesystem::rename(tmp, path);
 }
 
-}  // namespace regolith
+}  // namespace regolith::core

@@ -4,7 +4,7 @@
 
 #include "core/particles.hpp"
 
-namespace regolith {
+namespace regolith::core {
 
 // Throws std::runtime_error naming the file and line on malformed input.
 Particles loadBedCsv(const std::string& path, double density, double thickness = 1.0);
@@ -13,4 +13,4 @@ Particles loadBedCsv(const std::string& path, double density, double thickness =
 // renamed into place, so a reader never sees half a bed.
 void saveBedCsv(const std::string& path, const Particles& p);
 
-}  // namespace regolith
+}  // namespace regolith::core

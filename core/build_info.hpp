@@ -2,7 +2,7 @@
 // What built this binary: stamped into every output (provenance).
 #include <string>
 
-namespace regolith {
+namespace regolith::core {
 
 struct BuildInfo {
   std::string version;
@@ -14,4 +14,4 @@ struct BuildInfo {
 
 const BuildInfo& buildInfo();
 
-}  // namespace regolith
+}  // namespace regolith::core

@@ -8,7 +8,7 @@
 #include "core/build_info.hpp"
 #include "core/hdf5_io.hpp"
 
-namespace regolith {
+namespace regolith::core {
 
 namespace {
 
@@ -184,4 +184,4 @@ std::map<std::string, std::string> readCheckpointAttributes(const std::string& p
   return out;
 }
 
-}  // namespace regolith
+}  // namespace regolith::core

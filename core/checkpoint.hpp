@@ -6,7 +6,7 @@
 
 #include "core/world.hpp"
 
-namespace regolith {
+namespace regolith::core {
 
 inline constexpr std::int64_t kCheckpointSchema = 1;
 
@@ -24,4 +24,4 @@ std::map<std::string, std::string> readCheckpointAttributes(const std::string& p
 // Just the disks of a checkpoint (to start another stage from a stored packing).
 Particles readCheckpointParticles(const std::string& path);
 
-}  // namespace regolith
+}  // namespace regolith::core

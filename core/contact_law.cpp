@@ -5,7 +5,7 @@
 
 #include <fmt/format.h>
 
-namespace regolith {
+namespace regolith::core {
 
 namespace {
 
@@ -110,4 +110,4 @@ ContactLaw wallLaw(const Material& m, const Environment& env, const WallSurface&
   return law;
 }
 
-}  // namespace regolith
+}  // namespace regolith::core

@@ -7,7 +7,7 @@
 #include <string_view>
 #include <vector>
 
-namespace regolith {
+namespace regolith::core {
 
 enum class CommonRadius { Harmonic, Mean };
 enum class StiffnessReading { Contact, PerBall };
@@ -215,4 +215,4 @@ inline ContactForces evaluate(const ContactLaw& law, const ContactKinematics& k,
   return evaluate(law, k, contactConstants(law, k.rbar, k.m_eff), h, dt);
 }
 
-}  // namespace regolith
+}  // namespace regolith::core

@@ -3,7 +3,7 @@
 // draw of a stream is a pure function of (seed, stream, k), whatever the order of draws.
 #include <cstdint>
 
-namespace regolith {
+namespace regolith::core {
 
 inline std::uint64_t splitmix64(std::uint64_t z) {
   z += 0x9e3779b97f4a7c15ull;
@@ -18,4 +18,4 @@ inline double counterUniform(std::uint64_t seed, std::uint64_t stream, std::uint
   return static_cast<double>(h >> 11) * 0x1.0p-53;
 }
 
-}  // namespace regolith
+}  // namespace regolith::core

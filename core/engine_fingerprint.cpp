@@ -8,7 +8,7 @@
 #include "core/state_hash.hpp"
 #include "core/world.hpp"
 
-namespace regolith {
+namespace regolith::core {
 
 // 12 x 16 disks of 1.5-2.0 mm radius, 2 % overlapping their neighbours and thrown at up to
 // 0.5 m/s and 100 rad/s, in a 5 cm box under 1 g whose right wall moves in at 2 cm/s.
@@ -65,4 +65,4 @@ std::uint64_t engineFingerprint(const Material& material, const Environment& env
   return workloadHash(material, environment);
 }
 
-}  // namespace regolith
+}  // namespace regolith::core

@@ -11,7 +11,7 @@
 #include "core/contact_law.hpp"
 #include "core/world.hpp"
 
-namespace regolith {
+namespace regolith::core {
 
 // Of the given material (Table 1 by default) in both built-in environments; about 1e6
 // particle-steps, a few tens of ms. `regolith --version` prints it.
@@ -23,4 +23,4 @@ std::uint64_t engineFingerprint(const Material& material, const Environment& env
 // The workload those hash the state of, stepped (for tests: that it stays stable).
 World fingerprintWorkload(const Material& material, const Environment& environment);
 
-}  // namespace regolith
+}  // namespace regolith::core

@@ -1,6 +1,6 @@
 #include "core/hdf5_io.hpp"
 
-namespace regolith::h5 {
+namespace regolith::core::h5 {
 
 namespace {
 
@@ -76,4 +76,4 @@ std::string readStringAttribute(const H5::H5Object& o, const std::string& name) 
   return v;
 }
 
-}  // namespace regolith::h5
+}  // namespace regolith::core::h5

@@ -6,7 +6,7 @@
 
 #include <H5Cpp.h>
 
-namespace regolith::h5 {
+namespace regolith::core::h5 {
 
 void writeArray(H5::Group& g, const std::string& name, const std::vector<double>& v);
 void writeArray(H5::Group& g, const std::string& name, const std::vector<std::uint32_t>& v);
@@ -23,4 +23,4 @@ double readDoubleAttribute(const H5::H5Object& o, const std::string& name);
 std::int64_t readIntAttribute(const H5::H5Object& o, const std::string& name);
 std::string readStringAttribute(const H5::H5Object& o, const std::string& name);
 
-}  // namespace regolith::h5
+}  // namespace regolith::core::h5

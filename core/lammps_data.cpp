@@ -9,7 +9,7 @@
 
 #include <fmt/format.h>
 
-namespace regolith {
+namespace regolith::core {
 
 void writeLammpsData(const std::string& path, const Particles& p, double density, const LammpsBox& box,
                      const std::string& title) {
@@ -136,4 +136,4 @@ LammpsData readLammpsData(const std::string& path) {
   return d;
 }
 
-}  // namespace regolith
+}  // namespace regolith::core

@@ -6,7 +6,7 @@
 
 #include "core/particles.hpp"
 
-namespace regolith {
+namespace regolith::core {
 
 struct LammpsBox {
   double xlo = 0, xhi = 0, ylo = 0, yhi = 0, zlo = -0.5, zhi = 0.5;
@@ -34,4 +34,4 @@ void writeLammpsData(const std::string& path, const Particles& p, double density
 // file and line on malformed input, a count that does not match, or a disk off the z = 0 plane.
 LammpsData readLammpsData(const std::string& path);
 
-}  // namespace regolith
+}  // namespace regolith::core

@@ -4,7 +4,7 @@
 #include <cmath>
 #include <numeric>
 
-namespace regolith {
+namespace regolith::core {
 
 namespace {
 
@@ -120,4 +120,4 @@ std::vector<std::size_t> spatialOrder(const Particles& p, double cell_size) {
   return {grid.particles.begin(), grid.particles.end()};
 }
 
-}  // namespace regolith
+}  // namespace regolith::core

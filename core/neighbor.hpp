@@ -8,7 +8,7 @@
 
 #include "core/particles.hpp"
 
-namespace regolith {
+namespace regolith::core {
 
 struct PairList {
   std::vector<std::uint32_t> first, second;  // slot s holds pair (first[s], second[s]), first < second
@@ -27,4 +27,4 @@ PairList bruteForcePairList(const Particles& p, double skin);
 // within a cell: applying it keeps neighbours close in memory.
 std::vector<std::size_t> spatialOrder(const Particles& p, double cell_size);
 
-}  // namespace regolith
+}  // namespace regolith::core

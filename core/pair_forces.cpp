@@ -12,7 +12,7 @@
 #include <hwy/highway.h>
 
 HWY_BEFORE_NAMESPACE();
-namespace regolith {
+namespace regolith::core {
 namespace HWY_NAMESPACE {
 namespace hn = hwy::HWY_NAMESPACE;
 
@@ -117,11 +117,11 @@ const char* TargetName() { return hwy::TargetName(HWY_TARGET); }
 std::size_t LaneCount() { return hn::Lanes(hn::ScalableTag<double>()); }
 
 }  // namespace HWY_NAMESPACE
-}  // namespace regolith
+}  // namespace regolith::core
 HWY_AFTER_NAMESPACE();
 
 #if HWY_ONCE
-namespace regolith {
+namespace regolith::core {
 
 static_assert(sizeof(SlotForces) == 4 * sizeof(double), "StoreInterleaved4 writes slots as 4 doubles");
 
@@ -208,5 +208,5 @@ void withSimdTarget(const std::string& target, void (*body)(void*), void* contex
   hwy::GetChosenTarget().Update(hwy::SupportedTargets());
 }
 
-}  // namespace regolith
+}  // namespace regolith::core
 #endif  // HWY_ONCE

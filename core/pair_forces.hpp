@@ -20,7 +20,7 @@
 
 #include "core/contact_law.hpp"
 
-namespace regolith {
+namespace regolith::core {
 
 // Force on the second body, torques on the first and the second: side by side, so the
 // gather's scattered reads of a slot touch one cache line, not three.
@@ -79,4 +79,4 @@ std::vector<std::string> simdTargetsAvailable();
 // Runs `body` with the SIMD path forced onto the named target, then restores the choice.
 void withSimdTarget(const std::string& target, void (*body)(void*), void* context);
 
-}  // namespace regolith
+}  // namespace regolith::core

@@ -3,7 +3,7 @@
 #include <algorithm>
 #include <numbers>
 
-namespace regolith {
+namespace regolith::core {
 
 namespace {
 template <class T>
@@ -44,4 +44,4 @@ double Particles::minMass() const { return m.empty() ? 0.0 : *std::min_element(m
 double Particles::maxRadius() const { return r.empty() ? 0.0 : *std::max_element(r.begin(), r.end()); }
 double Particles::minRadius() const { return r.empty() ? 0.0 : *std::min_element(r.begin(), r.end()); }
 
-}  // namespace regolith
+}  // namespace regolith::core

@@ -5,7 +5,7 @@
 #include <cstdint>
 #include <vector>
 
-namespace regolith {
+namespace regolith::core {
 
 struct Particles {
   std::vector<std::uint32_t> id;
@@ -39,4 +39,4 @@ struct Particles {
   double minRadius() const;
 };
 
-}  // namespace regolith
+}  // namespace regolith::core

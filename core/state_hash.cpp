@@ -6,7 +6,7 @@
 
 #include <fmt/format.h>
 
-namespace regolith {
+namespace regolith::core {
 
 std::uint64_t stateHash(const Particles& p) {
   std::vector<std::size_t> order(p.size());
@@ -29,4 +29,4 @@ std::uint64_t stateHash(const Particles& p) {
 
 std::string hexHash(std::uint64_t h) { return fmt::format("{:016x}", h); }
 
-}  // namespace regolith
+}  // namespace regolith::core

@@ -6,9 +6,9 @@
 
 #include "core/particles.hpp"
 
-namespace regolith {
+namespace regolith::core {
 
 std::uint64_t stateHash(const Particles& p);
 std::string hexHash(std::uint64_t h);
 
-}  // namespace regolith
+}  // namespace regolith::core

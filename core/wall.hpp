@@ -6,7 +6,7 @@
 
 #include "core/contact_law.hpp"
 
-namespace regolith {
+namespace regolith::core {
 
 using Vec2 = Eigen::Vector2d;
 
@@ -27,4 +27,4 @@ struct Wall {
   double momentAbout(const Vec2& p) const { return moment_origin - cross(p, force); }
 };
 
-}  // namespace regolith
+}  // namespace regolith::core

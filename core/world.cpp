@@ -8,7 +8,7 @@
 #include <fmt/format.h>
 #include <omp.h>
 
-namespace regolith {
+namespace regolith::core {
 
 namespace {
 
@@ -548,4 +548,4 @@ void World::restore(Particles p, double time, std::int64_t step,
   forces_valid_ = true;
 }
 
-}  // namespace regolith
+}  // namespace regolith::core

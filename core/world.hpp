@@ -22,7 +22,7 @@
 #include "core/particles.hpp"
 #include "core/wall.hpp"
 
-namespace regolith {
+namespace regolith::core {
 
 class World;
 
@@ -191,4 +191,4 @@ class World {
 // Delta t = f sqrt(m_min / k_n) (docs/model.md §4); f > 0.3 is refused unless forced.
 double stableTimeStep(double min_mass, double kn, double fraction, bool force = false);
 
-}  // namespace regolith
+}  // namespace regolith::core

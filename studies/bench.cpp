@@ -10,11 +10,11 @@
 #include <spdlog/spdlog.h>
 
 #include "core/bed_io.hpp"
-#include "studies/bench_bed.hpp"
 #include "core/state_hash.hpp"
 #include "core/world.hpp"
+#include "studies/bench_bed.hpp"
 
-namespace regolith {
+namespace regolith::studies {
 
 namespace {
 double peakRssMb() {
@@ -29,8 +29,8 @@ int runBench(const BenchOptions& o) {
     spdlog::error("regolith bench: give a bed, --generate N (one the project makes) or --bed FILE");
     return 2;
   }
-  const Material material;  // Table 1
-  World world(material, builtinEnvironment(o.environment));
+  const core::Material material;  // Table 1
+  core::World world(material, core::builtinEnvironment(o.environment));
   double width = o.width;
   std::string bed_name = o.bed;
   if (o.generate > 0) {
@@ -40,14 +40,14 @@ int runBench(const BenchOptions& o) {
                            bed.block, bed.block_file);
     world.particles() = std::move(bed.particles);
   } else {
-    world.particles() = loadBedCsv(o.bed, material.density, material.thickness);
+    world.particles() = core::loadBedCsv(o.bed, material.density, material.thickness);
   }
-  if (!o.save_bed.empty()) saveBedCsv(o.save_bed, world.particles());
+  if (!o.save_bed.empty()) core::saveBedCsv(o.save_bed, world.particles());
   const double r_min = world.particles().minRadius();
   world.setSkin(o.skin > 0 ? o.skin : 0.1 * r_min);
   world.setSortInterval(o.sort_interval);
   world.setThreads(o.threads);
-  world.setPairKernel(pairKernelByName(o.kernel));
+  world.setPairKernel(core::pairKernelByName(o.kernel));
   world.setTimeStep(o.dt);
   world.setGravity({0.0, -9.8});
 
@@ -60,7 +60,7 @@ int runBench(const BenchOptions& o) {
 
   const std::size_t n = world.particles().size();
   const std::int64_t report_every = std::max<std::int64_t>(1, o.steps / 10);
-  const std::string target = o.kernel != "simd" ? "none" : o.simd_target.empty() ? simdTarget() : o.simd_target;
+  const std::string target = o.kernel != "simd" ? "none" : o.simd_target.empty() ? core::simdTarget() : o.simd_target;
   const auto t0 = std::chrono::steady_clock::now();
   std::function<void()> stepping = [&] {
     for (std::int64_t s = 0; s < o.steps; ++s) {
@@ -76,7 +76,7 @@ int runBench(const BenchOptions& o) {
   if (o.simd_target.empty())
     stepping();
   else  // the same bits on every target; only the speed may differ
-    withSimdTarget(o.simd_target, [](void* f) { (*static_cast<std::function<void()>*>(f))(); }, &stepping);
+    core::withSimdTarget(o.simd_target, [](void* f) { (*static_cast<std::function<void()>*>(f))(); }, &stepping);
   const double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
 
   const auto e = world.energy();
@@ -98,9 +98,9 @@ int runBench(const BenchOptions& o) {
   fmt::print("particle_steps_per_s={:.6e}\n", static_cast<double>(n) * o.steps / seconds);
   fmt::print("peak_rss_mb={:.1f}\n", peakRssMb());
   fmt::print("peak_rss_kb_per_disk={:.2f}\n", peakRssMb() * 1024.0 / static_cast<double>(n));
-  fmt::print("state_hash={}\n", hexHash(stateHash(world.particles())));
+  fmt::print("state_hash={}\n", core::hexHash(core::stateHash(world.particles())));
   std::fflush(stdout);
   return 0;
 }
 
-}  // namespace regolith
+}  // namespace regolith::studies

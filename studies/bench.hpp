@@ -5,7 +5,7 @@
 #include <cstdint>
 #include <string>
 
-namespace regolith {
+namespace regolith::studies {
 
 struct BenchOptions {
   std::string bed;                 // a bed CSV, in a bin 0.5 m wide; or
@@ -27,4 +27,4 @@ struct BenchOptions {
 // Runs the workload and prints its figures to stdout; returns the process exit code.
 int runBench(const BenchOptions& options);
 
-}  // namespace regolith
+}  // namespace regolith::studies

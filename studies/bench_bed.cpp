@@ -12,7 +12,7 @@
 #include "core/counter_rng.hpp"
 #include "core/world.hpp"
 
-namespace regolith {
+namespace regolith::studies {
 
 namespace {
 
@@ -29,13 +29,13 @@ double blockWidth(std::int64_t disks) {
 
 }  // namespace
 
-Particles depositBenchBlock(std::int64_t disks, std::uint64_t seed, int threads, double* width) {
+core::Particles depositBenchBlock(std::int64_t disks, std::uint64_t seed, int threads, double* width) {
   if (disks < 100) throw std::invalid_argument(fmt::format("a bench bed needs at least 100 disks, not {}", disks));
   // Table 1, but frictionless disks: they pack as densely as the paper's ground (coordination
   // about 3.7) instead of locking up loose.
-  Material material;
+  core::Material material;
   material.friction = 0.0;
-  World world(material, builtinEnvironment("terrestrial"));
+  core::World world(material, core::builtinEnvironment("terrestrial"));
   const std::int64_t columns = (disks + kRows - 1) / kRows;
   const double w = blockWidth(disks);
   auto& p = world.particles();
@@ -44,10 +44,10 @@ Particles depositBenchBlock(std::int64_t disks, std::uint64_t seed, int threads,
     const std::int64_t row = k / columns, col = k % columns;
     const double x = 0.5 * kPitch + col * kPitch + (row % 2 ? 0.5 * kPitch : 0.0);
     const double y = 0.5 * kPitch + row * kPitch * std::sqrt(3.0) / 2.0;
-    const double r = 0.75e-3 + 0.25e-3 * counterUniform(seed, 0, id);
+    const double r = 0.75e-3 + 0.25e-3 * core::counterUniform(seed, 0, id);
     const std::size_t i = p.add(id, x, y, r, material.density, material.thickness);
-    p.vx[i] = 0.01 * (2.0 * counterUniform(seed, 1, id) - 1.0);
-    p.vy[i] = 0.01 * (2.0 * counterUniform(seed, 2, id) - 1.0);
+    p.vx[i] = 0.01 * (2.0 * core::counterUniform(seed, 1, id) - 1.0);
+    p.vy[i] = 0.01 * (2.0 * core::counterUniform(seed, 2, id) - 1.0);
   }
   const double top = 0.3;
   world.addWall({.name = "floor", .a = {0.0, 0.0}, .b = {w, 0.0}, .surface = {.friction = 1.0}});
@@ -67,7 +67,7 @@ Particles depositBenchBlock(std::int64_t disks, std::uint64_t seed, int threads,
     spdlog::info("bench bed: depositing {} disks, t = {:.3f} s, fastest {:.2e} m/s", disks, world.time(), v_max);
   }
   if (width) *width = w;
-  Particles settled;
+  core::Particles settled;
   for (std::size_t i = 0; i < p.size(); ++i)
     settled.add(p.id[i], p.x[i], p.y[i], p.r[i], material.density, material.thickness);
   return settled;
@@ -82,14 +82,14 @@ BenchBed benchBed(std::int64_t n, std::uint64_t seed, const std::string& cache_d
   const double w = blockWidth(bed.block);
   std::filesystem::create_directories(cache_dir);
   bed.block_file = (std::filesystem::path(cache_dir) / fmt::format("block-v{}-{}-seed{}.csv", kProcedureVersion, bed.block, seed)).string();
-  const Material material;
-  Particles block;
+  const core::Material material;
+  core::Particles block;
   if (std::filesystem::exists(bed.block_file)) {
-    block = loadBedCsv(bed.block_file, material.density, material.thickness);
+    block = core::loadBedCsv(bed.block_file, material.density, material.thickness);
   } else {
     double width = 0;
     block = depositBenchBlock(bed.block, seed, threads, &width);
-    saveBedCsv(bed.block_file, block);
+    core::saveBedCsv(bed.block_file, block);
     bed.generated_now = true;
   }
   for (std::int64_t t = 0; t < bed.tiles; ++t)
@@ -100,4 +100,4 @@ BenchBed benchBed(std::int64_t n, std::uint64_t seed, const std::string& cache_d
   return bed;
 }
 
-}  // namespace regolith
+}  // namespace regolith::studies

@@ -14,7 +14,7 @@
 #include "tables/results.hpp"
 #include "tables/table_diff.hpp"
 
-namespace regolith {
+namespace regolith::studies {
 
 namespace fs = std::filesystem;
 
@@ -27,14 +27,14 @@ struct Row {
 };
 
 std::string rowText(const Row& r) {
-  return fmt::format("{},{},{},{},{},{}", r.step, fmtNumber(r.axial_strain), fmtNumber(r.sigma1), fmtNumber(r.sigma3),
-                     fmtNumber(r.deviator), fmtNumber(r.volumetric_strain));
+  return fmt::format("{},{},{},{},{},{}", r.step, tables::fmtNumber(r.axial_strain), tables::fmtNumber(r.sigma1), tables::fmtNumber(r.sigma3),
+                     tables::fmtNumber(r.deviator), tables::fmtNumber(r.volumetric_strain));
 }
 
 // The rows recorded before a checkpoint, read back exactly (shortest round-trip numbers).
 std::vector<Row> readRows(const std::string& path) {
   std::vector<Row> rows;
-  for (const auto& f : readCsv(path).rows)
+  for (const auto& f : tables::readCsv(path).rows)
     rows.push_back({std::stoll(f.at(0)), std::stod(f.at(1)), std::stod(f.at(2)), std::stod(f.at(3)),
                     std::stod(f.at(4)), std::stod(f.at(5))});
   return rows;
@@ -57,7 +57,7 @@ MohrCoulomb fitMohrCoulomb(const std::vector<double>& s1, const std::vector<doub
   double st = 0, ss = 0;
   for (std::size_t i = 0; i < s.size(); ++i) st += s[i] * t[i], ss += s[i] * s[i];
   if (ss > 0 && std::abs(st / ss) < 1) mc.cohesionless_angle_deg = std::asin(st / ss) * 180.0 / std::numbers::pi;
-  const LinearFit f = linearFit(s, t);
+  const tables::LinearFit f = tables::linearFit(s, t);
   mc.n = f.n;
   if (f.n < 2 || std::abs(f.slope) >= 1) return mc;
   const double phi = std::asin(f.slope);
@@ -76,9 +76,9 @@ const std::vector<std::string>& biaxialColumns() {
 }
 
 void runBiaxial(const ParamSet& p, const std::string& specimen_h5, const JobContext& ctx) {
-  const Material m = materialFrom(p);
-  World w(m, environmentFrom(p));
-  const Particles stored = readCheckpointParticles(specimen_h5);
+  const core::Material m = materialFrom(p);
+  core::World w(m, environmentFrom(p));
+  const core::Particles stored = core::readCheckpointParticles(specimen_h5);
   auto& q = w.particles();
   double d_mean = 0, top = 0;
   for (std::size_t i = 0; i < stored.size(); ++i) {
@@ -104,11 +104,11 @@ void runBiaxial(const ParamSet& p, const std::string& specimen_h5, const JobCont
   const double rate = getReal(p, "biaxial.strain_rate"), gain = getReal(p, "biaxial.servo_gain");
   const double cap = getReal(p, "biaxial.servo_speed_cap"), t = m.thickness, kn = w.diskContactLaw().kn;
   // Current sample size and wall stresses (compression positive), from the last forces.
-  const auto height = [](const World& ww) { return ww.wall(kTop).a.y() - ww.wall(kBottom).a.y(); };
-  const auto width = [](const World& ww) { return ww.wall(kRight).a.x() - ww.wall(kLeft).a.x(); };
-  const auto sigmaLeft = [&](const World& ww) { return -ww.wall(kLeft).force.x() / (height(ww) * t); };
-  const auto sigmaRight = [&](const World& ww) { return ww.wall(kRight).force.x() / (height(ww) * t); };
-  const auto sigmaTop = [&](const World& ww) { return ww.wall(kTop).force.y() / (width(ww) * t); };
+  const auto height = [](const core::World& ww) { return ww.wall(kTop).a.y() - ww.wall(kBottom).a.y(); };
+  const auto width = [](const core::World& ww) { return ww.wall(kRight).a.x() - ww.wall(kLeft).a.x(); };
+  const auto sigmaLeft = [&](const core::World& ww) { return -ww.wall(kLeft).force.x() / (height(ww) * t); };
+  const auto sigmaRight = [&](const core::World& ww) { return ww.wall(kRight).force.x() / (height(ww) * t); };
+  const auto sigmaTop = [&](const core::World& ww) { return ww.wall(kTop).force.y() / (width(ww) * t); };
 
   bool shearing = false;
   double shear_h0 = h0, shear_w0 = w0;
@@ -117,20 +117,20 @@ void runBiaxial(const ParamSet& p, const std::string& specimen_h5, const JobCont
   // takes that speed over. Its state travels in the checkpoint.
   const double ti = getReal(p, "biaxial.servo_integral_time");
   double integral[4] = {0, 0, 0, 0};
-  const auto servo = [&](const World& ww, std::size_t wall, double sigma, double area) {
+  const auto servo = [&](const core::World& ww, std::size_t wall, double sigma, double area) {
     const double v = servoSpeed(sigma, target, area, kn, ww.wall(wall).contacts, dt, gain, cap);
     integral[wall] = std::clamp(integral[wall] + v * dt / ti, -cap, cap);
     return std::clamp(v + integral[wall], -cap, cap);
   };
-  w.setWallDriver(kLeft, [&](const World& ww, std::size_t, double) {
-    return Vec2(-servo(ww, kLeft, sigmaLeft(ww), height(ww) * t), 0);
+  w.setWallDriver(kLeft, [&](const core::World& ww, std::size_t, double) {
+    return core::Vec2(-servo(ww, kLeft, sigmaLeft(ww), height(ww) * t), 0);
   });
-  w.setWallDriver(kRight, [&](const World& ww, std::size_t, double) {
-    return Vec2(servo(ww, kRight, sigmaRight(ww), height(ww) * t), 0);
+  w.setWallDriver(kRight, [&](const core::World& ww, std::size_t, double) {
+    return core::Vec2(servo(ww, kRight, sigmaRight(ww), height(ww) * t), 0);
   });
-  w.setWallDriver(kTop, [&](const World& ww, std::size_t, double) {
-    if (shearing) return Vec2(0, -rate * shear_h0);
-    return Vec2(0, servo(ww, kTop, sigmaTop(ww), width(ww) * t));
+  w.setWallDriver(kTop, [&](const core::World& ww, std::size_t, double) {
+    if (shearing) return core::Vec2(0, -rate * shear_h0);
+    return core::Vec2(0, servo(ww, kTop, sigmaTop(ww), width(ww) * t));
   });
 
   SteppingLoop loop(ctx, 1000);
@@ -138,8 +138,8 @@ void runBiaxial(const ParamSet& p, const std::string& specimen_h5, const JobCont
   std::int64_t shear_start = -1, next_row = 0;
   bool resumed = false, iso_settled = true;
   if (fs::exists(ctx.path("checkpoint.h5"))) {
-    const auto a = readCheckpointAttributes(ctx.path("checkpoint.h5"));
-    readCheckpoint(w, ctx.path("checkpoint.h5"));
+    const auto a = core::readCheckpointAttributes(ctx.path("checkpoint.h5"));
+    core::readCheckpoint(w, ctx.path("checkpoint.h5"));
     loop.resume(a);
     shear_start = std::stoll(a.at("biaxial.shear_start"));
     for (std::size_t k : {kTop, kLeft, kRight}) integral[k] = std::stod(a.at(fmt::format("biaxial.integral{}", k)));
@@ -158,12 +158,12 @@ void runBiaxial(const ParamSet& p, const std::string& specimen_h5, const JobCont
   loop.extra_state = [&] {
     std::string text = "step,axial_strain,sigma1_kPa,sigma3_kPa,deviator_kPa,volumetric_strain\n";
     for (const auto& r : rows) text += rowText(r) + "\n";
-    writeTextAtomically(ctx.path("series.partial.csv"), text);
+    tables::writeTextAtomically(ctx.path("series.partial.csv"), text);
     std::map<std::string, std::string> a;
-    for (std::size_t k : {kTop, kLeft, kRight}) a[fmt::format("biaxial.integral{}", k)] = fmtNumber(integral[k]);
+    for (std::size_t k : {kTop, kLeft, kRight}) a[fmt::format("biaxial.integral{}", k)] = tables::fmtNumber(integral[k]);
     a.merge(std::map<std::string, std::string>{{"biaxial.shear_start", std::to_string(shear_start)},
-                                              {"biaxial.h0", fmtNumber(shear_h0)},
-                                              {"biaxial.w0", fmtNumber(shear_w0)},
+                                              {"biaxial.h0", tables::fmtNumber(shear_h0)},
+                                              {"biaxial.w0", tables::fmtNumber(shear_w0)},
                                               {"biaxial.next_row", std::to_string(next_row)},
                                               {"biaxial.iso_settled", iso_settled ? "true" : "false"}});
     return a;
@@ -175,13 +175,13 @@ void runBiaxial(const ParamSet& p, const std::string& specimen_h5, const JobCont
     const auto max_steps = static_cast<std::int64_t>(std::ceil(getReal(p, "biaxial.isotropic_max_time") / dt));
     iso_settled = loop.run(
         w, 0, max_steps, resumed,
-        [&](const World& ww) {
+        [&](const core::World& ww) {
           for (double s : {sigmaLeft(ww), sigmaRight(ww), sigmaTop(ww)})
             if (std::abs(s - target) > 0.01 * target) return false;
           return ww.energy().kinetic() < 1e-6 * weight_scale && ww.maxUnbalancedForceRatio() < 1e-2;
         },
         {{"stage", "biaxial"}},
-        [&](const World& ww) {
+        [&](const core::World& ww) {
           return Progress{"isotropic", 0.1 * std::min(1.0, static_cast<double>(ww.stepCount()) / max_steps)};
         });
     shearing = true;
@@ -193,12 +193,12 @@ void runBiaxial(const ParamSet& p, const std::string& specimen_h5, const JobCont
 
   // 2. Axial compression at a constant rate; a row every output interval of strain.
   const double every = getReal(p, "biaxial.output_interval"), max_strain = getReal(p, "biaxial.max_strain");
-  const auto record = [&](const World& ww) {
+  const auto record = [&](const core::World& ww) {
     const double s3 = 0.5 * (sigmaLeft(ww) + sigmaRight(ww)), s1 = sigmaTop(ww);
     rows.push_back({ww.stepCount(), (shear_h0 - height(ww)) / shear_h0, s1 / 1e3, s3 / 1e3, (s1 - s3) / 1e3,
                     1.0 - height(ww) * width(ww) / (shear_h0 * shear_w0)});
   };
-  w.addObserver(1, [&](const World& ww) {
+  w.addObserver(1, [&](const core::World& ww) {
     const double strain = (shear_h0 - height(ww)) / shear_h0;
     if (strain >= static_cast<double>(next_row) * every) {
       record(ww);
@@ -211,8 +211,8 @@ void runBiaxial(const ParamSet& p, const std::string& specimen_h5, const JobCont
   }
   const auto shear_steps = static_cast<std::int64_t>(std::ceil(max_strain / (rate * dt)));
   loop.run(
-      w, shear_start, shear_steps, resumed, [](const World&) { return false; }, {{"stage", "biaxial"}},
-      [&](const World& ww) {
+      w, shear_start, shear_steps, resumed, [](const core::World&) { return false; }, {{"stage", "biaxial"}},
+      [&](const core::World& ww) {
         const double strain = (shear_h0 - height(ww)) / shear_h0;
         return Progress{fmt::format("shear {:.1f}/{:.0f} %", 100 * strain, 100 * max_strain),
                         0.1 + 0.9 * std::min(0.99, strain / max_strain)};
@@ -230,42 +230,42 @@ void runBiaxial(const ParamSet& p, const std::string& specimen_h5, const JobCont
     ev.push_back(r.volumetric_strain);
     if (r.axial_strain > 0.002) max_error = std::max(max_error, std::abs(r.sigma3 * 1e3 - target) / target);
   }
-  const auto qs = movingAverage(ea, qd, getReal(p, "biaxial.smoothing"));
+  const auto qs = tables::movingAverage(ea, qd, getReal(p, "biaxial.smoothing"));
   const std::size_t ip = static_cast<std::size_t>(std::max_element(qs.begin(), qs.end()) - qs.begin());
   std::vector<double> tail;
   for (std::size_t i = 0; i < rows.size(); ++i)
     if (ea[i] >= ea.back() - 0.02) tail.push_back(qd[i]);
-  const double residual = meanSpread(tail).mean;
+  const double residual = tables::meanSpread(tail).mean;
   const double inertial = rate * d_mean * std::sqrt(m.density / target);
   double solid = 0;  // the sample's void ratio when shearing began
   for (std::size_t i = 0; i < q.size(); ++i) solid += std::numbers::pi * q.r[i] * q.r[i];
   const double void_ratio = shear_h0 * shear_w0 / solid - 1.0;
   {
-    CsvWriter csv(ctx.path("series.csv"), {"step", "axial_strain", "sigma1_kPa", "sigma3_kPa", "deviator_kPa",
+    tables::CsvWriter csv(ctx.path("series.csv"), {"step", "axial_strain", "sigma1_kPa", "sigma3_kPa", "deviator_kPa",
                                            "volumetric_strain", "deviator_smooth_kPa"});
     for (std::size_t i = 0; i < rows.size(); ++i) {
       const auto& r = rows[i];
-      csv.row({std::to_string(r.step), fmtNumber(r.axial_strain), fmtNumber(r.sigma1), fmtNumber(r.sigma3),
-               fmtNumber(r.deviator), fmtNumber(r.volumetric_strain), fmtNumber(qs[i])});
+      csv.row({std::to_string(r.step), tables::fmtNumber(r.axial_strain), tables::fmtNumber(r.sigma1), tables::fmtNumber(r.sigma3),
+               tables::fmtNumber(r.deviator), tables::fmtNumber(r.volumetric_strain), tables::fmtNumber(qs[i])});
     }
     csv.commit();
   }
-  writeCheckpoint(w, ctx.path("final.h5"), {{"stage", "biaxial-final"}});
-  writeResult(ctx.path("result.json"),
+  core::writeCheckpoint(w, ctx.path("final.h5"), {{"stage", "biaxial-final"}});
+  tables::writeResult(ctx.path("result.json"),
               {{"n_particles", std::to_string(q.size())},
-               {"confining_kPa", fmtNumber(target / 1e3)},
-               {"peak_deviator_kPa", fmtNumber(qs[ip])},
-               {"peak_axial_strain", fmtNumber(ea[ip])},
-               {"residual_deviator_kPa", fmtNumber(residual)},
-               {"peak_volumetric_strain", fmtNumber(ev[ip])},
-               {"final_volumetric_strain", fmtNumber(ev.back())},
-               {"max_sigma3_error", fmtNumber(max_error)},
-               {"inertial_number", fmtNumber(inertial)},
+               {"confining_kPa", tables::fmtNumber(target / 1e3)},
+               {"peak_deviator_kPa", tables::fmtNumber(qs[ip])},
+               {"peak_axial_strain", tables::fmtNumber(ea[ip])},
+               {"residual_deviator_kPa", tables::fmtNumber(residual)},
+               {"peak_volumetric_strain", tables::fmtNumber(ev[ip])},
+               {"final_volumetric_strain", tables::fmtNumber(ev.back())},
+               {"max_sigma3_error", tables::fmtNumber(max_error)},
+               {"inertial_number", tables::fmtNumber(inertial)},
                {"isotropic_settled", iso_settled ? "true" : "false"},
-               {"void_ratio", fmtNumber(void_ratio)}},
+               {"void_ratio", tables::fmtNumber(void_ratio)}},
               loop.particleSteps(), loop.wallSeconds());
   fs::remove(ctx.path("checkpoint.h5"));
   fs::remove(ctx.path("series.partial.csv"));
 }
 
-}  // namespace regolith
+}  // namespace regolith::studies

@@ -13,7 +13,7 @@
 #include "studies/parameters.hpp"
 #include "studies/scenario.hpp"
 
-namespace regolith {
+namespace regolith::studies {
 
 // Velocity of a servo wall (m/s along its outward normal) that moves it to the target stress:
 // v = G (sigma - target), G = gain * A / (kn * max(1, contacts) * dt) (the PFC servo), capped.
@@ -36,4 +36,4 @@ void runBiaxial(const ParamSet& p, const std::string& specimen_h5, const JobCont
 
 const std::vector<std::string>& biaxialColumns();
 
-}  // namespace regolith
+}  // namespace regolith::studies

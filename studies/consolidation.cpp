@@ -11,14 +11,14 @@
 #include "core/checkpoint.hpp"
 #include "tables/results.hpp"
 
-namespace regolith {
+namespace regolith::studies {
 
 double gravityAcceleration(const ParamSet& p) { return 9.8 * getReal(p, "run.gravity"); }
 
-World consolidationWorld(const ParamSet& p, const std::string& specimen_h5, int threads) {
-  const Material m = materialFrom(p);
-  World w(m, environmentFrom(p));
-  const Particles stored = readCheckpointParticles(specimen_h5);
+core::World consolidationWorld(const ParamSet& p, const std::string& specimen_h5, int threads) {
+  const core::Material m = materialFrom(p);
+  core::World w(m, environmentFrom(p));
+  const core::Particles stored = core::readCheckpointParticles(specimen_h5);
   auto& q = w.particles();
   q.reserve(stored.size());
   for (std::size_t i = 0; i < stored.size(); ++i) q.add(stored.id[i], stored.x[i], stored.y[i], stored.r[i], m.density, m.thickness);
@@ -49,7 +49,7 @@ double consolidationGravityFactor(const ParamSet& p, double t) {
 }
 
 ConsolidationResult runConsolidation(const ParamSet& p, const std::string& specimen_h5, const JobContext& ctx) {
-  World w = consolidationWorld(p, specimen_h5, ctx.threads);
+  core::World w = consolidationWorld(p, specimen_h5, ctx.threads);
   const auto& q = w.particles();
   const double g = gravityAcceleration(p);
   double weight = 0, d_mean = 0;
@@ -63,21 +63,21 @@ ConsolidationResult runConsolidation(const ParamSet& p, const std::string& speci
   bool resumed = false;
   double peak_floor = 0;  // the most the floor has carried so far, N per m of thickness
   if (std::filesystem::exists(ctx.path("checkpoint.h5"))) {
-    readCheckpoint(w, ctx.path("checkpoint.h5"));
-    const auto attrs = readCheckpointAttributes(ctx.path("checkpoint.h5"));
+    core::readCheckpoint(w, ctx.path("checkpoint.h5"));
+    const auto attrs = core::readCheckpointAttributes(ctx.path("checkpoint.h5"));
     loop.resume(attrs);
     if (const auto it = attrs.find("peak_floor_N"); it != attrs.end()) peak_floor = std::stod(it->second);
     resumed = true;
   }
   loop.extra_state = [&] { return std::map<std::string, std::string>{{"peak_floor_N", fmt::format("{:.17g}", peak_floor)}}; };
   const std::size_t floor = w.wallIndex("floor");
-  w.addObserver(1, [&](const World& ww) { peak_floor = std::max(peak_floor, -ww.wall(floor).force.y()); });
+  w.addObserver(1, [&](const core::World& ww) { peak_floor = std::max(peak_floor, -ww.wall(floor).force.y()); });
   const double dt = w.timeStep();
   // Gravity switched on gradually: applied at once, the ground falls onto itself, overshoots
   // its weight and the friction holds the horizontal stress of that overshoot. The force of
   // each step takes the gravity of its end time; a resumed run sets it from its clock.
   const double settle_from = getReal(p, "consolidation.relax_time") + getReal(p, "consolidation.gravity_ramp_time");
-  const auto set_gravity = [&p, g](World& ww) {
+  const auto set_gravity = [&p, g](core::World& ww) {
     ww.setGravity({0.0, -g * consolidationGravityFactor(p, ww.time() + ww.timeStep())});
   };
   if (settle_from > 0) {
@@ -86,7 +86,7 @@ ConsolidationResult runConsolidation(const ParamSet& p, const std::string& speci
     } else {
       w.setGravity({0.0, -g * consolidationGravityFactor(p, 0.0)});
     }
-    w.addObserver(1, [&](const World&) { set_gravity(w); });
+    w.addObserver(1, [&](const core::World&) { set_gravity(w); });
   }
   if (!resumed) w.prepare();
   const auto min_steps = static_cast<std::int64_t>(std::ceil(getReal(p, "consolidation.min_time") / dt));
@@ -98,12 +98,12 @@ ConsolidationResult runConsolidation(const ParamSet& p, const std::string& speci
   ConsolidationResult r;
   r.equilibrium = loop.run(
       w, 0, max_steps, resumed,
-      [&](const World& ww) {
+      [&](const core::World& ww) {
         return ww.stepCount() >= std::max(min_steps, settle_steps) && ww.energy().kinetic() < ke_limit &&
                ww.maxUnbalancedForceRatio() < ratio;
       },
       {{"stage", "consolidation"}},
-      [&](const World& ww) {
+      [&](const core::World& ww) {
         return Progress{"consolidation", std::min(0.99, static_cast<double>(ww.stepCount()) / max_steps)};
       });
   w.clearObservers();
@@ -118,7 +118,7 @@ ConsolidationResult runConsolidation(const ParamSet& p, const std::string& speci
   r.void_ratio = stripVoidRatios(q, length, 0.0, r.surface_m, 1)[0];
   r.coordination_number = coordinationNumber(w);
   r.settle_time_s = w.time();
-  writeCheckpoint(w, ctx.path("consolidated.h5"), {{"stage", "consolidated"}});
+  core::writeCheckpoint(w, ctx.path("consolidated.h5"), {{"stage", "consolidated"}});
 
   // The initial stress state, away from the side walls, averaged over further cycling: the
   // equilibrium criteria still let the ground ring vertically by ~2 % of its weight, which
@@ -131,7 +131,7 @@ ConsolidationResult runConsolidation(const ParamSet& p, const std::string& speci
     const std::int64_t every = std::max<std::int64_t>(1, average_steps / 200);
     std::vector<StressStrip> sum(r.profile.size());
     int samples = 0;
-    w.addObserver(every, [&](const World& ww) {
+    w.addObserver(every, [&](const core::World& ww) {
       const auto now = stressProfile(ww, x0, x1, strip, r.surface_m, 2.0 * d_mean);
       for (std::size_t k = 0; k < sum.size(); ++k) {
         sum[k].sigma_v += now[k].sigma_v;
@@ -156,23 +156,23 @@ ConsolidationResult runConsolidation(const ParamSet& p, const std::string& speci
   r.sigma_h_kPa_per_m = slopeThroughOrigin(depth, sh);
   r.k0 = r.sigma_v_kPa_per_m != 0 ? r.sigma_h_kPa_per_m / r.sigma_v_kPa_per_m : 0;
   {
-    CsvWriter csv(ctx.path("profile.csv"), {"depth_m", "sigma_v_kPa", "sigma_h_kPa", "k0", "void_ratio", "contacts"});
+    tables::CsvWriter csv(ctx.path("profile.csv"), {"depth_m", "sigma_v_kPa", "sigma_h_kPa", "k0", "void_ratio", "contacts"});
     for (const auto& s : r.profile)
-      csv.row({fmtNumber(s.depth), fmtNumber(s.sigma_v / 1e3), fmtNumber(s.sigma_h / 1e3),
-               fmtNumber(s.sigma_v != 0 ? s.sigma_h / s.sigma_v : 0.0), fmtNumber(s.void_ratio),
+      csv.row({tables::fmtNumber(s.depth), tables::fmtNumber(s.sigma_v / 1e3), tables::fmtNumber(s.sigma_h / 1e3),
+               tables::fmtNumber(s.sigma_v != 0 ? s.sigma_h / s.sigma_v : 0.0), tables::fmtNumber(s.void_ratio),
                std::to_string(s.contacts)});
     csv.commit();
   }
-  writeResult(ctx.path("result.json"),
+  tables::writeResult(ctx.path("result.json"),
               {{"n_particles", std::to_string(r.n_particles)},
-               {"void_ratio", fmtNumber(r.void_ratio)},
-               {"coordination_number", fmtNumber(r.coordination_number)},
-               {"sigma_v_kPa_per_m", fmtNumber(r.sigma_v_kPa_per_m)},
-               {"sigma_h_kPa_per_m", fmtNumber(r.sigma_h_kPa_per_m)},
-               {"k0", fmtNumber(r.k0)},
-               {"surface_m", fmtNumber(r.surface_m)},
-               {"settle_time_s", fmtNumber(r.settle_time_s)},
-               {"peak_floor_load", fmtNumber(r.peak_floor_load)},
+               {"void_ratio", tables::fmtNumber(r.void_ratio)},
+               {"coordination_number", tables::fmtNumber(r.coordination_number)},
+               {"sigma_v_kPa_per_m", tables::fmtNumber(r.sigma_v_kPa_per_m)},
+               {"sigma_h_kPa_per_m", tables::fmtNumber(r.sigma_h_kPa_per_m)},
+               {"k0", tables::fmtNumber(r.k0)},
+               {"surface_m", tables::fmtNumber(r.surface_m)},
+               {"settle_time_s", tables::fmtNumber(r.settle_time_s)},
+               {"peak_floor_load", tables::fmtNumber(r.peak_floor_load)},
                {"equilibrium", r.equilibrium ? "true" : "false"}},
               loop.particleSteps() + static_cast<double>(average_steps) * static_cast<double>(q.size()),
               loop.wallSeconds());
@@ -180,4 +180,4 @@ ConsolidationResult runConsolidation(const ParamSet& p, const std::string& speci
   return r;
 }
 
-}  // namespace regolith
+}  // namespace regolith::studies

@@ -7,7 +7,7 @@
 #include "studies/parameters.hpp"
 #include "studies/scenario.hpp"
 
-namespace regolith {
+namespace regolith::studies {
 
 struct ConsolidationResult {
   int n_particles = 0;
@@ -30,7 +30,7 @@ double consolidationGravityFactor(const ParamSet& p, double t);
 
 // The world a cutting or consolidation run starts from: the specimen's disks at rest in the
 // bin, with the run's model, gravity and time step.
-World consolidationWorld(const ParamSet& p, const std::string& specimen_h5, int threads);
+core::World consolidationWorld(const ParamSet& p, const std::string& specimen_h5, int threads);
 
 // Cycles to equilibrium (resuming from ctx's checkpoint if there is one), measures, and writes
 // consolidated.h5, profile.csv and summary.csv into ctx.dir.
@@ -39,4 +39,4 @@ ConsolidationResult runConsolidation(const ParamSet& p, const std::string& speci
 // Scenario columns of summary.csv for "consolidation", in order.
 const std::vector<std::string>& consolidationColumns();
 
-}  // namespace regolith
+}  // namespace regolith::studies

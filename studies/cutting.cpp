@@ -10,16 +10,16 @@
 #include <fmt/format.h>
 
 #include "core/checkpoint.hpp"
-#include "studies/consolidation.hpp"
 #include "core/hdf5_io.hpp"
+#include "studies/consolidation.hpp"
 #include "studies/manifest.hpp"
 #include "studies/measure.hpp"
+#include "studies/snapshots.hpp"
 #include "tables/reductions.hpp"
 #include "tables/results.hpp"
-#include "studies/snapshots.hpp"
 #include "tables/table_diff.hpp"
 
-namespace regolith {
+namespace regolith::studies {
 
 namespace fs = std::filesystem;
 
@@ -45,9 +45,9 @@ const std::vector<std::string>& cuttingColumns() {
   return c;
 }
 
-World cuttingWorld(const ParamSet& p, const std::string& consolidated_h5, int threads, CuttingSetup& s) {
-  World w = consolidationWorld(p, consolidated_h5, threads);
-  readCheckpoint(w, consolidated_h5);
+core::World cuttingWorld(const ParamSet& p, const std::string& consolidated_h5, int threads, CuttingSetup& s) {
+  core::World w = consolidationWorld(p, consolidated_h5, threads);
+  core::readCheckpoint(w, consolidated_h5);
   const auto& q = w.particles();
   s.d_mean = 0;
   for (std::size_t i = 0; i < q.size(); ++i) s.d_mean += 2 * q.r[i] / static_cast<double>(q.size());
@@ -62,7 +62,7 @@ World cuttingWorld(const ParamSet& p, const std::string& consolidated_h5, int th
   const double above = getReal(p, "cutting.blade_above_surface");
   s.tip0 = {0.0, s.surface - depth};
   const double length_along = (depth + above) / std::cos(angle);
-  s.top0 = s.tip0 + length_along * Vec2(std::sin(angle), std::cos(angle));
+  s.top0 = s.tip0 + length_along * core::Vec2(std::sin(angle), std::cos(angle));
   // The left wall stays below the tip; above it the blade takes its place.
   w.wall(w.wallIndex("left")).b = s.tip0;
   const double v = getReal(p, "cutting.speed"), ta = getReal(p, "cutting.acceleration_time");
@@ -73,8 +73,8 @@ World cuttingWorld(const ParamSet& p, const std::string& consolidated_h5, int th
                        .surface = {.friction = getReal(p, "walls.blade_friction"),
                                    .rolling = getBool(p, "walls.blade_rolling"),
                                    .vdw = getBool(p, "walls.blade_vdw")}},
-                      [v, ta, t0](const World&, std::size_t, double t_mid) {
-                        return Vec2(bladeSpeed(v, ta, t_mid - t0), 0.0);
+                      [v, ta, t0](const core::World&, std::size_t, double t_mid) {
+                        return core::Vec2(bladeSpeed(v, ta, t_mid - t0), 0.0);
                       });
   return w;
 }
@@ -101,17 +101,17 @@ SeriesReading seriesReadingFrom(const ParamSet& p) {
 }
 
 std::map<std::string, std::string> reductionColumns(const CuttingReductions& red) {
-  return {{"peak_force_N_per_m", fmtNumber(red.peak_force)},
-          {"peak_displacement_m", fmtNumber(red.peak_displacement)},
-          {"peak_moment_Nm_per_m", fmtNumber(red.peak_moment)},
-          {"moment_arm_m", fmtNumber(red.moment_arm)},
-          {"energy_J_per_m", fmtNumber(red.energy)},
+  return {{"peak_force_N_per_m", tables::fmtNumber(red.peak_force)},
+          {"peak_displacement_m", tables::fmtNumber(red.peak_displacement)},
+          {"peak_moment_Nm_per_m", tables::fmtNumber(red.peak_moment)},
+          {"moment_arm_m", tables::fmtNumber(red.moment_arm)},
+          {"energy_J_per_m", tables::fmtNumber(red.energy)},
           {"peak_found", red.peak_found ? "true" : "false"},
-          {"max_force_N_per_m", fmtNumber(red.max_force)},
-          {"peak_moment_joint_Nm_per_m", fmtNumber(red.peak_moment_joint)},
-          {"moment_arm_joint_m", fmtNumber(red.moment_arm_joint)},
-          {"mean_force_N_per_m", fmtNumber(red.mean_force)},
-          {"force_sd_N_per_m", fmtNumber(red.force_sd)}};
+          {"max_force_N_per_m", tables::fmtNumber(red.max_force)},
+          {"peak_moment_joint_Nm_per_m", tables::fmtNumber(red.peak_moment_joint)},
+          {"moment_arm_joint_m", tables::fmtNumber(red.moment_arm_joint)},
+          {"mean_force_N_per_m", tables::fmtNumber(red.mean_force)},
+          {"force_sd_N_per_m", tables::fmtNumber(red.force_sd)}};
 }
 
 CuttingReductions reduceSeries(const std::vector<SeriesRow>& rows, const SeriesReading& reading) {
@@ -124,10 +124,10 @@ CuttingReductions reduceSeries(const std::vector<SeriesRow>& rows, const SeriesR
     mj.push_back(row.moment_joint);
     e.push_back(row.energy);
   }
-  r.fx_smooth = centredMovingAverage(s, fx, reading.window);
-  r.moment_smooth = centredMovingAverage(s, m, reading.window);
-  r.moment_joint_smooth = centredMovingAverage(s, mj, reading.window);
-  const Peak peak = initialPeak(s, r.fx_smooth, reading.drop);
+  r.fx_smooth = tables::centredMovingAverage(s, fx, reading.window);
+  r.moment_smooth = tables::centredMovingAverage(s, m, reading.window);
+  r.moment_joint_smooth = tables::centredMovingAverage(s, mj, reading.window);
+  const tables::Peak peak = tables::initialPeak(s, r.fx_smooth, reading.drop);
   r.peak_found = peak.found;
   r.peak_force = peak.value;
   r.peak_displacement = peak.x;
@@ -138,8 +138,8 @@ CuttingReductions reduceSeries(const std::vector<SeriesRow>& rows, const SeriesR
     r.moment_arm_joint = peak.value != 0 ? r.peak_moment_joint / peak.value : 0.0;
     r.max_force = *std::max_element(r.fx_smooth.begin(), r.fx_smooth.end());
   }
-  r.energy = interpolateAt(s, e, reading.energy_at);
-  const MeanSpread level = windowStat(s, fx, reading.mean_from, reading.mean_to);
+  r.energy = tables::interpolateAt(s, e, reading.energy_at);
+  const tables::MeanSpread level = tables::windowStat(s, fx, reading.mean_from, reading.mean_to);
   r.mean_force = level.n ? level.mean : NAN;
   r.force_sd = level.n ? level.sd : NAN;
   return r;
@@ -149,15 +149,15 @@ void writeSeriesCsv(const std::string& path, const std::vector<SeriesRow>& rows,
   auto header = seriesColumns();
   header.insert(header.end(), {"fx_smooth_N_per_m", "moment_tip_smooth_Nm_per_m", "moment_arm_smooth_m",
                                "moment_joint_smooth_Nm_per_m"});
-  CsvWriter csv(path, header);
+  tables::CsvWriter csv(path, header);
   for (std::size_t i = 0; i < rows.size(); ++i) {
     const auto& r = rows[i];
-    csv.row({std::to_string(r.step), fmtNumber(r.time), fmtNumber(r.displacement), fmtNumber(r.fx),
-             fmtNumber(r.fy), fmtNumber(r.moment_tip), fmtNumber(r.moment_joint), fmtNumber(r.energy),
-             fmtNumber(r.kinetic), std::to_string(r.contacts), fmtNumber(red.fx_smooth[i]),
-             fmtNumber(red.moment_smooth[i]),
-             fmtNumber(red.fx_smooth[i] > 0 ? red.moment_smooth[i] / red.fx_smooth[i] : 0.0),
-             fmtNumber(red.moment_joint_smooth[i])});
+    csv.row({std::to_string(r.step), tables::fmtNumber(r.time), tables::fmtNumber(r.displacement), tables::fmtNumber(r.fx),
+             tables::fmtNumber(r.fy), tables::fmtNumber(r.moment_tip), tables::fmtNumber(r.moment_joint), tables::fmtNumber(r.energy),
+             tables::fmtNumber(r.kinetic), std::to_string(r.contacts), tables::fmtNumber(red.fx_smooth[i]),
+             tables::fmtNumber(red.moment_smooth[i]),
+             tables::fmtNumber(red.fx_smooth[i] > 0 ? red.moment_smooth[i] / red.fx_smooth[i] : 0.0),
+             tables::fmtNumber(red.moment_joint_smooth[i])});
   }
   csv.commit();
 }
@@ -165,15 +165,15 @@ void writeSeriesCsv(const std::string& path, const std::vector<SeriesRow>& rows,
 namespace {
 
 std::string rowText(const SeriesRow& r) {
-  return fmt::format("{},{},{},{},{},{},{},{},{},{}", r.step, fmtNumber(r.time), fmtNumber(r.displacement),
-                     fmtNumber(r.fx), fmtNumber(r.fy), fmtNumber(r.moment_tip), fmtNumber(r.moment_joint),
-                     fmtNumber(r.energy), fmtNumber(r.kinetic), r.contacts);
+  return fmt::format("{},{},{},{},{},{},{},{},{},{}", r.step, tables::fmtNumber(r.time), tables::fmtNumber(r.displacement),
+                     tables::fmtNumber(r.fx), tables::fmtNumber(r.fy), tables::fmtNumber(r.moment_tip), tables::fmtNumber(r.moment_joint),
+                     tables::fmtNumber(r.energy), tables::fmtNumber(r.kinetic), r.contacts);
 }
 
 // The rows recorded before a checkpoint, read back exactly (shortest round-trip numbers).
 std::vector<SeriesRow> readPartialSeries(const std::string& path) {
   std::vector<SeriesRow> rows;
-  for (const auto& f : readCsv(path).rows)
+  for (const auto& f : tables::readCsv(path).rows)
     rows.push_back({std::stoll(f.at(0)), std::stod(f.at(1)), std::stod(f.at(2)), std::stod(f.at(3)),
                     std::stod(f.at(4)), std::stod(f.at(5)), std::stod(f.at(6)), std::stod(f.at(7)),
                     std::stod(f.at(8)), std::stoi(f.at(9))});
@@ -182,7 +182,7 @@ std::vector<SeriesRow> readPartialSeries(const std::string& path) {
 
 std::string joinNumbers(const std::vector<double>& v) {
   std::vector<std::string> parts;
-  for (double x : v) parts.push_back(fmtNumber(x));
+  for (double x : v) parts.push_back(tables::fmtNumber(x));
   return fmt::format("{}", fmt::join(parts, ";"));
 }
 std::vector<double> splitNumbers(const std::string& s) {
@@ -218,7 +218,7 @@ class SnapshotWriter {
         cell_(getReal(p, "cutting.map_cell") * s.d_mean), length_(getReal(p, "specimen.length")),
         height_(getReal(p, "specimen.height")) {}
 
-  void write(const World& w, double displacement) {
+  void write(const core::World& w, double displacement) {
     fs::create_directories(dir_);
     const std::size_t k = keys.size();
     const auto& q = w.particles();
@@ -230,7 +230,7 @@ class SnapshotWriter {
     snap.time = w.time() - setup_.start_time;
     snap.blade_displacement = displacement;
     snap.blade_speed = v_;
-    const Wall& blade = w.wall(setup_.blade);
+    const core::Wall& blade = w.wall(setup_.blade);
     snap.blade[0] = blade.a.x();
     snap.blade[1] = blade.a.y();
     snap.blade[2] = blade.b.x();
@@ -287,8 +287,8 @@ void writeSeriesH5(const std::string& path, const std::vector<SeriesRow>& rows, 
   try {
     H5::H5File file(tmp, H5F_ACC_TRUNC);
     H5::Group root = file.openGroup("/");
-    for (const auto& [k, v] : stamp) h5::writeAttribute(root, k, v);
-    h5::writeAttribute(root, "schema", std::int64_t{1});
+    for (const auto& [k, v] : stamp) core::h5::writeAttribute(root, k, v);
+    core::h5::writeAttribute(root, "schema", std::int64_t{1});
     H5::Group g = file.createGroup("/series");
     const auto column = [&](auto get) {
       std::vector<double> v;
@@ -297,18 +297,18 @@ void writeSeriesH5(const std::string& path, const std::vector<SeriesRow>& rows, 
     };
     std::vector<std::int64_t> steps;
     for (const auto& r : rows) steps.push_back(r.step);
-    h5::writeArray(g, "step", steps);
-    h5::writeArray(g, "time_s", column([](const SeriesRow& r) { return r.time; }));
-    h5::writeArray(g, "displacement_m", column([](const SeriesRow& r) { return r.displacement; }));
-    h5::writeArray(g, "fx_N_per_m", column([](const SeriesRow& r) { return r.fx; }));
-    h5::writeArray(g, "fy_N_per_m", column([](const SeriesRow& r) { return r.fy; }));
-    h5::writeArray(g, "moment_tip_Nm_per_m", column([](const SeriesRow& r) { return r.moment_tip; }));
-    h5::writeArray(g, "moment_joint_Nm_per_m", column([](const SeriesRow& r) { return r.moment_joint; }));
-    h5::writeArray(g, "energy_J_per_m", column([](const SeriesRow& r) { return r.energy; }));
-    h5::writeArray(g, "kinetic_J_per_m", column([](const SeriesRow& r) { return r.kinetic; }));
-    h5::writeArray(g, "blade_contacts", column([](const SeriesRow& r) { return static_cast<double>(r.contacts); }));
-    h5::writeArray(g, "fx_smooth_N_per_m", red.fx_smooth);
-    h5::writeArray(g, "moment_tip_smooth_Nm_per_m", red.moment_smooth);
+    core::h5::writeArray(g, "step", steps);
+    core::h5::writeArray(g, "time_s", column([](const SeriesRow& r) { return r.time; }));
+    core::h5::writeArray(g, "displacement_m", column([](const SeriesRow& r) { return r.displacement; }));
+    core::h5::writeArray(g, "fx_N_per_m", column([](const SeriesRow& r) { return r.fx; }));
+    core::h5::writeArray(g, "fy_N_per_m", column([](const SeriesRow& r) { return r.fy; }));
+    core::h5::writeArray(g, "moment_tip_Nm_per_m", column([](const SeriesRow& r) { return r.moment_tip; }));
+    core::h5::writeArray(g, "moment_joint_Nm_per_m", column([](const SeriesRow& r) { return r.moment_joint; }));
+    core::h5::writeArray(g, "energy_J_per_m", column([](const SeriesRow& r) { return r.energy; }));
+    core::h5::writeArray(g, "kinetic_J_per_m", column([](const SeriesRow& r) { return r.kinetic; }));
+    core::h5::writeArray(g, "blade_contacts", column([](const SeriesRow& r) { return static_cast<double>(r.contacts); }));
+    core::h5::writeArray(g, "fx_smooth_N_per_m", red.fx_smooth);
+    core::h5::writeArray(g, "moment_tip_smooth_Nm_per_m", red.moment_smooth);
   } catch (const H5::Exception& e) {
     throw std::runtime_error(fmt::format("{}: cannot write: {}", path, e.getDetailMsg()));
   }
@@ -319,7 +319,7 @@ void writeSeriesH5(const std::string& path, const std::vector<SeriesRow>& rows, 
 
 void runCutting(const ParamSet& p, const std::string& consolidated_h5, const JobContext& ctx) {
   CuttingSetup setup;
-  World w = cuttingWorld(p, consolidated_h5, ctx.threads, setup);
+  core::World w = cuttingWorld(p, consolidated_h5, ctx.threads, setup);
   Start start;
   {
     const auto& q = w.particles();
@@ -348,9 +348,9 @@ void runCutting(const ParamSet& p, const std::string& consolidated_h5, const Job
   SteppingLoop loop(ctx, 2000);
   bool resumed = false;
   if (fs::exists(ctx.path("checkpoint.h5"))) {
-    const auto attrs = readCheckpointAttributes(ctx.path("checkpoint.h5"));
+    const auto attrs = core::readCheckpointAttributes(ctx.path("checkpoint.h5"));
     if (attrs.at("stage") != "cutting") throw std::runtime_error(ctx.path("checkpoint.h5") + ": not a cutting run");
-    readCheckpoint(w, ctx.path("checkpoint.h5"));
+    core::readCheckpoint(w, ctx.path("checkpoint.h5"));
     loop.resume(attrs);
     energy = std::stod(attrs.at("cut.energy"));
     next_row = std::stoll(attrs.at("cut.next_row"));
@@ -362,8 +362,8 @@ void runCutting(const ParamSet& p, const std::string& consolidated_h5, const Job
   } else {
     w.prepare();
   }
-  const auto record = [&](const World& ww, double s) {
-    const Wall& b = ww.wall(setup.blade);
+  const auto record = [&](const core::World& ww, double s) {
+    const core::Wall& b = ww.wall(setup.blade);
     rows.push_back({ww.stepCount(), ww.time() - setup.start_time, s, -b.force.x(), b.force.y(),
                     b.momentAbout(b.a), b.momentAbout(b.b), energy, ww.energy().kinetic(), b.contacts});
   };
@@ -375,8 +375,8 @@ void runCutting(const ParamSet& p, const std::string& consolidated_h5, const Job
   }
   // Every step: W = sum F_x ds with the step's own force and travel; rows and snapshots when
   // the blade passes their displacement.
-  w.addObserver(1, [&](const World& ww) {
-    const Wall& b = ww.wall(setup.blade);
+  w.addObserver(1, [&](const core::World& ww) {
+    const core::Wall& b = ww.wall(setup.blade);
     const double s = b.a.x() - setup.tip0.x();
     energy += -b.force.x() * (s - last_s);
     last_s = s;
@@ -392,8 +392,8 @@ void runCutting(const ParamSet& p, const std::string& consolidated_h5, const Job
   loop.extra_state = [&] {
     std::string text = "step,time_s,displacement_m,fx,fy,moment_tip,moment_joint,energy,kinetic,contacts\n";
     for (const auto& r : rows) text += rowText(r) + "\n";
-    writeTextAtomically(ctx.path("series.partial.csv"), text);
-    return std::map<std::string, std::string>{{"cut.energy", fmtNumber(energy)},
+    tables::writeTextAtomically(ctx.path("series.partial.csv"), text);
+    return std::map<std::string, std::string>{{"cut.energy", tables::fmtNumber(energy)},
                                               {"cut.next_row", std::to_string(next_row)},
                                               {"cut.snapshots", joinNumbers(snapshots.keys)}};
   };
@@ -404,8 +404,8 @@ void runCutting(const ParamSet& p, const std::string& consolidated_h5, const Job
   const auto total_steps = static_cast<std::int64_t>(std::ceil(duration / w.timeStep()));
   const std::int64_t phase_start = setup.start_step;
   loop.run(
-      w, phase_start, total_steps, resumed, [](const World&) { return false; }, {{"stage", "cutting"}},
-      [&](const World& ww) {
+      w, phase_start, total_steps, resumed, [](const core::World&) { return false; }, {{"stage", "cutting"}},
+      [&](const core::World& ww) {
         const double s = ww.wall(setup.blade).a.x() - setup.tip0.x();
         return Progress{fmt::format("cut {:.1f}/{:.0f} mm", 1e3 * s, 1e3 * getReal(p, "cutting.travel")),
                         std::min(0.99, static_cast<double>(ww.stepCount() - phase_start) / total_steps)};
@@ -438,8 +438,8 @@ void runCutting(const ParamSet& p, const std::string& consolidated_h5, const Job
   const double blade_x = std::max(w.wall(setup.blade).a.x(), w.wall(setup.blade).b.x());
   const auto profile = surfaceProfile(q, 0.0, length, 2 * setup.d_mean);
   {
-    CsvWriter csv(ctx.path("heap.csv"), {"x_m", "surface_m", "rise_m"});
-    for (const auto& pt : profile) csv.row({fmtNumber(pt.x), fmtNumber(pt.y), fmtNumber(pt.y - setup.surface)});
+    tables::CsvWriter csv(ctx.path("heap.csv"), {"x_m", "surface_m", "rise_m"});
+    for (const auto& pt : profile) csv.row({tables::fmtNumber(pt.x), tables::fmtNumber(pt.y), tables::fmtNumber(pt.y - setup.surface)});
     csv.commit();
   }
   // Heap ahead of the blade: its highest point above the initial surface, and the slope of
@@ -457,21 +457,21 @@ void runCutting(const ParamSet& p, const std::string& consolidated_h5, const Job
     front_x.push_back(pt.x);
     front_y.push_back(pt.y);
   }
-  const LinearFit front = linearFit(front_x, front_y);
+  const tables::LinearFit front = tables::linearFit(front_x, front_y);
   const double front_slope = front_x.size() >= 3 ? std::atan(-front.slope) * 180.0 / std::numbers::pi : NAN;
 
-  writeCheckpoint(w, ctx.path("final.h5"), {{"stage", "cutting-final"}});
+  core::writeCheckpoint(w, ctx.path("final.h5"), {{"stage", "cutting-final"}});
   std::map<std::string, std::string> columns{{"n_particles", std::to_string(q.size())},
-                                             {"coordination_number", fmtNumber(coordinationNumber(w))},
+                                             {"coordination_number", tables::fmtNumber(coordinationNumber(w))},
                                              {"affected_particles", std::to_string(affected)},
-                                             {"affected_mean_velocity_m_per_s", fmtNumber(affected_speed)},
-                                             {"heap_height_m", fmtNumber(heap)},
-                                             {"heap_front_slope_deg", fmtNumber(front_slope)},
-                                             {"final_displacement_m", fmtNumber(s_end)}};
+                                             {"affected_mean_velocity_m_per_s", tables::fmtNumber(affected_speed)},
+                                             {"heap_height_m", tables::fmtNumber(heap)},
+                                             {"heap_front_slope_deg", tables::fmtNumber(front_slope)},
+                                             {"final_displacement_m", tables::fmtNumber(s_end)}};
   columns.merge(reductionColumns(red));
-  writeResult(ctx.path("result.json"), columns, loop.particleSteps(), loop.wallSeconds());
+  tables::writeResult(ctx.path("result.json"), columns, loop.particleSteps(), loop.wallSeconds());
   fs::remove(ctx.path("checkpoint.h5"));
   fs::remove(ctx.path("series.partial.csv"));
 }
 
-}  // namespace regolith
+}  // namespace regolith::studies

@@ -14,14 +14,14 @@
 #include "studies/parameters.hpp"
 #include "studies/scenario.hpp"
 
-namespace regolith {
+namespace regolith::studies {
 
 // Blade speed at `t` seconds after the cut began: uniform acceleration to v over t_a.
 double bladeSpeed(double v, double acceleration_time, double t);
 
 struct CuttingSetup {
   std::size_t blade = 0;     // wall index
-  Vec2 tip0{0, 0}, top0{0, 0};  // blade ends at the start, m
+  core::Vec2 tip0{0, 0}, top0{0, 0};  // blade ends at the start, m
   double surface = 0;        // initial ground surface, m
   double start_time = 0;     // world time when the cut began, s
   std::int64_t start_step = 0;  // ... and the world's step count then (its clock carries on)
@@ -30,7 +30,7 @@ struct CuttingSetup {
 
 // The consolidated ground (floor, left, right walls, its full state) with the left wall cut
 // at the blade tip and the blade added at the left of the bin, driven by the kinematics.
-World cuttingWorld(const ParamSet& p, const std::string& consolidated_h5, int threads, CuttingSetup& setup);
+core::World cuttingWorld(const ParamSet& p, const std::string& consolidated_h5, int threads, CuttingSetup& setup);
 
 // One row of the series, recorded each output interval of blade travel.
 struct SeriesRow {
@@ -89,4 +89,4 @@ inline constexpr const char* kCuttingScenario = "cutting";
 // Scenario columns of summary.csv for "cutting", in order.
 const std::vector<std::string>& cuttingColumns();
 
-}  // namespace regolith
+}  // namespace regolith::studies

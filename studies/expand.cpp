@@ -4,10 +4,10 @@
 
 #include <fmt/format.h>
 
-#include "tables/bodies.hpp"
 #include "studies/manifest.hpp"
+#include "tables/bodies.hpp"
 
-namespace regolith {
+namespace regolith::studies {
 
 int runExpand(const std::string& path) {
   const Manifest m = loadManifest(path);
@@ -26,7 +26,7 @@ int runExpand(const std::string& path) {
       std::string s = describe(v);
       if (s.size() > 2 && s.front() == '"') s = s.substr(1, s.size() - 2);
       if (k == "gravity" && std::holds_alternative<double>(v))
-        if (const auto body = bodyOfGravityFactor(std::get<double>(v))) s = fmt::format("{:.4g} {}", std::get<double>(v), *body);
+        if (const auto body = tables::bodyOfGravityFactor(std::get<double>(v))) s = fmt::format("{:.4g} {}", std::get<double>(v), *body);
       row += fmt::format(" {:>14}", s);
     }
     const JobWork work = estimateJobWork(r.params, m.scenario);
@@ -45,4 +45,4 @@ int runExpand(const std::string& path) {
   return 0;
 }
 
-}  // namespace regolith
+}  // namespace regolith::studies

@@ -12,13 +12,13 @@
 #include <nlohmann/json.hpp>
 #include <toml++/toml.h>
 
-#include "tables/bodies.hpp"
 #include "core/contact_law.hpp"
 #include "core/counter_rng.hpp"
-#include "studies/scenario_table.hpp"
 #include "core/world.hpp"
+#include "studies/scenario_table.hpp"
+#include "tables/bodies.hpp"
 
-namespace regolith {
+namespace regolith::studies {
 
 namespace {
 
@@ -117,12 +117,12 @@ void checkConsistency(const Manifest& m, const ParamSet& p) {
     // The ground cannot be at rest before its top has had time to fall its own height, which
     // takes at least sqrt(2 H / g) (longer while gravity ramps up); the consolidation stops at
     // relax + ramp + max_time. A bound from below: a ground refused here would surely not settle.
-    const double g = kOneG * getReal(p, "run.gravity"), height = getReal(p, "specimen.height");
+    const double g = tables::kOneG * getReal(p, "run.gravity"), height = getReal(p, "specimen.height");
     const double before = getReal(p, "consolidation.relax_time") + getReal(p, "consolidation.gravity_ramp_time");
     const double limit = getReal(p, "consolidation.max_time");
     const double fall = g > 0 ? std::sqrt(2.0 * height / g) : INFINITY;
     if (fall > before + limit) {
-      const auto body = bodyOfGravityFactor(getReal(p, "run.gravity"));
+      const auto body = tables::bodyOfGravityFactor(getReal(p, "run.gravity"));
       fail(m.file, where("gravity"), "sweep.gravity",
            fmt::format("at g = {:.4g} m/s^2{} the {} m ground cannot settle in time: its top needs sqrt(2 H / g) "
                        "= {:.3g} s to fall its height, and the consolidation stops {} s after gravity is fully on "
@@ -206,8 +206,8 @@ Manifest parseManifest(const std::string& text, const std::string& file) {
          fmt::format("'{}' is not one of: {}", m.scenario, scenarioNames()));
 
   // [environments.NAME]: built-ins may be redefined, new ones added.
-  for (const auto& name : builtinEnvironmentNames()) {
-    const Environment e = builtinEnvironment(name);
+  for (const auto& name : core::builtinEnvironmentNames()) {
+    const core::Environment e = core::builtinEnvironment(name);
     m.environments[name] = {{"vdw", e.vdw}, {"hamaker", e.hamaker}, {"layer_thickness", e.layer_thickness}};
   }
   if (const toml::node* envs = doc.get("environments")) {
@@ -241,12 +241,12 @@ Manifest parseManifest(const std::string& text, const std::string& file) {
         if (path == "gravity") {
           static const ParamSpec g{"gravity", ParamType::Real, 1.0, Stage::Consolidation, 0.0, 100.0, true, {}, ""};
           if (item.is_string()) {  // a body's name: its surface gravity's factor
-            const Body* body = findBody(*item.value<std::string>());
+            const tables::Body* body = tables::findBody(*item.value<std::string>());
             if (!body)
               fail(file, lineOf(item), key,
                    fmt::format("'{}' is not a known body ({}); give a factor of 9.8 m/s^2 instead",
-                               *item.value<std::string>(), knownBodyNames()));
-            axis.values.emplace_back(gravityFactor(*body));
+                               *item.value<std::string>(), tables::knownBodyNames()));
+            axis.values.emplace_back(tables::gravityFactor(*body));
           } else {
             axis.values.push_back(convert(file, key, item, g));
           }
@@ -290,7 +290,7 @@ Manifest parseManifest(const std::string& text, const std::string& file) {
 
 std::uint64_t replicateSeed(std::int64_t root_seed, std::int64_t replicate) {
   // Independent streams per replicate, whatever the run order.
-  return splitmix64(splitmix64(static_cast<std::uint64_t>(root_seed)) ^ static_cast<std::uint64_t>(replicate));
+  return core::splitmix64(core::splitmix64(static_cast<std::uint64_t>(root_seed)) ^ static_cast<std::uint64_t>(replicate));
 }
 
 std::pair<std::string, Value> parseParameterAssignment(const std::string& assignment, const std::string& where) {
@@ -419,4 +419,4 @@ double cuttingDuration(const ParamSet& p) {
   return ta + (travel - 0.5 * v * ta) / v;
 }
 
-}  // namespace regolith
+}  // namespace regolith::studies

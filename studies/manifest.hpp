@@ -11,7 +11,7 @@
 
 #include "studies/parameters.hpp"
 
-namespace regolith {
+namespace regolith::studies {
 
 inline constexpr std::int64_t kManifestSchema = 1;
 
@@ -82,4 +82,4 @@ JobWork estimateJobWork(const ParamSet& params, const std::string& scenario);
 // Simulated seconds the blade needs for its travel.
 double cuttingDuration(const ParamSet& params);
 
-}  // namespace regolith
+}  // namespace regolith::studies

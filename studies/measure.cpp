@@ -4,7 +4,7 @@
 #include <cmath>
 #include <numbers>
 
-namespace regolith {
+namespace regolith::studies {
 
 namespace {
 // Area of a disk of radius r below the line y = h, with the centre at height 0.
@@ -20,7 +20,7 @@ double diskAreaInStrip(double yc, double r, double y0, double y1) {
   return areaBelow(y1 - yc, r) - areaBelow(y0 - yc, r);
 }
 
-std::vector<double> stripVoidRatios(const Particles& p, double length, double y0, double y1, int n) {
+std::vector<double> stripVoidRatios(const core::Particles& p, double length, double y0, double y1, int n) {
   std::vector<double> solid(n, 0.0);
   const double h = (y1 - y0) / n;
   for (std::size_t i = 0; i < p.size(); ++i) {
@@ -36,7 +36,7 @@ std::vector<double> stripVoidRatios(const Particles& p, double length, double y0
 namespace {
 // Highest disk top per bin (-inf where a bin holds no disk centre); bins of equal width
 // close to `bin` tiling [x0, x1].
-std::vector<double> binTops(const Particles& p, double x0, double x1, double bin) {
+std::vector<double> binTops(const core::Particles& p, double x0, double x1, double bin) {
   const int nb = std::max(1, static_cast<int>(std::floor((x1 - x0) / bin)));
   std::vector<double> top(nb, -INFINITY);
   for (std::size_t i = 0; i < p.size(); ++i) {
@@ -47,7 +47,7 @@ std::vector<double> binTops(const Particles& p, double x0, double x1, double bin
 }
 }  // namespace
 
-double surfaceHeight(const Particles& p, double x0, double x1, double bin) {
+double surfaceHeight(const core::Particles& p, double x0, double x1, double bin) {
   double sum = 0;
   int count = 0;
   for (double t : binTops(p, x0, x1, bin))
@@ -58,7 +58,7 @@ double surfaceHeight(const Particles& p, double x0, double x1, double bin) {
   return count ? sum / count : 0.0;
 }
 
-std::vector<SurfacePoint> surfaceProfile(const Particles& p, double x0, double x1, double bin) {
+std::vector<SurfacePoint> surfaceProfile(const core::Particles& p, double x0, double x1, double bin) {
   const auto top = binTops(p, x0, x1, bin);
   const double w = (x1 - x0) / static_cast<double>(top.size());
   std::vector<SurfacePoint> out;
@@ -67,13 +67,13 @@ std::vector<SurfacePoint> surfaceProfile(const Particles& p, double x0, double x
   return out;
 }
 
-std::vector<StressStrip> stressProfile(const World& w, double x0, double x1, double strip,
+std::vector<StressStrip> stressProfile(const core::World& w, double x0, double x1, double strip,
                                        double surface, double floor_margin) {
   const int n = std::max(0, static_cast<int>(std::floor((surface - floor_margin) / strip)));
   std::vector<double> sxx(n, 0.0), syy(n, 0.0);
   std::vector<int> count(n, 0);
-  const Particles& p = w.particles();
-  for (const ContactRecord& c : w.contacts()) {
+  const core::Particles& p = w.particles();
+  for (const core::ContactRecord& c : w.contacts()) {
     if (c.wall || c.point.x() < x0 || c.point.x() > x1) continue;
     const int k = static_cast<int>(std::floor((surface - c.point.y()) / strip));
     if (k < 0 || k >= n) continue;
@@ -105,7 +105,7 @@ double slopeThroughOrigin(const std::vector<double>& x, const std::vector<double
   return sxx > 0 ? sxy / sxx : 0.0;
 }
 
-double coordinationNumber(const World& w) {
+double coordinationNumber(const core::World& w) {
   const auto c = w.contactsPerParticle();
   if (c.empty()) return 0.0;
   double sum = 0;
@@ -113,4 +113,4 @@ double coordinationNumber(const World& w) {
   return sum / static_cast<double>(c.size());
 }
 
-}  // namespace regolith
+}  // namespace regolith::studies

@@ -6,7 +6,7 @@
 
 #include "studies/scenario_table.hpp"
 
-namespace regolith {
+namespace regolith::studies {
 
 namespace {
 using S = Stage;
@@ -274,4 +274,4 @@ std::int64_t getInt(const ParamSet& p, const std::string& path) { return get<std
 const std::string& getString(const ParamSet& p, const std::string& path) { return get<std::string>(p, path); }
 bool getBool(const ParamSet& p, const std::string& path) { return get<bool>(p, path); }
 
-}  // namespace regolith
+}  // namespace regolith::studies

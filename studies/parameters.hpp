@@ -8,7 +8,7 @@
 #include <variant>
 #include <vector>
 
-namespace regolith {
+namespace regolith::studies {
 
 using Value = std::variant<bool, std::int64_t, double, std::string>;
 enum class ParamType { Boolean, Integer, Real, String };
@@ -68,4 +68,4 @@ std::int64_t getInt(const ParamSet& p, const std::string& path);
 const std::string& getString(const ParamSet& p, const std::string& path);
 bool getBool(const ParamSet& p, const std::string& path);
 
-}  // namespace regolith
+}  // namespace regolith::studies

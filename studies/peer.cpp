@@ -10,16 +10,16 @@
 #include <spdlog/spdlog.h>
 
 #include "core/checkpoint.hpp"
+#include "core/lammps_data.hpp"
 #include "studies/consolidation.hpp"
 #include "studies/cutting.hpp"
-#include "core/lammps_data.hpp"
 #include "studies/manifest.hpp"
 #include "studies/measure.hpp"
-#include "tables/results.hpp"
 #include "studies/scenario.hpp"
+#include "tables/results.hpp"
 #include "tables/table_diff.hpp"
 
-namespace regolith {
+namespace regolith::studies {
 
 namespace fs = std::filesystem;
 
@@ -64,7 +64,7 @@ double tsujiInputForDampingRatio(double xi) {
   return 0.5 * (lo + hi);
 }
 
-std::string lammpsCutVariables(const ParamSet& p, const World& w, std::size_t blade_wall, double duration) {
+std::string lammpsCutVariables(const ParamSet& p, const core::World& w, std::size_t blade_wall, double duration) {
   const auto refuse = [](const std::string& why) {
     throw std::runtime_error("LAMMPS's granular model cannot express this run: " + why);
   };
@@ -74,7 +74,7 @@ std::string lammpsCutVariables(const ParamSet& p, const World& w, std::size_t bl
   if (getString(p, "material.stiffness_is") != "contact") refuse("stiffness not given as the contact's");
   if (getString(p, "material.common_radius") != "harmonic") refuse("a common radius other than the harmonic one");
   if (getBool(p, "walls.blade_rolling") || getBool(p, "walls.blade_vdw")) refuse("blade rolling or vdW");
-  const Wall& blade = w.wall(blade_wall);
+  const core::Wall& blade = w.wall(blade_wall);
   const double kn = getReal(p, "material.kn"), ks = getReal(p, "material.ks");
   const double xi_n = getReal(p, "material.damping_ratio"), xi_s = getReal(p, "material.shear_damping_ratio");
   const double beta = getReal(p, "material.rolling_beta"), kappa = getReal(p, "material.rolling_kappa");
@@ -132,20 +132,20 @@ std::string lammpsCutVariables(const ParamSet& p, const World& w, std::size_t bl
 
 namespace {
 
-World cutStartWorld(const ParamSet& p, const std::string& ground_h5, CuttingSetup& setup) {
+core::World cutStartWorld(const ParamSet& p, const std::string& ground_h5, CuttingSetup& setup) {
   return cuttingWorld(p, ground_h5, 1, setup);
 }
 
 }  // namespace
 
 void groundFromLammps(const ParamSet& p, const std::string& data_file, const std::string& checkpoint_out) {
-  const LammpsData d = readLammpsData(data_file);
-  const Material m = materialFrom(p);
-  World w(m, environmentFrom(p));
+  const core::LammpsData d = core::readLammpsData(data_file);
+  const core::Material m = materialFrom(p);
+  core::World w(m, environmentFrom(p));
   auto& q = w.particles();
   q.reserve(d.disks.size());
   const double length = getReal(p, "specimen.length"), height = getReal(p, "specimen.height");
-  for (const LammpsDisk& k : d.disks) {
+  for (const core::LammpsDisk& k : d.disks) {
     if (std::abs(k.density - m.density) > 1e-9 * m.density)
       throw std::runtime_error(fmt::format("{}: atom {} has density {}, the run's is {}", data_file, k.id, k.density, m.density));
     if (!(k.x >= 0 && k.x <= length && k.y >= 0 && k.y <= 3 * height))
@@ -162,7 +162,7 @@ void groundFromLammps(const ParamSet& p, const std::string& data_file, const std
   addBin(w, length, 3.0 * height, getReal(p, "walls.floor_friction"), getReal(p, "walls.side_friction"));
   w.setDomain({-margin, -margin}, {length + margin, 3.0 * height});
   w.prepare();
-  writeCheckpoint(w, checkpoint_out, {{"stage", "consolidated"}, {"source", data_file}});
+  core::writeCheckpoint(w, checkpoint_out, {{"stage", "consolidated"}, {"source", data_file}});
 }
 
 namespace {
@@ -186,22 +186,22 @@ void exportCutForLammps(const CuttingRunRecord& run, const std::string& ground, 
     throw std::runtime_error(fmt::format("{}: the run's consolidated ground is not there (run the study first)", ground_h5));
   }
   CuttingSetup setup;
-  const World w = cutStartWorld(p, ground_h5, setup);
+  const core::World w = cutStartWorld(p, ground_h5, setup);
   const auto& q = w.particles();
   const double length = getReal(p, "specimen.length"), height = getReal(p, "specimen.height");
   const double margin = 2 * q.maxRadius();
-  writeLammpsData((out / "ground.data").string(), q, getReal(p, "material.density"),
+  core::writeLammpsData((out / "ground.data").string(), q, getReal(p, "material.density"),
                   {.xlo = -margin, .xhi = length + margin, .ylo = -margin,
                    .yhi = 3.0 * height, .zlo = -margin, .zhi = margin},
                   fmt::format("run {} of {} at the start of the cut", run.run_id, run.dir.parent_path().filename().string()));
   const std::string vars = lammpsCutVariables(p, w, setup.blade, cuttingDuration(p));
-  writeTextAtomically((out / "cut.vars").string(), vars);
+  tables::writeTextAtomically((out / "cut.vars").string(), vars);
   // The ground as the consolidation measures it, so that packings made two ways are compared.
   const double void_ratio = stripVoidRatios(q, length, 0.0, setup.surface, 1)[0];
   const nlohmann::json g = {{"source", ground.empty() ? ground_h5 : ground}, {"n_particles", q.size()},
                             {"surface_m", setup.surface}, {"void_ratio", void_ratio},
                             {"blade_tip_y_m", setup.tip0.y()}};
-  writeTextAtomically((out / "ground.json").string(), g.dump(2) + "\n");
+  tables::writeTextAtomically((out / "ground.json").string(), g.dump(2) + "\n");
   spdlog::info("{}: {} disks (surface {:.4f} m, void ratio {:.4f}) and the cut's set-up (cut.vars) for LAMMPS",
                out.string(), q.size(), setup.surface, void_ratio);
 }
@@ -225,12 +225,12 @@ void runPeerCut(const CuttingRunRecord& run, const std::string& ground, const Pa
   nlohmann::json rec = {{"source_run", fs::absolute(run.dir).string()},
                         {"ground", ground.empty() ? ground_h5 : ground},
                         {"overrides", toJson(overrides)}};
-  writeTextAtomically((out / "peer.json").string(), rec.dump(2) + "\n");
+  tables::writeTextAtomically((out / "peer.json").string(), rec.dump(2) + "\n");
   runCutting(p, ground_h5, ctx);
 }
 
 void importLammpsSeries(const CuttingRunRecord& run, const std::string& lammps_csv, const fs::path& out) {
-  const CsvTable t = readCsv(lammps_csv);
+  const tables::CsvTable t = tables::readCsv(lammps_csv);
   if (t.header != seriesColumns())
     throw std::runtime_error(fmt::format("{}:1: expected the columns {}", lammps_csv, fmt::join(seriesColumns(), ",")));
   std::vector<SeriesRow> rows;
@@ -249,8 +249,8 @@ void importLammpsSeries(const CuttingRunRecord& run, const std::string& lammps_c
   const CuttingReductions red = reduceSeries(rows, seriesReadingFrom(run.params));
   writeSeriesCsv((out / "series.csv").string(), rows, red);
   auto columns = reductionColumns(red);
-  columns["final_displacement_m"] = fmtNumber(rows.back().displacement);
-  writeResult((out / "result.json").string(), columns, 0, 0);
+  columns["final_displacement_m"] = tables::fmtNumber(rows.back().displacement);
+  tables::writeResult((out / "result.json").string(), columns, 0, 0);
 }
 
-}  // namespace regolith
+}  // namespace regolith::studies

@@ -7,10 +7,10 @@
 #include <string>
 #include <vector>
 
-#include "studies/parameters.hpp"
 #include "core/world.hpp"
+#include "studies/parameters.hpp"
 
-namespace regolith {
+namespace regolith::studies {
 
 // A cutting run of a study folder: its parameters (run.json) and its consolidated ground.
 struct CuttingRunRecord {
@@ -29,7 +29,7 @@ double tsujiInputForDampingRatio(double xi);
 // The run's law and set-up as LAMMPS `variable` lines (cut.vars, read by tests/peer/in.cutting).
 // Throws where LAMMPS's granular model cannot express the run: vdW, a blade at an angle, a
 // rolling dashpot, stiffness not given as the contact's, a blade with rolling or vdW.
-std::string lammpsCutVariables(const ParamSet& p, const World& w, std::size_t blade_wall, double duration);
+std::string lammpsCutVariables(const ParamSet& p, const core::World& w, std::size_t blade_wall, double duration);
 
 // Writes DIR/ground.data (the disks at the start of the cut) and DIR/cut.vars (the run's
 // parameters with `overrides` applied). `ground`: the run's consolidated ground if empty, else a
@@ -53,4 +53,4 @@ void runPeerCut(const CuttingRunRecord& run, const std::string& ground, const Pa
 // reductions (peak, moments, arms, W, mean force) under the run's reading of a series.
 void importLammpsSeries(const CuttingRunRecord& run, const std::string& lammps_csv, const std::filesystem::path& out);
 
-}  // namespace regolith
+}  // namespace regolith::studies

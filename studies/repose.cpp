@@ -13,7 +13,7 @@
 #include "tables/reductions.hpp"
 #include "tables/results.hpp"
 
-namespace regolith {
+namespace regolith::studies {
 
 namespace fs = std::filesystem;
 
@@ -48,7 +48,7 @@ ReposeFit fitReposeAngle(const std::vector<SurfacePoint>& profile, double d, dou
     }
   f.points = static_cast<int>(x.size());
   if (x.size() < 3) return f;
-  const LinearFit line = linearFit(x, y);
+  const tables::LinearFit line = tables::linearFit(x, y);
   f.angle_deg = std::atan(-line.slope) * 180.0 / std::numbers::pi;
   f.r2 = line.r2;
   f.x0 = x.front();
@@ -78,16 +78,16 @@ ParamSet slumpParameters(const ParamSet& p) {
   // ratios, slumps at each value (a paired comparison; material.damping_ratio changes the packing).
   ParamSet slump = p;
   const double xi = getReal(p, "repose.damping_ratio");
-  slump["material.damping_ratio"] = slumpDampingRatio(xi, getReal(p, "material.damping_ratio"));
+  slump["material.damping_ratio"] = tables::slumpDampingRatio(xi, getReal(p, "material.damping_ratio"));
   if (getString(p, "repose.damping_scope") == "normal_and_shear")
-    slump["material.shear_damping_ratio"] = slumpDampingRatio(xi, getReal(p, "material.shear_damping_ratio"));
+    slump["material.shear_damping_ratio"] = tables::slumpDampingRatio(xi, getReal(p, "material.shear_damping_ratio"));
   return slump;
 }
 
 void runRepose(const ParamSet& p, const std::string& consolidated_h5, const JobContext& ctx) {
   const ParamSet slump = slumpParameters(p);
-  World w = consolidationWorld(slump, consolidated_h5, ctx.threads);
-  readCheckpoint(w, consolidated_h5);
+  core::World w = consolidationWorld(slump, consolidated_h5, ctx.threads);
+  core::readCheckpoint(w, consolidated_h5);
   const double length = getReal(p, "specimen.length"), height = getReal(p, "specimen.height");
   const double runout = getReal(p, "repose.runout") * height;
   const auto& q = w.particles();
@@ -100,7 +100,7 @@ void runRepose(const ParamSet& p, const std::string& consolidated_h5, const JobC
   // widens with it. Walls have no rolling resistance by default (docs/model.md §3), so a lone disk
   // on the floor would roll on without loss and the slump would never come to rest:
   // repose.floor_rolling gives the floors the disks' rolling resistance.
-  const WallSurface floor{.friction = getReal(p, "walls.floor_friction"), .rolling = getBool(p, "repose.floor_rolling")};
+  const core::WallSurface floor{.friction = getReal(p, "walls.floor_friction"), .rolling = getBool(p, "repose.floor_rolling")};
   w.setWallSurface(w.wallIndex("floor"), floor);
   w.addWall({.name = "runout", .a = {length, 0}, .b = {length + runout, 0}, .surface = floor});
   w.addWall({.name = "stop", .a = {length + runout, 0}, .b = {length + runout, height}, .surface = {}});
@@ -113,7 +113,7 @@ void runRepose(const ParamSet& p, const std::string& consolidated_h5, const JobC
   bool resumed = false;
   std::int64_t phase_start = w.stepCount();  // the consolidated world's clock carries on
   if (fs::exists(ctx.path("checkpoint.h5"))) {
-    const auto attrs = readCheckpointAttributes(ctx.path("checkpoint.h5"));
+    const auto attrs = core::readCheckpointAttributes(ctx.path("checkpoint.h5"));
     readCheckpoint(w, ctx.path("checkpoint.h5"));  // the gate's state (removed or lifted) with it
     loop.resume(attrs);
     phase_start = std::stoll(attrs.at("repose.start_step"));
@@ -123,7 +123,7 @@ void runRepose(const ParamSet& p, const std::string& consolidated_h5, const JobC
     w.prepare();
   }
   // Lifting: the gate slides up at the set speed, opening from the floor.
-  if (lift > 0) w.setWallDriver(gate, [lift](const World&, std::size_t, double) { return Vec2(0.0, lift); });
+  if (lift > 0) w.setWallDriver(gate, [lift](const core::World&, std::size_t, double) { return core::Vec2(0.0, lift); });
   const double dt = w.timeStep();
   const auto min_steps = static_cast<std::int64_t>(std::ceil(getReal(p, "repose.min_time") / dt));
   const auto max_steps = static_cast<std::int64_t>(std::ceil(getReal(p, "repose.max_time") / dt));
@@ -132,21 +132,21 @@ void runRepose(const ParamSet& p, const std::string& consolidated_h5, const JobC
   // A lifted gate holds the heap back until its lower end has cleared the top disk. The slow
   // drain under it can fall below the kinetic limit long before (at 5 g it did at 0.85 s,
   // leaving 79 deg), and a heap leaning on the gate is not at repose.
-  auto heap_top = [](const World& ww) {
+  auto heap_top = [](const core::World& ww) {
     const auto& pq = ww.particles();
     double top = 0;
     for (std::size_t i = 0; i < pq.size(); ++i) top = std::max(top, pq.y[i] + pq.r[i]);
     return top;
   };
-  auto gate_bottom = [&](const World& ww) { return std::min(ww.wall(gate).a.y(), ww.wall(gate).b.y()); };
-  auto gate_cleared = [&](const World& ww) { return lift <= 0 || gate_bottom(ww) > heap_top(ww); };
+  auto gate_bottom = [&](const core::World& ww) { return std::min(ww.wall(gate).a.y(), ww.wall(gate).b.y()); };
+  auto gate_cleared = [&](const core::World& ww) { return lift <= 0 || gate_bottom(ww) > heap_top(ww); };
   const bool settled = loop.run(
       w, phase_start, max_steps, resumed,
-      [&](const World& ww) {
+      [&](const core::World& ww) {
         return ww.stepCount() - phase_start >= min_steps && ww.energy().kinetic() < ke_limit && gate_cleared(ww);
       },
       {{"stage", "repose"}, {"repose.start_step", std::to_string(phase_start)}},
-      [&](const World& ww) {
+      [&](const core::World& ww) {
         const double clock = static_cast<double>(ww.stepCount() - phase_start) / expected_steps;
         return Progress{"slump", lift > 0 ? slumpProgress(clock, gate_bottom(ww), heap_top(ww)) : slumpProgress(clock, 0, 0)};
       });
@@ -154,30 +154,30 @@ void runRepose(const ParamSet& p, const std::string& consolidated_h5, const JobC
   const auto profile = surfaceProfile(q, 0.0, length + runout, 2 * d_mean);
   double reach = 0;
   for (std::size_t i = 0; i < q.size(); ++i) reach = std::max(reach, q.x[i] + q.r[i]);
-  const bool stood = reposeFaceStood(reach - length, getReal(p, "specimen.d_min"));
+  const bool stood = tables::reposeFaceStood(reach - length, getReal(p, "specimen.d_min"));
   // A face that stood has no slope: whatever the fit finds on its top is not an angle of repose.
   const ReposeFit fit = stood ? ReposeFit{.angle_deg = NAN} : fitReposeAngle(profile, d_mean, getReal(p, "repose.discard"));
   {
-    CsvWriter csv(ctx.path("surface.csv"), {"x_m", "surface_m", "fitted"});
+    tables::CsvWriter csv(ctx.path("surface.csv"), {"x_m", "surface_m", "fitted"});
     for (const auto& pt : profile)
-      csv.row({fmtNumber(pt.x), fmtNumber(pt.y), pt.x >= fit.x0 && pt.x <= fit.x1 && fit.points ? "1" : "0"});
+      csv.row({tables::fmtNumber(pt.x), tables::fmtNumber(pt.y), pt.x >= fit.x0 && pt.x <= fit.x1 && fit.points ? "1" : "0"});
     csv.commit();
   }
   if (stood)
     spdlog::warn("the face stood: the disks spread {:.3g} m past the gate, no slope formed, so the slump gives "
                  "no angle of repose (the soil holds a {:.3g} m face at this gravity)",
                  reach - length, height);
-  writeCheckpoint(w, ctx.path("final.h5"), {{"stage", "repose-final"}});
-  writeResult(ctx.path("result.json"),
+  core::writeCheckpoint(w, ctx.path("final.h5"), {{"stage", "repose-final"}});
+  tables::writeResult(ctx.path("result.json"),
               {{"n_particles", std::to_string(q.size())},
-               {"repose_angle_deg", fmtNumber(fit.angle_deg)},
-               {"repose_fit_r2", fmtNumber(fit.r2)},
-               {"settle_time_s", fmtNumber(w.time() - t0)},
+               {"repose_angle_deg", tables::fmtNumber(fit.angle_deg)},
+               {"repose_fit_r2", tables::fmtNumber(fit.r2)},
+               {"settle_time_s", tables::fmtNumber(w.time() - t0)},
                {"fit_points", std::to_string(fit.points)},
-               {"runout_m", fmtNumber(reach - length)},
+               {"runout_m", tables::fmtNumber(reach - length)},
                {"settled", settled ? "true" : "false"}},
               loop.particleSteps(), loop.wallSeconds());
   fs::remove(ctx.path("checkpoint.h5"));
 }
 
-}  // namespace regolith
+}  // namespace regolith::studies

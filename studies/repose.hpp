@@ -10,10 +10,10 @@
 
 #include "studies/measure.hpp"
 #include "studies/parameters.hpp"
-#include "tables/repose_reading.hpp"
 #include "studies/scenario.hpp"
+#include "tables/repose_reading.hpp"
 
-namespace regolith {
+namespace regolith::studies {
 
 struct ReposeFit {
   double angle_deg = 0, r2 = 0;
@@ -53,4 +53,4 @@ void runRepose(const ParamSet& p, const std::string& consolidated_h5, const JobC
 
 const std::vector<std::string>& reposeColumns();
 
-}  // namespace regolith
+}  // namespace regolith::studies

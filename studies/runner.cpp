@@ -29,26 +29,26 @@
 #include <omp.h>
 #include <spdlog/spdlog.h>
 
-#include "tables/bodies.hpp"
 #include "core/build_info.hpp"
 #include "core/engine_fingerprint.hpp"
 #include "core/state_hash.hpp"
-#include "studies/consolidation.hpp"
-#include "tables/run_filter.hpp"
 #include "studies/biaxial.hpp"
+#include "studies/consolidation.hpp"
 #include "studies/cutting.hpp"
 #include "studies/repose.hpp"
-#include "tables/reductions.hpp"
 #include "studies/scenario_table.hpp"
-#include "studies/study_tables.hpp"
-#include "tables/results.hpp"
-#include "studies/specimen.hpp"
 #include "studies/slurm.hpp"
+#include "studies/specimen.hpp"
 #include "studies/study.hpp"
+#include "studies/study_tables.hpp"
+#include "tables/bodies.hpp"
+#include "tables/reductions.hpp"
+#include "tables/results.hpp"
+#include "tables/run_filter.hpp"
 
 extern char** environ;
 
-namespace regolith {
+namespace regolith::studies {
 
 namespace fs = std::filesystem;
 
@@ -110,14 +110,14 @@ bool isLockedByOther(const fs::path& dir) {
 
 // "regolith 40a2291 on vm, 1 thread(s)": who runs a job, for its log.txt.
 std::string jobOrigin(int threads) {
-  return fmt::format("regolith {} on {}, {} thread(s)", buildInfo().git_commit.substr(0, 7), hostName(), threads);
+  return fmt::format("regolith {} on {}, {} thread(s)", core::buildInfo().git_commit.substr(0, 7), hostName(), threads);
 }
 
 // Who makes a run or a stage: the binary and its engine fingerprint, and for a run that engine's
 // fingerprint on the material and environment the manifest gives the run (a stage serves runs of
 // several environments, and nothing compares a stage's record).
 nlohmann::json provenance(int threads, const ParamSet* run_params = nullptr) {
-  const auto& b = buildInfo();
+  const auto& b = core::buildInfo();
   nlohmann::json p = {{"program", "regolith"},         {"version", b.version}, {"git_commit", b.git_commit},
                       {"git_dirty", b.git_dirty},      {"compiler", b.compiler}, {"flags", b.flags},
                       {"engine_fingerprint", thisEngine()},
@@ -131,7 +131,7 @@ nlohmann::json attemptOf(const nlohmann::json& rec) {
   nlohmann::json a = {{"started", rec.value("started", "")}, {"status", rec.value("status", "")}};
   if (rec.contains("ended")) a["ended"] = rec["ended"];
   if (rec.contains("provenance") && rec["provenance"].is_object()) {
-    a["git_commit"] = recordedBinary(rec);
+    a["git_commit"] = tables::recordedBinary(rec);
     a["git_dirty"] = rec["provenance"].value("git_dirty", false);
     a["host"] = rec["provenance"].value("host", "");
   }
@@ -192,7 +192,7 @@ int executeStage(const Study& s, const std::string& kind, const std::string& key
       const std::string sk = s.specimenKey(*run);
       if (!s.specimenDone(sk)) throw std::runtime_error(fmt::format("specimen {} is not ready", sk));
       runConsolidation(run->params, (s.specimenDir(sk) / "specimen.h5").string(), ctx);
-      const JobResult res = readResult(ctx.path("result.json"));
+      const tables::JobResult res = tables::readResult(ctx.path("result.json"));
       wall = res.wall_seconds;
       steps = res.particle_steps;
     }
@@ -231,7 +231,7 @@ nlohmann::json runRecordAtStart(const Study& s, const RunSpec& run, int threads)
   nlohmann::json swept = nlohmann::json::object();
   for (const auto& [k, v] : run.swept) swept[k] = plain(v);
   rec["swept"] = swept;
-  if (const auto body = bodyOfGravityFactor(getReal(run.params, "run.gravity"))) rec["gravity_body"] = *body;
+  if (const auto body = tables::bodyOfGravityFactor(getReal(run.params, "run.gravity"))) rec["gravity_body"] = *body;
   return rec;
 }
 
@@ -286,8 +286,8 @@ int executeRun(const Study& s, const std::string& id, int threads) {
 
   JobContext ctx = jobContext(dir, run->params, threads);
   ctx.stamp = {{"program", "regolith"},
-               {"version", buildInfo().version},
-               {"git_commit", buildInfo().git_commit},
+               {"version", core::buildInfo().version},
+               {"git_commit", core::buildInfo().git_commit},
                {"study", s.manifest.name},
                {"run_id", run->id}};
   const auto t0 = std::chrono::steady_clock::now();
@@ -305,7 +305,7 @@ int executeRun(const Study& s, const std::string& id, int threads) {
     }
     const ScenarioKind& kind = scenarioKind(s.manifest.scenario);
     kind.run(run->params, kind.starts_from_ground ? ground : specimen.string(), ctx);
-    const JobResult res = readResult(ctx.path("result.json"));
+    const tables::JobResult res = tables::readResult(ctx.path("result.json"));
     rec["wall_time_s"] = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
     rec["particle_steps"] = res.particle_steps;
     rec["particle_steps_per_s"] = res.particle_steps / std::max(1e-9, res.wall_seconds);
@@ -453,14 +453,14 @@ std::string progressLabel(const RunSpec& run, const std::vector<std::string>& va
 }
 
 bool matchesFilter(const RunSpec& run, const std::string& filter) {
-  return matchesOnlyFilter(
+  return tables::matchesOnlyFilter(
       run.id,
       [&](const std::string& axis) -> std::optional<std::string> {
         for (const auto& [k, v] : run.swept)
           if (k == axis) return plain(v);
         return std::nullopt;
       },
-      parseOnlyFilter(filter));
+      tables::parseOnlyFilter(filter));
 }
 
 int runJob(const std::string& study_dir, const std::string& job, int threads) {
@@ -616,8 +616,8 @@ StudyPlan planStudy(const Study& s, const RunOptions& o) {
 // engine fingerprints their records carry.
 void warnAboutOtherMakers(const Study& s) {
   for (const auto& [maker, n] : finishedRunMakers(s)) {
-    const std::string other = maker.binary.substr(0, 7), mine = buildInfo().git_commit.substr(0, 7);
-    const bool another_binary = maker.binary != buildInfo().git_commit;
+    const std::string other = maker.binary.substr(0, 7), mine = core::buildInfo().git_commit.substr(0, 7);
+    const bool another_binary = maker.binary != core::buildInfo().git_commit;
     const auto [match, own] = maker.verdict;
     if (match == EngineMatch::Unknown && another_binary)
       spdlog::warn("{} finished run(s) were made by binary {}, not this one ({}), before records carried an "
@@ -998,15 +998,15 @@ int summarizeStudy(const std::string& study_dir_s) {
   std::vector<std::string> header = {"run_id", "scenario", "gravity", "environment", "seed"};
   header.insert(header.end(), extra_axes.begin(), extra_axes.end());
   header.insert(header.end(), scenario_cols.begin(), scenario_cols.end());
-  CsvWriter summary((s.dir / "summary.csv").string(), header);
+  tables::CsvWriter summary((s.dir / "summary.csv").string(), header);
 
   int rows = 0;
   std::vector<ResultRow> results;
   for (const auto& r : s.runs) {
     if (!s.runDone(r)) continue;
-    JobResult res = readResult((s.runDir(r) / "result.json").string());
-    res.columns["wall_time_s"] = fmtNumber(res.wall_seconds);
-    res.columns["particle_steps_per_s"] = fmtNumber(res.particle_steps / std::max(1e-9, res.wall_seconds));
+    tables::JobResult res = tables::readResult((s.runDir(r) / "result.json").string());
+    res.columns["wall_time_s"] = tables::fmtNumber(res.wall_seconds);
+    res.columns["particle_steps_per_s"] = tables::fmtNumber(res.particle_steps / std::max(1e-9, res.wall_seconds));
     std::map<std::string, std::string> swept;
     for (const auto& [k, v] : r.swept) swept[k] = plain(v);
     std::vector<std::string> row = {r.id, m.scenario, swept["gravity"], swept["environment"], swept["seed"]};
@@ -1025,4 +1025,4 @@ int summarizeStudy(const std::string& study_dir_s) {
   return 0;
 }
 
-}  // namespace regolith
+}  // namespace regolith::studies

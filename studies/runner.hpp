@@ -19,7 +19,7 @@
 #include "studies/study.hpp"
 #include "studies/windowed_rate.hpp"
 
-namespace regolith {
+namespace regolith::studies {
 
 // The command line's log pattern (a job's log.txt has its own, with the date).
 inline constexpr const char* kConsoleLogPattern = "[%H:%M:%S] %^%l%$ %v";
@@ -100,4 +100,4 @@ std::string progressLabel(const RunSpec& run, const std::vector<std::string>& va
 // Whether a run matches an --only filter.
 bool matchesFilter(const RunSpec& run, const std::string& filter);
 
-}  // namespace regolith
+}  // namespace regolith::studies

@@ -7,31 +7,31 @@
 
 #include "core/checkpoint.hpp"
 
-namespace regolith {
+namespace regolith::studies {
 
-Material materialFrom(const ParamSet& p) {
-  Material m;
+core::Material materialFrom(const ParamSet& p) {
+  core::Material m;
   m.density = getReal(p, "material.density");
   m.thickness = getReal(p, "material.thickness");
   m.kn = getReal(p, "material.kn");
   m.ks = getReal(p, "material.ks");
-  m.stiffness_is = stiffnessReadingByName(getString(p, "material.stiffness_is"));
+  m.stiffness_is = core::stiffnessReadingByName(getString(p, "material.stiffness_is"));
   m.friction = getReal(p, "material.friction");
   m.rolling_beta = getReal(p, "material.rolling_beta");
   m.damping_ratio = getReal(p, "material.damping_ratio");
   m.shear_damping_ratio = getReal(p, "material.shear_damping_ratio");
   m.rolling_kappa = getReal(p, "material.rolling_kappa");
   m.rolling_damping = getReal(p, "material.rolling_damping");
-  m.common_radius = commonRadiusByName(getString(p, "material.common_radius"));
+  m.common_radius = core::commonRadiusByName(getString(p, "material.common_radius"));
   m.damping_clamp = getBool(p, "material.damping_clamp");
-  m.lever_arm = leverArmByName(getString(p, "material.lever_arm"));
-  m.limit_normal = limitNormalByName(getString(p, "material.limit_normal"));
-  m.sliding_cap = slidingCapByName(getString(p, "material.sliding_cap"));
+  m.lever_arm = core::leverArmByName(getString(p, "material.lever_arm"));
+  m.limit_normal = core::limitNormalByName(getString(p, "material.limit_normal"));
+  m.sliding_cap = core::slidingCapByName(getString(p, "material.sliding_cap"));
   return m;
 }
 
-Environment environmentFrom(const ParamSet& p) {
-  Environment e;
+core::Environment environmentFrom(const ParamSet& p) {
+  core::Environment e;
   e.name = getString(p, "run.environment");
   e.vdw = getBool(p, "environment.vdw");
   e.hamaker = getReal(p, "environment.hamaker");
@@ -40,10 +40,10 @@ Environment environmentFrom(const ParamSet& p) {
 }
 
 double timeStepFrom(const ParamSet& p, double min_mass, double kn) {
-  return stableTimeStep(min_mass, kn, getReal(p, "time.step_fraction"), getBool(p, "time.force_step"));
+  return core::stableTimeStep(min_mass, kn, getReal(p, "time.step_fraction"), getBool(p, "time.force_step"));
 }
 
-void addBin(World& w, double length, double height, double floor_friction, double side_friction) {
+void addBin(core::World& w, double length, double height, double floor_friction, double side_friction) {
   w.addWall({.name = "floor", .a = {0, 0}, .b = {length, 0}, .surface = {.friction = floor_friction}});
   w.addWall({.name = "left", .a = {0, 0}, .b = {0, height}, .surface = {.friction = side_friction}});
   w.addWall({.name = "right", .a = {length, 0}, .b = {length, height}, .surface = {.friction = side_friction}});
@@ -58,7 +58,7 @@ double SteppingLoop::processSeconds() const {
 
 double SteppingLoop::wallSeconds() const { return earlier_wall_seconds_ + processSeconds(); }
 
-void SteppingLoop::checkpoint(const World& w, const std::map<std::string, std::string>& attrs) {
+void SteppingLoop::checkpoint(const core::World& w, const std::map<std::string, std::string>& attrs) {
   auto all = attrs;
   if (extra_state)
     for (const auto& [k, v] : extra_state()) all[k] = v;
@@ -77,10 +77,10 @@ void SteppingLoop::resume(const std::map<std::string, std::string>& a) {
                earlier_wall_seconds_);
 }
 
-bool SteppingLoop::run(World& w, std::int64_t phase_start_step, std::int64_t max_steps, bool resumed,
-                       const std::function<bool(const World&)>& done,
+bool SteppingLoop::run(core::World& w, std::int64_t phase_start_step, std::int64_t max_steps, bool resumed,
+                       const std::function<bool(const core::World&)>& done,
                        const std::map<std::string, std::string>& attrs,
-                       const std::function<Progress(const World&)>& progress) {
+                       const std::function<Progress(const core::World&)>& progress) {
   const double n = static_cast<double>(w.particles().size());
   recent_.start(processSeconds(), particle_steps_);  // resumed: from the checkpoint's count
   for (bool first = true;; first = false) {
@@ -110,4 +110,4 @@ bool SteppingLoop::run(World& w, std::int64_t phase_start_step, std::int64_t max
   }
 }
 
-}  // namespace regolith
+}  // namespace regolith::studies

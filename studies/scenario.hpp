@@ -6,19 +6,19 @@
 #include <map>
 #include <string>
 
+#include "core/world.hpp"
 #include "studies/parameters.hpp"
 #include "studies/windowed_rate.hpp"
-#include "core/world.hpp"
 
-namespace regolith {
+namespace regolith::studies {
 
-Material materialFrom(const ParamSet& p);
-Environment environmentFrom(const ParamSet& p);  // "environment.*" of a run
+core::Material materialFrom(const ParamSet& p);
+core::Environment environmentFrom(const ParamSet& p);  // "environment.*" of a run
 // The rule of docs/model.md §4 with the manifest's fraction and guard.
 double timeStepFrom(const ParamSet& p, double min_mass, double kn);
 
 // Walls "floor", "left", "right" of a bin [0, length] x [0, height].
-void addBin(World& w, double length, double height, double floor_friction, double side_friction);
+void addBin(core::World& w, double length, double height, double floor_friction, double side_friction);
 
 // Thrown when a job stopped on request (SIGINT/SIGTERM) after writing its checkpoint.
 struct Interrupted : std::runtime_error {
@@ -51,12 +51,12 @@ struct JobContext {
 class SteppingLoop {
  public:
   SteppingLoop(const JobContext& ctx, std::int64_t chunk);
-  bool run(World& w, std::int64_t phase_start_step, std::int64_t max_steps, bool resumed,
-           const std::function<bool(const World&)>& done, const std::map<std::string, std::string>& attrs,
-           const std::function<Progress(const World&)>& progress);
+  bool run(core::World& w, std::int64_t phase_start_step, std::int64_t max_steps, bool resumed,
+           const std::function<bool(const core::World&)>& done, const std::map<std::string, std::string>& attrs,
+           const std::function<Progress(const core::World&)>& progress);
   // Checkpoints also carry the work done so far; resume() takes it back, so the totals
   // of a resumed job count every segment.
-  void checkpoint(const World& w, const std::map<std::string, std::string>& attrs);
+  void checkpoint(const core::World& w, const std::map<std::string, std::string>& attrs);
   void resume(const std::map<std::string, std::string>& checkpoint_attrs);
   // Called at every checkpoint: attributes to add (a scenario's own state) after writing
   // whatever side files that state needs.
@@ -74,4 +74,4 @@ class SteppingLoop {
   WindowedRate recent_{60.0};  // particle-steps per second over the last minute
 };
 
-}  // namespace regolith
+}  // namespace regolith::studies

@@ -10,7 +10,7 @@
 #include "studies/manifest.hpp"
 #include "studies/repose.hpp"
 
-namespace regolith {
+namespace regolith::studies {
 
 namespace fs = std::filesystem;
 
@@ -83,4 +83,4 @@ const ScenarioKind& scenarioKind(const std::string& name) {
   throw std::invalid_argument(fmt::format("scenario '{}' is not one of: {}", name, scenarioNames()));
 }
 
-}  // namespace regolith
+}  // namespace regolith::studies

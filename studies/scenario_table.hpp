@@ -13,7 +13,7 @@
 #include "studies/scenario.hpp"
 #include "studies/study_tables.hpp"
 
-namespace regolith {
+namespace regolith::studies {
 
 struct ScenarioKind {
   std::string name;
@@ -39,4 +39,4 @@ const ScenarioKind* findScenario(const std::string& name);  // nullptr when ther
 const ScenarioKind& scenarioKind(const std::string& name);
 std::string scenarioNames();  // "consolidation, cutting, repose, biaxial"
 
-}  // namespace regolith
+}  // namespace regolith::studies

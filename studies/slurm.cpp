@@ -12,10 +12,10 @@
 #include <fmt/format.h>
 #include <spdlog/spdlog.h>
 
-#include "tables/results.hpp"
 #include "studies/study.hpp"
+#include "tables/results.hpp"
 
-namespace regolith {
+namespace regolith::studies {
 
 namespace fs = std::filesystem;
 
@@ -115,12 +115,12 @@ int submitStudy(const SubmitOptions& o) {
     const fs::path list = dir / (st.name + ".tasks"), script = dir / (st.name + ".sh");
     std::string text;
     for (const auto& t : st.tasks) text += t + "\n";
-    writeTextAtomically(list.string(), text);
-    writeTextAtomically(script.string(), arrayScript(o, exe, study_dir, st, list, logs, s.manifest.name));
+    tables::writeTextAtomically(list.string(), text);
+    tables::writeTextAtomically(script.string(), arrayScript(o, exe, study_dir, st, list, logs, s.manifest.name));
     scripts.emplace_back(st.name, script);
   }
   const fs::path tables = dir / "tables.sh";
-  writeTextAtomically(tables.string(), summarizeScript(o, exe, study_dir, logs, s.manifest.name));
+  tables::writeTextAtomically(tables.string(), summarizeScript(o, exe, study_dir, logs, s.manifest.name));
 
   if (o.dry_run) {
     for (const auto& [name, script] : scripts) {
@@ -191,4 +191,4 @@ std::map<std::string, std::string> slurmTaskStates(const std::string& study_dir)
   return out;
 }
 
-}  // namespace regolith
+}  // namespace regolith::studies

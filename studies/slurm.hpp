@@ -6,7 +6,7 @@
 #include <map>
 #include <string>
 
-namespace regolith {
+namespace regolith::studies {
 
 struct SubmitOptions {
   std::string manifest;
@@ -26,4 +26,4 @@ int submitStudy(const SubmitOptions& options);
 // was submitted; empty otherwise.
 std::map<std::string, std::string> slurmTaskStates(const std::string& study_dir);
 
-}  // namespace regolith
+}  // namespace regolith::studies

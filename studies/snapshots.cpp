@@ -32,7 +32,7 @@
 
 #include "tables/results.hpp"
 
-namespace regolith {
+namespace regolith::studies {
 
 namespace {
 
@@ -206,7 +206,7 @@ double diskAreaInRectangle(double xc, double yc, double r, double x0, double x1,
   return std::clamp(area, 0.0, std::numbers::pi * r2);
 }
 
-GridMap gridMaps(const Particles& p, double x0, double y0, double x1, double y1, double cell) {
+GridMap gridMaps(const core::Particles& p, double x0, double y0, double x1, double y1, double cell) {
   if (!(cell > 0) || !std::isfinite(cell) || !std::isfinite(x0) || !std::isfinite(y0) ||
       !(x1 > x0) || !(y1 > y0) || !std::isfinite(x1) || !std::isfinite(y1))
     throw std::invalid_argument(
@@ -367,11 +367,11 @@ void writeCollection(const std::string& pvd_path, const std::vector<CollectionEn
   }
   text += "  </Collection>\n</VTKFile>\n";
   try {
-    writeTextAtomically(pvd_path, text);
+    tables::writeTextAtomically(pvd_path, text);
   } catch (const std::exception& e) {
     removeQuietly(pvd_path + ".tmp");
     throw std::runtime_error(fmt::format("{}: cannot write collection: {}", pvd_path, e.what()));
   }
 }
 
-}  // namespace regolith
+}  // namespace regolith::studies

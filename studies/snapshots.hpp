@@ -8,7 +8,7 @@
 
 #include "core/particles.hpp"
 
-namespace regolith {
+namespace regolith::studies {
 
 // Per-disk fields at one instant (all vectors of the same length, in id order).
 struct ParticleSnapshot {
@@ -45,7 +45,7 @@ struct GridMap {
 double diskAreaInRectangle(double xc, double yc, double r, double x0, double x1, double y0, double y1);
 
 // Void ratio and speed maps of the disks on a grid of square cells of side `cell`.
-GridMap gridMaps(const Particles& p, double x0, double y0, double x1, double y1, double cell);
+GridMap gridMaps(const core::Particles& p, double x0, double y0, double x1, double y1, double cell);
 
 // Cell data "solid_fraction", "void_ratio", "speed"; field data "time", "blade_displacement".
 void writeGridMap(const std::string& vti_path, const GridMap& g);
@@ -57,4 +57,4 @@ struct CollectionEntry {
 };
 void writeCollection(const std::string& pvd_path, const std::vector<CollectionEntry>& entries);
 
-}  // namespace regolith
+}  // namespace regolith::studies

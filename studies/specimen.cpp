@@ -14,7 +14,7 @@
 #include "studies/measure.hpp"
 #include "tables/results.hpp"
 
-namespace regolith {
+namespace regolith::studies {
 
 namespace {
 
@@ -33,7 +33,7 @@ std::vector<double> drawDiameters(const ParamSet& p) {
   std::vector<double> d;
   double area = 0;
   for (std::uint64_t k = 0; area < target; ++k) {
-    d.push_back(dmin + (dmax - dmin) * counterUniform(seed, kDiameterStream, k));
+    d.push_back(dmin + (dmax - dmin) * core::counterUniform(seed, kDiameterStream, k));
     area += std::numbers::pi / 4.0 * d.back() * d.back();
   }
   return d;
@@ -48,9 +48,9 @@ SpecimenReport generateSpecimen(const ParamSet& p, const JobContext& ctx) {
   const auto seed = static_cast<std::uint64_t>(getInt(p, "run.rng_seed"));
 
   // Compaction: the run's material with low friction, no vdW, no gravity.
-  Material m = materialFrom(p);
+  core::Material m = materialFrom(p);
   m.friction = getReal(p, "specimen.compaction_friction");
-  World w(m, builtinEnvironment("terrestrial"));
+  core::World w(m, core::builtinEnvironment("terrestrial"));
   w.setGravity({0, 0});
   w.setThreads(ctx.threads);
   const auto diameters = drawDiameters(p);
@@ -98,11 +98,11 @@ SpecimenReport generateSpecimen(const ParamSet& p, const JobContext& ctx) {
   // that cannot reach its height in specimen.max_layer_time is reported as unsettled.
   std::size_t plate_layer = 0;  // the plate driver's current target
   const double f_max = getReal(p, "specimen.max_compaction_stress") * length * m.thickness;
-  w.setWallDriver(kPlate, [&](const World& ww, std::size_t wall, double) {
-    const Wall& plate = ww.wall(wall);
+  w.setWallDriver(kPlate, [&](const core::World& ww, std::size_t wall, double) {
+    const core::Wall& plate = ww.wall(wall);
     const double y = plate.a.y(), h = target_height[plate_layer];
-    if (y <= h + kPlateTolerance || plate.force.y() >= f_max) return Vec2(0, 0);
-    return Vec2(0, -std::min({v_plate, (y - h) / kApproach, (y - h) / ww.timeStep()}));
+    if (y <= h + kPlateTolerance || plate.force.y() >= f_max) return core::Vec2(0, 0);
+    return core::Vec2(0, -std::min({v_plate, (y - h) / kApproach, (y - h) / ww.timeStep()}));
   });
 
   SpecimenReport rep;
@@ -110,9 +110,9 @@ SpecimenReport generateSpecimen(const ParamSet& p, const JobContext& ctx) {
   int first_layer = 0;
   std::int64_t resume_start = -1;
   if (std::filesystem::exists(ctx.path("checkpoint.h5"))) {
-    const auto attrs = readCheckpointAttributes(ctx.path("checkpoint.h5"));
+    const auto attrs = core::readCheckpointAttributes(ctx.path("checkpoint.h5"));
     if (attrs.at("stage") != "specimen") throw std::runtime_error(ctx.path("checkpoint.h5") + ": not a specimen");
-    readCheckpoint(w, ctx.path("checkpoint.h5"));
+    core::readCheckpoint(w, ctx.path("checkpoint.h5"));
     first_layer = std::stoi(attrs.at("layer"));
     resume_start = std::stoll(attrs.at("layer_start_step"));
     rep.layers_unsettled = std::stoi(attrs.at("layers_unsettled"));
@@ -137,7 +137,7 @@ SpecimenReport generateSpecimen(const ParamSet& p, const JobContext& ctx) {
           x = 0;
           y += pitch;
         }
-        const double jitter = 0.04 * dmax * counterUniform(seed, kJitterStream, i);
+        const double jitter = 0.04 * dmax * core::counterUniform(seed, kJitterStream, i);
         q.add(static_cast<std::uint32_t>(i + 1), x + 0.025 * dmax + jitter + r, y, r, m.density, m.thickness);
         x += 2 * r + 0.05 * dmax;
       }
@@ -162,16 +162,16 @@ SpecimenReport generateSpecimen(const ParamSet& p, const JobContext& ctx) {
                                                       {"layers_unsettled", std::to_string(rep.layers_unsettled)}};
     const bool settled = loop.run(
         w, start, max_steps, resumed,
-        [&](const World& ww) {
+        [&](const core::World& ww) {
           // An under-compacted layer at its height is often not jammed: its contacts are
           // passing collisions and the force ratio means nothing; then the energy decides.
-          const Wall& plate = ww.wall(kPlate);
+          const core::Wall& plate = ww.wall(kPlate);
           const bool placed = plate.a.y() <= h + kPlateTolerance;
           const bool loaded = plate.force.y() > 1e-3 * f_max;
           return placed && ww.energy().kinetic() < ke_limit && (!loaded || ww.maxUnbalancedForceRatio() < ratio_limit);
         },
         attrs,
-        [&](const World& ww) {
+        [&](const core::World& ww) {
           const double into = static_cast<double>(ww.stepCount() - start) / max_steps;
           return Progress{fmt::format("specimen layer {}/{}", k + 1, layers), (k + std::min(0.9, 10 * into)) / layers};
         });
@@ -193,7 +193,7 @@ SpecimenReport generateSpecimen(const ParamSet& p, const JobContext& ctx) {
   rep.wall_time = loop.wallSeconds();
   rep.particle_steps = loop.particleSteps();
 
-  writeCheckpoint(w, ctx.path("specimen.h5"), {{"stage", "specimen-final"}});
+  core::writeCheckpoint(w, ctx.path("specimen.h5"), {{"stage", "specimen-final"}});
   nlohmann::json j = {{"n_particles", rep.n_particles},
                       {"void_ratio", rep.void_ratio},
                       {"height_m", final_height},
@@ -203,9 +203,9 @@ SpecimenReport generateSpecimen(const ParamSet& p, const JobContext& ctx) {
                       {"simulated_time_s", rep.simulated_time},
                       {"wall_time_s", rep.wall_time},
                       {"particle_steps", rep.particle_steps}};
-  writeTextAtomically(ctx.path("specimen.json"), j.dump(2) + "\n");
+  tables::writeTextAtomically(ctx.path("specimen.json"), j.dump(2) + "\n");
   std::filesystem::remove(ctx.path("checkpoint.h5"));
   return rep;
 }
 
-}  // namespace regolith
+}  // namespace regolith::studies

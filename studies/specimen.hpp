@@ -7,7 +7,7 @@
 #include "studies/parameters.hpp"
 #include "studies/scenario.hpp"
 
-namespace regolith {
+namespace regolith::studies {
 
 struct SpecimenReport {
   int n_particles = 0;
@@ -26,4 +26,4 @@ std::vector<double> drawDiameters(const ParamSet& p);
 // specimen.json. Returns the report.
 SpecimenReport generateSpecimen(const ParamSet& p, const JobContext& ctx);
 
-}  // namespace regolith
+}  // namespace regolith::studies

@@ -6,11 +6,11 @@
 #include <sstream>
 
 #include "core/engine_fingerprint.hpp"
-#include "tables/results.hpp"
-#include "studies/scenario.hpp"
 #include "core/state_hash.hpp"
+#include "studies/scenario.hpp"
+#include "tables/results.hpp"
 
-namespace regolith {
+namespace regolith::studies {
 
 namespace fs = std::filesystem;
 
@@ -24,7 +24,7 @@ nlohmann::json readJson(const fs::path& p) {
   }
 }
 
-void writeJson(const fs::path& p, const nlohmann::json& j) { writeTextAtomically(p.string(), j.dump(2) + "\n"); }
+void writeJson(const fs::path& p, const nlohmann::json& j) { tables::writeTextAtomically(p.string(), j.dump(2) + "\n"); }
 
 nlohmann::json finishedRunRecord(const fs::path& run_dir) {
   auto j = readJson(run_dir / "run.json");
@@ -40,7 +40,7 @@ fs::path prepareStudyDir(const std::string& manifest, const std::string& out) {
   std::ifstream in(manifest);
   std::stringstream text;
   text << in.rdbuf();
-  writeTextAtomically((dir / "manifest.toml").string(), text.str());
+  tables::writeTextAtomically((dir / "manifest.toml").string(), text.str());
   return dir;
 }
 
@@ -75,7 +75,7 @@ PendingWork pendingWork(const Study& s) {
 }
 
 const std::string& thisEngine() {
-  static const std::string f = hexHash(engineFingerprint());
+  static const std::string f = core::hexHash(core::engineFingerprint());
   return f;
 }
 
@@ -89,7 +89,7 @@ std::string thisEngineFor(const ParamSet& params) {
   const std::lock_guard<std::mutex> hold(mutex);
   auto it = known.find(key);
   if (it == known.end())
-    it = known.emplace(key, hexHash(engineFingerprint(materialFrom(params), environmentFrom(params)))).first;
+    it = known.emplace(key, core::hexHash(engineFingerprint(materialFrom(params), environmentFrom(params)))).first;
   return it->second;
 }
 
@@ -97,9 +97,9 @@ EngineVerdict engineVerdict(const nlohmann::json& run_record, const ParamSet& pa
   const auto verdict = [](const std::string& recorded, const std::string& mine) {
     return recorded == mine ? EngineMatch::Same : EngineMatch::Other;
   };
-  if (const std::string own = provenanceField(run_record, "run_engine_fingerprint"); own != kUnknownMaker)
+  if (const std::string own = tables::provenanceField(run_record, "run_engine_fingerprint"); own != tables::kUnknownMaker)
     return {verdict(own, thisEngineFor(params)), true};
-  if (const std::string engine = recordedEngine(run_record); engine != kUnknownMaker)
+  if (const std::string engine = tables::recordedEngine(run_record); engine != tables::kUnknownMaker)
     return {verdict(engine, thisEngine()), false};
   return {};
 }
@@ -108,8 +108,8 @@ std::map<RunMaker, int> finishedRunMakers(const Study& s) {
   std::map<RunMaker, int> out;
   for (const auto& r : s.runs)
     if (const auto j = s.doneRecord(r); !j.is_null())
-      ++out[{recordedBinary(j), recordedEngine(j), engineVerdict(j, r.params)}];
+      ++out[{tables::recordedBinary(j), tables::recordedEngine(j), engineVerdict(j, r.params)}];
   return out;
 }
 
-}  // namespace regolith
+}  // namespace regolith::studies

@@ -11,7 +11,7 @@
 #include "studies/manifest.hpp"
 #include "studies/scenario_table.hpp"
 
-namespace regolith {
+namespace regolith::studies {
 
 // A JSON file, or null if it is missing or unreadable (e.g. being replaced).
 nlohmann::json readJson(const std::filesystem::path& p);
@@ -114,4 +114,4 @@ struct RunMaker {
 };
 std::map<RunMaker, int> finishedRunMakers(const Study& s);
 
-}  // namespace regolith
+}  // namespace regolith::studies

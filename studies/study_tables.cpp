@@ -8,7 +8,7 @@
 #include "tables/reductions.hpp"
 #include "tables/results.hpp"
 
-namespace regolith {
+namespace regolith::studies {
 
 namespace {
 
@@ -33,7 +33,7 @@ const std::vector<std::string>& cuttingMeasures() {
 
 void writeVdwFractionTable(const std::string& path, const std::vector<std::string>& extra_axes,
                            const std::vector<ResultRow>& rows) {
-  CsvWriter csv(path, join(join({"gravity"}, extra_axes), {"seed", "force_fraction", "moment_fraction",
+  tables::CsvWriter csv(path, join(join({"gravity"}, extra_axes), {"seed", "force_fraction", "moment_fraction",
                                                            "energy_fraction", "mean_force_fraction"}));
   // (gravity, extra...) -> seed -> environment -> row
   std::map<std::vector<std::string>, std::map<std::string, std::map<std::string, const ResultRow*>>> pairs;
@@ -54,16 +54,16 @@ void writeVdwFractionTable(const std::string& path, const std::vector<std::strin
         const double terr = number(*envs.at("terrestrial"), cuttingMeasures()[q]);
         const double f = (lunar - terr) / lunar;
         fractions[q].push_back(f);
-        out.push_back(fmtNumber(f));
+        out.push_back(tables::fmtNumber(f));
       }
       csv.row(out);
     }
     if (fractions[0].empty()) continue;
     std::vector<std::string> mean = join(key, {"mean"}), sd = join(key, {"sd"});
     for (const auto& f : fractions) {
-      const MeanSpread ms = meanSpread(f);
-      mean.push_back(fmtNumber(ms.mean));
-      sd.push_back(fmtNumber(ms.sd));
+      const tables::MeanSpread ms = tables::meanSpread(f);
+      mean.push_back(tables::fmtNumber(ms.mean));
+      sd.push_back(tables::fmtNumber(ms.sd));
     }
     csv.row(mean);
     csv.row(sd);
@@ -83,15 +83,15 @@ void writeInitialStressTable(const std::string& path, const std::vector<std::str
     g.sh.push_back(std::stod(r.columns.at("sigma_h_kPa_per_m")));
     g.k0.push_back(std::stod(r.columns.at("k0")));
   }
-  CsvWriter table(path, join(join({"environment", "gravity"}, extra_axes),
+  tables::CsvWriter table(path, join(join({"environment", "gravity"}, extra_axes),
                              {"n_seeds", "sigma_v_kPa_per_m", "sigma_v_sd", "sigma_h_kPa_per_m", "sigma_h_sd", "k0", "k0_sd"}));
   for (const auto& [key, g] : groups) {
     std::vector<std::string> row = key;
     row.push_back(std::to_string(g.sv.size()));
     for (const auto* v : {&g.sv, &g.sh, &g.k0}) {
-      const MeanSpread m = meanSpread(*v);
-      row.push_back(fmtNumber(m.mean));
-      row.push_back(fmtNumber(m.sd));
+      const tables::MeanSpread m = tables::meanSpread(*v);
+      row.push_back(tables::fmtNumber(m.mean));
+      row.push_back(tables::fmtNumber(m.sd));
     }
     table.row(row);
   }
@@ -100,7 +100,7 @@ void writeInitialStressTable(const std::string& path, const std::vector<std::str
 
 void writeFitsTable(const std::string& path, const std::vector<std::string>& extra_axes,
                     const std::vector<ResultRow>& rows) {
-  CsvWriter csv(path, join(join({"environment"}, extra_axes), {"quantity", "slope", "intercept", "r2", "n"}));
+  tables::CsvWriter csv(path, join(join({"environment"}, extra_axes), {"quantity", "slope", "intercept", "r2", "n"}));
   std::map<std::vector<std::string>, std::vector<const ResultRow*>> groups;
   for (const auto& r : rows) groups[join({r.environment}, r.extra)].push_back(&r);
   for (const auto& [key, members] : groups) {
@@ -115,8 +115,8 @@ void writeFitsTable(const std::string& path, const std::vector<std::string>& ext
         x.push_back(std::stod(r->gravity));
         y.push_back(v);
       }
-      const LinearFit f = linearFit(x, y);
-      csv.row(join(key, {q, fmtNumber(f.slope), fmtNumber(f.intercept), fmtNumber(f.r2), std::to_string(f.n)}));
+      const tables::LinearFit f = tables::linearFit(x, y);
+      csv.row(join(key, {q, tables::fmtNumber(f.slope), tables::fmtNumber(f.intercept), tables::fmtNumber(f.r2), std::to_string(f.n)}));
     }
   }
   csv.commit();
@@ -131,7 +131,7 @@ void writeMohrCoulombTable(const std::string& path, const std::vector<std::strin
       kept.push_back(extra_axes[a]);
       keep.push_back(a);
     }
-  CsvWriter csv(path, join(join({"environment"}, kept),
+  tables::CsvWriter csv(path, join(join({"environment"}, kept),
                            {"friction_angle_deg", "cohesion_kPa", "r2", "n", "friction_angle_c0_deg"}));
   std::map<std::vector<std::string>, std::pair<std::vector<double>, std::vector<double>>> groups;
   for (const auto& r : rows) {
@@ -144,10 +144,10 @@ void writeMohrCoulombTable(const std::string& path, const std::vector<std::strin
   }
   for (const auto& [key, g] : groups) {
     const MohrCoulomb mc = fitMohrCoulomb(g.first, g.second);
-    csv.row(join(key, {fmtNumber(mc.friction_angle_deg), fmtNumber(mc.cohesion_kPa), fmtNumber(mc.r2),
-                       std::to_string(mc.n), fmtNumber(mc.cohesionless_angle_deg)}));
+    csv.row(join(key, {tables::fmtNumber(mc.friction_angle_deg), tables::fmtNumber(mc.cohesion_kPa), tables::fmtNumber(mc.r2),
+                       std::to_string(mc.n), tables::fmtNumber(mc.cohesionless_angle_deg)}));
   }
   csv.commit();
 }
 
-}  // namespace regolith
+}  // namespace regolith::studies

@@ -4,7 +4,7 @@
 #include <string>
 #include <vector>
 
-namespace regolith {
+namespace regolith::studies {
 
 struct ResultRow {
   std::string gravity, environment, seed;  // as written in summary.csv
@@ -37,4 +37,4 @@ void writeInitialStressTable(const std::string& path, const std::vector<std::str
 // The quantities both cutting tables use, in order.
 const std::vector<std::string>& cuttingMeasures();
 
-}  // namespace regolith
+}  // namespace regolith::studies

@@ -5,7 +5,7 @@
 #include <deque>
 #include <utility>
 
-namespace regolith {
+namespace regolith::studies {
 
 class WindowedRate {
  public:
@@ -26,4 +26,4 @@ class WindowedRate {
   std::deque<std::pair<double, double>> samples_;  // (t, v), oldest first
 };
 
-}  // namespace regolith
+}  // namespace regolith::studies

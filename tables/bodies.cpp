@@ -2,7 +2,7 @@
 
 #include <fmt/format.h>
 
-namespace regolith {
+namespace regolith::tables {
 
 const std::vector<Body>& knownBodies() {
   static const std::vector<Body> bodies{
@@ -31,4 +31,4 @@ std::string knownBodyNames() {
   return fmt::format("{}", fmt::join(names, ", "));
 }
 
-}  // namespace regolith
+}  // namespace regolith::tables

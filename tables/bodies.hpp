@@ -8,7 +8,7 @@
 #include <string_view>
 #include <vector>
 
-namespace regolith {
+namespace regolith::tables {
 
 struct Body {
   std::string_view name;
@@ -25,4 +25,4 @@ std::optional<std::string> bodyOfGravityFactor(double factor);
 // "moon, mars, ..." for messages.
 std::string knownBodyNames();
 
-}  // namespace regolith
+}  // namespace regolith::tables

@@ -5,7 +5,7 @@
 #include <limits>
 #include <stdexcept>
 
-namespace regolith {
+namespace regolith::tables {
 
 std::vector<double> movingAverage(const std::vector<double>& x, const std::vector<double>& y, double window) {
   if (x.size() != y.size()) throw std::invalid_argument("movingAverage: x and y differ in length");
@@ -126,4 +126,4 @@ MeanSpread meanSpread(const std::vector<double>& v) {
   return m;
 }
 
-}  // namespace regolith
+}  // namespace regolith::tables

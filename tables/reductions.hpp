@@ -4,7 +4,7 @@
 #include <cstddef>
 #include <vector>
 
-namespace regolith {
+namespace regolith::tables {
 
 // Centred moving average of y over x: the mean of the y_j with |x_j - x_i| <= window / 2.
 // x must be non-decreasing. A window of 0 returns y.
@@ -45,4 +45,4 @@ MeanSpread meanSpread(const std::vector<double>& v);
 // meanSpread of the y_i whose x_i lies in [from, to] (n = 0: none).
 MeanSpread windowStat(const std::vector<double>& x, const std::vector<double>& y, double from, double to);
 
-}  // namespace regolith
+}  // namespace regolith::tables

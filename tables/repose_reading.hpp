@@ -2,7 +2,7 @@
 // How a repose run's record reads, for the scenario that writes it and the analysis that reads
 // it alike.
 
-namespace regolith {
+namespace regolith::tables {
 
 // A slump that left no slope: the disks spread less than one smallest diameter past the gate,
 // so the face stood as the gate rose. A cohesive soil stands up to a critical height (Rankine:
@@ -18,4 +18,4 @@ inline double slumpDampingRatio(double repose_xi, double material_xi) {
   return repose_xi >= 0 ? repose_xi : material_xi;
 }
 
-}  // namespace regolith
+}  // namespace regolith::tables

@@ -10,7 +10,7 @@
 #include <nlohmann/json.hpp>
 #include <unistd.h>
 
-namespace regolith {
+namespace regolith::tables {
 
 std::string fmtNumber(double v) { return fmt::format("{}", v); }
 
@@ -83,4 +83,4 @@ std::string recordedEngine(const nlohmann::json& run_record) {
   return provenanceField(run_record, "engine_fingerprint");
 }
 
-}  // namespace regolith
+}  // namespace regolith::tables

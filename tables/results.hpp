@@ -7,7 +7,7 @@
 
 #include <nlohmann/json_fwd.hpp>
 
-namespace regolith {
+namespace regolith::tables {
 
 // Shortest text that reads back to the same double (deterministic across runs).
 std::string fmtNumber(double v);
@@ -50,4 +50,4 @@ std::string recordedBinary(const nlohmann::json& run_record);
 // "unknown" for records written before run.json carried it.
 std::string recordedEngine(const nlohmann::json& run_record);
 
-}  // namespace regolith
+}  // namespace regolith::tables

@@ -5,7 +5,7 @@
 
 #include <fmt/format.h>
 
-namespace regolith {
+namespace regolith::tables {
 
 std::vector<OnlyTerm> parseOnlyFilter(const std::string& filter) {
   std::vector<OnlyTerm> terms;
@@ -39,4 +39,4 @@ bool matchesOnlyFilter(const std::string& run_id,
   return true;
 }
 
-}  // namespace regolith
+}  // namespace regolith::tables

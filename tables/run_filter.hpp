@@ -7,7 +7,7 @@
 #include <string>
 #include <vector>
 
-namespace regolith {
+namespace regolith::tables {
 
 // A term that names no sweep axis of the study: a usage error (`regolith` exits 2).
 struct OnlyFilterError : std::runtime_error {
@@ -26,4 +26,4 @@ bool matchesOnlyFilter(const std::string& run_id,
                        const std::function<std::optional<std::string>(const std::string&)>& value_of,
                        const std::vector<OnlyTerm>& terms);
 
-}  // namespace regolith
+}  // namespace regolith::tables

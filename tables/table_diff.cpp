@@ -15,7 +15,7 @@
 
 #include <fmt/format.h>
 
-namespace regolith {
+namespace regolith::tables {
 
 namespace {
 
@@ -344,4 +344,4 @@ int runDiff(const std::string& ref_path, const std::string& cand_path, const Dif
   return result.ok() ? 0 : 1;
 }
 
-}  // namespace regolith
+}  // namespace regolith::tables

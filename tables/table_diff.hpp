@@ -4,7 +4,7 @@
 #include <string>
 #include <vector>
 
-namespace regolith {
+namespace regolith::tables {
 
 struct CsvTable {
   std::string path;
@@ -53,4 +53,4 @@ void printDiff(const DiffResult& result, const CsvTable& ref, const CsvTable& ca
 // Returns 0 when the tables agree, 1 when they differ, 2 when a file cannot be read.
 int runDiff(const std::string& ref_path, const std::string& cand_path, const DiffOptions& options);
 
-}  // namespace regolith
+}  // namespace regolith::tables

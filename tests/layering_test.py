@@ -3,7 +3,8 @@
 bottom know nothing of each other or of anything above; studies nothing of analysis or cli;
 analysis nothing of studies (it reads outputs) or cli; nothing includes cli. Every include of
 the project's own headers is rooted at its part ("core/world.hpp"), so the part an include
-reaches is written in it; a bare name that is one of the project's headers is refused too.
+reaches is written in it; a bare name that is one of the project's headers is refused too. Each
+part's code lives in its own namespace, regolith::<part> (or one nested in it).
 Usage: layering_test.py REPO_ROOT"""
 import pathlib
 import re
@@ -45,11 +46,19 @@ def check(rel, part, text, failures):
             failures.append(f"{rel} includes {path} of studies/: analysis reads outputs, not the runner")
 
 
+def check_namespaces(rel, part, text, failures):
+    for m in re.finditer(r"^namespace (regolith[\w:]*) \{", text, re.M):
+        ns = m.group(1)
+        if ns != f"regolith::{part}" and not ns.startswith(f"regolith::{part}::"):
+            failures.append(f"{rel} opens namespace {ns}: the code of {part}/ lives in regolith::{part}")
+
+
 failures = []
 for part in PARTS:
     for f in sorted((root / part).glob("*.[ch]pp")) + sorted((root / part).glob("*.in")):
         check(f"{part}/{f.name}", part, f.read_text(), failures)
+        check_namespaces(f"{part}/{f.name}", part, f.read_text(), failures)
 for f in sorted((root / "tests").rglob("*.[ch]pp")):
     check(str(f.relative_to(root)), "tests", f.read_text(), failures)
-print("\n".join(failures) or f"layering holds: {', '.join(PARTS)} (bottom to top), every include rooted")
+print("\n".join(failures) or f"layering holds: {', '.join(PARTS)} (bottom to top), every include rooted, a namespace per part")
 sys.exit(1 if failures else 0)

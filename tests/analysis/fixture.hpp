@@ -41,7 +41,7 @@ std::string writeReposeStudy(const std::string& out, const std::vector<double>& 
                              const std::vector<std::string>& words = {});
 
 // Writes `t` over the CSV file at `path` (a fixture table edited after readCsv).
-void rewriteCsv(const std::string& path, const CsvTable& t);
+void rewriteCsv(const std::string& path, const tables::CsvTable& t);
 
 // Makes run `run_id` of a writeReposeStudy study one whose face stood: its disks 1 um past the
 // gate and no slope (angle nan, fit_points 0), or, given `edge_angle`, a record as binaries up to

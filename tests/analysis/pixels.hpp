@@ -9,7 +9,7 @@
 namespace regolith::pixels {
 
 // Pixels of `im` in the rectangle within `tol` (per channel) of colour c.
-inline int countNear(const RgbImage& im, const Rgb& c, int x0, int y0, int x1, int y1,
+inline int countNear(const analysis::RgbImage& im, const analysis::Rgb& c, int x0, int y0, int x1, int y1,
                      int tol = 10) {
   int n = 0;
   for (int y = std::max(0, y0); y < std::min(im.height, y1); ++y)
@@ -23,7 +23,7 @@ inline int countNear(const RgbImage& im, const Rgb& c, int x0, int y0, int x1, i
 }
 
 // The same over the whole image.
-inline int countNear(const RgbImage& im, const Rgb& c, int tol = 10) {
+inline int countNear(const analysis::RgbImage& im, const analysis::Rgb& c, int tol = 10) {
   return countNear(im, c, 0, 0, im.width, im.height, tol);
 }
 

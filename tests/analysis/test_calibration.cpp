@@ -14,7 +14,8 @@
 #include "analysis/report.hpp"
 #include "analysis/run_groups.hpp"
 
-using namespace regolith;
+using namespace regolith::tables;
+using namespace regolith::analysis;
 
 namespace {
 

@@ -10,7 +10,7 @@
 
 #include "analysis/earthmoving.hpp"
 
-using namespace regolith;
+using namespace regolith::analysis;
 
 namespace {
 constexpr double kDeg = std::numbers::pi / 180.0;

@@ -15,15 +15,18 @@
 
 #include "analysis/charts.hpp"
 #include "analysis/figures.hpp"
-#include "tests/analysis/fixture.hpp"
 #include "analysis/image.hpp"
-#include "tables/run_filter.hpp"
 #include "analysis/paper_reference.hpp"
-#include "tests/analysis/pixels.hpp"
 #include "analysis/study_data.hpp"
+#include "tables/run_filter.hpp"
+#include "tests/analysis/fixture.hpp"
+#include "tests/analysis/pixels.hpp"
 
 namespace fs = std::filesystem;
-using namespace regolith;
+using namespace regolith::tables;
+using namespace regolith::analysis;
+namespace fixture = regolith::fixture;
+namespace pixels = regolith::pixels;
 using pixels::countNear;
 
 namespace {

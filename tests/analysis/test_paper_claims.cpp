@@ -5,7 +5,8 @@
 #include "analysis/paper_claims.hpp"
 #include "analysis/study_data.hpp"
 
-using namespace regolith;
+using namespace regolith::tables;
+using namespace regolith::analysis;
 
 namespace {
 

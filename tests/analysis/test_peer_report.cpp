@@ -9,12 +9,14 @@
 
 #include "analysis/image.hpp"
 #include "analysis/peer_report.hpp"
-#include "tests/analysis/pixels.hpp"
 #include "tables/results.hpp"
+#include "tests/analysis/pixels.hpp"
 
 namespace fs = std::filesystem;
 
-using namespace regolith;
+using namespace regolith::tables;
+using namespace regolith::analysis;
+namespace pixels = regolith::pixels;
 
 namespace {
 PeerCut cut(double g, const std::string& name, const std::string& code, double w) {

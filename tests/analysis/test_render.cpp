@@ -8,14 +8,17 @@
 #include <stdexcept>
 
 #include "analysis/colormap.hpp"
-#include "tests/analysis/fixture.hpp"
 #include "analysis/headless.hpp"
 #include "analysis/image.hpp"
-#include "tests/analysis/pixels.hpp"
 #include "analysis/render.hpp"
+#include "tests/analysis/fixture.hpp"
+#include "tests/analysis/pixels.hpp"
 
 namespace fs = std::filesystem;
-using namespace regolith;
+using namespace regolith::tables;
+using namespace regolith::analysis;
+namespace fixture = regolith::fixture;
+namespace pixels = regolith::pixels;
 
 namespace {
 

@@ -10,15 +10,17 @@
 
 #include "analysis/excavator.hpp"
 #include "analysis/figures.hpp"
-#include "tests/analysis/fixture.hpp"
 #include "analysis/report.hpp"
-#include "tables/results.hpp"
 #include "analysis/scenario_views.hpp"
 #include "analysis/study_data.hpp"
+#include "tables/results.hpp"
 #include "tables/table_diff.hpp"
+#include "tests/analysis/fixture.hpp"
 
 namespace fs = std::filesystem;
-using namespace regolith;
+using namespace regolith::tables;
+using namespace regolith::analysis;
+namespace fixture = regolith::fixture;
 
 namespace {
 std::string slurp(const std::string& p) {

@@ -14,10 +14,10 @@ inline double diskMass(double r, double density = 2600.0) {
 
 // A box of width `width` (floor mu 1, frictionless sides), n disks of radius uniform in
 // [r_min, r_max] on a loose grid above the floor, ready to fall.
-inline World pouredBox(int n, double width, unsigned seed, const Environment& env,
+inline core::World pouredBox(int n, double width, unsigned seed, const core::Environment& env,
                        double r_min = 0.75e-3, double r_max = 1.0e-3) {
-  Material m;
-  World w(m, env);
+  core::Material m;
+  core::World w(m, env);
   std::mt19937_64 rng(seed);
   std::uniform_real_distribution<double> radius(r_min, r_max), jitter(-0.1, 0.1);
   const double pitch = 2.2 * r_max;
@@ -33,7 +33,7 @@ inline World pouredBox(int n, double width, unsigned seed, const Environment& en
   w.addWall({.name = "floor", .a = {0, 0}, .b = {width, 0}, .surface = {.friction = 1.0}});
   w.addWall({.name = "left", .a = {0, 0}, .b = {0, top}, .surface = {.friction = 0.0}});
   w.addWall({.name = "right", .a = {width, 0}, .b = {width, top}, .surface = {.friction = 0.0}});
-  w.setTimeStep(stableTimeStep(w.particles().minMass(), w.diskContactLaw().kn, 0.15));
+  w.setTimeStep(core::stableTimeStep(w.particles().minMass(), w.diskContactLaw().kn, 0.15));
   w.setSkin(0.1 * r_min);
   w.setThreads(1);
   return w;

@@ -5,7 +5,7 @@
 
 #include "core/contact_law.hpp"
 
-using namespace regolith;
+using namespace regolith::core;
 
 namespace {
 

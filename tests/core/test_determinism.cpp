@@ -10,11 +10,11 @@
 
 #include "core/checkpoint.hpp"
 #include "core/engine_fingerprint.hpp"
-#include "tests/core/fixtures.hpp"
 #include "core/state_hash.hpp"
 #include "core/world.hpp"
+#include "tests/core/fixtures.hpp"
 
-using namespace regolith;
+using namespace regolith::core;
 
 namespace {
 

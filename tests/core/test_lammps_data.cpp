@@ -6,7 +6,7 @@
 
 #include "core/lammps_data.hpp"
 
-namespace regolith {
+namespace regolith::core {
 namespace {
 
 std::filesystem::path scratch(const std::string& name) {
@@ -87,4 +87,4 @@ TEST(LammpsData, MalformedInputNamesTheFileAndLine) {
 }
 
 }  // namespace
-}  // namespace regolith
+}  // namespace regolith::core

@@ -5,7 +5,7 @@
 
 #include "core/neighbor.hpp"
 
-using namespace regolith;
+using namespace regolith::core;
 
 namespace {
 

@@ -11,7 +11,7 @@
 
 #include "core/pair_forces.hpp"
 
-using namespace regolith;
+using namespace regolith::core;
 
 namespace {
 

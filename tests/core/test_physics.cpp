@@ -8,11 +8,11 @@
 #include <set>
 #include <utility>
 
-#include "tests/core/fixtures.hpp"
 #include "core/neighbor.hpp"
 #include "core/world.hpp"
+#include "tests/core/fixtures.hpp"
 
-using namespace regolith;
+using namespace regolith::core;
 using regolith::testing::diskMass;
 
 namespace {

@@ -1,10 +1,10 @@
 // Signs of every disk–wall force and moment term, and wall kinematics.
 #include <gtest/gtest.h>
 
-#include "tests/core/fixtures.hpp"
 #include "core/world.hpp"
+#include "tests/core/fixtures.hpp"
 
-using namespace regolith;
+using namespace regolith::core;
 using regolith::testing::diskMass;
 
 namespace {

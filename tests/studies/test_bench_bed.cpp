@@ -10,10 +10,11 @@
 
 #include <unistd.h>
 
-#include "studies/bench_bed.hpp"
 #include "core/neighbor.hpp"
+#include "studies/bench_bed.hpp"
 
-using namespace regolith;
+using namespace regolith::core;
+using namespace regolith::studies;
 
 namespace {
 

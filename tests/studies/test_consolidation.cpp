@@ -14,12 +14,14 @@
 #include "studies/consolidation.hpp"
 #include "studies/manifest.hpp"
 #include "studies/measure.hpp"
-#include "tables/results.hpp"
 #include "studies/specimen.hpp"
+#include "tables/results.hpp"
 #include "tables/table_diff.hpp"
 #include "tests/studies/test_lattice.hpp"
 
-using namespace regolith;
+using namespace regolith::core;
+using namespace regolith::tables;
+using namespace regolith::studies;
 using namespace regolith::test_support;
 namespace fs = std::filesystem;
 

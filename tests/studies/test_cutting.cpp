@@ -32,7 +32,9 @@
 #include "tests/studies/test_lattice.hpp"
 #include "tests/studies/tiny_cut.hpp"
 
-using namespace regolith;
+using namespace regolith::core;
+using namespace regolith::tables;
+using namespace regolith::studies;
 using namespace regolith::test_support;
 namespace fs = std::filesystem;
 

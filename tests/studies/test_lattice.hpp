@@ -19,7 +19,7 @@ inline double mixedRadius(int col, int row) {
   return 0.75e-3 + 0.25e-3 * ((col * 7 + row * 3) % 5) / 4.0;
 }
 
-inline void addLattice(World& w, const Lattice& l, double density,
+inline void addLattice(core::World& w, const Lattice& l, double density,
                 const std::function<double(int, int)>& radius = mixedRadius) {
   std::uint32_t id = 1;
   for (int row = 0; row < l.rows; ++row)

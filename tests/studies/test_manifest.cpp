@@ -9,14 +9,16 @@
 #include <fmt/format.h>
 #include <nlohmann/json.hpp>
 
-#include "tables/bodies.hpp"
+#include "core/world.hpp"
 #include "studies/manifest.hpp"
 #include "studies/parameters.hpp"
 #include "studies/scenario.hpp"
 #include "studies/scenario_table.hpp"
-#include "core/world.hpp"
+#include "tables/bodies.hpp"
 
-using namespace regolith;
+using namespace regolith::core;
+using namespace regolith::tables;
+using namespace regolith::studies;
 
 namespace {
 

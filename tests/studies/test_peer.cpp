@@ -15,16 +15,18 @@
 #include <fmt/format.h>
 
 #include "core/checkpoint.hpp"
+#include "core/lammps_data.hpp"
 #include "studies/consolidation.hpp"
 #include "studies/cutting.hpp"
-#include "core/lammps_data.hpp"
 #include "studies/manifest.hpp"
 #include "studies/peer.hpp"
 #include "tables/results.hpp"
 #include "tests/studies/test_lattice.hpp"
 #include "tests/studies/tiny_cut.hpp"
 
-using namespace regolith;
+using namespace regolith::core;
+using namespace regolith::tables;
+using namespace regolith::studies;
 using namespace regolith::test_support;
 namespace fs = std::filesystem;
 

@@ -14,12 +14,14 @@
 #include <vector>
 
 #include "studies/manifest.hpp"
-#include "tables/results.hpp"
-#include "tables/run_filter.hpp"
 #include "studies/runner.hpp"
 #include "studies/study.hpp"
+#include "tables/results.hpp"
+#include "tables/run_filter.hpp"
 
-using namespace regolith;
+using namespace regolith::core;
+using namespace regolith::tables;
+using namespace regolith::studies;
 
 TEST(RunnerProgress, NamesARunByTheAxesThatVaryAmongTheRuns) {
   // biaxial.toml: gravity is not swept (every run has 1), so the line shows what tells runs apart.

@@ -27,7 +27,7 @@
 #include <vtkXMLImageDataReader.h>
 #include <vtkXMLPolyDataReader.h>
 
-namespace regolith {
+namespace regolith::studies {
 namespace {
 
 namespace fs = std::filesystem;
@@ -143,8 +143,8 @@ TEST(DiskArea, MatchesMidpointRule) {
 // ---- gridMaps -------------------------------------------------------------------------------
 
 // n x n touching disks of radius r, centres at ((2i+1) r, (2j+1) r), all moving at (vx, vy).
-Particles squareLattice(int n, double r, double vx, double vy) {
-  Particles p;
+core::Particles squareLattice(int n, double r, double vx, double vy) {
+  core::Particles p;
   for (int j = 0; j < n; ++j)
     for (int i = 0; i < n; ++i) {
       const std::size_t k =
@@ -157,7 +157,7 @@ Particles squareLattice(int n, double r, double vx, double vy) {
 
 TEST(GridMaps, SquareLatticeWholeDisksPerCell) {
   const double r = 0.005;
-  const Particles p = squareLattice(8, r, 0.3, 0.4);
+  const core::Particles p = squareLattice(8, r, 0.3, 0.4);
   // Cells of 2 x 2 disks, edges on the tangent lines; two empty columns on the right.
   const GridMap g = gridMaps(p, 0.0, 0.0, 24 * r, 16 * r, 4 * r);
   ASSERT_EQ(g.nx, 6);
@@ -181,7 +181,7 @@ TEST(GridMaps, SquareLatticeWholeDisksPerCell) {
 
 TEST(GridMaps, SquareLatticeCellsThroughCentres) {
   const double r = 0.005;
-  const Particles p = squareLattice(8, r, -0.6, 0.8);
+  const core::Particles p = squareLattice(8, r, -0.6, 0.8);
   // Edges through the disks' centres: every cell holds four quarter disks.
   const GridMap g = gridMaps(p, r, r, 15 * r, 15 * r, 2 * r);
   ASSERT_EQ(g.nx, 7);
@@ -194,7 +194,7 @@ TEST(GridMaps, SquareLatticeCellsThroughCentres) {
 }
 
 TEST(GridMaps, CellCountRoundsUpAndTotalAreaIsKept) {
-  Particles p;
+  core::Particles p;
   p.add(0, 0.031, 0.027, 0.012, 1000.0);
   p.add(1, 0.005, 0.052, 0.008, 1000.0);  // partly left of the grid
   const GridMap g = gridMaps(p, 0.0, 0.0, 0.045, 0.07, 0.01);
@@ -208,7 +208,7 @@ TEST(GridMaps, CellCountRoundsUpAndTotalAreaIsKept) {
 }
 
 TEST(GridMaps, SpeedIsAreaWeighted) {
-  Particles p;
+  core::Particles p;
   p.add(0, 2.0, 2.0, 1.0, 1000.0);
   p.add(1, 6.0, 5.0, 2.0, 1000.0);
   p.vx[0] = 1.0;
@@ -220,7 +220,7 @@ TEST(GridMaps, SpeedIsAreaWeighted) {
 }
 
 TEST(GridMaps, SparseCellHasSpeedButNoVoidRatio) {
-  Particles p;
+  core::Particles p;
   p.add(0, 0.5, 0.5, 0.1, 1000.0);  // solid fraction pi/100 < 0.05
   p.vy[0] = 2.0;
   const GridMap g = gridMaps(p, 0.0, 0.0, 1.0, 1.0, 1.0);
@@ -230,7 +230,7 @@ TEST(GridMaps, SparseCellHasSpeedButNoVoidRatio) {
 }
 
 TEST(GridMaps, RejectsBadGrid) {
-  Particles p;
+  core::Particles p;
   EXPECT_THROW(gridMaps(p, 0, 0, 1, 1, 0.0), std::invalid_argument);
   EXPECT_THROW(gridMaps(p, 0, 0, -1, 1, 0.1), std::invalid_argument);
 }
@@ -384,7 +384,7 @@ TEST_F(SnapshotFiles, EmptyParticleSnapshot) {
 }
 
 TEST_F(SnapshotFiles, GridMapRoundTrip) {
-  Particles p;
+  core::Particles p;
   p.add(0, 0.015, 0.012, 0.008, 1000.0);
   p.add(1, 0.03, 0.01, 0.006, 1000.0);
   p.vx[0] = 0.02;
@@ -483,7 +483,7 @@ TEST_F(SnapshotFiles, FailuresNameThePathAndLeaveNothing) {
   };
   expectFailure([](const std::string& f) { writeParticleSnapshot(f, sampleSnapshot(0)); },
                 missing + ".vtp");
-  Particles p;
+  core::Particles p;
   const GridMap g = gridMaps(p, 0, 0, 1, 1, 0.5);
   expectFailure([&](const std::string& f) { writeGridMap(f, g); }, missing + ".vti");
   expectFailure(
@@ -500,4 +500,4 @@ TEST_F(SnapshotFiles, FailuresNameThePathAndLeaveNothing) {
 }
 
 }  // namespace
-}  // namespace regolith
+}  // namespace regolith::studies

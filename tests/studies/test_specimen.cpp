@@ -12,12 +12,13 @@
 
 #include <fmt/format.h>
 
+#include "core/world.hpp"
 #include "studies/manifest.hpp"
 #include "studies/scenario.hpp"
 #include "studies/specimen.hpp"
-#include "core/world.hpp"
 
-using namespace regolith;
+using namespace regolith::core;
+using namespace regolith::studies;
 namespace fs = std::filesystem;
 
 namespace {

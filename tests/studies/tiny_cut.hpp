@@ -36,22 +36,22 @@ smoothing_window = 2e-4
 )";
 
 // The tiny cut's parameters; `extra` goes on in its [cutting] table (or opens another).
-inline ParamSet tinyCutParams(const std::string& extra = "") {
-  return expand(parseManifest(std::string(kTinyCut) + extra, "tiny.toml"))[0].params;
+inline studies::ParamSet tinyCutParams(const std::string& extra = "") {
+  return studies::expand(studies::parseManifest(std::string(kTinyCut) + extra, "tiny.toml"))[0].params;
 }
 
 // Consolidates the lattice "specimen" under the tiny cut's parameters into root/ground;
 // returns the consolidated ground's path.
 inline std::string makeTinyGround(const std::filesystem::path& root) {
   std::filesystem::create_directories(root / "ground");
-  Material mat;
-  World w(mat, builtinEnvironment("terrestrial"));
+  core::Material mat;
+  core::World w(mat, core::builtinEnvironment("terrestrial"));
   addLattice(w, {.rows = 8, .cols = 13, .x0 = 0.6, .shift = 0.2}, mat.density);
-  addBin(w, 0.03, 0.036, 1.0, 0.0);
-  writeCheckpoint(w, (root / "specimen.h5").string());
-  JobContext ctx;
+  studies::addBin(w, 0.03, 0.036, 1.0, 0.0);
+  core::writeCheckpoint(w, (root / "specimen.h5").string());
+  studies::JobContext ctx;
   ctx.dir = (root / "ground").string();
-  runConsolidation(tinyCutParams(), (root / "specimen.h5").string(), ctx);
+  studies::runConsolidation(tinyCutParams(), (root / "specimen.h5").string(), ctx);
   return (root / "ground" / "consolidated.h5").string();
 }
 

@@ -7,7 +7,7 @@
 
 #include "tables/reductions.hpp"
 
-using namespace regolith;
+using namespace regolith::tables;
 
 namespace {
 std::vector<double> grid(int n, double dx) {

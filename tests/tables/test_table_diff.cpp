@@ -11,7 +11,7 @@
 
 #include "tables/table_diff.hpp"
 
-using namespace regolith;
+using namespace regolith::tables;
 namespace fs = std::filesystem;
 
 namespace {
