@@ -59,14 +59,17 @@ set_args() {  # --set KEY=VALUE for each override of a case
   local IFS=';' a
   for a in $1; do printf -- '--set\n%s\n' "$a"; done
 }
-describe() {
+describe() {  # one CSV field: no commas
+  describe_case "$@" | tr ',' ';'
+}
+describe_case() {
   case $1 in
     study) echo "regolith's own cut of the study run: its consolidated ground with the contact history" ;;
     same) echo "both codes on the exported ground (a LAMMPS data file: no contact history); the law as mapped" ;;
     lever) echo "regolith's tangential velocity and torques at the contact point r - delta/2 (LAMMPS's torque arm)" ;;
     limit-total) echo "regolith's sliding and rolling limits on spring + dashpot, as LAMMPS's Fncrit (material.limit_normal = total)" ;;
     cap-total) echo "regolith's Coulomb limit on spring + dashpot together, as LAMMPS's linear_history (material.sliding_cap = spring_and_dashpot)" ;;
-    lammps-law) echo "regolith with LAMMPS's three readings at once: contact-point arms, limits on the total normal force, spring + dashpot capped" ;;
+    lammps-law) echo "regolith with LAMMPS's three readings at once: contact-point arms; limits on the total normal force; spring + dashpot capped" ;;
     no-rolling) echo "both codes without rolling resistance (material.rolling_beta = 0)" ;;
     no-clamp) echo "both codes without the clamp of the normal force at >= 0" ;;
     pour) echo "both codes on LAMMPS's own packing: poured frictionless then settled with the law (tests/peer/in.pour)" ;;
