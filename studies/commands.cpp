@@ -26,6 +26,7 @@ struct StudyCommands {
   std::string job_study, job_name;
   int job_threads = 1;
   std::string status_dir, summarize_dir;
+  bool summarize_reduce_again = false;
   SubmitOptions submit;
   bool submit_slurm = false;
   std::string peer_run, peer_ground, peer_out, peer_series;
@@ -86,6 +87,9 @@ std::shared_ptr<StudyCommands> addStudyCommands(CLI::App& app) {
 
   c->summarize = app.add_subcommand("summarize", "Write a study's tables (summary.csv, ...) from its finished runs");
   c->summarize->add_option("DIR", c->summarize_dir, "study folder")->required()->check(CLI::ExistingDirectory);
+  c->summarize->add_flag("--reduce-again", c->summarize_reduce_again,
+                         "first work each finished run's reductions out again from its recorded series (after a change in how "
+                         "series are read); rewrites the result.json columns that differ");
 
   c->params = app.add_subcommand("parameters", "Print every manifest parameter as a Markdown table");
 
@@ -131,7 +135,7 @@ int runStudyCommand(const StudyCommands& c) {
   if (*c.run_cmd) return runStudy(c.run);
   if (*c.job) return runJob(c.job_study, c.job_name, c.job_threads);
   if (*c.status) return studyStatus(c.status_dir);
-  if (*c.summarize) return summarizeStudy(c.summarize_dir);
+  if (*c.summarize) return summarizeStudy(c.summarize_dir, c.summarize_reduce_again);
   if (*c.submit_cmd) return submitStudy(c.submit);
   const auto overrides = [&] {
     ParamSet o;

@@ -127,7 +127,14 @@ CuttingReductions reduceSeries(const std::vector<SeriesRow>& rows, const SeriesR
   r.fx_smooth = tables::centredMovingAverage(s, fx, reading.window);
   r.moment_smooth = tables::centredMovingAverage(s, m, reading.window);
   r.moment_joint_smooth = tables::centredMovingAverage(s, mj, reading.window);
-  const tables::Peak peak = tables::initialPeak(s, r.fx_smooth, reading.drop);
+  tables::Peak peak = tables::initialPeak(s, r.fx_smooth, reading.drop);
+  if (!rows.empty()) {
+    // With no initial peak, the peak columns are read where the force is largest, by the same
+    // rule as max F_x (never the raw samples at the series' end).
+    const std::size_t largest = tables::smoothedMaximumAt(s, r.fx_smooth, reading.window);
+    r.max_force = r.fx_smooth[largest];
+    if (!peak.found) peak = {.found = false, .index = largest, .x = s[largest], .value = r.max_force};
+  }
   r.peak_found = peak.found;
   r.peak_force = peak.value;
   r.peak_displacement = peak.x;
@@ -136,7 +143,6 @@ CuttingReductions reduceSeries(const std::vector<SeriesRow>& rows, const SeriesR
     r.moment_arm = peak.value != 0 ? r.peak_moment / peak.value : 0.0;
     r.peak_moment_joint = r.moment_joint_smooth[peak.index];
     r.moment_arm_joint = peak.value != 0 ? r.peak_moment_joint / peak.value : 0.0;
-    r.max_force = *std::max_element(r.fx_smooth.begin(), r.fx_smooth.end());
   }
   r.energy = tables::interpolateAt(s, e, reading.energy_at);
   const tables::MeanSpread level = tables::windowStat(s, fx, reading.mean_from, reading.mean_to);
@@ -472,6 +478,28 @@ void runCutting(const ParamSet& p, const std::string& consolidated_h5, const Job
   tables::writeResult(ctx.path("result.json"), columns, loop.particleSteps(), loop.wallSeconds());
   fs::remove(ctx.path("checkpoint.h5"));
   fs::remove(ctx.path("series.partial.csv"));
+}
+
+std::vector<std::string> reduceRecordedSeriesAgain(const ParamSet& p, const std::string& run_dir) {
+  const std::string series = run_dir + "/series.csv", result = run_dir + "/result.json";
+  const tables::CsvTable t = tables::readCsv(series);
+  const std::vector<SeriesRow> rows = readPartialSeries(series);
+  const CuttingReductions red = reduceSeries(rows, seriesReadingFrom(p));
+  const auto smooth = std::find(t.header.begin(), t.header.end(), "fx_smooth_N_per_m") - t.header.begin();
+  for (std::size_t i = 0; i < rows.size(); ++i)
+    if (static_cast<std::size_t>(smooth) >= t.header.size() || t.rows[i].at(smooth) != tables::fmtNumber(red.fx_smooth[i]))
+      throw std::runtime_error(fmt::format("{}:{}: the smoothed force is not what this reading of the series gives; "
+                                           "rerun the cut rather than reduce it again", series, i + 2));
+  tables::JobResult res = tables::readResult(result);
+  std::vector<std::string> changed;
+  for (const auto& [key, value] : reductionColumns(red)) {
+    auto it = res.columns.find(key);
+    if (it != res.columns.end() && it->second == value) continue;
+    res.columns[key] = value;
+    changed.push_back(key);
+  }
+  if (!changed.empty()) tables::writeResult(result, res.columns, res.particle_steps, res.wall_seconds);
+  return changed;
 }
 
 }  // namespace regolith::studies

@@ -76,6 +76,12 @@ std::map<std::string, std::string> reductionColumns(const CuttingReductions& red
 // series.csv: the rows, then the smoothed force, moment, arm and joint moment.
 void writeSeriesCsv(const std::string& path, const std::vector<SeriesRow>& rows, const CuttingReductions& red);
 
+// A finished run's reductions worked out again from its series.csv, after a change in how a
+// series is read (e.g. max F_x): the result.json columns that differ are rewritten, atomically,
+// and their names returned. The measurement itself (series, heap, snapshots) is not touched;
+// a smoothing that would no longer give series.csv's smoothed columns is refused (rerun).
+std::vector<std::string> reduceRecordedSeriesAgain(const ParamSet& p, const std::string& run_dir);
+
 // Runs the cut (resuming from ctx's checkpoint if there is one) and writes the outputs.
 void runCutting(const ParamSet& p, const std::string& consolidated_h5, const JobContext& ctx);
 

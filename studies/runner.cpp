@@ -983,7 +983,7 @@ int studyStatus(const std::string& study_dir_s) {
   return 0;
 }
 
-int summarizeStudy(const std::string& study_dir_s) {
+int summarizeStudy(const std::string& study_dir_s, bool reduce_again) {
   const Study s{fs::path(study_dir_s)};
   // Runners on one study summarize it one after another, each from the runs finished when it
   // begins, so a table is never replaced by an older one.
@@ -993,6 +993,8 @@ int summarizeStudy(const std::string& study_dir_s) {
   for (const auto& axis : m.sweep)
     if (axis.path != "gravity" && axis.path != "environment" && axis.path != "seed") extra_axes.push_back(axis.path);
   const ScenarioKind& kind = scenarioKind(m.scenario);
+  if (reduce_again && !kind.reduce_again)
+    throw std::runtime_error(fmt::format("summarize --reduce-again: a {} run records no series to reduce again", m.scenario));
   std::vector<std::string> scenario_cols = kind.columns();
   for (const char* c : {"wall_time_s", "particle_steps_per_s"}) scenario_cols.push_back(c);
   std::vector<std::string> header = {"run_id", "scenario", "gravity", "environment", "seed"};
@@ -1004,6 +1006,10 @@ int summarizeStudy(const std::string& study_dir_s) {
   std::vector<ResultRow> results;
   for (const auto& r : s.runs) {
     if (!s.runDone(r)) continue;
+    if (reduce_again) {
+      const auto changed = kind.reduce_again(r.params, s.runDir(r).string());
+      spdlog::info("run {}: {}", r.id, changed.empty() ? "reductions unchanged" : "rewrote " + fmt::format("{}", fmt::join(changed, ", ")));
+    }
     tables::JobResult res = tables::readResult((s.runDir(r) / "result.json").string());
     res.columns["wall_time_s"] = tables::fmtNumber(res.wall_seconds);
     res.columns["particle_steps_per_s"] = tables::fmtNumber(res.particle_steps / std::max(1e-9, res.wall_seconds));

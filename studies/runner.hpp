@@ -50,7 +50,9 @@ int runStudy(const RunOptions& options);
 int runJob(const std::string& study_dir, const std::string& job, int threads);
 
 int studyStatus(const std::string& study_dir);
-int summarizeStudy(const std::string& study_dir);
+// Writes the study's tables from its finished runs; with `reduce_again`, first works each
+// run's reductions out again from its recorded series (the scenario's reduce_again).
+int summarizeStudy(const std::string& study_dir, bool reduce_again = false);
 
 // A job's share of the study's ETA: its estimated particle-steps (estimateJobWork), and how far
 // it was when this runner first saw it and is now (0..1; done, failed or skipped: 1).

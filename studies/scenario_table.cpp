@@ -23,6 +23,7 @@ const std::vector<ScenarioKind>& scenarioTable() {
        .run_time = [](const ParamSet& p) { return getReal(p, "consolidation.max_time"); },
        .check = {},
        .run = [](const ParamSet& p, const std::string& specimen, const JobContext& ctx) { runConsolidation(p, specimen, ctx); },
+       .reduce_again = {},
        .study_tables =
            [](const fs::path& dir, const std::vector<std::string>& axes, const std::vector<ResultRow>& rows) {
              writeInitialStressTable((dir / "initial_stress.csv").string(), axes, rows);
@@ -34,6 +35,7 @@ const std::vector<ScenarioKind>& scenarioTable() {
        .run_time = cuttingDuration,
        .check = checkCuttingRun,
        .run = runCutting,
+       .reduce_again = reduceRecordedSeriesAgain,
        .study_tables =
            [](const fs::path& dir, const std::vector<std::string>& axes, const std::vector<ResultRow>& rows) {
              writeVdwFractionTable((dir / "vdw_fraction.csv").string(), axes, rows);
@@ -46,6 +48,7 @@ const std::vector<ScenarioKind>& scenarioTable() {
        .run_time = slumpDuration,
        .check = {},
        .run = runRepose,
+       .reduce_again = {},
        .study_tables = {}},
       {.name = "biaxial",
        .starts_from_ground = false,
@@ -58,6 +61,7 @@ const std::vector<ScenarioKind>& scenarioTable() {
            },
        .check = {},
        .run = runBiaxial,
+       .reduce_again = {},
        .study_tables =
            [](const fs::path& dir, const std::vector<std::string>& axes, const std::vector<ResultRow>& rows) {
              writeMohrCoulombTable((dir / "mohr_coulomb.csv").string(), axes, rows);

@@ -27,6 +27,9 @@ struct ScenarioKind {
   std::function<void(const ParamSet&, const std::function<void(const std::string&, const std::string&)>& fail)> check;
   // One run: `input_h5` is the consolidated ground or the specimen (starts_from_ground).
   std::function<void(const ParamSet&, const std::string& input_h5, const JobContext&)> run;
+  // A finished run's reductions worked out again from its recorded series (`summarize
+  // --reduce-again`); the result.json columns it rewrote. Empty: the scenario has none.
+  std::function<std::vector<std::string>(const ParamSet&, const std::string& run_dir)> reduce_again;
   // Tables beside summary.csv from the finished runs (empty: none).
   std::function<void(const std::filesystem::path& study_dir, const std::vector<std::string>& extra_axes,
                      const std::vector<ResultRow>& rows)>

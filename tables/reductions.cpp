@@ -46,6 +46,17 @@ std::vector<double> centredMovingAverage(const std::vector<double>& x, const std
   return out;
 }
 
+std::size_t smoothedMaximumAt(const std::vector<double>& x, const std::vector<double>& smoothed, double window) {
+  if (x.size() != smoothed.size()) throw std::invalid_argument("smoothedMaximumAt: x and y differ in length");
+  if (smoothed.empty()) throw std::invalid_argument("smoothedMaximumAt: an empty series");
+  const double end = x.back() - window / 2;
+  std::size_t n = 0;
+  while (n < x.size() && x[n] <= end) ++n;
+  if (n == 0) n = x.size();
+  return static_cast<std::size_t>(std::max_element(smoothed.begin(), smoothed.begin() + static_cast<std::ptrdiff_t>(n)) -
+                                  smoothed.begin());
+}
+
 MeanSpread windowStat(const std::vector<double>& x, const std::vector<double>& y, double from, double to) {
   std::vector<double> in;
   for (std::size_t i = 0; i < x.size() && i < y.size(); ++i)

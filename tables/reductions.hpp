@@ -16,6 +16,13 @@ std::vector<double> movingAverage(const std::vector<double>& x, const std::vecto
 // window, cut off at x_0, is centred to the right of the points near the start.
 std::vector<double> centredMovingAverage(const std::vector<double>& x, const std::vector<double>& y, double window);
 
+// Where a series smoothed that way is largest, leaving out the last half window, where a
+// centred window has nothing ahead of it and shrinks to the raw samples (the series' end is
+// where the run stopped, not an event). The start stays in: its narrowing is what keeps an
+// early peak in place, so the maximum is never below the initial peak. A series shorter than
+// half a window: where it is largest. The first such index; x must not be empty.
+std::size_t smoothedMaximumAt(const std::vector<double>& x, const std::vector<double>& smoothed, double window);
+
 
 struct Peak {
   bool found = false;      // false: no maximum was followed by the drop; index is the global max

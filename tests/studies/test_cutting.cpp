@@ -118,6 +118,23 @@ TEST(CuttingReductions, ArmsAboutTipAndJointAndTheMeanForceOverItsWindow) {
   EXPECT_NEAR(r.peak_moment_joint, -0.07 * r.peak_force, 1e-9);
   EXPECT_NEAR(r.mean_force, 50.0, 5.0 / 101);  // 101 rows alternating +-5 about 50
   EXPECT_NEAR(r.force_sd, 5.0, 0.05);
+  EXPECT_DOUBLE_EQ(r.max_force, r.peak_force);  // the peak is the largest smoothed force
+}
+
+TEST(CuttingReductions, MaxForceIsNotTheLastRawSample) {
+  // The run stops on a spike: the last sample is 10x the level. The smoothed series is raw
+  // there (its centred window shrinks to the point), so max F_x leaves the last half window
+  // (0.525 mm) out, and no whole window left in reaches the spike.
+  std::vector<SeriesRow> rows;
+  for (int i = 0; i <= 300; ++i) rows.push_back({.step = i, .displacement = 1e-4 * i, .fx = i == 300 ? 500.0 : 50.0});
+  const CuttingReductions r =
+      reduceSeries(rows, {.window = 1.05e-3, .drop = 0.1, .energy_at = 0.02, .mean_from = 0.01, .mean_to = 0.02});
+  EXPECT_EQ(r.fx_smooth.back(), 500.0);
+  EXPECT_DOUBLE_EQ(r.max_force, 50.0);
+  // No initial peak (a flat series): the peak columns are read where max F_x is, not at the spike.
+  ASSERT_FALSE(r.peak_found);
+  EXPECT_DOUBLE_EQ(r.peak_force, 50.0);
+  EXPECT_LT(r.peak_displacement, 0.03 - 0.5e-3);
 }
 
 TEST(Blade, Kinematics) {
@@ -289,4 +306,37 @@ TEST_F(CuttingRun, SnapshotsOpenWithVtkReadersWithEveryArray) {
   EXPECT_GT(img->GetNumberOfCells(), 4);
   for (const char* name : {"void_ratio", "speed", "solid_fraction"})
     EXPECT_NE(img->GetCellData()->GetArray(name), nullptr) << name;
+}
+
+TEST_F(CuttingRun, ReducedAgainFromItsSeriesARecordGetsBackWhatTheRunWrote) {
+  // A finished cut's result.json with max F_x as an older reading wrote it: reduced again from
+  // series.csv, exactly that column comes back to what the run itself wrote, and nothing else
+  // is touched; a second pass changes nothing; a series whose smoothed force this reading
+  // would not give is refused, naming the line.
+  const ParamSet p = tinyParams();
+  const JobContext ctx = context("reduce-again");
+  runCutting(p, ground(), ctx);
+  const fs::path dir(ctx.dir);
+  const std::string as_run = read(dir / "result.json");
+  JobResult old = readResult((dir / "result.json").string());
+  old.columns["max_force_N_per_m"] = "12345";
+  writeResult((dir / "result.json").string(), old.columns, old.particle_steps, old.wall_seconds);
+  EXPECT_EQ(reduceRecordedSeriesAgain(p, ctx.dir), std::vector<std::string>{"max_force_N_per_m"});
+  EXPECT_EQ(read(dir / "result.json"), as_run);
+  EXPECT_TRUE(reduceRecordedSeriesAgain(p, ctx.dir).empty());
+
+  // Row 1 (line 2), field 10: fx_smooth_N_per_m, after the ten recorded columns.
+  std::string series = read(dir / "series.csv");
+  const auto line2 = series.find('\n') + 1;
+  auto field = line2;
+  for (int k = 0; k < 10; ++k) field = series.find(',', field) + 1;
+  series.replace(field, series.find(',', field) - field, "999");
+  std::ofstream(dir / "series.csv") << series;
+  try {
+    reduceRecordedSeriesAgain(p, ctx.dir);
+    FAIL() << "a changed smoothing was reduced again";
+  } catch (const std::runtime_error& e) {
+    EXPECT_NE(std::string(e.what()).find("series.csv:2:"), std::string::npos) << e.what();
+  }
+  EXPECT_EQ(read(dir / "result.json"), as_run);
 }

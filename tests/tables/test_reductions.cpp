@@ -135,6 +135,45 @@ TEST(Reductions, AnEarlyPeakIsFoundInsideTheFirstHalfWindow) {
   EXPECT_NEAR(p.value, (2 - std::sqrt(2.0)) * a * xp, 0.01 * a * xp);
 }
 
+TEST(Reductions, TheSmoothedMaximumLeavesOutTheLastHalfWindowWhereTheWindowShrinksToRawSamples) {
+  // A plateau of 50 with +-5 noise and one raw sample of 500 at the very end (a stick-slip
+  // event at the moment the run stops): the centred smoothing leaves the last point raw, so
+  // the plain maximum of the smoothed series is that sample. Leaving out the last half window
+  // (here 0.5 mm: the 5 points before the end and the end) the maximum is the plateau's, and a
+  // real bump of 80 half-way through is found as it is.
+  const auto x = grid(201, 1e-4);  // 0 .. 20 mm
+  std::vector<double> y;
+  for (std::size_t i = 0; i < x.size(); ++i) y.push_back(50.0 + (i % 2 ? 5.0 : -5.0));
+  y.back() = 500.0;
+  const double w = 1.05e-3;
+  const auto smooth = centredMovingAverage(x, y, w);
+  EXPECT_EQ(smooth.back(), 500.0);
+  EXPECT_EQ(*std::max_element(smooth.begin(), smooth.end()), 500.0);
+  EXPECT_LT(smooth[smoothedMaximumAt(x, smooth, w)], 56.0);
+  EXPECT_GT(smooth[smoothedMaximumAt(x, smooth, w)], 50.0);
+  EXPECT_LE(smoothedMaximumAt(x, smooth, w), 195u);
+  for (std::size_t i = 90; i <= 110; ++i) y[i] = 80.0;  // a bump 2 mm wide at 10 mm
+  const auto bumped = centredMovingAverage(x, y, w);
+  EXPECT_DOUBLE_EQ(bumped[smoothedMaximumAt(x, bumped, w)], 80.0);
+  EXPECT_EQ(smoothedMaximumAt(x, bumped, w), 95u);  // the first of the whole windows inside the bump
+  // No window: the raw series' maximum, end included; shorter than half a window: its maximum.
+  EXPECT_EQ(smoothedMaximumAt(x, y, 0.0), 200u);
+  EXPECT_EQ(smoothedMaximumAt({0.0, 1e-4}, {3.0, 4.0}, 1e-3), 1u);
+}
+
+TEST(Reductions, TheSmoothedMaximumIsNeverBelowAnEarlyInitialPeak) {
+  // The start stays in: a tent peaking at 0.6 mm inside the first half window, then a plateau
+  // below it; the initial peak and the maximum are the same point.
+  const double dx = 1e-5, xp = 6e-4, a = 1e5;
+  const auto x = grid(2001, dx);
+  std::vector<double> y;
+  for (double xi : x) y.push_back(xi <= 2 * xp ? a * std::min(xi, 2 * xp - xi) : 10.0);
+  const auto smooth = centredMovingAverage(x, y, 2e-3);
+  const Peak p = initialPeak(x, smooth, 0.1);
+  ASSERT_TRUE(p.found);
+  EXPECT_EQ(smoothedMaximumAt(x, smooth, 2e-3), p.index);
+}
+
 TEST(Reductions, WindowStatIsTheMeanAndSpreadOfThePointsInTheWindow) {
   const auto x = grid(11, 0.001);  // 0 .. 10 mm
   const std::vector<double> y = {9, 1, 2, 3, 4, 5, 6, 7, 8, 9, 9};
