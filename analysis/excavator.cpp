@@ -11,7 +11,7 @@
 #include <fmt/format.h>
 #include <spdlog/spdlog.h>
 
-#include "analysis/analytic_cut.hpp"
+#include "tables/analytic_cut.hpp"
 #include "analysis/charts.hpp"
 #include "analysis/study_data.hpp"
 #include "tables/bodies.hpp"
@@ -62,7 +62,7 @@ int runExcavator(const std::string& dir, const ExcavatorOptions& o) {
     throw std::invalid_argument(
         "excavator: --traction-coefficient and --blade-width must be > 0, --mass >= 0, --safety-factor >= 1");
   const bool machine = o.mass > 0;
-  const auto envelopes = projectEnvelopes();
+  const auto envelopes = tables::projectEnvelopes();
   const StudyData s = loadStudy(dir);
   if (s.runs.empty()) throw std::runtime_error(dir + ": no runs in summary.csv");
   const bool has_depth_axis =
@@ -105,7 +105,7 @@ int runExcavator(const std::string& dir, const ExcavatorOptions& o) {
       const auto e = envelopes.find(env);
       c.analytic_force = e == envelopes.end()
                              ? kNaN
-                             : predictedCut(e->second, r0.parameter("material.density", 2600), g,
+                             : tables::predictedCut(e->second, r0.parameter("material.density", 2600), g,
                                             r0.parameter("specimen.void_ratio", 0.22), z0,
                                             r0.parameter("cutting.attack_angle", 0.0),
                                             r0.parameter("walls.blade_friction", 0.5))

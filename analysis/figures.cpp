@@ -11,7 +11,7 @@
 #include <fmt/format.h>
 #include <spdlog/spdlog.h>
 
-#include "analysis/analytic_cut.hpp"
+#include "tables/analytic_cut.hpp"
 #include "analysis/charts.hpp"
 #include "analysis/colormap.hpp"
 #include "analysis/paper_reference.hpp"
@@ -345,7 +345,7 @@ void gravityFigures(const StudyData& s, const std::string& out, const FigureOpti
     const double depth = r0.parameter("cutting.depth", kNaN), attack = r0.parameter("cutting.attack_angle", 0.0);
     const double mu = r0.parameter("walls.blade_friction", 0.5);
     const double gmax = s.gravities.back();
-    const auto ours = projectEnvelopes(), paper = paperEnvelopes(o.reference_dir);
+    const auto ours = tables::projectEnvelopes(), paper = paperEnvelopes(o.reference_dir);
     for (const auto& env : s.environments) {
       PlotSeries pts;
       pts.label = env + " DEM";
@@ -369,7 +369,7 @@ void gravityFigures(const StudyData& s, const std::string& out, const FigureOpti
         for (int k = 0; k <= 40; ++k) {
           const double g = gmax * 1.02 * k / 40.0;
           line.x.push_back(g);
-          line.y.push_back(predictedCut(it->second, rho, g, e, depth, attack, mu).horizontal);
+          line.y.push_back(tables::predictedCut(it->second, rho, g, e, depth, attack, mu).horizontal);
         }
         a.series.push_back(line);
       }

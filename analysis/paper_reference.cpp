@@ -54,4 +54,11 @@ PaperCalibration readPaperCalibration(const std::string& reference_dir) {
   return p;
 }
 
+std::map<std::string, tables::Envelope> paperEnvelopes(const std::string& reference_dir) {
+  const PaperCalibration p = readPaperCalibration(reference_dir);
+  std::map<std::string, tables::Envelope> out;
+  for (const char* env : {"terrestrial", "lunar"}) out[env] = {p.frictionAngle(env), p.cohesion(env)};
+  return out;
+}
+
 }  // namespace regolith::analysis

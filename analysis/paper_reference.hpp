@@ -2,7 +2,10 @@
 // The paper's calibration results that figures and the report set beside ours, read from
 // the repository's data/paper/paper_calibration.csv (the values are built in too, for
 // when the file is missing).
+#include <map>
 #include <string>
+
+#include "tables/analytic_cut.hpp"
 
 namespace regolith::analysis {
 
@@ -24,5 +27,8 @@ std::string referenceDir(const std::string& reference_dir);
 
 // Values found in DIR/paper_calibration.csv replace the built-in ones.
 PaperCalibration readPaperCalibration(const std::string& reference_dir);
+
+// The paper's peak envelopes by environment, as the earthmoving equation takes them.
+std::map<std::string, tables::Envelope> paperEnvelopes(const std::string& reference_dir);
 
 }  // namespace regolith::analysis

@@ -19,7 +19,7 @@
 #include <spdlog/spdlog.h>
 #include <nlohmann/json.hpp>
 
-#include "analysis/analytic_cut.hpp"
+#include "tables/analytic_cut.hpp"
 #include "analysis/calibration.hpp"
 #include "analysis/figures.hpp"
 #include "analysis/paper_claims.hpp"
@@ -432,7 +432,7 @@ std::vector<ReportBlock> earthmovingSection(const StudyData& s, const std::strin
   std::vector<ReportBlock> out;
   if (s.runs.empty()) return out;
   std::string source;
-  const std::map<std::string, Envelope> ours = projectEnvelopes(&source), paper = paperEnvelopes(ref);
+  const std::map<std::string, tables::Envelope> ours = tables::projectEnvelopes(&source), paper = paperEnvelopes(ref);
   const std::string ours_note = ours.empty() ? "not found" : "`" + source + "`";
   // One row per environment, gravity, blade angle, depth and blade friction: the seeds' peaks
   // against the equation for that blade.
@@ -478,7 +478,7 @@ std::vector<ReportBlock> earthmovingSection(const StudyData& s, const std::strin
         row.insert(row.end(), {"-", "-"});
         continue;
       }
-      const EarthmovingForce p = predictedCut(it->second, rho, gr.g, e, gr.depth, gr.attack, gr.blade_mu);
+      const tables::EarthmovingForce p = tables::predictedCut(it->second, rho, gr.g, e, gr.depth, gr.attack, gr.blade_mu);
       row.push_back(fmt::format("{} ({} + {})", num(p.horizontal), num(p.weight_part), num(p.cohesion_part)));
       row.push_back(num(f.mean / p.horizontal, 3));
     }
@@ -505,6 +505,73 @@ std::vector<ReportBlock> earthmovingSection(const StudyData& s, const std::strin
   out.push_back(table({"environment", "g", "attack angle (deg)", "depth (m)", "DEM peak F_x (N/m)", "DEM mean F_x",
                        "equation, our envelope", "peak / it", "equation, paper's envelope", "peak / it"},
                       rows));
+  return out;
+}
+
+std::vector<ReportBlock> heapSurchargeSection(const StudyData& s, const std::string&) {
+  std::vector<ReportBlock> out;
+  const std::map<std::string, tables::Envelope> ours = tables::projectEnvelopes();
+  // Per environment, gravity, blade and depth: the seeds' late force, heap and the equation
+  // with and without it, each run with its own heap.
+  struct Row {
+    std::string env;
+    double g, attack, depth;
+    std::vector<double> late, rise, q, without, with;
+  };
+  std::vector<Row> rows;
+  for (const auto& r : s.runs) {
+    const fs::path heap = fs::path(r.dir) / "heap.csv", series = fs::path(r.dir) / "series.csv";
+    const auto e = ours.find(r.environment);
+    if (e == ours.end() || !fs::exists(heap) || !fs::exists(series)) continue;
+    const Columns h = readColumns(heap.string()), f = readColumns(series.string());
+    if (!h.count("x_m") || !h.count("rise_m") || !f.count("displacement_m") || !f.count("fx_N_per_m")) continue;
+    const auto& sx = f.at("displacement_m");
+    if (sx.empty()) continue;
+    const tables::MeanSpread late = tables::windowStat(sx, f.at("fx_N_per_m"), sx.back() - kLateTravel, sx.back());
+    const double attack = r.parameter("cutting.attack_angle", 0.0), depth = r.parameter("cutting.depth", kNaN);
+    const double rho = r.parameter("material.density", 2600), void_ratio = r.parameter("specimen.void_ratio", 0.22);
+    const double mu = r.parameter("walls.blade_friction", 0.5);
+    const tables::HeapCut cut = tables::predictedCutWithHeap(e->second, rho, r.gravity, void_ratio, depth, attack, mu,
+                                                             sx.back(), h.at("x_m"), h.at("rise_m"));
+    const double without = tables::predictedCut(e->second, rho, r.gravity, void_ratio, depth, attack, mu).horizontal;
+    auto it = std::find_if(rows.begin(), rows.end(), [&](const Row& x) {
+      return x.env == r.environment && x.g == r.gravity && x.attack == attack && x.depth == depth;
+    });
+    if (it == rows.end()) it = rows.insert(rows.end(), Row{r.environment, r.gravity, attack, depth, {}, {}, {}, {}, {}});
+    it->late.push_back(late.n ? late.mean : kNaN);
+    it->rise.push_back(cut.mean_rise);
+    it->q.push_back(cut.q);
+    it->without.push_back(without);
+    it->with.push_back(cut.force.horizontal);
+  }
+  if (rows.empty()) return out;
+  const auto rank = [&](const std::string& e) {
+    return std::find(s.environments.begin(), s.environments.end(), e) - s.environments.begin();
+  };
+  std::stable_sort(rows.begin(), rows.end(), [&](const Row& a, const Row& b) {
+    return std::tuple(rank(a.env), a.g, a.attack, a.depth) < std::tuple(rank(b.env), b.g, b.attack, b.depth);
+  });
+  std::vector<std::vector<std::string>> cells;
+  for (const Row& x : rows) {
+    const tables::MeanSpread late = tables::meanSpread(x.late), with = tables::meanSpread(x.with),
+                             without = tables::meanSpread(x.without);
+    cells.push_back({x.env, gravityLabel(x.g), num(x.attack), num(x.depth), std::to_string(x.late.size()),
+                     x.late.size() > 1 ? fmt::format("{} ± {}", num(late.mean), num(late.sd, 2)) : num(late.mean),
+                     num(1e3 * tables::meanSpread(x.rise).mean, 3), num(tables::meanSpread(x.q).mean, 3),
+                     num(without.mean), num(late.mean / without.mean, 3), num(with.mean), num(late.mean / with.mean, 3)});
+  }
+  out.push_back(heading("The heap as surcharge, at the end of the cut", 3));
+  out.push_back(para(fmt::format(
+      "Each run's heap (heap.csv, the surface at the end of the cut) as the earthmoving equation's surcharge "
+      "q = gamma x the mean rise above the initial surface over the failure wedge's top (from where the blade "
+      "meets the surface to where the failure plane does, the plane chosen with that q), the trapezium load the "
+      "paper suggests. Beside it the DEM's force where that heap stands: the unsmoothed F_x over the last {} mm "
+      "of travel (mean over seeds of each run's mean; ± the sd over seeds). Our envelope, as above. A ratio "
+      "nearer 1 with q than without says the heap accounts for the force's rise through the cut.",
+      num(1e3 * kLateTravel))));
+  out.push_back(table({"environment", "g", "attack angle (deg)", "depth (m)", "n", "DEM late F_x (N/m)",
+                       "heap mean rise (mm)", "q (Pa)", "equation", "late / it", "equation with q", "late / it"},
+                      cells));
   return out;
 }
 

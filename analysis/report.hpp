@@ -65,6 +65,10 @@ std::optional<ReportBlock> cutSetupNote(const StudyData& s);
 std::optional<ReportBlock> peaksNotFoundNote(const StudyData& s);
 std::vector<ReportBlock> paperSection(const StudyData& s, const std::string& ref);
 std::vector<ReportBlock> earthmovingSection(const StudyData& s, const std::string& ref);
+// The heap each cut pushed up, as the equation's surcharge, beside the force at the end of the
+// cut (the last `kLateTravel` of travel), where the heap is the one measured.
+inline constexpr double kLateTravel = 0.02;  // m
+std::vector<ReportBlock> heapSurchargeSection(const StudyData& s, const std::string& ref);
 // Repose: the runs whose face stood, named. Repose and biaxial: each choice of the swept model
 // parameters beside the paper's angle or envelope, and which comes closest.
 std::optional<ReportBlock> stoodRunsNote(const StudyData& s);

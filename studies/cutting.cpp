@@ -15,6 +15,7 @@
 #include "studies/manifest.hpp"
 #include "studies/measure.hpp"
 #include "studies/snapshots.hpp"
+#include "tables/analytic_cut.hpp"
 #include "tables/reductions.hpp"
 #include "tables/results.hpp"
 #include "tables/table_diff.hpp"
@@ -43,6 +44,33 @@ const std::vector<std::string>& cuttingColumns() {
       "max_force_N_per_m",   "final_displacement_m", "peak_moment_joint_Nm_per_m", "moment_arm_joint_m",
       "mean_force_N_per_m",  "force_sd_N_per_m"};
   return c;
+}
+
+const std::vector<std::string>& analyticCutColumns() {
+  static const std::vector<std::string> c = {"analytic_force_N_per_m", "analytic_weight_part_N_per_m",
+                                             "analytic_cohesion_part_N_per_m", "analytic_friction_angle_deg",
+                                             "analytic_cohesion_kPa", "peak_over_analytic"};
+  return c;
+}
+
+std::map<std::string, std::string> analyticCut(const ParamSet& p, const std::map<std::string, std::string>& result) {
+  static const std::map<std::string, tables::Envelope> envelopes = tables::projectEnvelopes();
+  std::map<std::string, std::string> out;
+  for (const auto& c : analyticCutColumns()) out[c] = tables::fmtNumber(std::nan(""));
+  const auto e = envelopes.find(getString(p, "run.environment"));
+  if (e == envelopes.end()) return out;
+  const tables::EarthmovingForce f =
+      tables::predictedCut(e->second, getReal(p, "material.density"), getReal(p, "run.gravity"),
+                           getReal(p, "specimen.void_ratio"), getReal(p, "cutting.depth"),
+                           getReal(p, "cutting.attack_angle"), getReal(p, "walls.blade_friction"));
+  out["analytic_force_N_per_m"] = tables::fmtNumber(f.horizontal);
+  out["analytic_weight_part_N_per_m"] = tables::fmtNumber(f.weight_part);
+  out["analytic_cohesion_part_N_per_m"] = tables::fmtNumber(f.cohesion_part);
+  out["analytic_friction_angle_deg"] = tables::fmtNumber(e->second.phi_deg);
+  out["analytic_cohesion_kPa"] = tables::fmtNumber(e->second.c_kPa);
+  const auto peak = result.find("peak_force_N_per_m");
+  if (peak != result.end() && f.horizontal > 0) out["peak_over_analytic"] = tables::fmtNumber(std::stod(peak->second) / f.horizontal);
+  return out;
 }
 
 core::World cuttingWorld(const ParamSet& p, const std::string& consolidated_h5, int threads, CuttingSetup& s) {

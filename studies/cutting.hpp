@@ -92,6 +92,13 @@ void checkCuttingRun(const ParamSet& p, const std::function<void(const std::stri
 // The scenario's name in manifests and run records.
 inline constexpr const char* kCuttingScenario = "cutting";
 
+// summary.csv's columns beside each cut's result: the earthmoving equation's horizontal force
+// for the run's blade, depth, gravity and ground (tables/analytic_cut.hpp) with the project's
+// calibrated envelope of the run's environment, its weight and cohesion parts, the envelope
+// used, and the DEM's initial peak over it. NaN where no envelope is calibrated for it.
+const std::vector<std::string>& analyticCutColumns();
+std::map<std::string, std::string> analyticCut(const ParamSet& p, const std::map<std::string, std::string>& result);
+
 // Scenario columns of summary.csv for "cutting", in order.
 const std::vector<std::string>& cuttingColumns();
 

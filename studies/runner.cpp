@@ -996,6 +996,8 @@ int summarizeStudy(const std::string& study_dir_s, bool reduce_again) {
   if (reduce_again && !kind.reduce_again)
     throw std::runtime_error(fmt::format("summarize --reduce-again: a {} run records no series to reduce again", m.scenario));
   std::vector<std::string> scenario_cols = kind.columns();
+  if (kind.derived_columns)
+    scenario_cols.insert(scenario_cols.end(), kind.derived_columns().begin(), kind.derived_columns().end());
   for (const char* c : {"wall_time_s", "particle_steps_per_s"}) scenario_cols.push_back(c);
   std::vector<std::string> header = {"run_id", "scenario", "gravity", "environment", "seed"};
   header.insert(header.end(), extra_axes.begin(), extra_axes.end());
@@ -1011,6 +1013,7 @@ int summarizeStudy(const std::string& study_dir_s, bool reduce_again) {
       spdlog::info("run {}: {}", r.id, changed.empty() ? "reductions unchanged" : "rewrote " + fmt::format("{}", fmt::join(changed, ", ")));
     }
     tables::JobResult res = tables::readResult((s.runDir(r) / "result.json").string());
+    if (kind.derive) res.columns.merge(kind.derive(r.params, res.columns));
     res.columns["wall_time_s"] = tables::fmtNumber(res.wall_seconds);
     res.columns["particle_steps_per_s"] = tables::fmtNumber(res.particle_steps / std::max(1e-9, res.wall_seconds));
     std::map<std::string, std::string> swept;

@@ -24,6 +24,8 @@ const std::vector<ScenarioKind>& scenarioTable() {
        .check = {},
        .run = [](const ParamSet& p, const std::string& specimen, const JobContext& ctx) { runConsolidation(p, specimen, ctx); },
        .reduce_again = {},
+       .derived_columns = {},
+       .derive = {},
        .study_tables =
            [](const fs::path& dir, const std::vector<std::string>& axes, const std::vector<ResultRow>& rows) {
              writeInitialStressTable((dir / "initial_stress.csv").string(), axes, rows);
@@ -36,6 +38,8 @@ const std::vector<ScenarioKind>& scenarioTable() {
        .check = checkCuttingRun,
        .run = runCutting,
        .reduce_again = reduceRecordedSeriesAgain,
+       .derived_columns = analyticCutColumns,
+       .derive = analyticCut,
        .study_tables =
            [](const fs::path& dir, const std::vector<std::string>& axes, const std::vector<ResultRow>& rows) {
              writeVdwFractionTable((dir / "vdw_fraction.csv").string(), axes, rows);
@@ -49,6 +53,8 @@ const std::vector<ScenarioKind>& scenarioTable() {
        .check = {},
        .run = runRepose,
        .reduce_again = {},
+       .derived_columns = {},
+       .derive = {},
        .study_tables = {}},
       {.name = "biaxial",
        .starts_from_ground = false,
@@ -62,6 +68,8 @@ const std::vector<ScenarioKind>& scenarioTable() {
        .check = {},
        .run = runBiaxial,
        .reduce_again = {},
+       .derived_columns = {},
+       .derive = {},
        .study_tables =
            [](const fs::path& dir, const std::vector<std::string>& axes, const std::vector<ResultRow>& rows) {
              writeMohrCoulombTable((dir / "mohr_coulomb.csv").string(), axes, rows);

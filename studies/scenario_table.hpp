@@ -6,6 +6,7 @@
 // plus one entry in scenario_table.cpp.
 #include <filesystem>
 #include <functional>
+#include <map>
 #include <string>
 #include <vector>
 
@@ -30,6 +31,11 @@ struct ScenarioKind {
   // A finished run's reductions worked out again from its recorded series (`summarize
   // --reduce-again`); the result.json columns it rewrote. Empty: the scenario has none.
   std::function<std::vector<std::string>(const ParamSet&, const std::string& run_dir)> reduce_again;
+  // Columns of summary.csv worked out from a run's parameters and result beside the result's
+  // own (names, then the values; empty: none).
+  std::function<const std::vector<std::string>&()> derived_columns;
+  std::function<std::map<std::string, std::string>(const ParamSet&, const std::map<std::string, std::string>& result)>
+      derive;
   // Tables beside summary.csv from the finished runs (empty: none).
   std::function<void(const std::filesystem::path& study_dir, const std::vector<std::string>& extra_axes,
                      const std::vector<ResultRow>& rows)>

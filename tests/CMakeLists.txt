@@ -14,8 +14,8 @@ gtest_discover_tests(core_tests DISCOVERY_TIMEOUT 60)
 add_test(NAME bench_smoke
   COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/bench/bench_smoke.sh $<TARGET_FILE:regolith>)
 
-add_executable(tables_tests tables/test_table_diff.cpp tables/test_reductions.cpp)
-target_link_libraries(tables_tests PRIVATE regolith_tables GTest::gtest_main)
+add_executable(tables_tests tables/test_table_diff.cpp tables/test_reductions.cpp tables/test_earthmoving.cpp)
+target_link_libraries(tables_tests PRIVATE regolith_tables Eigen3::Eigen GTest::gtest_main)
 gtest_discover_tests(tables_tests DISCOVERY_TIMEOUT 60)
 
 add_executable(studies_tests studies/test_manifest.cpp studies/test_cutting.cpp
@@ -63,7 +63,7 @@ target_link_libraries(analysis_fixture PUBLIC regolith_studies fmt::fmt)
 add_executable(make_analysis_fixture analysis/make_fixture.cpp)
 target_link_libraries(make_analysis_fixture PRIVATE analysis_fixture)
 add_executable(analysis_tests analysis/test_render.cpp analysis/test_figures.cpp
-  analysis/test_report.cpp analysis/test_calibration.cpp analysis/test_paper_claims.cpp analysis/test_earthmoving.cpp
+  analysis/test_report.cpp analysis/test_calibration.cpp analysis/test_paper_claims.cpp
   analysis/test_peer_report.cpp)
 target_link_libraries(analysis_tests PRIVATE regolith_analysis analysis_fixture GTest::gtest_main)
 target_compile_definitions(analysis_tests PRIVATE

@@ -201,6 +201,10 @@ TEST(Report, MarkdownAndHtmlHoldTablesFiguresAndThePaper) {
   EXPECT_NE(md.find("| cutting depth | z | 0.02 | 0.07 | m | x 0.286 |"), std::string::npos);
   EXPECT_NE(md.find("| particle density | rho | 2600 | 2600 | kg/m^3 | same |"), std::string::npos);
   EXPECT_NE(md.find("Rankine"), std::string::npos);
+  // The heap as surcharge: each environment and gravity, both seeds, the fixture's blade.
+  EXPECT_NE(md.find("### The heap as surcharge, at the end of the cut"), std::string::npos);
+  EXPECT_NE(md.find("| terrestrial | 1/6 | 0 | 0.02 | 2 |"), std::string::npos) << md;
+  EXPECT_NE(md.find("| lunar | 1 | 0 | 0.02 | 2 |"), std::string::npos);
   fs::remove_all(out);
 }
 

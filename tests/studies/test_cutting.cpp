@@ -29,6 +29,7 @@
 #include "studies/cutting.hpp"
 #include "studies/manifest.hpp"
 #include "tables/results.hpp"
+#include "tables/table_diff.hpp"
 #include "tests/studies/test_lattice.hpp"
 #include "tests/studies/tiny_cut.hpp"
 
@@ -339,4 +340,50 @@ TEST_F(CuttingRun, ReducedAgainFromItsSeriesARecordGetsBackWhatTheRunWrote) {
     EXPECT_NE(std::string(e.what()).find("series.csv:2:"), std::string::npos) << e.what();
   }
   EXPECT_EQ(read(dir / "result.json"), as_run);
+}
+
+TEST(AnalyticCut, ASmoothVerticalBladeInTheTerrestrialGroundIsRankinesPassiveThrustInTheSummary) {
+  // The columns summary.csv gets beside a cut, from its parameters: with a vertical blade
+  // (attack 0) and no blade friction, the equation's minimum is Rankine's passive wedge,
+  // P = gamma d^2 Kp / 2 with Kp = tan^2(45 + phi/2), gamma = rho g / (1 + e); the terrestrial
+  // envelope is calibrated with a negative intercept, so it is read through the origin (c = 0)
+  // with its c = 0 angle: P is the weight part alone and scales with g.
+  const Manifest m = parseManifest("schema = 1\n[study]\nname = \"a\"\nscenario = \"cutting\"\nroot_seed = 1\n"
+                                   "[sweep]\ngravity = [1.0, 5.0]\nenvironment = [\"terrestrial\", \"lunar\"]\n"
+                                   "[cutting]\nattack_angle = 0.0\n[walls]\nblade_friction = 0.0\n",
+                                   "a.toml");
+  const auto runs = expand(m);
+  ASSERT_EQ(runs.size(), 4u);
+  const CsvTable calibrated = readCsv(std::string(REGOLITH_SOURCE_DIR) + "/data/records/biaxial/mohr_coulomb.csv");
+  std::map<std::string, std::vector<std::string>> row;
+  for (const auto& r : calibrated.rows) row[r.at(0)] = r;
+  ASSERT_LT(std::stod(row.at("terrestrial").at(2)), 0.0);  // the calibration this test reads
+  ASSERT_GT(std::stod(row.at("lunar").at(2)), 0.0);
+  std::map<std::pair<std::string, double>, std::map<std::string, std::string>> got;
+  for (const auto& r : runs) {
+    const auto cols = analyticCut(r.params, {{"peak_force_N_per_m", "100"}});
+    for (const auto& c : analyticCutColumns()) EXPECT_TRUE(cols.count(c)) << c;
+    got[{getString(r.params, "run.environment"), getReal(r.params, "run.gravity")}] = cols;
+  }
+  const auto num = [](const std::map<std::string, std::string>& c, const char* k) { return std::stod(c.at(k)); };
+  const auto& t1 = got.at({"terrestrial", 1.0});
+  const double phi = std::stod(row.at("terrestrial").at(5)), kDeg = std::numbers::pi / 180;
+  const double gamma = 2600 * 9.8 / (1 + 0.22), d = getReal(runs[0].params, "cutting.depth");
+  EXPECT_DOUBLE_EQ(num(t1, "analytic_friction_angle_deg"), phi);
+  EXPECT_EQ(num(t1, "analytic_cohesion_kPa"), 0.0);
+  EXPECT_NEAR(num(t1, "analytic_force_N_per_m"), 0.5 * gamma * d * d * std::pow(std::tan((45 + phi / 2) * kDeg), 2),
+              1e-6 * num(t1, "analytic_force_N_per_m"));
+  EXPECT_EQ(num(t1, "analytic_cohesion_part_N_per_m"), 0.0);
+  EXPECT_NEAR(num(got.at({"terrestrial", 5.0}), "analytic_force_N_per_m"), 5 * num(t1, "analytic_force_N_per_m"),
+              1e-9 * num(t1, "analytic_force_N_per_m"));
+  EXPECT_NEAR(num(t1, "peak_over_analytic"), 100 / num(t1, "analytic_force_N_per_m"), 1e-12);
+  // Lunar: the calibrated cohesion, and Rankine's cohesion term 2 c d sqrt(Kp) beside the weight.
+  const auto& l1 = got.at({"lunar", 1.0});
+  const double phi_l = std::stod(row.at("lunar").at(1)), c_l = 1e3 * std::stod(row.at("lunar").at(2));
+  const double kp = std::pow(std::tan((45 + phi_l / 2) * kDeg), 2);
+  EXPECT_DOUBLE_EQ(num(l1, "analytic_cohesion_kPa"), c_l / 1e3);
+  EXPECT_NEAR(num(l1, "analytic_force_N_per_m"), 0.5 * gamma * d * d * kp + 2 * c_l * d * std::sqrt(kp),
+              1e-6 * num(l1, "analytic_force_N_per_m"));
+  EXPECT_NEAR(num(l1, "analytic_weight_part_N_per_m") + num(l1, "analytic_cohesion_part_N_per_m"),
+              num(l1, "analytic_force_N_per_m"), 1e-9 * num(l1, "analytic_force_N_per_m"));
 }

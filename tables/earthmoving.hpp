@@ -12,7 +12,7 @@
 // the horizontal force (the cutting resistance) is P sin(a + delta). A pure function: no study,
 // no files. The inertial term of the full equation (gamma v^2 d / g N_a) is left out: it is
 // v^2 / (g d) of the weight term, below 1e-3 at the paper's 0.01 m/s even at 1/6 g.
-namespace regolith::analysis {
+namespace regolith::tables {
 
 struct EarthmovingInputs {
   double unit_weight = 0;      // gamma = rho_bulk g, N/m^3
@@ -47,4 +47,4 @@ EarthmovingForce earthmovingForce(const EarthmovingInputs& in);
 // thrust is P = gamma d^2 Kp / 2.
 double coulombPassiveCoefficient(double friction_deg, double wall_friction_deg);
 
-}  // namespace regolith::analysis
+}  // namespace regolith::tables

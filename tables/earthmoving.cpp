@@ -1,4 +1,4 @@
-#include "analysis/earthmoving.hpp"
+#include "tables/earthmoving.hpp"
 
 #include <cmath>
 #include <limits>
@@ -6,7 +6,7 @@
 
 #include <boost/math/tools/minima.hpp>
 
-namespace regolith::analysis {
+namespace regolith::tables {
 
 namespace {
 
@@ -70,4 +70,4 @@ double coulombPassiveCoefficient(double friction_deg, double wall_friction_deg) 
   return std::cos(phi) * std::cos(phi) / (std::cos(delta) * (1.0 - root) * (1.0 - root));
 }
 
-}  // namespace regolith::analysis
+}  // namespace regolith::tables

@@ -3,14 +3,18 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <filesystem>
+#include <fstream>
 #include <numbers>
 #include <random>
+#include <unistd.h>
 
 #include <Eigen/Dense>
 
-#include "analysis/earthmoving.hpp"
+#include "tables/analytic_cut.hpp"
+#include "tables/earthmoving.hpp"
 
-using namespace regolith::analysis;
+using namespace regolith::tables;
 
 namespace {
 constexpr double kDeg = std::numbers::pi / 180.0;
@@ -97,4 +101,78 @@ TEST(Earthmoving, AnImpossibleWedgeIsNotANumber) {
   const EarthmovingInputs in{.unit_weight = 1e4, .depth = 0.1, .friction_deg = 40};
   EXPECT_TRUE(std::isnan(earthmovingForceAt(in, 150).total));  // b + phi beyond 180 deg
   EXPECT_TRUE(std::isnan(earthmovingForceAt(in, 0).total));
+}
+
+TEST(CalibratedEnvelope, ANegativeInterceptIsReadThroughTheOriginAndABadNumberIsNamed) {
+  const auto dir = std::filesystem::temp_directory_path() / ("regolith-envelope-" + std::to_string(::getpid()));
+  std::filesystem::create_directories(dir);
+  const std::string path = (dir / "mohr_coulomb.csv").string();
+  std::ofstream(path) << "environment,friction_angle_deg,cohesion_kPa,r2,n,friction_angle_c0_deg\n"
+                         "lunar,43.7,0.23,0.99,12,43.8\nterrestrial,42.2,-1.08,0.99,12,41.8\n";
+  const auto e = envelopesFrom(path);
+  EXPECT_EQ(e.at("lunar").phi_deg, 43.7);
+  EXPECT_EQ(e.at("lunar").c_kPa, 0.23);
+  EXPECT_EQ(e.at("terrestrial").phi_deg, 41.8);  // the fit through the origin
+  EXPECT_EQ(e.at("terrestrial").c_kPa, 0.0);
+  std::ofstream(path) << "environment,friction_angle_deg,cohesion_kPa,r2,n,friction_angle_c0_deg\n"
+                         "lunar,43.7,0.23,0.99,12,43.8\nterrestrial,42.2,x,0.99,12,41.8\n";
+  try {
+    envelopesFrom(path);
+    FAIL() << "a bad number was read";
+  } catch (const std::runtime_error& err) {
+    EXPECT_NE(std::string(err.what()).find("mohr_coulomb.csv:3: cohesion_kPa"), std::string::npos) << err.what();
+  }
+  std::filesystem::remove_all(dir);
+}
+
+TEST(HeapSurcharge, AUniformHeapIsRankinesSurchargeAndOneBeyondTheWedgeIsNone) {
+  // Smooth vertical blade, c = 0: Rankine's passive wedge with a surcharge, P = gamma d^2 Kp / 2
+  // + q d Kp, its plane at 45 - phi/2 whatever q. A heap of uniform rise h over the whole wedge
+  // gives q = gamma h; the same heap only beyond the wedge's far end, or a trough, gives none.
+  const Envelope env{40.0, 0.0};
+  const double rho = 2600, g = 1.0, e = 0.25, d = 0.05, h = 0.02, tip = 0.1;
+  const double gamma = rho * 9.8 * g / (1 + e), kp = rankineKp(40.0);
+  std::vector<double> x, rise, far, trough;
+  for (int i = 0; i <= 1000; ++i) {
+    x.push_back(1e-3 * i);
+    rise.push_back(x.back() >= tip ? h : 0.0);
+    far.push_back(x.back() > tip + 0.2 ? h : 0.0);
+    trough.push_back(x.back() >= tip ? -h : 0.0);
+  }
+  const HeapCut c = predictedCutWithHeap(env, rho, g, e, d, 0.0, 0.0, tip, x, rise);
+  EXPECT_NEAR(c.q, gamma * h, 1e-9 * gamma * h);
+  EXPECT_NEAR(c.force.failure_angle_deg, 45.0 - 20.0, 1e-3);
+  EXPECT_NEAR(c.from_x, tip, 1e-15);
+  EXPECT_NEAR(c.to_x, tip + d / std::tan(25.0 * kDeg), 1e-6);
+  EXPECT_NEAR(c.force.horizontal, 0.5 * gamma * d * d * kp + gamma * h * d * kp, 1e-6 * c.force.horizontal);
+  EXPECT_NEAR(c.force.surcharge_part, gamma * h * d * kp, 1e-6 * c.force.surcharge_part);
+  EXPECT_LE(c.iterations, 3);
+  const double plain = predictedCut(env, rho, g, e, d, 0.0, 0.0).horizontal;
+  EXPECT_EQ(predictedCutWithHeap(env, rho, g, e, d, 0.0, 0.0, tip, x, far).q, 0.0);
+  EXPECT_EQ(predictedCutWithHeap(env, rho, g, e, d, 0.0, 0.0, tip, x, far).force.horizontal, plain);
+  EXPECT_EQ(predictedCutWithHeap(env, rho, g, e, d, 0.0, 0.0, tip, x, trough).q, 0.0);
+}
+
+TEST(HeapSurcharge, TheWedgesSpanAndItsSurchargeAreSolvedTogether) {
+  // A heap that stops half-way along the wedge's top: its q is gamma h times the share of the
+  // span it covers, and the span is the one the equation's plane gives with that q (rough,
+  // cohesive, inclined blade: the plane moves with q, so the fixed point is not the first guess).
+  const Envelope env{35.0, 0.5};
+  const double rho = 2600, g = 0.5, e = 0.22, d = 0.07, h = 0.03, tip = 0.05, attack = 20.0, mu = 0.5;
+  const double gamma = rho * 9.8 * g / (1 + e);
+  std::vector<double> x, rise;
+  const double edge = tip + d * std::tan(attack * kDeg) + 0.04;
+  for (int i = 0; i <= 5000; ++i) {
+    x.push_back(1e-4 * i);
+    rise.push_back(x.back() <= edge ? h : 0.0);
+  }
+  const HeapCut c = predictedCutWithHeap(env, rho, g, e, d, attack, mu, tip, x, rise);
+  EXPECT_NEAR(c.from_x, tip + d * std::tan(attack * kDeg), 1e-12);
+  EXPECT_NEAR(c.to_x, tip + d / std::tan(c.force.failure_angle_deg * kDeg), 1e-5);  // the plane with this q
+  EXPECT_GT(c.to_x, edge);  // the heap covers part of the span
+  const double share = (edge - c.from_x) / (c.to_x - c.from_x);
+  EXPECT_NEAR(c.q, gamma * h * share, gamma * h * 3e-4 / (c.to_x - c.from_x));  // one 0.1 mm point either way
+  const EarthmovingForce again = predictedCut(env, rho, g, e, d, attack, mu, c.q);
+  EXPECT_EQ(again.horizontal, c.force.horizontal);
+  EXPECT_GT(c.iterations, 1);
 }

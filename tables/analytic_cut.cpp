@@ -1,0 +1,92 @@
+#include "tables/analytic_cut.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <filesystem>
+#include <numbers>
+#include <stdexcept>
+
+#include <fmt/format.h>
+
+#include "tables/table_diff.hpp"
+
+#ifndef REGOLITH_CALIBRATION_ENVELOPE
+#define REGOLITH_CALIBRATION_ENVELOPE "data/records/biaxial/mohr_coulomb.csv"
+#endif
+
+namespace fs = std::filesystem;
+
+namespace regolith::tables {
+
+std::map<std::string, Envelope> envelopesFrom(const std::string& path) {
+  const CsvTable t = readCsv(path);
+  const auto column = [&](const char* name) {
+    const auto it = std::find(t.header.begin(), t.header.end(), name);
+    if (it == t.header.end()) throw std::runtime_error(fmt::format("{}:1: no column {}", path, name));
+    return static_cast<std::size_t>(it - t.header.begin());
+  };
+  const std::size_t env = column("environment"), phi = column("friction_angle_deg"), c = column("cohesion_kPa"),
+                    phi0 = column("friction_angle_c0_deg");
+  std::map<std::string, Envelope> out;
+  for (std::size_t i = 0; i < t.rows.size(); ++i) {
+    const auto number = [&](std::size_t k) {
+      try {
+        return std::stod(t.rows[i].at(k));
+      } catch (const std::exception&) {
+        throw std::runtime_error(fmt::format("{}:{}: {} is not a number", path, i + 2, t.header[k]));
+      }
+    };
+    const double coh = number(c);
+    out[t.rows[i].at(env)] = coh > 0 ? Envelope{number(phi), coh} : Envelope{number(phi0), 0.0};
+  }
+  return out;
+}
+
+std::map<std::string, Envelope> projectEnvelopes(std::string* source) {
+  const fs::path file = REGOLITH_CALIBRATION_ENVELOPE;
+  if (source) *source = file.filename().string();
+  if (!fs::exists(file)) return {};
+  return envelopesFrom(file.string());
+}
+
+EarthmovingForce predictedCut(const Envelope& e, double rho, double g_factor, double void_ratio, double depth,
+                              double attack_deg, double blade_mu, double surcharge) {
+  return earthmovingForce({.unit_weight = rho * 9.8 * g_factor / (1.0 + void_ratio),
+                           .depth = depth,
+                           .rake_deg = 90.0 - attack_deg,
+                           .blade_friction_deg = std::atan(blade_mu) * 180.0 / std::numbers::pi,
+                           .friction_deg = e.phi_deg,
+                           .cohesion = 1e3 * e.c_kPa,
+                           .surcharge = surcharge});
+}
+
+HeapCut predictedCutWithHeap(const Envelope& e, double rho, double g_factor, double void_ratio, double depth,
+                             double attack_deg, double blade_mu, double tip_x, const std::vector<double>& heap_x,
+                             const std::vector<double>& heap_rise) {
+  if (heap_x.size() != heap_rise.size()) throw std::invalid_argument("predictedCutWithHeap: x and rise differ in length");
+  const double gamma = rho * 9.8 * g_factor / (1.0 + void_ratio), deg = std::numbers::pi / 180.0;
+  HeapCut h;
+  h.force = predictedCut(e, rho, g_factor, void_ratio, depth, attack_deg, blade_mu);
+  h.from_x = tip_x + depth * std::tan(attack_deg * deg);
+  // q moves b, b moves the span q is taken over: iterate until the span stops moving (in
+  // practice a few steps; the span's end moves less than a micrometre at the last).
+  for (h.iterations = 1; h.iterations <= 50; ++h.iterations) {
+    const double to = tip_x + depth / std::tan(h.force.failure_angle_deg * deg);
+    double sum = 0;
+    int n = 0;
+    for (std::size_t i = 0; i < heap_x.size(); ++i)
+      if (heap_x[i] >= h.from_x && heap_x[i] <= to) {
+        sum += std::max(0.0, heap_rise[i]);
+        ++n;
+      }
+    const double moved = std::abs(to - h.to_x);
+    h.to_x = to;
+    h.mean_rise = n ? sum / n : 0.0;
+    h.q = gamma * h.mean_rise;
+    h.force = predictedCut(e, rho, g_factor, void_ratio, depth, attack_deg, blade_mu, h.q);
+    if (moved < 1e-6) break;
+  }
+  return h;
+}
+
+}  // namespace regolith::tables
