@@ -5,6 +5,7 @@
 
 #include <CLI/CLI.hpp>
 #include <fmt/format.h>
+#include <fmt/ranges.h>
 
 #include "studies/bench.hpp"
 #include "studies/expand.hpp"
@@ -19,7 +20,7 @@ namespace regolith::studies {
 struct StudyCommands {
   CLI::App *bench_cmd = nullptr, *expand = nullptr, *run_cmd = nullptr, *job = nullptr, *status = nullptr,
            *summarize = nullptr, *params = nullptr, *submit_cmd = nullptr, *peer_export = nullptr,
-           *peer_cut = nullptr, *peer_series_cmd = nullptr;
+           *peer_cut = nullptr, *peer_series_cmd = nullptr, *peer_reduce = nullptr;
   BenchOptions bench;
   std::string expand_manifest;
   RunOptions run;
@@ -123,6 +124,12 @@ std::shared_ptr<StudyCommands> addStudyCommands(CLI::App& app) {
       ->check(CLI::ExistingDirectory);
   c->peer_series_cmd->add_option("SERIES", c->peer_series, "LAMMPS's series CSV")->required()->check(CLI::ExistingFile);
   c->peer_series_cmd->add_option("--out", c->peer_out, "output folder")->required();
+  c->peer_reduce = cmd_peer->add_subcommand(
+      "reduce-again", "Work a finished peer cut's reductions out again from its series.csv (after a change in how series are read)");
+  c->peer_reduce->add_option("RUN_DIR", c->peer_run, "the cutting run the cut reproduces")->required()
+      ->check(CLI::ExistingDirectory);
+  c->peer_reduce->add_option("CUT_DIR", c->peer_out, "the cut's folder (series.csv, result.json; peer.json for regolith's)")
+      ->required()->check(CLI::ExistingDirectory);
   for (auto* sub : {c->peer_export, c->peer_cut})
     sub->add_option("--set", c->peer_set, "key=value parameter override (repeatable), e.g. material.lever_arm=\"contact_point\"");
   c->peer_cut->add_option("--threads", c->peer_threads, "OpenMP threads")->capture_default_str()->check(CLI::PositiveNumber);
@@ -148,6 +155,11 @@ int runStudyCommand(const StudyCommands& c) {
   }
   if (*c.peer_series_cmd) {
     importLammpsSeries(loadCuttingRun(c.peer_run), c.peer_series, c.peer_out);
+    return 0;
+  }
+  if (*c.peer_reduce) {
+    const auto changed = reducePeerCutAgain(loadCuttingRun(c.peer_run), c.peer_out);
+    fmt::print("{}: {}\n", c.peer_out, changed.empty() ? "reductions unchanged" : fmt::format("rewrote {}", fmt::join(changed, ", ")));
     return 0;
   }
   if (*c.peer_cut) {

@@ -253,4 +253,15 @@ void importLammpsSeries(const CuttingRunRecord& run, const std::string& lammps_c
   tables::writeResult((out / "result.json").string(), columns, 0, 0);
 }
 
+std::vector<std::string> reducePeerCutAgain(const CuttingRunRecord& run, const fs::path& cut_dir) {
+  ParamSet p = run.params;
+  const fs::path record = cut_dir / "peer.json";
+  if (fs::exists(record)) {
+    std::ifstream in(record);
+    const nlohmann::json j = nlohmann::json::parse(in);
+    if (j.contains("overrides")) p = withOverrides(p, fromJson(j["overrides"]));
+  }
+  return reduceRecordedSeriesAgain(p, cut_dir.string());
+}
+
 }  // namespace regolith::studies

@@ -53,4 +53,9 @@ void runPeerCut(const CuttingRunRecord& run, const std::string& ground, const Pa
 // reductions (peak, moments, arms, W, mean force) under the run's reading of a series.
 void importLammpsSeries(const CuttingRunRecord& run, const std::string& lammps_csv, const std::filesystem::path& out);
 
+// A finished cut of `run` (regolith's, with its peer.json overrides, or LAMMPS's read back)
+// reduced again from its series.csv by this binary's reading (reduceRecordedSeriesAgain): the
+// result.json columns it rewrote.
+std::vector<std::string> reducePeerCutAgain(const CuttingRunRecord& run, const std::filesystem::path& cut_dir);
+
 }  // namespace regolith::studies

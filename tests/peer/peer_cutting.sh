@@ -79,8 +79,9 @@ describe_case() {
 has() { [[ " $cases " == *" $1 "* ]]; }
 
 # Stage 1, serial and quick: exports, the pours (LAMMPS), the job list.
-jobfile="$out/peer/jobs.txt"
+jobfile="$out/peer/jobs.txt" reducefile="$out/peer/reduce.txt"
 : >"$jobfile"
+: >"$reducefile"
 echo "gravity,case,code,dir,description" >"$out/peer/cases.csv.partial"
 for run in "$out/$study"/*/; do
   run=${run%/}
@@ -90,6 +91,7 @@ for run in "$out/$study"/*/; do
   mkdir -p "$d"
   ln -sfn "$run" "$d/study"
   echo "$g,study,regolith,g$g/study,$(describe study)" >>"$out/peer/cases.csv.partial"
+  printf '%s\t%s\n' "$run" "$run" >>"$reducefile"
   [ -f "$d/same/ground.data" ] || "$regolith" peer export "$run" --out "$d/same"
   for c in $cases; do
     dir="$d/$c"
@@ -112,11 +114,13 @@ for run in "$out/$study"/*/; do
     echo "$g,$c,regolith,g$g/$c/regolith,$(describe "$c" "$run")" >>"$out/peer/cases.csv.partial"
     [ -f "$dir/regolith/result.json" ] ||
       printf 'regolith\t%s\t%s\t%s\t%s\n' "$run" "$ground" "$dir/regolith" "${s:-}" >>"$jobfile"
+    printf '%s\t%s\n' "$run" "$dir/regolith" >>"$reducefile"
     if own_reading "$c"; then  # LAMMPS's reading is its own: the same cut as case same
       echo "$g,$c,lammps,g$g/same/lammps,$(describe "$c" "$run")" >>"$out/peer/cases.csv.partial"
     else
       echo "$g,$c,lammps,g$g/$c/lammps,$(describe "$c" "$run")" >>"$out/peer/cases.csv.partial"
       [ -f "$dir/lammps/result.json" ] || printf 'lammps\t%s\t%s\t%s\t\n' "$run" "$dir" "$dir/lammps" >>"$jobfile"
+      printf '%s\t%s\n' "$run" "$dir/lammps" >>"$reducefile"
     fi
   done
 done
@@ -154,5 +158,10 @@ while [ "$running" -gt 0 ]; do
   running=$((running - 1))
 done
 [ "$failed" = 0 ] || { echo "peer-cutting: $failed cut(s) failed (their logs are beside them)" >&2; exit 1; }
+# Stage 3: every cut, old or new, read by this binary's reduction of a series (cuts made by an
+# older one keep their series; only result.json's reductions can change).
+while IFS=$'\t' read -r run dir; do
+  "$regolith" peer reduce-again "$run" "$dir"
+done <"$reducefile"
 "$regolith" peer-report "$out/peer"
 echo "peer-cutting: report in $out/peer/peer_cutting.md"

@@ -28,6 +28,7 @@
 #include "studies/consolidation.hpp"
 #include "studies/cutting.hpp"
 #include "studies/manifest.hpp"
+#include "studies/peer.hpp"
 #include "tables/results.hpp"
 #include "tables/table_diff.hpp"
 #include "tests/studies/test_lattice.hpp"
@@ -386,4 +387,19 @@ TEST(AnalyticCut, ASmoothVerticalBladeInTheTerrestrialGroundIsRankinesPassiveThr
               1e-6 * num(l1, "analytic_force_N_per_m"));
   EXPECT_NEAR(num(l1, "analytic_weight_part_N_per_m") + num(l1, "analytic_cohesion_part_N_per_m"),
               num(l1, "analytic_force_N_per_m"), 1e-9 * num(l1, "analytic_force_N_per_m"));
+}
+
+TEST_F(CuttingRun, APeerCutIsReducedAgainWithItsOwnOverrides) {
+  // A peer cut's reading is the source run's parameters with the cut's peer.json overrides: with
+  // none the finished cut reduces to what it wrote; an override of the smoothing window there
+  // is applied, so the recorded smoothing no longer matches and the cut is refused, not rewritten.
+  const ParamSet p = tinyParams();
+  const JobContext ctx = context("peer-reduce");
+  runCutting(p, ground(), ctx);
+  const CuttingRunRecord run{.dir = ctx.dir, .run_id = "tiny", .params = p, .consolidated_h5 = ground()};
+  EXPECT_TRUE(reducePeerCutAgain(run, ctx.dir).empty());
+  const std::string before = read(fs::path(ctx.dir) / "result.json");
+  std::ofstream(fs::path(ctx.dir) / "peer.json") << R"({"overrides": {"cutting.smoothing_window": 0.0005}})";
+  EXPECT_THROW(reducePeerCutAgain(run, ctx.dir), std::runtime_error);
+  EXPECT_EQ(read(fs::path(ctx.dir) / "result.json"), before);
 }
