@@ -31,7 +31,8 @@ struct Particles {
   void fixTranslation(std::size_t i) { inv_m[i] = 0.0; }
   void fixRotation(std::size_t i) { inv_i[i] = 0.0; }
 
-  // Reorders every array: new index k holds what old index order[k] held.
+  // Reorders every array: new index k holds what old index order[k] held (an order naming only
+  // some indices keeps only those).
   void permute(const std::vector<std::size_t>& order);
 
   double minMass() const;

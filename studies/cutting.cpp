@@ -5,6 +5,7 @@
 #include <filesystem>
 #include <fstream>
 #include <numbers>
+#include <set>
 #include <sstream>
 
 #include <fmt/format.h>
@@ -73,6 +74,34 @@ std::map<std::string, std::string> analyticCut(const ParamSet& p, const std::map
   return out;
 }
 
+std::size_t clearBehindBlade(core::World& w, const core::Vec2& tip, const core::Vec2& top) {
+  const core::Particles& q = w.particles();
+  const core::Vec2 along = (top - tip) / (top - tip).norm();
+  const core::Vec2 forward(along.y(), -along.x());  // the side the soil is on
+  std::vector<std::size_t> keep;
+  std::set<std::uint32_t> gone;
+  for (std::size_t i = 0; i < q.size(); ++i) {
+    const core::Vec2 d = core::Vec2(q.x[i], q.y[i]) - tip;
+    const double t = std::clamp(d.dot(along), 0.0, (top - tip).norm());
+    const bool touches = (d - t * along).norm() < q.r[i];
+    const bool behind = q.y[i] >= tip.y() && d.dot(forward) < 0.0;
+    if (touches || behind) gone.insert(q.id[i]);
+    else keep.push_back(i);
+  }
+  if (gone.empty()) return 0;
+  core::Particles kept = q;
+  kept.permute(keep);
+  const auto without = [&](std::vector<core::HistoryEntry> h, bool pair) {
+    std::erase_if(h, [&](const core::HistoryEntry& e) {
+      const auto first = static_cast<std::uint32_t>(e.key >> 32), second = static_cast<std::uint32_t>(e.key & 0xffffffffu);
+      return gone.count(first) || (pair && gone.count(second));
+    });
+    return h;
+  };
+  w.restore(std::move(kept), w.time(), w.stepCount(), without(w.pairHistory(), true), without(w.wallHistory(), false));
+  return gone.size();
+}
+
 core::World cuttingWorld(const ParamSet& p, const std::string& consolidated_h5, int threads, CuttingSetup& s) {
   core::World w = consolidationWorld(p, consolidated_h5, threads);
   core::readCheckpoint(w, consolidated_h5);
@@ -88,11 +117,15 @@ core::World cuttingWorld(const ParamSet& p, const std::string& consolidated_h5, 
   const double depth = getReal(p, "cutting.depth");
   const double angle = getReal(p, "cutting.attack_angle") * std::numbers::pi / 180.0;
   const double above = getReal(p, "cutting.blade_above_surface");
-  s.tip0 = {0.0, s.surface - depth};
+  // The blade meets the ground's surface where the bin's left side was (x = 0) or, leaning
+  // forward, starts there at its tip. The left wall stays below the tip; above it the blade
+  // takes its place: a vertical one exactly, an inclined one once the soil behind it and every
+  // disk it would cut through are taken out (the blade is set in place, not driven in).
+  s.tip0 = {std::max(0.0, -depth * std::tan(angle)), s.surface - depth};
   const double length_along = (depth + above) / std::cos(angle);
   s.top0 = s.tip0 + length_along * core::Vec2(std::sin(angle), std::cos(angle));
-  // The left wall stays below the tip; above it the blade takes its place.
-  w.wall(w.wallIndex("left")).b = s.tip0;
+  w.wall(w.wallIndex("left")).b = {0.0, s.tip0.y()};
+  if (angle != 0.0) s.removed = clearBehindBlade(w, s.tip0, s.top0);
   const double v = getReal(p, "cutting.speed"), ta = getReal(p, "cutting.acceleration_time");
   const double t0 = s.start_time;
   s.blade = w.addWall({.name = "blade",

@@ -26,7 +26,13 @@ struct CuttingSetup {
   double start_time = 0;     // world time when the cut began, s
   std::int64_t start_step = 0;  // ... and the world's step count then (its clock carries on)
   double d_mean = 0;
+  std::size_t removed = 0;   // disks taken out from behind and under an inclined blade
 };
+
+// Takes out of `w` the disks an inclined blade from `tip` to `top` would cut through and those
+// behind it (on its side away from the soil) above the tip's height, with their contacts'
+// history; how many.
+std::size_t clearBehindBlade(core::World& w, const core::Vec2& tip, const core::Vec2& top);
 
 // The consolidated ground (floor, left, right walls, its full state) with the left wall cut
 // at the blade tip and the blade added at the left of the bin, driven by the kinematics.

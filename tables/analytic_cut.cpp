@@ -53,7 +53,7 @@ EarthmovingForce predictedCut(const Envelope& e, double rho, double g_factor, do
                               double attack_deg, double blade_mu, double surcharge) {
   return earthmovingForce({.unit_weight = rho * 9.8 * g_factor / (1.0 + void_ratio),
                            .depth = depth,
-                           .rake_deg = 90.0 - attack_deg,
+                           .rake_deg = 90.0 + attack_deg,  // a top leaning forward (+x) overhangs the soil
                            .blade_friction_deg = std::atan(blade_mu) * 180.0 / std::numbers::pi,
                            .friction_deg = e.phi_deg,
                            .cohesion = 1e3 * e.c_kPa,

@@ -22,7 +22,8 @@ std::map<std::string, Envelope> projectEnvelopes(std::string* source = nullptr);
 // friction_angle_c0_deg); throws naming the file and line where a value is not a number.
 std::map<std::string, Envelope> envelopesFrom(const std::string& mohr_coulomb_csv);
 
-// The cut of a blade at `attack_deg` from vertical, `depth` deep, blade friction mu_blade, in a
+// The cut of a blade at `attack_deg` from vertical (positive: its top leans forward, over the
+// soil, so the rake from the horizontal is 90 deg + attack_deg), `depth` deep, blade friction mu_blade, in a
 // ground of solid density rho and void ratio e under g_factor x 9.8 m/s^2; no adhesion, no
 // surcharge q (Pa) unless given.
 EarthmovingForce predictedCut(const Envelope& e, double rho, double g_factor, double void_ratio, double depth,

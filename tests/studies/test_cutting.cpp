@@ -403,3 +403,48 @@ TEST_F(CuttingRun, APeerCutIsReducedAgainWithItsOwnOverrides) {
   EXPECT_THROW(reducePeerCutAgain(run, ctx.dir), std::runtime_error);
   EXPECT_EQ(read(fs::path(ctx.dir) / "result.json"), before);
 }
+
+TEST_F(CuttingRun, AnInclinedBladeIsSetInPlaceWithNothingBehindOrUnderItAndItsCutResumesBitForBit) {
+  // Leaning forward (+25 deg) the blade starts from the tip at x = 0; leaning back (-25 deg)
+  // its tip is ahead, where it meets the surface at x = 0. Either way no disk is left touching
+  // it or behind it above the tip, and the left wall ends below the tip. Vertical: nothing is
+  // taken out and the blade stands where the left wall was.
+  for (const double attack : {25.0, -25.0, 0.0}) {
+    const ParamSet p = tinyParams(fmt::format("attack_angle = {}\n", attack));
+    CuttingSetup s;
+    const World w = cuttingWorld(p, ground(), 1, s);
+    const auto& q = w.particles();
+    const Vec2 along = (s.top0 - s.tip0).normalized(), forward(along.y(), -along.x());
+    EXPECT_NEAR(s.tip0.x() + 0.005 * std::tan(attack * std::numbers::pi / 180), std::max(0.0, 0.005 * std::tan(attack * std::numbers::pi / 180)), 1e-15);
+    EXPECT_EQ(w.wall(w.wallIndex("left")).b, Vec2(0.0, s.tip0.y()));
+    if (attack == 0.0) {
+      EXPECT_EQ(s.removed, 0u);
+      EXPECT_EQ(s.tip0.x(), 0.0);
+      continue;
+    }
+    EXPECT_GT(s.removed, 0u) << attack;
+    std::size_t touching = 0, behind = 0;
+    for (std::size_t i = 0; i < q.size(); ++i) {
+      const Vec2 d = Vec2(q.x[i], q.y[i]) - s.tip0;
+      const double t = std::clamp(d.dot(along), 0.0, (s.top0 - s.tip0).norm());
+      touching += (d - t * along).norm() < q.r[i];
+      behind += q.y[i] >= s.tip0.y() && d.dot(forward) < 0.0;
+    }
+    EXPECT_EQ(touching, 0u) << attack;
+    EXPECT_EQ(behind, 0u) << attack;
+  }
+  // The cut runs, and stopped and resumed it gives the same bits.
+  const ParamSet p = tinyParams("attack_angle = -25.0\n");
+  const JobContext straight = context("inclined-straight");
+  runCutting(p, ground(), straight);
+  JobContext broken = context("inclined-broken");
+  int checks = 0;
+  broken.stop_requested = [&] { return ++checks == 9; };
+  EXPECT_THROW(runCutting(p, ground(), broken), Interrupted);
+  broken.stop_requested = [] { return false; };
+  runCutting(p, ground(), broken);
+  EXPECT_EQ(read(fs::path(straight.dir) / "series.csv"), read(fs::path(broken.dir) / "series.csv"));
+  const auto a = readResult((fs::path(straight.dir) / "result.json").string());
+  EXPECT_EQ(a.columns, readResult((fs::path(broken.dir) / "result.json").string()).columns);
+  EXPECT_LT(std::stoi(a.columns.at("n_particles")), 104);  // the lattice's disks, less those taken out
+}
