@@ -466,7 +466,7 @@ std::vector<ReportBlock> earthmovingSection(const StudyData& s, const std::strin
     if (f.n == 0) continue;
     const Stat m = runStat(gr.runs, "mean_force_N_per_m");
     const double e = gr.runs.front()->parameter("specimen.void_ratio", 0.22);
-    const double rake = 90.0 + gr.attack, delta = std::atan(gr.blade_mu) * 180.0 / std::numbers::pi;
+    const double rake = 90.0 - gr.attack, delta = std::atan(gr.blade_mu) * 180.0 / std::numbers::pi;
     blades.insert(fmt::format("depth {} m, rake {} deg, delta = atan(mu_blade) = {} deg", num(gr.depth), num(rake),
                               num(delta, 3)));
     std::vector<std::string> row{gr.env, gravityLabel(gr.g), num(gr.attack), num(gr.depth),

@@ -94,7 +94,7 @@ const std::vector<ParamSpec>& parameterTable() {
       // cutting (docs/procedures.md §3)
       {"cutting.depth", T::Real, 0.07, S::Run, 0.0, kInf, true, {}, "depth of the blade tip below the surface, m"},
       {"cutting.attack_angle", T::Real, 0.0, S::Run, -60.0, 60.0, false, {},
-       "blade inclination from vertical, degrees; positive leans its top forward (+x, over the soil: rake 90 + angle); "
+       "blade inclination from vertical, degrees; positive: the tip leads and the top leans back (rake 90 - angle); "
        "an inclined blade is set in place, the disks behind and under it taken out"},
       {"cutting.speed", T::Real, 0.01, S::Run, 0.0, kInf, true, {}, "blade speed v after the acceleration, m/s"},
       {"cutting.acceleration_time", T::Real, 0.5, S::Run, 0.0, kInf, false, {},

@@ -53,7 +53,7 @@ EarthmovingForce predictedCut(const Envelope& e, double rho, double g_factor, do
                               double attack_deg, double blade_mu, double surcharge) {
   return earthmovingForce({.unit_weight = rho * 9.8 * g_factor / (1.0 + void_ratio),
                            .depth = depth,
-                           .rake_deg = 90.0 + attack_deg,  // a top leaning forward (+x) overhangs the soil
+                           .rake_deg = 90.0 - attack_deg,  // a positive attack angle leans the top back
                            .blade_friction_deg = std::atan(blade_mu) * 180.0 / std::numbers::pi,
                            .friction_deg = e.phi_deg,
                            .cohesion = 1e3 * e.c_kPa,
@@ -67,7 +67,7 @@ HeapCut predictedCutWithHeap(const Envelope& e, double rho, double g_factor, dou
   const double gamma = rho * 9.8 * g_factor / (1.0 + void_ratio), deg = std::numbers::pi / 180.0;
   HeapCut h;
   h.force = predictedCut(e, rho, g_factor, void_ratio, depth, attack_deg, blade_mu);
-  h.from_x = tip_x + depth * std::tan(attack_deg * deg);
+  h.from_x = tip_x - depth * std::tan(attack_deg * deg);
   // q moves b, b moves the span q is taken over: iterate until the span stops moving (in
   // practice a few steps; the span's end moves less than a micrometre at the last).
   for (h.iterations = 1; h.iterations <= 50; ++h.iterations) {

@@ -22,8 +22,8 @@ std::map<std::string, Envelope> projectEnvelopes(std::string* source = nullptr);
 // friction_angle_c0_deg); throws naming the file and line where a value is not a number.
 std::map<std::string, Envelope> envelopesFrom(const std::string& mohr_coulomb_csv);
 
-// The cut of a blade at `attack_deg` from vertical (positive: its top leans forward, over the
-// soil, so the rake from the horizontal is 90 deg + attack_deg), `depth` deep, blade friction mu_blade, in a
+// The cut of a blade at `attack_deg` from vertical (positive: the tip leads and the top leans
+// back, the rake from the horizontal 90 deg - attack_deg), `depth` deep, blade friction mu_blade, in a
 // ground of solid density rho and void ratio e under g_factor x 9.8 m/s^2; no adhesion, no
 // surcharge q (Pa) unless given.
 EarthmovingForce predictedCut(const Envelope& e, double rho, double g_factor, double void_ratio, double depth,
@@ -31,7 +31,7 @@ EarthmovingForce predictedCut(const Envelope& e, double rho, double g_factor, do
 
 // The heap pushed up ahead of the blade as the equation's surcharge q (the paper's trapezium
 // load): the weight per area of the soil above the initial surface over the failure wedge's top,
-// from where the blade meets the surface (x_tip + d tan attack) to where the failure plane does
+// from where the blade meets the surface (x_tip - d tan attack) to where the failure plane does
 // (x_tip + d cot b), q = gamma x the mean of max(0, rise) there. The plane's angle b is the one
 // the equation chooses with that q, so q and b are solved together (a fixed point from q = 0).
 // `heap_x`, `heap_rise`: the surface profile (heap.csv), x increasing.

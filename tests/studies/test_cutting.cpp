@@ -405,8 +405,8 @@ TEST_F(CuttingRun, APeerCutIsReducedAgainWithItsOwnOverrides) {
 }
 
 TEST_F(CuttingRun, AnInclinedBladeIsSetInPlaceWithNothingBehindOrUnderItAndItsCutResumesBitForBit) {
-  // Leaning forward (+25 deg) the blade starts from the tip at x = 0; leaning back (-25 deg)
-  // its tip is ahead, where it meets the surface at x = 0. Either way no disk is left touching
+  // Tip leading (+25 deg) the tip is ahead, where the blade meets the surface at x = 0; top
+  // forward (-25 deg) it starts from the tip at x = 0. Either way no disk is left touching
   // it or behind it above the tip, and the left wall ends below the tip. Vertical: nothing is
   // taken out and the blade stands where the left wall was.
   for (const double attack : {25.0, -25.0, 0.0}) {
@@ -415,7 +415,10 @@ TEST_F(CuttingRun, AnInclinedBladeIsSetInPlaceWithNothingBehindOrUnderItAndItsCu
     const World w = cuttingWorld(p, ground(), 1, s);
     const auto& q = w.particles();
     const Vec2 along = (s.top0 - s.tip0).normalized(), forward(along.y(), -along.x());
-    EXPECT_NEAR(s.tip0.x() + 0.005 * std::tan(attack * std::numbers::pi / 180), std::max(0.0, 0.005 * std::tan(attack * std::numbers::pi / 180)), 1e-15);
+    const double lead = 0.005 * std::tan(attack * std::numbers::pi / 180);
+    EXPECT_NEAR(s.tip0.x(), std::max(0.0, lead), 1e-15);
+    if (attack > 0) EXPECT_LT(s.top0.x(), s.tip0.x());  // the top leans back
+    if (attack < 0) EXPECT_GT(s.top0.x(), s.tip0.x());
     EXPECT_EQ(w.wall(w.wallIndex("left")).b, Vec2(0.0, s.tip0.y()));
     if (attack == 0.0) {
       EXPECT_EQ(s.removed, 0u);
@@ -434,7 +437,7 @@ TEST_F(CuttingRun, AnInclinedBladeIsSetInPlaceWithNothingBehindOrUnderItAndItsCu
     EXPECT_EQ(behind, 0u) << attack;
   }
   // The cut runs, and stopped and resumed it gives the same bits.
-  const ParamSet p = tinyParams("attack_angle = -25.0\n");
+  const ParamSet p = tinyParams("attack_angle = 25.0\n");
   const JobContext straight = context("inclined-straight");
   runCutting(p, ground(), straight);
   JobContext broken = context("inclined-broken");

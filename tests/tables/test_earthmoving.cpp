@@ -156,18 +156,18 @@ TEST(HeapSurcharge, AUniformHeapIsRankinesSurchargeAndOneBeyondTheWedgeIsNone) {
 TEST(HeapSurcharge, TheWedgesSpanAndItsSurchargeAreSolvedTogether) {
   // A heap that stops half-way along the wedge's top: its q is gamma h times the share of the
   // span it covers, and the span is the one the equation's plane gives with that q (rough,
-  // cohesive, inclined blade: the plane moves with q, so the fixed point is not the first guess).
+  // cohesive blade with its tip leading: the plane moves with q, so the fixed point is not the first guess).
   const Envelope env{35.0, 0.5};
   const double rho = 2600, g = 0.5, e = 0.22, d = 0.07, h = 0.03, tip = 0.05, attack = 20.0, mu = 0.5;
   const double gamma = rho * 9.8 * g / (1 + e);
   std::vector<double> x, rise;
-  const double edge = tip + d * std::tan(attack * kDeg) + 0.04;
+  const double edge = tip - d * std::tan(attack * kDeg) + 0.04;
   for (int i = 0; i <= 5000; ++i) {
     x.push_back(1e-4 * i);
     rise.push_back(x.back() <= edge ? h : 0.0);
   }
   const HeapCut c = predictedCutWithHeap(env, rho, g, e, d, attack, mu, tip, x, rise);
-  EXPECT_NEAR(c.from_x, tip + d * std::tan(attack * kDeg), 1e-12);
+  EXPECT_NEAR(c.from_x, tip - d * std::tan(attack * kDeg), 1e-12);
   EXPECT_NEAR(c.to_x, tip + d / std::tan(c.force.failure_angle_deg * kDeg), 1e-5);  // the plane with this q
   EXPECT_GT(c.to_x, edge);  // the heap covers part of the span
   const double share = (edge - c.from_x) / (c.to_x - c.from_x);
