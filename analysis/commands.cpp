@@ -110,6 +110,9 @@ std::shared_ptr<AnalysisCommands> addAnalysisCommands(CLI::App& app) {
       ->required()
       ->check(CLI::PositiveNumber);
   c->excavator->add_option("--out", x.out_dir, "folder for excavator.csv/.txt/.png (default DIR)");
+  c->excavator->add_option("--only", x.only,
+                           "the runs to read, as for run (e.g. cutting.attack_angle=0): a study that sweeps more "
+                           "than gravity, environment, seed and depth must pick one value of each other axis");
 
   c->peer_report = app.add_subcommand(
       "peer-report", "Set regolith's and LAMMPS's cuts of the same ground side by side (make peer-cutting)");

@@ -6,14 +6,15 @@
 #include <filesystem>
 #include <limits>
 #include <map>
+#include <set>
 #include <stdexcept>
 
 #include <fmt/format.h>
 #include <spdlog/spdlog.h>
 
-#include "tables/analytic_cut.hpp"
 #include "analysis/charts.hpp"
 #include "analysis/study_data.hpp"
+#include "tables/analytic_cut.hpp"
 #include "tables/bodies.hpp"
 #include "tables/results.hpp"
 
@@ -63,8 +64,18 @@ int runExcavator(const std::string& dir, const ExcavatorOptions& o) {
         "excavator: --traction-coefficient and --blade-width must be > 0, --mass >= 0, --safety-factor >= 1");
   const bool machine = o.mass > 0;
   const auto envelopes = tables::projectEnvelopes();
-  const StudyData s = loadStudy(dir);
-  if (s.runs.empty()) throw std::runtime_error(dir + ": no runs in summary.csv");
+  const StudyData s = o.only.empty() ? loadStudy(dir) : onlyRuns(loadStudy(dir), o.only);
+  if (s.runs.empty()) throw std::runtime_error(dir + ": no runs in summary.csv" + (o.only.empty() ? "" : " match --only " + o.only));
+  // Seeds are pooled; any other swept axis would be pooled with them (a blade study's angles as
+  // if they were seeds), so the runs read must hold one value of it.
+  for (const auto& axis : s.extra_axes) {
+    if (axis == "cutting.depth") continue;
+    std::set<std::string> values;
+    for (const auto& r : s.runs) values.insert(r.summary.count(axis) ? r.summary.at(axis) : "");
+    if (values.size() > 1)
+      throw std::runtime_error(fmt::format("{}: the study sweeps {} ({} values); pick one with --only {}={}", dir, axis,
+                                           values.size(), axis, *values.begin()));
+  }
   const bool has_depth_axis =
       std::find(s.extra_axes.begin(), s.extra_axes.end(), "cutting.depth") != s.extra_axes.end();
 

@@ -44,6 +44,7 @@ struct ExcavatorOptions {
   double mass = 0, mu = 0, width = 0;  // mass 0: no given machine, only the smallest one
   double safety = 1.0;                 // demand = safety x peak x width
   std::string out_dir;  // excavator.csv and excavator.png; default DIR
+  std::string only;     // a --only filter (as for run); the runs left may sweep no axis but the depth
   bool plot = true;
 };
 

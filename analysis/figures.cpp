@@ -11,13 +11,13 @@
 #include <fmt/format.h>
 #include <spdlog/spdlog.h>
 
-#include "tables/analytic_cut.hpp"
 #include "analysis/charts.hpp"
 #include "analysis/colormap.hpp"
 #include "analysis/paper_reference.hpp"
 #include "analysis/render.hpp"
 #include "analysis/run_groups.hpp"
 #include "analysis/scenario_views.hpp"
+#include "tables/analytic_cut.hpp"
 #include "tables/reductions.hpp"
 
 namespace fs = std::filesystem;

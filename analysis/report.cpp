@@ -19,7 +19,6 @@
 #include <spdlog/spdlog.h>
 #include <nlohmann/json.hpp>
 
-#include "tables/analytic_cut.hpp"
 #include "analysis/calibration.hpp"
 #include "analysis/figures.hpp"
 #include "analysis/paper_claims.hpp"
@@ -27,6 +26,7 @@
 #include "analysis/run_groups.hpp"
 #include "analysis/scenario_views.hpp"
 #include "analysis/study_data.hpp"
+#include "tables/analytic_cut.hpp"
 #include "tables/reductions.hpp"
 #include "tables/results.hpp"
 

@@ -271,6 +271,26 @@ TEST(Excavator, CommandWritesTableAndPlot) {
   }
   EXPECT_THROW(runExcavator(dir, ExcavatorOptions{.mass = 0, .mu = 0.5, .width = 0.5, .safety = 0.5}),
                std::invalid_argument);
+
+  // A study that also sweeps the blade's angle: its angles would be pooled as if they were
+  // seeds, so the check refuses, naming the axis, until --only picks one.
+  CsvTable sum = readCsv(dir + "/summary.csv");
+  sum.header.insert(sum.header.begin() + 5, "cutting.attack_angle");
+  for (std::size_t i = 0; i < sum.rows.size(); ++i) sum.rows[i].insert(sum.rows[i].begin() + 5, i % 2 ? "15" : "0");
+  fixture::rewriteCsv(dir + "/summary.csv", sum);
+  try {
+    testing::internal::CaptureStdout();
+    runExcavator(dir, o);
+    testing::internal::GetCapturedStdout();
+    FAIL() << "angles pooled";
+  } catch (const std::runtime_error& e) {
+    testing::internal::GetCapturedStdout();
+    EXPECT_NE(std::string(e.what()).find("--only cutting.attack_angle=0"), std::string::npos) << e.what();
+  }
+  o.only = "cutting.attack_angle=0";
+  testing::internal::CaptureStdout();
+  ASSERT_EQ(runExcavator(dir, o), 0);
+  testing::internal::GetCapturedStdout();
   fs::remove_all(out);
 }
 
