@@ -10,7 +10,7 @@ DEB_PACKAGES := cmake g++ make pkg-config libeigen3-dev libhdf5-dev libvtk9-dev 
   libboost-dev libhwy-dev libspdlog-dev libgtest-dev libgmock-dev libtomlplusplus-dev libcli11-dev nlohmann-json3-dev xvfb xauth \
   slurmctld slurmd slurm-client munge
 
-.PHONY: all deps configure build test bench bench-peer bench-scale peer-cutting study figures paper smoke-reference clean
+.PHONY: all deps configure build test bench bench-peer bench-scale peer-cutting peer-lockstep study figures paper smoke-reference clean
 
 all: build
 
@@ -81,6 +81,11 @@ bench-peer: build
 peer-cutting: build
 	@bash tests/peer/peer_cutting.sh $(BUILD)/bin/regolith $(BUILD)/peer-cutting 2; rc=$$?; \
 	  if [ $$rc = 77 ]; then echo "make peer-cutting: skipped (no LAMMPS)"; else exit $$rc; fi
+
+# The two codes step by step on the same disks, one reading of the law at a time (after make
+# peer-cutting, whose 1 g ground it starts from; docs/peer-cutting.md, "In lockstep").
+peer-lockstep: build
+	python3 tests/peer/lockstep.py $(BUILD)/peer-cutting/peer/g1.0/study $(BUILD)/peer-lockstep --regolith $(BUILD)/bin/regolith
 
 # Cost per particle-step and memory per disk at 1e4, 1e5 and 1e6 disks.
 bench-scale: build

@@ -114,10 +114,11 @@ Rgb peerCodeColour(const std::string& code) {
   return code == "regolith" ? Rgb{0.16, 0.35, 0.63} : Rgb{0.78, 0.27, 0.16};
 }
 
-PeerSpread peerSpread(const std::vector<PeerCut>& cuts, double g, const std::string& v) {
+PeerSpread peerSpread(const std::vector<PeerCut>& cuts, double g, const std::string& v, const std::string& reading) {
+  const std::string nudged = reading == "same" ? "nudge-" : reading + "-nudge-";
   std::vector<double> own;
   for (const auto& c : cuts)
-    if (c.gravity == g && c.code == "regolith" && (c.case_name == "same" || c.case_name.rfind("nudge", 0) == 0))
+    if (c.gravity == g && c.code == "regolith" && (c.case_name == reading || c.case_name.rfind(nudged, 0) == 0))
       own.push_back(value(&c, v));
   PeerSpread s;
   const tables::MeanSpread m = tables::meanSpread(own);
@@ -215,25 +216,36 @@ void writePeerReport(const std::string& folder, const std::string& out) {
 
   // regolith against itself, where nudged cuts were run: how far one code's cut parts from
   // itself under a change far below any physical one, beside how far LAMMPS's does.
-  if (std::any_of(cases.begin(), cases.end(), [](const std::string& k) { return k.rfind("nudge", 0) == 0; })) {
+  // One table a reading of the law that has nudged cuts: the default ("same", "nudge-*") and
+  // LAMMPS's exact one ("lammps-exact", "lammps-exact-nudge-*").
+  std::vector<std::string> readings;
+  for (const std::string reading : {"same", "lammps-exact"}) {
+    const std::string nudged = reading == "same" ? "nudge-" : reading + "-nudge-";
+    if (std::any_of(cases.begin(), cases.end(), [&](const std::string& k) { return k.rfind(nudged, 0) == 0; }))
+      readings.push_back(reading);
+  }
+  if (!readings.empty()) {
     tables::CsvWriter csv((fs::path(out) / "spread.csv").string(),
-                  {"gravity", "value", "regolith_n", "regolith_mean", "regolith_sd", "regolith_min", "regolith_max",
-                   "lammps", "lammps_over_mean", "lammps_inside"});
-    md += "\n## regolith against itself\n\nregolith's cut of the exported ground (`same`) and the nudged cuts "
-          "(`nudge-*`: the blade speed changed by 2e-9 or 1e-6 of itself), n cuts: their mean, sample sd and "
-          "range, beside LAMMPS's cut of the same ground.\n\n"
-          "| g | value | n | regolith mean +/- sd | regolith range | LAMMPS | LAMMPS / mean | inside the range |\n"
-          "|---|---|---|---|---|---|---|---|\n";
-    for (double g : gravities)
-      for (const auto& v : peerCompared()) {
-        const PeerSpread s = peerSpread(cuts, g, v);
-        if (s.n < 2) continue;
-        csv.row({tables::fmtNumber(g), v, std::to_string(s.n), tables::fmtNumber(s.mean), tables::fmtNumber(s.sd), tables::fmtNumber(s.min),
-                 tables::fmtNumber(s.max), tables::fmtNumber(s.lammps), tables::fmtNumber(s.lammps / s.mean), s.lammpsInside() ? "true" : "false"});
-        md += fmt::format("| {} | {} | {} | {} +/- {} | {}-{} | {} | {} | {} |\n", gravityLabel(g), v, s.n,
-                          fixed(s.mean, 2), fixed(s.sd, 2), fixed(s.min, 2), fixed(s.max, 2), fixed(s.lammps, 2),
-                          fixed(s.lammps / s.mean, 3), s.lammpsInside() ? "yes" : "no");
-      }
+                  {"gravity", "reading", "value", "regolith_n", "regolith_mean", "regolith_sd", "regolith_min",
+                   "regolith_max", "lammps", "lammps_over_mean", "lammps_inside"});
+    md += "\n## regolith against itself\n\nregolith's cut of the exported ground under one reading of the law "
+          "(`same`: the default; `lammps-exact`: LAMMPS's) and its nudged cuts (`nudge-*`, `lammps-exact-nudge-*`: "
+          "the blade speed changed by 2e-9 or 1e-6 of itself), n cuts: their mean, sample sd and range, beside "
+          "LAMMPS's cut of the same ground.\n\n"
+          "| g | reading | value | n | regolith mean +/- sd | regolith range | LAMMPS | LAMMPS / mean | inside the range |\n"
+          "|---|---|---|---|---|---|---|---|---|\n";
+    for (const auto& reading : readings)
+      for (double g : gravities)
+        for (const auto& v : peerCompared()) {
+          const PeerSpread s = peerSpread(cuts, g, v, reading);
+          if (s.n < 2) continue;
+          csv.row({tables::fmtNumber(g), reading, v, std::to_string(s.n), tables::fmtNumber(s.mean), tables::fmtNumber(s.sd),
+                   tables::fmtNumber(s.min), tables::fmtNumber(s.max), tables::fmtNumber(s.lammps),
+                   tables::fmtNumber(s.lammps / s.mean), s.lammpsInside() ? "true" : "false"});
+          md += fmt::format("| {} | {} | {} | {} | {} +/- {} | {}-{} | {} | {} | {} |\n", gravityLabel(g), reading, v, s.n,
+                            fixed(s.mean, 2), fixed(s.sd, 2), fixed(s.min, 2), fixed(s.max, 2), fixed(s.lammps, 2),
+                            fixed(s.lammps / s.mean, 3), s.lammpsInside() ? "yes" : "no");
+        }
     csv.commit();
   }
 

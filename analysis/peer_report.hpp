@@ -27,16 +27,19 @@ std::vector<PeerCut> readPeerCuts(const std::string& folder);
 double peerRatio(const std::vector<PeerCut>& cuts, double gravity, const std::string& case_name,
                  const std::string& value);
 
-// regolith against itself: its cut on the exported ground (case "same") and the cuts whose case
-// name starts with "nudge" (the same cut, the blade speed changed in its 9th digit or so), which
-// part chaotically; beside them LAMMPS's cut of case "same". n = 0 where regolith has none.
+// regolith against itself under one reading of the law: the reading's cut on the exported
+// ground (case `reading`; "same" for the default) and its nudged cuts (case "nudge-*" for the
+// default, `reading`-nudge-* for another: the same cut, the blade speed changed in its 9th digit
+// or so), which part chaotically; beside them LAMMPS's cut of case "same". n = 0 where regolith
+// has none.
 struct PeerSpread {
   std::size_t n = 0;
   double mean = 0, sd = 0, min = 0, max = 0;  // over regolith's cuts (sd: sample, 0 for one)
   double lammps = 0;                           // NaN without LAMMPS's cut
   bool lammpsInside() const { return lammps >= min && lammps <= max; }
 };
-PeerSpread peerSpread(const std::vector<PeerCut>& cuts, double gravity, const std::string& value);
+PeerSpread peerSpread(const std::vector<PeerCut>& cuts, double gravity, const std::string& value,
+                      const std::string& reading = "same");
 
 // The figure's colour of each code's curves ("regolith", "lammps").
 Rgb peerCodeColour(const std::string& code);

@@ -43,43 +43,55 @@ std::vector<std::string> builtinEnvironmentNames() {
   return names;
 }
 
-CommonRadius commonRadiusByName(std::string_view n) {
-  if (n == "harmonic") return CommonRadius::Harmonic;
-  if (n == "mean") return CommonRadius::Mean;
-  throw std::invalid_argument(fmt::format("unknown common_radius '{}' (harmonic | mean)", n));
+namespace {
+
+// Each reading's names, one table a kind: the lookups both ways and the error's list of
+// choices come from it.
+template <class E>
+struct Named {
+  E value;
+  std::string_view name;
+};
+constexpr Named<CommonRadius> kCommonRadii[] = {{CommonRadius::Harmonic, "harmonic"}, {CommonRadius::Mean, "mean"}};
+constexpr Named<StiffnessReading> kStiffnessReadings[] = {{StiffnessReading::Contact, "contact"},
+                                                          {StiffnessReading::PerBall, "per_ball"}};
+constexpr Named<LeverArm> kLeverArms[] = {{LeverArm::Radius, "radius"},
+                                          {LeverArm::ContactPoint, "contact_point"},
+                                          {LeverArm::LammpsGranular, "lammps_granular"}};
+constexpr Named<LimitNormal> kLimitNormals[] = {{LimitNormal::Elastic, "elastic"}, {LimitNormal::Total, "total"}};
+constexpr Named<SlidingCap> kSlidingCaps[] = {{SlidingCap::Spring, "spring"},
+                                              {SlidingCap::SpringAndDashpot, "spring_and_dashpot"}};
+
+template <class E, std::size_t N>
+E byName(const Named<E> (&table)[N], std::string_view key, std::string_view n) {
+  std::string choices;
+  for (const auto& e : table) {
+    if (e.name == n) return e.value;
+    choices += choices.empty() ? std::string(e.name) : fmt::format(" | {}", e.name);
+  }
+  throw std::invalid_argument(fmt::format("unknown {} '{}' ({})", key, n, choices));
 }
 
-StiffnessReading stiffnessReadingByName(std::string_view n) {
-  if (n == "contact") return StiffnessReading::Contact;
-  if (n == "per_ball") return StiffnessReading::PerBall;
-  throw std::invalid_argument(fmt::format("unknown stiffness_is '{}' (contact | per_ball)", n));
+template <class E, std::size_t N>
+std::string_view nameIn(const Named<E> (&table)[N], E value) {
+  for (const auto& e : table)
+    if (e.value == value) return e.name;
+  return "?";
 }
 
-LeverArm leverArmByName(std::string_view n) {
-  if (n == "radius") return LeverArm::Radius;
-  if (n == "contact_point") return LeverArm::ContactPoint;
-  throw std::invalid_argument(fmt::format("unknown lever_arm '{}' (radius | contact_point)", n));
-}
+}  // namespace
 
-LimitNormal limitNormalByName(std::string_view n) {
-  if (n == "elastic") return LimitNormal::Elastic;
-  if (n == "total") return LimitNormal::Total;
-  throw std::invalid_argument(fmt::format("unknown limit_normal '{}' (elastic | total)", n));
-}
+CommonRadius commonRadiusByName(std::string_view n) { return byName(kCommonRadii, "common_radius", n); }
+StiffnessReading stiffnessReadingByName(std::string_view n) { return byName(kStiffnessReadings, "stiffness_is", n); }
+LeverArm leverArmByName(std::string_view n) { return byName(kLeverArms, "lever_arm", n); }
+LimitNormal limitNormalByName(std::string_view n) { return byName(kLimitNormals, "limit_normal", n); }
+SlidingCap slidingCapByName(std::string_view n) { return byName(kSlidingCaps, "sliding_cap", n); }
 
-SlidingCap slidingCapByName(std::string_view n) {
-  if (n == "spring") return SlidingCap::Spring;
-  if (n == "spring_and_dashpot") return SlidingCap::SpringAndDashpot;
-  throw std::invalid_argument(fmt::format("unknown sliding_cap '{}' (spring | spring_and_dashpot)", n));
-}
-
-std::string_view name(CommonRadius c) { return c == CommonRadius::Harmonic ? "harmonic" : "mean"; }
-std::string_view name(StiffnessReading s) {
-  return s == StiffnessReading::Contact ? "contact" : "per_ball";
-}
-std::string_view name(LeverArm a) { return a == LeverArm::Radius ? "radius" : "contact_point"; }
-std::string_view name(LimitNormal l) { return l == LimitNormal::Elastic ? "elastic" : "total"; }
-std::string_view name(SlidingCap c) { return c == SlidingCap::Spring ? "spring" : "spring_and_dashpot"; }
+std::string_view name(CommonRadius c) { return nameIn(kCommonRadii, c); }
+std::string_view name(StiffnessReading s) { return nameIn(kStiffnessReadings, s); }
+std::string_view name(LeverArm a) { return nameIn(kLeverArms, a); }
+std::string_view name(LimitNormal l) { return nameIn(kLimitNormals, l); }
+std::string_view name(SlidingCap c) { return nameIn(kSlidingCaps, c); }
 
 ContactLaw diskLaw(const Material& m, const Environment& env) {
   ContactLaw law;
@@ -97,6 +109,7 @@ ContactLaw diskLaw(const Material& m, const Environment& env) {
   law.clamp = m.damping_clamp;
   law.common_radius = m.common_radius;
   law.lever_shift = m.lever_arm == LeverArm::ContactPoint ? 0.5 : 0.0;
+  law.torque_lever_shift = m.lever_arm == LeverArm::Radius ? 0.0 : 0.5;
   law.limit_on_total_normal = m.limit_normal == LimitNormal::Total;
   law.cap_spring_and_dashpot = m.sliding_cap == SlidingCap::SpringAndDashpot;
   return law;
@@ -107,6 +120,8 @@ ContactLaw wallLaw(const Material& m, const Environment& env, const WallSurface&
   law.mu = surface.friction;
   law.rolling = surface.rolling;
   if (!surface.vdw) law.vdw_pressure = 0.0;
+  // LAMMPS's fix wall/gran takes a wall contact's torque on the rim.
+  if (m.lever_arm == LeverArm::LammpsGranular) law.torque_lever_shift = 0.0;
   return law;
 }
 

@@ -14,8 +14,10 @@ enum class StiffnessReading { Contact, PerBall };
 // Where a contact's tangential velocity and the torques of its tangential force are taken:
 // on each disk's rim (r, the classic choice and the default), or at the contact point, the
 // middle of the overlap (r - u_n/2), where a pair turning rigidly has no relative tangential
-// velocity and the pair's two torques conserve angular momentum (docs/model.md: "the contact points").
-enum class LeverArm { Radius, ContactPoint };
+// velocity and the pair's two torques conserve angular momentum (docs/model.md: "the contact points");
+// or as LAMMPS GRANULAR takes them, for a one-to-one check against it (docs/peer-cutting.md):
+// the velocity on the rims, a pair's torques at the contact point, a wall's on the rim.
+enum class LeverArm { Radius, ContactPoint, LammpsGranular };
 // The normal force the sliding and rolling limits scale with: the spring's kn u_n (= F_n + F_v,
 // the strength of Jiang et al.'s law, the default), or the spring and the dashpot together
 // after the clamp, |F_n + F_v| (LAMMPS GRANULAR's Fncrit for a Hooke contact).
@@ -86,16 +88,21 @@ struct ContactLaw {
   bool rolling = true;
   bool clamp = true;
   CommonRadius common_radius = CommonRadius::Harmonic;
-  // A disk's lever arm at a contact is r - lever_shift * u_n: 0 on the rim, 0.5 at the contact
-  // point. 0 leaves r - 0 * u_n = r to the bit.
+  // A disk's lever arm at a contact is r - shift * u_n: 0 on the rim, 0.5 at the contact
+  // point; one shift for the tangential velocity, one for the torques. 0 leaves r - 0 * u_n = r
+  // to the bit.
   double lever_shift = 0;
+  double torque_lever_shift = 0;
   bool limit_on_total_normal = false;   // LimitNormal::Total
   bool cap_spring_and_dashpot = false;  // SlidingCap::SpringAndDashpot
 
   // The SIMD kernel carries the default readings only; the others take the scalar law.
-  bool simdReads() const { return !limit_on_total_normal && !cap_spring_and_dashpot; }
+  bool simdReads() const {
+    return !limit_on_total_normal && !cap_spring_and_dashpot && torque_lever_shift == lever_shift;
+  }
 
   double leverArm(double r, double overlap) const { return r - lever_shift * overlap; }
+  double torqueArm(double r, double overlap) const { return r - torque_lever_shift * overlap; }
   double commonRadius(double ri, double rj) const {
     return common_radius == CommonRadius::Harmonic ? 2.0 * ri * rj / (ri + rj) : 0.5 * (ri + rj);
   }

@@ -171,7 +171,8 @@ void pairForcesScalar(const ContactLaw& law, const PairSlotsView& v, double dt, 
     const ContactForces f = evaluate(law, k, c, h, dt);
     v.h_fs[s] = h.fs;
     v.h_mr[s] = h.mr;
-    v.out[s] = {f.fn * nx + f.fs * tx, f.fn * ny + f.fs * ty, -arm_i * f.fs - f.mr, -arm_j * f.fs + f.mr};
+    const double tarm_i = law.torqueArm(v.r[i], k.overlap), tarm_j = law.torqueArm(v.r[j], k.overlap);
+    v.out[s] = {f.fn * nx + f.fs * tx, f.fn * ny + f.fs * ty, -tarm_i * f.fs - f.mr, -tarm_j * f.fs + f.mr};
     v.touch[s] = 1;
   }
 }

@@ -330,7 +330,7 @@ void World::computeForces(double dt_h, double kick) {
     wh_mr_[s] = h.mr;
     ws_fx_[s] = -(f.fn * nx + f.fs * tx);
     ws_fy_[s] = -(f.fn * ny + f.fs * ty);
-    ws_tq_[s] = -arm * f.fs - f.mr;
+    ws_tq_[s] = -wlaw.torqueArm(p_.r[i], k.overlap) * f.fs - f.mr;
     ws_mr_[s] = f.mr;
     ws_cx_[s] = q.x();
     ws_cy_[s] = q.y();

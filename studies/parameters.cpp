@@ -34,8 +34,9 @@ const std::vector<ParamSpec>& parameterTable() {
        {"harmonic", "mean"}, "common radius of a contact"},
       {"material.damping_clamp", T::Boolean, true, S::Specimen, {}, {}, false, {}, "F_n >= -F_v"},
       {"material.lever_arm", T::String, std::string("radius"), S::Specimen, {}, {}, false,
-       {"radius", "contact_point"},
-       "where the tangential velocity and torques are taken: each disk's rim r, or the contact point r - u_n/2",
+       {"radius", "contact_point", "lammps_granular"},
+       "where the tangential velocity and torques are taken: each disk's rim r, or the contact point r - u_n/2, or "
+       "as LAMMPS GRANULAR: the velocity on the rims, pair torques at the contact point, wall torques on the rim",
        true},
       {"material.limit_normal", T::String, std::string("elastic"), S::Specimen, {}, {}, false,
        {"elastic", "total"},

@@ -136,6 +136,17 @@ core::World cutStartWorld(const ParamSet& p, const std::string& ground_h5, Cutti
   return cuttingWorld(p, ground_h5, 1, setup);
 }
 
+// The disks as a LAMMPS data file in the box in.cutting reads (the bin with a margin of a
+// diameter, three ground heights tall).
+void writeDisksForLammps(const fs::path& path, const ParamSet& p, const core::Particles& q, const std::string& title) {
+  const double length = getReal(p, "specimen.length"), height = getReal(p, "specimen.height");
+  const double margin = 2 * q.maxRadius();
+  core::writeLammpsData(path.string(), q, getReal(p, "material.density"),
+                        {.xlo = -margin, .xhi = length + margin, .ylo = -margin,
+                         .yhi = 3.0 * height, .zlo = -margin, .zhi = margin},
+                        title);
+}
+
 }  // namespace
 
 void groundFromLammps(const ParamSet& p, const std::string& data_file, const std::string& checkpoint_out) {
@@ -188,12 +199,9 @@ void exportCutForLammps(const CuttingRunRecord& run, const std::string& ground, 
   CuttingSetup setup;
   const core::World w = cutStartWorld(p, ground_h5, setup);
   const auto& q = w.particles();
-  const double length = getReal(p, "specimen.length"), height = getReal(p, "specimen.height");
-  const double margin = 2 * q.maxRadius();
-  core::writeLammpsData((out / "ground.data").string(), q, getReal(p, "material.density"),
-                  {.xlo = -margin, .xhi = length + margin, .ylo = -margin,
-                   .yhi = 3.0 * height, .zlo = -margin, .zhi = margin},
-                  fmt::format("run {} of {} at the start of the cut", run.run_id, run.dir.parent_path().filename().string()));
+  const double length = getReal(p, "specimen.length");
+  writeDisksForLammps(out / "ground.data", p, q,
+                      fmt::format("run {} of {} at the start of the cut", run.run_id, run.dir.parent_path().filename().string()));
   const std::string vars = lammpsCutVariables(p, w, setup.blade, cuttingDuration(p));
   tables::writeTextAtomically((out / "cut.vars").string(), vars);
   // The ground as the consolidation measures it, so that packings made two ways are compared.
@@ -227,6 +235,10 @@ void runPeerCut(const CuttingRunRecord& run, const std::string& ground, const Pa
                         {"overrides", toJson(overrides)}};
   tables::writeTextAtomically((out / "peer.json").string(), rec.dump(2) + "\n");
   runCutting(p, ground_h5, ctx);
+  // The end state in LAMMPS's form too, beside in.cutting's, so the two codes' disks can be
+  // set side by side (tests/peer/lockstep.py).
+  writeDisksForLammps(out / "final.data", p, core::readCheckpointParticles(ctx.path("final.h5")),
+                      fmt::format("regolith's cut of run {} at its end", run.run_id));
 }
 
 void importLammpsSeries(const CuttingRunRecord& run, const std::string& lammps_csv, const fs::path& out) {

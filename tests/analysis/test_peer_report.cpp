@@ -54,6 +54,24 @@ TEST(PeerReport, SpreadIsRegolithsSameAndNudgedCutsBesideLammps) {
   EXPECT_EQ(peerSpread(cuts, 2, "energy_J_per_m").n, 0u);
 }
 
+// Another reading's spread takes that reading's cut and its own nudges only; the default's
+// takes none of them.
+TEST(PeerReport, AReadingsSpreadIsItsOwnCutAndItsNudges) {
+  const std::vector<PeerCut> cuts = {
+      cut(1, "same", "regolith", 6.0),          cut(1, "nudge-1", "regolith", 8.0),
+      cut(1, "lammps-exact", "regolith", 4.0),  cut(1, "lammps-exact-nudge-1", "regolith", 5.0),
+      cut(1, "lammps-exact-nudge-2", "regolith", 6.0), cut(1, "same", "lammps", 5.5)};
+  const PeerSpread exact = peerSpread(cuts, 1, "energy_J_per_m", "lammps-exact");
+  EXPECT_EQ(exact.n, 3u);
+  EXPECT_DOUBLE_EQ(exact.mean, 5.0);
+  EXPECT_DOUBLE_EQ(exact.min, 4.0);
+  EXPECT_DOUBLE_EQ(exact.max, 6.0);
+  EXPECT_DOUBLE_EQ(exact.lammps, 5.5);
+  const PeerSpread own = peerSpread(cuts, 1, "energy_J_per_m");
+  EXPECT_EQ(own.n, 2u);
+  EXPECT_DOUBLE_EQ(own.mean, 7.0);
+}
+
 // The report from a folder of two cuts: its tables, and a figure with both codes' curves drawn
 // (a colour on a white panel that no curve drawn in it would leave blank).
 TEST(PeerReport, TheFigureDrawsBothCodesCurves) {

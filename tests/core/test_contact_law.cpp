@@ -182,11 +182,28 @@ TEST(ContactLaw, ReadingsAreNamedAsTheManifestWritesThem) {
   for (const auto c : {SlidingCap::Spring, SlidingCap::SpringAndDashpot}) EXPECT_EQ(slidingCapByName(name(c)), c);
   EXPECT_THROW(limitNormalByName("spring"), std::invalid_argument);
   EXPECT_THROW(slidingCapByName("total"), std::invalid_argument);
+  for (const auto a : {LeverArm::Radius, LeverArm::ContactPoint, LeverArm::LammpsGranular})
+    EXPECT_EQ(leverArmByName(name(a)), a);
+  for (const auto c : {CommonRadius::Harmonic, CommonRadius::Mean}) EXPECT_EQ(commonRadiusByName(name(c)), c);
+  for (const auto r : {StiffnessReading::Contact, StiffnessReading::PerBall}) EXPECT_EQ(stiffnessReadingByName(name(r)), r);
+  // The error names the key, the value and the choices.
+  try {
+    leverArmByName("rim");
+    ADD_FAILURE() << "no throw";
+  } catch (const std::invalid_argument& e) {
+    EXPECT_STREQ(e.what(), "unknown lever_arm 'rim' (radius | contact_point | lammps_granular)");
+  }
   EXPECT_TRUE(diskLaw(kTable1, kLunar).simdReads());
   Material m = kTable1;
   m.sliding_cap = SlidingCap::SpringAndDashpot;
   EXPECT_FALSE(diskLaw(m, kLunar).simdReads());
   EXPECT_FALSE(wallLaw(m, kLunar, WallSurface{0.5, false, false}).simdReads());
+  // Arms that differ for the velocity and the torque take the scalar law too.
+  Material lammps = kTable1;
+  lammps.lever_arm = LeverArm::LammpsGranular;
+  EXPECT_FALSE(diskLaw(lammps, kLunar).simdReads());
+  lammps.lever_arm = LeverArm::ContactPoint;
+  EXPECT_TRUE(diskLaw(lammps, kLunar).simdReads());
 }
 
 TEST(ContactLaw, SlidingStrengthGrowsWithAdhesion) {

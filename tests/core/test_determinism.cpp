@@ -194,6 +194,7 @@ TEST(EngineFingerprint, IsFixedAndMovesWithEveryPartOfTheLawItStepsThrough) {
       {"ks", with([](Material& m) { m.ks = 4.0e7; })},
       {"stiffness_is", with([](Material& m) { m.stiffness_is = StiffnessReading::PerBall; })},
       {"lever_arm", with([](Material& m) { m.lever_arm = LeverArm::ContactPoint; })},
+      {"lever_arm lammps", with([](Material& m) { m.lever_arm = LeverArm::LammpsGranular; })},
       {"limit_normal", with([](Material& m) { m.limit_normal = LimitNormal::Total; })},
       {"sliding_cap", with([](Material& m) { m.sliding_cap = SlidingCap::SpringAndDashpot; })},
   };

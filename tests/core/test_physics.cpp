@@ -458,6 +458,24 @@ Material withLeverArm(LeverArm a) {
   m.lever_arm = a;
   return m;
 }
+
+// Two disks at +-a on the x axis moving as one rigid body turning at `turn` about the origin,
+// held to that motion (no step moves them), alone in their box.
+World rigidlyTurningPair(const Material& m, const Environment& env, double a, double turn) {
+  World w(m, env);
+  auto& q = w.particles();
+  q.add(1, -a, 0.0, kR, m.density);
+  q.add(2, a, 0.0, kR, m.density);
+  q.vy[0] = -turn * a;
+  q.vy[1] = turn * a;
+  for (std::size_t i = 0; i < 2; ++i) {
+    q.w[i] = turn;
+    q.fixTranslation(i);
+    q.fixRotation(i);
+  }
+  isolate(w, 0.15);
+  return w;
+}
 }  // namespace
 
 TEST(Physics, APairTurningRigidlyLoadsNoShearAtTheContactPoint) {
@@ -472,18 +490,7 @@ TEST(Physics, APairTurningRigidlyLoadsNoShearAtTheContactPoint) {
   for (const auto& env : {kTerr, kLunar})
     for (const LeverArm lever : {LeverArm::Radius, LeverArm::ContactPoint}) {
       const Material m = withLeverArm(lever);
-      World w(m, env);
-      auto& q = w.particles();
-      q.add(1, -a, 0.0, kR, m.density);
-      q.add(2, a, 0.0, kR, m.density);
-      q.vy[0] = -turn * a;
-      q.vy[1] = turn * a;
-      for (std::size_t i = 0; i < 2; ++i) {
-        q.w[i] = turn;
-        q.fixTranslation(i);
-        q.fixRotation(i);
-      }
-      isolate(w, 0.15);
+      World w = rigidlyTurningPair(m, env, a, turn);
       w.step();
       const auto h = w.pairHistory();
       ASSERT_EQ(h.size(), 1u);
@@ -552,9 +559,10 @@ TEST(Physics, TorquesAtTheContactPointConserveAngularMomentum) {
 
 TEST(Physics, AWallContactsLeverIsTheRimOrTheContactPoint) {
   // A disk held on a floor at overlap u0, spinning in place at w: one step loads the
-  // tangential spring by K_s w arm dt, arm = r on the rim, r - u0/2 at the contact point.
+  // tangential spring by K_s w arm dt, arm = r on the rim, r - u0/2 at the contact point; the
+  // torque is the same arm times the tangential force. LAMMPS's reading takes both on the rim.
   const double u0 = 1e-7, spin = 50.0;
-  for (const LeverArm lever : {LeverArm::Radius, LeverArm::ContactPoint}) {
+  for (const LeverArm lever : {LeverArm::Radius, LeverArm::ContactPoint, LeverArm::LammpsGranular}) {
     const Material m = withLeverArm(lever);
     World w(m, kTerr);
     auto& q = w.particles();
@@ -569,12 +577,43 @@ TEST(Physics, AWallContactsLeverIsTheRimOrTheContactPoint) {
     w.step();
     const auto h = w.wallHistory();
     ASSERT_EQ(h.size(), 1u);
-    const double arm = lever == LeverArm::Radius ? kR : kR - 0.5 * u0;
+    const double arm = lever == LeverArm::ContactPoint ? kR - 0.5 * u0 : kR;
     const double expected = m.ks * spin * arm * w.timeStep();
     EXPECT_NEAR(std::abs(h[0].fs), expected, 1e-9 * expected) << name(lever);
-    // The two readings differ by u0 / (2 r) = 5.7e-5 of the load: far above the tolerance.
-    EXPECT_GT(std::abs(std::abs(h[0].fs) - m.ks * spin * (lever == LeverArm::Radius ? kR - 0.5 * u0 : kR) * w.timeStep()),
+    // The two arms differ by u0 / (2 r) = 5.7e-5 of the load: far above the tolerance.
+    EXPECT_GT(std::abs(std::abs(h[0].fs) - m.ks * spin * (lever == LeverArm::ContactPoint ? kR : kR - 0.5 * u0) * w.timeStep()),
               10e-9 * expected);
+    const auto contacts = w.contacts();
+    ASSERT_EQ(contacts.size(), 1u);
+    const double f_t = std::abs(cross(contacts[0].normal, contacts[0].force_on_j));
+    EXPECT_NEAR(std::abs(q.tq[0]), arm * f_t, 1e-9 * kR * f_t) << name(lever);
+  }
+}
+
+TEST(Physics, LammpsGranularTakesTheVelocityOnTheRimsAndAPairsTorqueAtTheContactPoint) {
+  // The rigidly turning pair of the test above, one step: the shear loads as on the rims
+  // (K_s W u0 dt), and each disk's torque is its lever times the tangential force, the lever
+  // r - u0/2 for this reading and the contact-point one, r for the rims.
+  const double u0 = 1e-7, turn = 1.0, a = kR - 0.5 * u0;
+  for (const LeverArm lever : {LeverArm::Radius, LeverArm::ContactPoint, LeverArm::LammpsGranular}) {
+    const Material m = withLeverArm(lever);
+    World w = rigidlyTurningPair(m, kTerr, a, turn);
+    const auto& q = w.particles();
+    w.step();
+    const auto h = w.pairHistory();
+    ASSERT_EQ(h.size(), 1u);
+    const double rim_shear = w.diskContactLaw().ks * turn * u0 * w.timeStep();
+    if (lever == LeverArm::ContactPoint)
+      EXPECT_LT(std::abs(h[0].fs), 1e-6 * rim_shear) << name(lever);
+    else
+      EXPECT_NEAR(h[0].fs, rim_shear, 1e-6 * rim_shear) << name(lever);
+    const auto contacts = w.contacts();
+    ASSERT_EQ(contacts.size(), 1u);
+    const double f_t = cross(contacts[0].normal, contacts[0].force_on_j);  // along t = z x n
+    const double lever_arm = lever == LeverArm::Radius ? kR : kR - 0.5 * u0;
+    ASSERT_GT(std::abs(f_t), 0.0);
+    for (std::size_t i = 0; i < 2; ++i)  // no rolling moment: the two spin alike
+      EXPECT_NEAR(std::abs(q.tq[i]), lever_arm * std::abs(f_t), 1e-9 * kR * std::abs(f_t)) << name(lever);
   }
 }
 

@@ -3,7 +3,9 @@
 # "nudge-1": the study, the export, both codes' cuts, a nudged cut and the report. Known answers:
 # at the first row, before anything has moved, the two codes see the very same overlaps, so the
 # blade's F_x, F_y and moment about the tip agree to rounding, and the nudged cut's first row is
-# the same cut's; the report sets regolith's two cuts (n = 2) beside LAMMPS's. Exits 77
+# the same cut's; the report sets regolith's two cuts (n = 2) beside LAMMPS's; and in lockstep,
+# read exactly as LAMMPS, the two codes' disks part after 1 and 30 steps no more than regolith's
+# own do under a 1e-15 change of their positions. Exits 77
 # (skipped) without LAMMPS.
 #   peer_smoke.sh REGOLITH
 set -euo pipefail
@@ -35,4 +37,27 @@ if float(a["fx_N_per_m"]) <= 0:
 print("peer_smoke: first rows agree:", {c: a[c] for c in ("fx_N_per_m", "fy_N_per_m", "moment_tip_Nm_per_m", "blade_contacts")})
 PY
 grep -q "| 1 g | same |" "$tmp/peer/peer_cutting.md" || { echo "peer_smoke: no ratio row in the report"; exit 1; }
+# In lockstep (tests/peer/lockstep.py): read exactly as LAMMPS, regolith's disks stay LAMMPS's
+# to rounding over the first steps; read by default they part at once (the two readings differ
+# where a contact's dashpot outweighs its spring).
+"$here/lockstep.py" "${d%/same}/study" "$tmp/lockstep" --regolith "$1" --steps 1,30 \
+  --case 'lammps-exact=material.lever_arm="lammps_granular";material.limit_normal="total";material.sliding_cap="spring_and_dashpot"' \
+  --case 'same=' >"$tmp/lockstep.log" 2>&1 || { tail -n 20 "$tmp/lockstep.log"; exit 1; }
+python3 - "$tmp/lockstep/lockstep.csv" <<'PY'
+import csv, sys
+# The yardstick: regolith against itself with its positions rounded to 15 digits (< 1e-15).
+table = {(r["case"], r["steps"], r["against"]): max(float(r["velocity"]), float(r["spin"]))
+         for r in csv.DictReader(open(sys.argv[1]))}
+for (case, steps, against), apart in table.items():
+    if against != "lammps":
+        continue
+    itself = table[(case, steps, "rounded")]
+    if case == "lammps-exact" and not (apart <= itself and apart < 1e-8):
+        sys.exit(f"peer_smoke: read as LAMMPS, the codes part by {apart:.3g} after {steps} steps, "
+                 f"regolith from itself by {itself:.3g}")
+    if case == "same" and not apart > 100 * itself:
+        sys.exit(f"peer_smoke: read by default, the codes should part: {apart:.3g} after {steps} steps")
+print("peer_smoke: lockstep (case, steps, with LAMMPS, with itself):",
+      [(c, n, table[(c, n, "lammps")], table[(c, n, "rounded")]) for (c, n, a) in table if a == "lammps"])
+PY
 echo "peer_smoke: ok"
