@@ -114,13 +114,7 @@ int runExcavator(const std::string& dir, const ExcavatorOptions& o) {
       c.body = tables::bodyOfGravityFactor(g).value_or("");
       const StudyRun& r0 = *s.select(env, g).front();
       const auto e = envelopes.find(env);
-      c.analytic_force = e == envelopes.end()
-                             ? kNaN
-                             : tables::predictedCut(e->second, r0.parameter("material.density", 2600), g,
-                                            r0.parameter("specimen.void_ratio", 0.22), z0,
-                                            r0.parameter("cutting.attack_angle", 0.0),
-                                            r0.parameter("walls.blade_friction", 0.5))
-                                   .horizontal;
+      c.analytic_force = e == envelopes.end() ? kNaN : predictedCutFor(e->second, r0, g, z0).horizontal;
       c.min_mass_analytic = smallestMass(o.safety * c.analytic_force * o.width, o.mu, g);
       c.traction = machine ? availableTraction(o.mass, o.mu, g) : kNaN;
       c.margin = c.traction - c.demand;

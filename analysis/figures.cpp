@@ -341,9 +341,6 @@ void gravityFigures(const StudyData& s, const std::string& out, const FigureOpti
     a.xlabel = "gravity (multiples of 9.8 m/s^2)";
     a.ylabel = "peak F_x (N/m)";
     const StudyRun& r0 = s.runs.front();
-    const double rho = r0.parameter("material.density", 2600), e = r0.parameter("specimen.void_ratio", 0.22);
-    const double depth = r0.parameter("cutting.depth", kNaN), attack = r0.parameter("cutting.attack_angle", 0.0);
-    const double mu = r0.parameter("walls.blade_friction", 0.5);
     const double gmax = s.gravities.back();
     const auto ours = tables::projectEnvelopes(), paper = paperEnvelopes(o.reference_dir);
     for (const auto& env : s.environments) {
@@ -369,7 +366,7 @@ void gravityFigures(const StudyData& s, const std::string& out, const FigureOpti
         for (int k = 0; k <= 40; ++k) {
           const double g = gmax * 1.02 * k / 40.0;
           line.x.push_back(g);
-          line.y.push_back(tables::predictedCut(it->second, rho, g, e, depth, attack, mu).horizontal);
+          line.y.push_back(predictedCutFor(it->second, r0, g).horizontal);
         }
         a.series.push_back(line);
       }

@@ -426,6 +426,18 @@ std::vector<ReportBlock> paperSection(const StudyData& s, const std::string& ref
   return out;
 }
 
+// Rows of a per-blade table (members env, g, attack, depth) in the study's environment order,
+// then by gravity, blade angle and depth.
+template <class Row>
+void sortByEnvironmentGravityBlade(const StudyData& s, std::vector<Row>& rows) {
+  const auto rank = [&](const std::string& e) {
+    return std::find(s.environments.begin(), s.environments.end(), e) - s.environments.begin();
+  };
+  std::stable_sort(rows.begin(), rows.end(), [&](const Row& a, const Row& b) {
+    return std::tuple(rank(a.env), a.g, a.attack, a.depth) < std::tuple(rank(b.env), b.g, b.attack, b.depth);
+  });
+}
+
 // The peak force beside the earthmoving equation (earthmoving.hpp) for the blade and depth of
 // each run, with two envelopes: the project's own biaxial calibration and the paper's.
 std::vector<ReportBlock> earthmovingSection(const StudyData& s, const std::string& ref) {
@@ -443,29 +455,22 @@ std::vector<ReportBlock> earthmovingSection(const StudyData& s, const std::strin
   };
   std::vector<Group> groups;
   for (const auto& r : s.runs) {
-    const double attack = r.parameter("cutting.attack_angle", 0.0), depth = r.parameter("cutting.depth", kNaN);
-    const double mu = r.parameter("walls.blade_friction", 0.5);
+    const CutInputs in = cutInputsOf(r);
     auto it = std::find_if(groups.begin(), groups.end(), [&](const Group& gr) {
-      return gr.env == r.environment && gr.g == r.gravity && gr.attack == attack && gr.depth == depth &&
-             gr.blade_mu == mu;
+      return gr.env == r.environment && gr.g == r.gravity && gr.attack == in.attack_deg && gr.depth == in.depth &&
+             gr.blade_mu == in.blade_mu;
     });
-    if (it == groups.end()) it = groups.insert(groups.end(), Group{r.environment, r.gravity, attack, depth, mu, {}});
+    if (it == groups.end())
+      it = groups.insert(groups.end(), Group{r.environment, r.gravity, in.attack_deg, in.depth, in.blade_mu, {}});
     it->runs.push_back(&r);
   }
-  const auto rank = [&](const std::string& e) {
-    return std::find(s.environments.begin(), s.environments.end(), e) - s.environments.begin();
-  };
-  std::stable_sort(groups.begin(), groups.end(), [&](const Group& a, const Group& b) {
-    return std::tuple(rank(a.env), a.g, a.attack, a.depth) < std::tuple(rank(b.env), b.g, b.attack, b.depth);
-  });
-  const double rho = s.runs.front().parameter("material.density", 2600);
+  sortByEnvironmentGravityBlade(s, groups);
   std::vector<std::vector<std::string>> rows;
   std::set<std::string> blades;
   for (const Group& gr : groups) {
     const Stat f = runStat(gr.runs, "peak_force_N_per_m");
     if (f.n == 0) continue;
     const Stat m = runStat(gr.runs, "mean_force_N_per_m");
-    const double e = gr.runs.front()->parameter("specimen.void_ratio", 0.22);
     const double rake = 90.0 - gr.attack, delta = std::atan(gr.blade_mu) * 180.0 / std::numbers::pi;
     blades.insert(fmt::format("depth {} m, rake {} deg, delta = atan(mu_blade) = {} deg", num(gr.depth), num(rake),
                               num(delta, 3)));
@@ -478,7 +483,7 @@ std::vector<ReportBlock> earthmovingSection(const StudyData& s, const std::strin
         row.insert(row.end(), {"-", "-"});
         continue;
       }
-      const tables::EarthmovingForce p = tables::predictedCut(it->second, rho, gr.g, e, gr.depth, gr.attack, gr.blade_mu);
+      const tables::EarthmovingForce p = predictedCutFor(it->second, *gr.runs.front(), gr.g);
       row.push_back(fmt::format("{} ({} + {})", num(p.horizontal), num(p.weight_part), num(p.cohesion_part)));
       row.push_back(num(f.mean / p.horizontal, 3));
     }
@@ -528,16 +533,16 @@ std::vector<ReportBlock> heapSurchargeSection(const StudyData& s, const std::str
     const auto& sx = f.at("displacement_m");
     if (sx.empty()) continue;
     const tables::MeanSpread late = tables::windowStat(sx, f.at("fx_N_per_m"), sx.back() - kLateTravel, sx.back());
-    const double attack = r.parameter("cutting.attack_angle", 0.0), depth = r.parameter("cutting.depth", kNaN);
-    const double rho = r.parameter("material.density", 2600), void_ratio = r.parameter("specimen.void_ratio", 0.22);
-    const double mu = r.parameter("walls.blade_friction", 0.5);
-    const tables::HeapCut cut = tables::predictedCutWithHeap(e->second, rho, r.gravity, void_ratio, depth, attack, mu,
-                                                             sx.back(), h.at("x_m"), h.at("rise_m"));
-    const double without = tables::predictedCut(e->second, rho, r.gravity, void_ratio, depth, attack, mu).horizontal;
+    const CutInputs in = cutInputsOf(r);
+    const tables::HeapCut cut =
+        tables::predictedCutWithHeap(e->second, in.density, r.gravity, in.void_ratio, in.depth, in.attack_deg,
+                                     in.blade_mu, sx.back(), h.at("x_m"), h.at("rise_m"));
+    const double without = predictedCutFor(e->second, r, r.gravity).horizontal;
     auto it = std::find_if(rows.begin(), rows.end(), [&](const Row& x) {
-      return x.env == r.environment && x.g == r.gravity && x.attack == attack && x.depth == depth;
+      return x.env == r.environment && x.g == r.gravity && x.attack == in.attack_deg && x.depth == in.depth;
     });
-    if (it == rows.end()) it = rows.insert(rows.end(), Row{r.environment, r.gravity, attack, depth, {}, {}, {}, {}, {}});
+    if (it == rows.end())
+      it = rows.insert(rows.end(), Row{r.environment, r.gravity, in.attack_deg, in.depth, {}, {}, {}, {}, {}});
     it->late.push_back(late.n ? late.mean : kNaN);
     it->rise.push_back(cut.mean_rise);
     it->q.push_back(cut.q);
@@ -545,12 +550,7 @@ std::vector<ReportBlock> heapSurchargeSection(const StudyData& s, const std::str
     it->with.push_back(cut.force.horizontal);
   }
   if (rows.empty()) return out;
-  const auto rank = [&](const std::string& e) {
-    return std::find(s.environments.begin(), s.environments.end(), e) - s.environments.begin();
-  };
-  std::stable_sort(rows.begin(), rows.end(), [&](const Row& a, const Row& b) {
-    return std::tuple(rank(a.env), a.g, a.attack, a.depth) < std::tuple(rank(b.env), b.g, b.attack, b.depth);
-  });
+  sortByEnvironmentGravityBlade(s, rows);
   std::vector<std::vector<std::string>> cells;
   for (const Row& x : rows) {
     const tables::MeanSpread late = tables::meanSpread(x.late), with = tables::meanSpread(x.with),

@@ -93,6 +93,18 @@ double StudyRun::parameter(const std::string& name, double fallback) const {
   return it == parameters.end() ? fallback : it->second;
 }
 
+CutInputs cutInputsOf(const StudyRun& r) {
+  return {r.parameter("material.density", 2600), r.parameter("specimen.void_ratio", 0.22),
+          r.parameter("cutting.depth", std::numeric_limits<double>::quiet_NaN()),
+          r.parameter("cutting.attack_angle", 0.0), r.parameter("walls.blade_friction", 0.5)};
+}
+
+tables::EarthmovingForce predictedCutFor(const tables::Envelope& e, const StudyRun& r, double g_factor, double depth) {
+  const CutInputs in = cutInputsOf(r);
+  return tables::predictedCut(e, in.density, g_factor, in.void_ratio, std::isnan(depth) ? in.depth : depth,
+                              in.attack_deg, in.blade_mu);
+}
+
 std::string StudyData::cacheDir() const {
   return (fs::path(dir).parent_path() / "cache").string();
 }

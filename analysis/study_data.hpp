@@ -1,11 +1,13 @@
 #pragma once
 // A finished study folder read back from its files (summary.csv, the runs' run.json and CSV
 // series, the consolidation cache): what figures, the report and the excavator check work from.
+#include <limits>
 #include <map>
 #include <optional>
 #include <string>
 #include <vector>
 
+#include "tables/analytic_cut.hpp"
 #include "tables/table_diff.hpp"
 
 namespace regolith::analysis {
@@ -28,6 +30,17 @@ struct StudyRun {
   double number(const std::string& column) const;  // summary value, NaN when absent
   double parameter(const std::string& name, double fallback) const;
 };
+
+// A cutting run's ground and blade as the earthmoving equation reads them (tables/analytic_cut),
+// from its parameters, with the project's defaults where a run does not record one.
+struct CutInputs {
+  double density, void_ratio, depth, attack_deg, blade_mu;
+};
+CutInputs cutInputsOf(const StudyRun& r);
+// The equation's force on run r's blade in r's ground at g_factor x 9.8 m/s^2, `depth` deep
+// (r's own depth when NaN).
+tables::EarthmovingForce predictedCutFor(const tables::Envelope& e, const StudyRun& r, double g_factor,
+                                         double depth = std::numeric_limits<double>::quiet_NaN());
 
 struct StudyData {
   std::string dir, name, scenario;

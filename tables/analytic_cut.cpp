@@ -49,9 +49,16 @@ std::map<std::string, Envelope> projectEnvelopes(std::string* source) {
   return envelopesFrom(file.string());
 }
 
+namespace {
+
+// The bulk unit weight of a ground of solid density rho and void ratio e, N/m^3.
+double unitWeight(double rho, double g_factor, double void_ratio) { return rho * 9.8 * g_factor / (1.0 + void_ratio); }
+
+}  // namespace
+
 EarthmovingForce predictedCut(const Envelope& e, double rho, double g_factor, double void_ratio, double depth,
                               double attack_deg, double blade_mu, double surcharge) {
-  return earthmovingForce({.unit_weight = rho * 9.8 * g_factor / (1.0 + void_ratio),
+  return earthmovingForce({.unit_weight = unitWeight(rho, g_factor, void_ratio),
                            .depth = depth,
                            .rake_deg = 90.0 - attack_deg,  // a positive attack angle leans the top back
                            .blade_friction_deg = std::atan(blade_mu) * 180.0 / std::numbers::pi,
@@ -64,7 +71,7 @@ HeapCut predictedCutWithHeap(const Envelope& e, double rho, double g_factor, dou
                              double attack_deg, double blade_mu, double tip_x, const std::vector<double>& heap_x,
                              const std::vector<double>& heap_rise) {
   if (heap_x.size() != heap_rise.size()) throw std::invalid_argument("predictedCutWithHeap: x and rise differ in length");
-  const double gamma = rho * 9.8 * g_factor / (1.0 + void_ratio), deg = std::numbers::pi / 180.0;
+  const double gamma = unitWeight(rho, g_factor, void_ratio), deg = std::numbers::pi / 180.0;
   HeapCut h;
   h.force = predictedCut(e, rho, g_factor, void_ratio, depth, attack_deg, blade_mu);
   h.from_x = tip_x - depth * std::tan(attack_deg * deg);
