@@ -4,8 +4,9 @@
 # binary is copied first, so the checkout can be rebuilt while the queue runs (engine changes
 # keep the bits; the copied binary stays the one that started). The order puts the runs that
 # say most soonest: one whole cut (1/6 g, terrestrial, seed 1: the shared specimen, its
-# consolidated ground and the cut), its lunar twin, then 5 g, the ground's initial state at the
-# other gravities, and the rest of the sweep. Runs nice, 2 threads, one job at a time (a paper
+# consolidated ground and the cut), its lunar twin, the blade sensitivities at paper size (short
+# cuts on the 1/6 g and 5 g grounds, which make the 5 g ones), then 5 g, the ground's initial
+# state at the other gravities, and the rest of the sweep. Runs nice, 2 threads, one job at a time (a paper
 # cut on 2 threads beats two on one each while the specimen, which everything waits on, runs).
 # Copy finished records into the repository with tools/copy_records.sh DIR/paper (and
 # DIR/consolidation).
@@ -17,7 +18,8 @@ cd "$(dirname "$0")/.."
 dir=$(realpath -m "${1:-../runs}")
 mkdir -p "$dir/bin" "$dir/manifests"
 cp "${2:-build/bin/regolith}" "$dir/bin/regolith"
-cp manifests/paper.toml manifests/consolidation.toml "$dir/manifests/"
+cp manifests/paper.toml manifests/consolidation.toml manifests/paper_blade_friction.toml \
+  manifests/paper_blade_vdw.toml "$dir/manifests/"
 export OMP_WAIT_POLICY=PASSIVE
 log="$dir/paper.log"
 step() {
@@ -30,6 +32,10 @@ step() {
 m="$dir/manifests"
 step "$m/paper.toml" --only seed=1,gravity=0.1667,environment=terrestrial
 step "$m/paper.toml" --only seed=1,gravity=0.1667
+# The blade's contact at paper size (§5 of the issue; 0.05 m/s, under an hour each), on the
+# 1/6 g and 5 g grounds.
+step "$m/paper_blade_friction.toml"
+step "$m/paper_blade_vdw.toml"
 step "$m/paper.toml" --only seed=1,gravity=5
 step "$m/consolidation.toml"
 step "$m/paper.toml" --only seed=1
