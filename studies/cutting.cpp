@@ -117,11 +117,12 @@ core::World cuttingWorld(const ParamSet& p, const std::string& consolidated_h5, 
   const double depth = getReal(p, "cutting.depth");
   const double angle = getReal(p, "cutting.attack_angle") * std::numbers::pi / 180.0;
   const double above = getReal(p, "cutting.blade_above_surface");
-  // The blade meets the ground's surface where the bin's left side was (x = 0) or, its top
-  // leaning forward, starts there at its tip. The left wall stays below the tip; above it the blade
-  // takes its place: a vertical one exactly, an inclined one once the soil behind it and every
-  // disk it would cut through are taken out (the blade is set in place, not driven in).
-  // A positive attack angle has the tip lead and the top lean back (rake 90 deg - angle).
+  // Where the blade stands. A positive attack angle has the tip lead and the top lean back
+  // (rake 90 deg - angle): such a blade crosses the surface at x = 0, where the bin's left side
+  // was, its tip depth x tan(angle) ahead; a vertical one stands at x = 0, and one leaning
+  // forward has its tip there. The left wall stays below the tip and the blade takes its place
+  // above it, an inclined one once the disks it would cut through and the soil behind it are
+  // taken out (the blade is set in place, not driven in).
   s.tip0 = {std::max(0.0, depth * std::tan(angle)), s.surface - depth};
   const double length_along = (depth + above) / std::cos(angle);
   s.top0 = s.tip0 + length_along * core::Vec2(-std::sin(angle), std::cos(angle));
