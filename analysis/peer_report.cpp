@@ -128,6 +128,14 @@ PeerSpread peerSpread(const std::vector<PeerCut>& cuts, double g, const std::str
   s.min = own.empty() ? kNaN : *std::min_element(own.begin(), own.end());
   s.max = own.empty() ? kNaN : *std::max_element(own.begin(), own.end());
   s.lammps = value(find(cuts, g, "same", "lammps"), v);
+  std::vector<double> theirs;
+  for (const auto& c : cuts)
+    if (c.gravity == g && c.code == "lammps" && (c.case_name == "same" || c.case_name.rfind("lammps-nudge-", 0) == 0))
+      theirs.push_back(value(&c, v));
+  const tables::MeanSpread l = tables::meanSpread(theirs);
+  s.lammps_n = l.n;
+  s.lammps_mean = l.n ? l.mean : kNaN;
+  s.lammps_sd = l.n ? l.sd : kNaN;
   return s;
 }
 
@@ -227,13 +235,16 @@ void writePeerReport(const std::string& folder, const std::string& out) {
   if (!readings.empty()) {
     tables::CsvWriter csv((fs::path(out) / "spread.csv").string(),
                   {"gravity", "reading", "value", "regolith_n", "regolith_mean", "regolith_sd", "regolith_min",
-                   "regolith_max", "lammps", "lammps_over_mean", "lammps_inside"});
+                   "regolith_max", "lammps", "lammps_over_mean", "lammps_inside", "lammps_n", "lammps_mean",
+                   "lammps_sd"});
     md += "\n## regolith against itself\n\nregolith's cut of the exported ground under one reading of the law "
           "(`same`: the default; `lammps-exact`: LAMMPS's) and its nudged cuts (`nudge-*`, `lammps-exact-nudge-*`: "
           "the blade speed changed by 2e-9 or 1e-6 of itself), n cuts: their mean, sample sd and range, beside "
-          "LAMMPS's cut of the same ground.\n\n"
-          "| g | reading | value | n | regolith mean +/- sd | regolith range | LAMMPS | LAMMPS / mean | inside the range |\n"
-          "|---|---|---|---|---|---|---|---|---|\n";
+          "LAMMPS's cut of the same ground, and LAMMPS against itself where its nudged cuts were run "
+          "(`lammps-nudge-*`: its cut of `same` and those, mean +/- sd (n)).\n\n"
+          "| g | reading | value | n | regolith mean +/- sd | regolith range | LAMMPS | LAMMPS / mean | inside the range "
+          "| LAMMPS mean +/- sd (n) |\n"
+          "|---|---|---|---|---|---|---|---|---|---|\n";
     for (const auto& reading : readings)
       for (double g : gravities)
         for (const auto& v : peerCompared()) {
@@ -241,10 +252,14 @@ void writePeerReport(const std::string& folder, const std::string& out) {
           if (s.n < 2) continue;
           csv.row({tables::fmtNumber(g), reading, v, std::to_string(s.n), tables::fmtNumber(s.mean), tables::fmtNumber(s.sd),
                    tables::fmtNumber(s.min), tables::fmtNumber(s.max), tables::fmtNumber(s.lammps),
-                   tables::fmtNumber(s.lammps / s.mean), s.lammpsInside() ? "true" : "false"});
-          md += fmt::format("| {} | {} | {} | {} | {} +/- {} | {}-{} | {} | {} | {} |\n", gravityLabel(g), reading, v, s.n,
-                            fixed(s.mean, 2), fixed(s.sd, 2), fixed(s.min, 2), fixed(s.max, 2), fixed(s.lammps, 2),
-                            fixed(s.lammps / s.mean, 3), s.lammpsInside() ? "yes" : "no");
+                   tables::fmtNumber(s.lammps / s.mean), s.lammpsInside() ? "true" : "false",
+                   std::to_string(s.lammps_n), tables::fmtNumber(s.lammps_mean), tables::fmtNumber(s.lammps_sd)});
+          md += fmt::format("| {} | {} | {} | {} | {} +/- {} | {}-{} | {} | {} | {} | {} |\n", gravityLabel(g), reading, v,
+                            s.n, fixed(s.mean, 2), fixed(s.sd, 2), fixed(s.min, 2), fixed(s.max, 2), fixed(s.lammps, 2),
+                            fixed(s.lammps / s.mean, 3), s.lammpsInside() ? "yes" : "no",
+                            s.lammps_n > 1 ? fmt::format("{} +/- {} ({})", fixed(s.lammps_mean, 2), fixed(s.lammps_sd, 2),
+                                                         s.lammps_n)
+                                           : "-");
         }
     csv.commit();
   }

@@ -36,6 +36,10 @@ struct PeerSpread {
   std::size_t n = 0;
   double mean = 0, sd = 0, min = 0, max = 0;  // over regolith's cuts (sd: sample, 0 for one)
   double lammps = 0;                           // NaN without LAMMPS's cut
+  // LAMMPS against itself: its cut of case "same" and its nudged cuts (cases "lammps-nudge-*",
+  // both codes with the blade speed nudged); n 0 and NaNs without them.
+  std::size_t lammps_n = 0;
+  double lammps_mean = 0, lammps_sd = 0;
   bool lammpsInside() const { return lammps >= min && lammps <= max; }
 };
 PeerSpread peerSpread(const std::vector<PeerCut>& cuts, double gravity, const std::string& value,

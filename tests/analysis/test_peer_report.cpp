@@ -70,6 +70,20 @@ TEST(PeerReport, AReadingsSpreadIsItsOwnCutAndItsNudges) {
   const PeerSpread own = peerSpread(cuts, 1, "energy_J_per_m");
   EXPECT_EQ(own.n, 2u);
   EXPECT_DOUBLE_EQ(own.mean, 7.0);
+  EXPECT_EQ(own.lammps_n, 1u);  // LAMMPS's "same" alone
+}
+
+// LAMMPS against itself: its "same" cut and its nudged ones, not regolith's nor another case's.
+TEST(PeerReport, LammpsSpreadIsItsSameAndNudgedCuts) {
+  const std::vector<PeerCut> cuts = {cut(1, "same", "lammps", 5.0),          cut(1, "lammps-nudge-1", "lammps", 7.0),
+                                     cut(1, "lammps-nudge-2", "lammps", 9.0), cut(1, "lammps-nudge-1", "regolith", 1.0),
+                                     cut(1, "pour", "lammps", 50.0),          cut(1, "same", "regolith", 6.0)};
+  const PeerSpread s = peerSpread(cuts, 1, "energy_J_per_m");
+  EXPECT_EQ(s.lammps_n, 3u);
+  EXPECT_DOUBLE_EQ(s.lammps_mean, 7.0);
+  EXPECT_DOUBLE_EQ(s.lammps_sd, 2.0);
+  EXPECT_DOUBLE_EQ(s.lammps, 5.0);
+  EXPECT_EQ(s.n, 1u);  // regolith's nudged cut of a LAMMPS nudge case is not one of regolith's nudges
 }
 
 // The report from a folder of two cuts: its tables, and a figure with both codes' curves drawn

@@ -5,7 +5,7 @@
 #     REGOLITH  default build/bin/regolith;  OUT  default build/peer-cutting;  JOBS  cuts at once (2)
 #   env: MANIFEST (default manifests/peer_cutting.toml), LMP (default lmp), CASES (default all:
 #        "same lever limit-total cap-total lammps-law lammps-exact no-rolling no-clamp pour nudge-1 nudge-2 nudge-3
-#        lammps-exact-nudge-1 lammps-exact-nudge-2 lammps-exact-nudge-3")
+#        lammps-exact-nudge-1 lammps-exact-nudge-2 lammps-exact-nudge-3 lammps-nudge-1 lammps-nudge-2")
 # Per run of the manifest (one per gravity), in OUT/peer/g<gravity>/:
 #   study       the study's own cut, on its consolidated ground (contact history kept)
 #   same        both codes on the exported ground (ground.data: no contact history)
@@ -16,6 +16,7 @@
 #   lammps-exact  regolith read exactly as LAMMPS (lever_arm = lammps_granular and the two limits):
 #               the two codes step in lockstep to rounding (tests/peer/lockstep.py)
 #   lammps-exact-nudge-1..3  lammps-exact with the blade speed nudged as nudge-1..3
+#   lammps-nudge-1..2  both codes with the blade speed nudged as nudge-1..2: LAMMPS's own spread
 #   no-rolling  both codes without rolling resistance (beta = 0)
 #   no-clamp    both codes without the clamp F_n >= 0
 #   pour        both codes on LAMMPS's own poured packing (tests/peer/in.pour)
@@ -31,7 +32,7 @@ out=$(realpath -m "${2:-$root/build/peer-cutting}")
 jobs=${3:-2}
 manifest=${MANIFEST:-$root/manifests/peer_cutting.toml}
 lmp=${LMP:-lmp}
-cases=${CASES:-same lever limit-total cap-total lammps-law lammps-exact no-rolling no-clamp pour nudge-1 nudge-2 nudge-3 lammps-exact-nudge-1 lammps-exact-nudge-2 lammps-exact-nudge-3}
+cases=${CASES:-same lever limit-total cap-total lammps-law lammps-exact no-rolling no-clamp pour nudge-1 nudge-2 nudge-3 lammps-exact-nudge-1 lammps-exact-nudge-2 lammps-exact-nudge-3 lammps-nudge-1 lammps-nudge-2}
 if ! command -v "$lmp" >/dev/null; then
   echo "peer-cutting: LAMMPS ($lmp) is not installed (apt-get install lammps); skipped" >&2
   exit 77
@@ -50,6 +51,7 @@ set_of() {  # the parameter overrides of a case, ';' between two (regolith --set
     lammps-law) echo 'material.lever_arm="contact_point";material.limit_normal="total";material.sliding_cap="spring_and_dashpot"' ;;
     lammps-exact) echo 'material.lever_arm="lammps_granular";material.limit_normal="total";material.sliding_cap="spring_and_dashpot"' ;;
     lammps-exact-nudge-*) echo "$(set_of lammps-exact "$2");$(set_of "${1#lammps-exact-}" "$2")" ;;
+    lammps-nudge-*) set_of "${1#lammps-}" "$2" ;;
     no-rolling) echo 'material.rolling_beta=0' ;;
     no-clamp) echo 'material.damping_clamp=false' ;;
     nudge-*)
@@ -78,6 +80,7 @@ describe_case() {
     lammps-law) echo "regolith with LAMMPS's three readings at once: contact-point arms; limits on the total normal force; spring + dashpot capped" ;;
     lammps-exact) echo "regolith read exactly as LAMMPS GRANULAR: velocity on the rims, pair torques at the contact point, wall torques on the rim; limits on the total normal force; spring + dashpot capped (in lockstep with LAMMPS to rounding: tests/peer/lockstep.py)" ;;
     lammps-exact-nudge-*) echo "case lammps-exact with the blade speed nudged ($(set_of "${1#lammps-exact-}" "$2")): that reading's own chaotic spread" ;;
+    lammps-nudge-*) echo "both codes with the blade speed nudged ($(set_of "$1" "$2")): LAMMPS's own chaotic spread" ;;
     no-rolling) echo "both codes without rolling resistance (material.rolling_beta = 0)" ;;
     no-clamp) echo "both codes without the clamp of the normal force at >= 0" ;;
     pour) echo "both codes on LAMMPS's own packing: poured frictionless then settled with the law (tests/peer/in.pour)" ;;
