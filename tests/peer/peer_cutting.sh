@@ -16,7 +16,8 @@
 #   lammps-exact  regolith read exactly as LAMMPS (lever_arm = lammps_granular and the two limits):
 #               the two codes step in lockstep to rounding (tests/peer/lockstep.py)
 #   lammps-exact-nudge-1..3  lammps-exact with the blade speed nudged as nudge-1..3
-#   lammps-nudge-1..2  both codes with the blade speed nudged as nudge-1..2: LAMMPS's own spread
+#   lammps-nudge-1..2  LAMMPS with the blade speed nudged as nudge-1..2 (regolith's cut is that
+#               case's): LAMMPS's own spread
 #   no-rolling  both codes without rolling resistance (beta = 0)
 #   no-clamp    both codes without the clamp F_n >= 0
 #   pour        both codes on LAMMPS's own poured packing (tests/peer/in.pour)
@@ -60,6 +61,9 @@ f={"nudge-1":1+2e-9,"nudge-2":1-2e-9,"nudge-3":1+1e-6}[sys.argv[2]]
 print("cutting.speed=%.10g" % (v*f))' "$2/run.json" "$1" ;;
   esac
 }
+regolith_twin() {  # a case whose regolith cut is another case's (the same overrides): that case
+  case $1 in lammps-nudge-*) echo "${1#lammps-}" ;; esac
+}
 own_reading() {  # regolith read LAMMPS's way (or nudged): LAMMPS's cut is case same's
   case $1 in lever | limit-total | cap-total | lammps-law | lammps-exact* | nudge-*) return 0 ;; *) return 1 ;; esac
 }
@@ -80,7 +84,7 @@ describe_case() {
     lammps-law) echo "regolith with LAMMPS's three readings at once: contact-point arms; limits on the total normal force; spring + dashpot capped" ;;
     lammps-exact) echo "regolith read exactly as LAMMPS GRANULAR: velocity on the rims, pair torques at the contact point, wall torques on the rim; limits on the total normal force; spring + dashpot capped (in lockstep with LAMMPS to rounding: tests/peer/lockstep.py)" ;;
     lammps-exact-nudge-*) echo "case lammps-exact with the blade speed nudged ($(set_of "${1#lammps-exact-}" "$2")): that reading's own chaotic spread" ;;
-    lammps-nudge-*) echo "both codes with the blade speed nudged ($(set_of "$1" "$2")): LAMMPS's own chaotic spread" ;;
+    lammps-nudge-*) echo "LAMMPS with the blade speed nudged ($(set_of "$1" "$2"); regolith's cut is case ${1#lammps-}'s): LAMMPS's own chaotic spread" ;;
     no-rolling) echo "both codes without rolling resistance (material.rolling_beta = 0)" ;;
     no-clamp) echo "both codes without the clamp of the normal force at >= 0" ;;
     pour) echo "both codes on LAMMPS's own packing: poured frictionless then settled with the law (tests/peer/in.pour)" ;;
@@ -122,10 +126,15 @@ for run in "$out/$study"/*/; do
       "$regolith" peer export "$run" --ground "$ground" "${sets[@]}" --out "$dir"
     fi
     mkdir -p "$dir"
-    echo "$g,$c,regolith,g$g/$c/regolith,$(describe "$c" "$run")" >>"$out/peer/cases.csv.partial"
-    [ -f "$dir/regolith/result.json" ] ||
-      printf 'regolith\t%s\t%s\t%s\t%s\n' "$run" "$ground" "$dir/regolith" "${s:-}" >>"$jobfile"
-    printf '%s\t%s\n' "$run" "$dir/regolith" >>"$reducefile"
+    twin=$(regolith_twin "$c")
+    if [ -n "$twin" ]; then  # regolith's cut is the twin case's own (run there)
+      echo "$g,$c,regolith,g$g/$twin/regolith,$(describe "$c" "$run")" >>"$out/peer/cases.csv.partial"
+    else
+      echo "$g,$c,regolith,g$g/$c/regolith,$(describe "$c" "$run")" >>"$out/peer/cases.csv.partial"
+      [ -f "$dir/regolith/result.json" ] ||
+        printf 'regolith\t%s\t%s\t%s\t%s\n' "$run" "$ground" "$dir/regolith" "${s:-}" >>"$jobfile"
+      printf '%s\t%s\n' "$run" "$dir/regolith" >>"$reducefile"
+    fi
     if own_reading "$c"; then  # LAMMPS's reading is its own: the same cut as case same
       echo "$g,$c,lammps,g$g/same/lammps,$(describe "$c" "$run")" >>"$out/peer/cases.csv.partial"
     else
