@@ -49,6 +49,20 @@ double value(const PeerCut* c, const std::string& v) {
   return it == c->values.end() ? kNaN : it->second;
 }
 
+// The case names of a reading's nudged cuts: "nudge-*" for the default ("same"), else
+// READING-nudge-*.
+std::string nudgedPrefix(const std::string& reading) { return reading == "same" ? "nudge-" : reading + "-nudge-"; }
+
+// Value v of one code's cuts at gravity g of case `base` and of the cases starting with `nudged`.
+std::vector<double> valuesOf(const std::vector<PeerCut>& cuts, double g, const std::string& v, const std::string& code,
+                             const std::string& base, const std::string& nudged) {
+  std::vector<double> out;
+  for (const auto& c : cuts)
+    if (c.gravity == g && c.code == code && (c.case_name == base || c.case_name.rfind(nudged, 0) == 0))
+      out.push_back(value(&c, v));
+  return out;
+}
+
 std::string gravityLabel(double g) {
   if (std::abs(g - 1.0 / 6.0) < 1e-3) return "1/6 g";
   return fmt::format("{:g} g", g);
@@ -115,11 +129,7 @@ Rgb peerCodeColour(const std::string& code) {
 }
 
 PeerSpread peerSpread(const std::vector<PeerCut>& cuts, double g, const std::string& v, const std::string& reading) {
-  const std::string nudged = reading == "same" ? "nudge-" : reading + "-nudge-";
-  std::vector<double> own;
-  for (const auto& c : cuts)
-    if (c.gravity == g && c.code == "regolith" && (c.case_name == reading || c.case_name.rfind(nudged, 0) == 0))
-      own.push_back(value(&c, v));
+  const std::vector<double> own = valuesOf(cuts, g, v, "regolith", reading, nudgedPrefix(reading));
   PeerSpread s;
   const tables::MeanSpread m = tables::meanSpread(own);
   s.n = m.n;
@@ -128,11 +138,7 @@ PeerSpread peerSpread(const std::vector<PeerCut>& cuts, double g, const std::str
   s.min = own.empty() ? kNaN : *std::min_element(own.begin(), own.end());
   s.max = own.empty() ? kNaN : *std::max_element(own.begin(), own.end());
   s.lammps = value(find(cuts, g, "same", "lammps"), v);
-  std::vector<double> theirs;
-  for (const auto& c : cuts)
-    if (c.gravity == g && c.code == "lammps" && (c.case_name == "same" || c.case_name.rfind("lammps-nudge-", 0) == 0))
-      theirs.push_back(value(&c, v));
-  const tables::MeanSpread l = tables::meanSpread(theirs);
+  const tables::MeanSpread l = tables::meanSpread(valuesOf(cuts, g, v, "lammps", "same", "lammps-nudge-"));
   s.lammps_n = l.n;
   s.lammps_mean = l.n ? l.mean : kNaN;
   s.lammps_sd = l.n ? l.sd : kNaN;
@@ -228,7 +234,7 @@ void writePeerReport(const std::string& folder, const std::string& out) {
   // LAMMPS's exact one ("lammps-exact", "lammps-exact-nudge-*").
   std::vector<std::string> readings;
   for (const std::string reading : {"same", "lammps-exact"}) {
-    const std::string nudged = reading == "same" ? "nudge-" : reading + "-nudge-";
+    const std::string nudged = nudgedPrefix(reading);
     if (std::any_of(cases.begin(), cases.end(), [&](const std::string& k) { return k.rfind(nudged, 0) == 0; }))
       readings.push_back(reading);
   }

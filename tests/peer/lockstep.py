@@ -12,7 +12,7 @@ first steps exercise; the cases read regolith's law one piece at a time as LAMMP
 one that reads it all so (`lammps-exact`) shows whether anything else differs.
 
   tests/peer/lockstep.py RUN_DIR OUT [--regolith BIN] [--lmp LMP] [--steps 1,10,100,...]
-                          [--case NAME=KEY=VALUE;KEY=VALUE ...]   (default: DEFAULT_CASES)
+                          [--case NAME=KEY=VALUE;KEY=VALUE | --case NAME ...]   (default: DEFAULT_CASES)
 
 RUN_DIR: a finished cutting run (e.g. of manifests/peer_cutting.toml). Writes OUT/CASE/N/ and
 OUT/lockstep.csv; prints the table. Each N is a cut of its own from step 0, so a step count is
@@ -45,9 +45,8 @@ def read_data(path):
     atoms, vel, section = {}, {}, None
     for line in Path(path).read_text().splitlines():
         text = line.split("#")[0].strip()
-        head = line.strip().split("#")[0].strip()
-        if head in ("Atoms", "Velocities"):
-            section = head
+        if text in ("Atoms", "Velocities"):
+            section = text
             continue
         if not text:
             continue
@@ -134,16 +133,21 @@ def main():
     ap.add_argument("--regolith", default=str(HERE.parent.parent / "build/bin/regolith"))
     ap.add_argument("--lmp", default="lmp")
     ap.add_argument("--steps", default="1,10,100,1000,3000,10000")
-    ap.add_argument("--case", action="append", help="NAME=KEY=VALUE;KEY=VALUE (both codes)")
+    ap.add_argument("--case", action="append",
+                    help="NAME=KEY=VALUE;KEY=VALUE (both codes), or the NAME of one of DEFAULT_CASES")
     a = ap.parse_args()
     run_dir, out = Path(a.run_dir).resolve(), Path(a.out).resolve()
     params = json.loads((run_dir / "run.json").read_text())["parameters"]
     v, ta = float(params["cutting.speed"]), float(params["cutting.acceleration_time"])
-    env = dict(os.environ, OMP_NUM_THREADS="1", OMPI_ALLOW_RUN_AS_ROOT="1", OMPI_ALLOW_RUN_AS_ROOT_CONFIRM="1")
-    os.environ.update(env)
+    os.environ.update(OMP_NUM_THREADS="1", OMPI_ALLOW_RUN_AS_ROOT="1", OMPI_ALLOW_RUN_AS_ROOT_CONFIRM="1")
     rows = []
+    known = dict(spec.partition("=")[::2] for spec in DEFAULT_CASES)
     for spec in a.case or DEFAULT_CASES:
-        name, _, sets = spec.partition("=")
+        name, eq, sets = spec.partition("=")
+        if not eq:  # a case of DEFAULT_CASES by its name
+            if name not in known:
+                sys.exit(f"lockstep: no case {name!r} (known: {', '.join(known)}; or NAME=KEY=VALUE;...)")
+            sets = known[name]
         case_sets = [s for s in sets.split(";") if s]
         probe = out / name / "probe"
         probe.mkdir(parents=True, exist_ok=True)

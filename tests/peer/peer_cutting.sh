@@ -49,8 +49,8 @@ set_of() {  # the parameter overrides of a case, ';' between two (regolith --set
     lever) echo 'material.lever_arm="contact_point"' ;;
     limit-total) echo 'material.limit_normal="total"' ;;
     cap-total) echo 'material.sliding_cap="spring_and_dashpot"' ;;
-    lammps-law) echo 'material.lever_arm="contact_point";material.limit_normal="total";material.sliding_cap="spring_and_dashpot"' ;;
-    lammps-exact) echo 'material.lever_arm="lammps_granular";material.limit_normal="total";material.sliding_cap="spring_and_dashpot"' ;;
+    lammps-law) echo "$(set_of lever);$(set_of limit-total);$(set_of cap-total)" ;;
+    lammps-exact) echo "material.lever_arm=\"lammps_granular\";$(set_of limit-total);$(set_of cap-total)" ;;
     lammps-exact-nudge-*) echo "$(set_of lammps-exact "$2");$(set_of "${1#lammps-exact-}" "$2")" ;;
     lammps-nudge-*) set_of "${1#lammps-}" "$2" ;;
     no-rolling) echo 'material.rolling_beta=0' ;;

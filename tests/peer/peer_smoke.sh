@@ -41,8 +41,7 @@ grep -q "| 1 g | same |" "$tmp/peer/peer_cutting.md" || { echo "peer_smoke: no r
 # to rounding over the first steps; read by default they part at once (the two readings differ
 # where a contact's dashpot outweighs its spring).
 "$here/lockstep.py" "${d%/same}/study" "$tmp/lockstep" --regolith "$1" --steps 1,30 \
-  --case 'lammps-exact=material.lever_arm="lammps_granular";material.limit_normal="total";material.sliding_cap="spring_and_dashpot"' \
-  --case 'same=' >"$tmp/lockstep.log" 2>&1 || { tail -n 20 "$tmp/lockstep.log"; exit 1; }
+  --case lammps-exact --case same >"$tmp/lockstep.log" 2>&1 || { tail -n 20 "$tmp/lockstep.log"; exit 1; }
 python3 - "$tmp/lockstep/lockstep.csv" <<'PY'
 import csv, sys
 # The yardstick: regolith against itself with its positions rounded to 15 digits (< 1e-15).
