@@ -9,7 +9,8 @@
 # state at the other gravities, and the rest of the sweep. Runs nice, 2 threads, one job at a time (a paper
 # cut on 2 threads beats two on one each while the specimen, which everything waits on, runs).
 # Copy finished records into the repository with tools/copy_records.sh DIR/paper (and
-# DIR/consolidation).
+# DIR/consolidation). Runs already recorded in data/records (a queue begun on another machine)
+# are copied in (`--reuse`), not run again.
 # Usage: tools/paper_queue.sh [DIR [REGOLITH]]   (default ../runs, build/bin/regolith)
 #   env THREADS (default 2): 1 while other work holds a core (two threads that sleep at barriers
 #   lose their turn to it); a run stopped and started again with other threads keeps its bits.
@@ -20,11 +21,14 @@ mkdir -p "$dir/bin" "$dir/manifests"
 cp "${2:-build/bin/regolith}" "$dir/bin/regolith"
 cp manifests/paper.toml manifests/consolidation.toml manifests/paper_blade_friction.toml \
   manifests/paper_blade_vdw.toml "$dir/manifests/"
+rm -rf "$dir/records" && cp -r data/records "$dir/records"
+reuse=()
+for r in "$dir"/records/*/; do reuse+=(--reuse "$r"); done
 export OMP_WAIT_POLICY=PASSIVE
 log="$dir/paper.log"
 step() {
   echo "$(date -u +%FT%TZ) paper queue: $*" | tee -a "$log"
-  nice -n 10 "$dir/bin/regolith" run "$@" --out "$dir" --jobs 1 --threads "${THREADS:-2}" >> "$log" 2>&1
+  nice -n 10 "$dir/bin/regolith" run "$@" --out "$dir" --jobs 1 --threads "${THREADS:-2}" "${reuse[@]}" >> "$log" 2>&1
   local rc=$?
   [ "$rc" = 130 ] && { echo "paper queue: interrupted" | tee -a "$log"; exit 130; }
   [ "$rc" = 0 ] || echo "paper queue: $1 ended with exit $rc; going on" | tee -a "$log"
