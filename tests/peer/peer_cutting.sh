@@ -5,7 +5,9 @@
 #     REGOLITH  default build/bin/regolith;  OUT  default build/peer-cutting;  JOBS  cuts at once (2)
 #   env: MANIFEST (default manifests/peer_cutting.toml), LMP (default lmp), CASES (default all:
 #        "same lever limit-total cap-total lammps-law lammps-exact no-rolling no-clamp pour nudge-1 nudge-2 nudge-3
-#        lammps-exact-nudge-1 lammps-exact-nudge-2 lammps-exact-nudge-3 lammps-nudge-1 lammps-nudge-2")
+#        lammps-exact-nudge-1 lammps-exact-nudge-2 lammps-exact-nudge-3 lammps-nudge-1 lammps-nudge-2 lammps-nudge-3
+#        thick-blade"), GRAVITIES (the runs' run.gravity values to cut, as written in their run.json,
+#        space-separated; default every run's)
 # Per run of the manifest (one per gravity), in OUT/peer/g<gravity>/:
 #   study       the study's own cut, on its consolidated ground (contact history kept)
 #   same        both codes on the exported ground (ground.data: no contact history)
@@ -16,8 +18,10 @@
 #   lammps-exact  regolith read exactly as LAMMPS (lever_arm = lammps_granular and the two limits):
 #               the two codes step in lockstep to rounding (tests/peer/lockstep.py)
 #   lammps-exact-nudge-1..3  lammps-exact with the blade speed nudged as nudge-1..3
-#   lammps-nudge-1..2  LAMMPS with the blade speed nudged as nudge-1..2 (regolith's cut is that
+#   lammps-nudge-1..3  LAMMPS with the blade speed nudged as nudge-1..3 (regolith's cut is that
 #               case's): LAMMPS's own spread
+#   thick-blade LAMMPS's blade block 20 x as thick (the smallest disk's radius against 0.05 of it)
+#               (regolith's cut is case same's): how much the block's shape moves LAMMPS's cut
 #   no-rolling  both codes without rolling resistance (beta = 0)
 #   no-clamp    both codes without the clamp F_n >= 0
 #   pour        both codes on LAMMPS's own poured packing (tests/peer/in.pour)
@@ -33,7 +37,7 @@ out=$(realpath -m "${2:-$root/build/peer-cutting}")
 jobs=${3:-2}
 manifest=${MANIFEST:-$root/manifests/peer_cutting.toml}
 lmp=${LMP:-lmp}
-cases=${CASES:-same lever limit-total cap-total lammps-law lammps-exact no-rolling no-clamp pour nudge-1 nudge-2 nudge-3 lammps-exact-nudge-1 lammps-exact-nudge-2 lammps-exact-nudge-3 lammps-nudge-1 lammps-nudge-2}
+cases=${CASES:-same lever limit-total cap-total lammps-law lammps-exact no-rolling no-clamp pour nudge-1 nudge-2 nudge-3 lammps-exact-nudge-1 lammps-exact-nudge-2 lammps-exact-nudge-3 lammps-nudge-1 lammps-nudge-2 lammps-nudge-3 thick-blade}
 if ! command -v "$lmp" >/dev/null; then
   echo "peer-cutting: LAMMPS ($lmp) is not installed (apt-get install lammps); skipped" >&2
   exit 77
@@ -62,7 +66,11 @@ print("cutting.speed=%.10g" % (v*f))' "$2/run.json" "$1" ;;
   esac
 }
 regolith_twin() {  # a case whose regolith cut is another case's (the same overrides): that case
-  case $1 in lammps-nudge-*) echo "${1#lammps-}" ;; esac
+  case $1 in lammps-nudge-*) echo "${1#lammps-}" ;; thick-blade) echo same ;; esac
+}
+lammps_only_vars() {  # LAMMPS variables a case sets beyond the export's (appended to its cut.vars; a later
+  # definition of an equal-style variable replaces the first)
+  case $1 in thick-blade) echo 'variable blade_thickness equal 20*${blade_thickness}  # case thick-blade: 20 x the export'"'"'s (r_min)' ;; esac
 }
 own_reading() {  # regolith read LAMMPS's way (or nudged): LAMMPS's cut is case same's
   case $1 in lever | limit-total | cap-total | lammps-law | lammps-exact* | nudge-*) return 0 ;; *) return 1 ;; esac
@@ -85,6 +93,7 @@ describe_case() {
     lammps-exact) echo "regolith read exactly as LAMMPS GRANULAR: velocity on the rims, pair torques at the contact point, wall torques on the rim; limits on the total normal force; spring + dashpot capped (in lockstep with LAMMPS to rounding: tests/peer/lockstep.py)" ;;
     lammps-exact-nudge-*) echo "case lammps-exact with the blade speed nudged ($(set_of "${1#lammps-exact-}" "$2")): that reading's own chaotic spread" ;;
     lammps-nudge-*) echo "LAMMPS with the blade speed nudged ($(set_of "$1" "$2"); regolith's cut is case ${1#lammps-}'s): LAMMPS's own chaotic spread" ;;
+    thick-blade) echo "LAMMPS's blade block 20 x thicker (the smallest disk's radius; the export's is 0.05 of it; regolith's cut is case same's): how much the block's shape moves LAMMPS's cut" ;;
     no-rolling) echo "both codes without rolling resistance (material.rolling_beta = 0)" ;;
     no-clamp) echo "both codes without the clamp of the normal force at >= 0" ;;
     pour) echo "both codes on LAMMPS's own packing: poured frictionless then settled with the law (tests/peer/in.pour)" ;;
@@ -102,6 +111,7 @@ for run in "$out/$study"/*/; do
   run=${run%/}
   [ -f "$run/result.json" ] || continue
   g=$(python3 -c 'import json,sys; print(json.load(open(sys.argv[1]))["parameters"]["run.gravity"])' "$run/run.json")
+  [ -z "${GRAVITIES:-}" ] || [[ " $GRAVITIES " == *" $g "* ]] || continue
   d="$out/peer/g$g"
   mkdir -p "$d"
   ln -sfn "$run" "$d/study"
@@ -125,6 +135,8 @@ for run in "$out/$study"/*/; do
     if ! own_reading "$c" && [ ! -f "$dir/cut.vars" ]; then
       "$regolith" peer export "$run" --ground "$ground" "${sets[@]}" --out "$dir"
     fi
+    extra=$(lammps_only_vars "$c")
+    if [ -n "$extra" ] && ! grep -qxF "$extra" "$dir/cut.vars"; then echo "$extra" >>"$dir/cut.vars"; fi
     mkdir -p "$dir"
     twin=$(regolith_twin "$c")
     if [ -n "$twin" ]; then  # regolith's cut is the twin case's own (run there)

@@ -1,9 +1,11 @@
 #!/usr/bin/env bash
-# make peer-cutting's pipeline on a tiny ground (tests/peer/data/tiny_peer.toml), cases "same" and
-# "nudge-1": the study, the export, both codes' cuts, a nudged cut and the report. Known answers:
-# at the first row, before anything has moved, the two codes see the very same overlaps, so the
-# blade's F_x, F_y and moment about the tip agree to rounding, and the nudged cut's first row is
-# the same cut's; the report sets regolith's two cuts (n = 2) beside LAMMPS's; and in lockstep,
+# make peer-cutting's pipeline on a tiny ground (tests/peer/data/tiny_peer.toml), cases "same",
+# "nudge-1" and "thick-blade": the study, the export, both codes' cuts, a nudged cut, LAMMPS's cut
+# with a thicker blade block and the report. Known answers: at the first row, before anything has
+# moved, the two codes see the very same overlaps, so the blade's F_x, F_y and moment about the
+# tip agree to rounding, and the nudged cut's first row is the same cut's, and so is the thick
+# block's (only its right face touches the disks at the start), whose left face LAMMPS drew at
+# x = -20 x the export's thickness; the report sets regolith's two cuts (n = 2) beside LAMMPS's; and in lockstep,
 # read exactly as LAMMPS, the two codes' disks part after 1 and 30 steps no more than regolith's
 # own do under a 1e-15 change of their positions. Exits 77
 # (skipped) without LAMMPS.
@@ -13,18 +15,27 @@ here=$(cd "$(dirname "$0")" && pwd)
 command -v "${LMP:-lmp}" >/dev/null || { echo "peer_smoke: no LAMMPS; skipped"; exit 77; }
 tmp=$(mktemp -d)
 trap 'rm -rf "$tmp"' EXIT
-MANIFEST="$here/data/tiny_peer.toml" CASES="same nudge-1" "$here/peer_cutting.sh" "$1" "$tmp" 1 >"$tmp/log" 2>&1 ||
+MANIFEST="$here/data/tiny_peer.toml" CASES="same nudge-1 thick-blade" "$here/peer_cutting.sh" "$1" "$tmp" 1 >"$tmp/log" 2>&1 ||
   { tail -n 30 "$tmp/log"; exit 1; }
 d=$(ls -d "$tmp"/peer/g*/same)
 for f in "$d/regolith/result.json" "$d/lammps/result.json" "$tmp/peer/ratios.csv" "$tmp/peer/comparison.csv" \
   "$tmp/peer/peer_cutting.png" "$tmp/peer/peer_cutting.md" "$tmp/peer/spread.csv" "${d%/same}/nudge-1/regolith/result.json"; do
   [ -s "$f" ] || { echo "peer_smoke: $f missing"; exit 1; }
 done
-python3 - "$d/regolith/series.csv" "$d/lammps/series.csv" "${d%/same}/nudge-1/regolith/series.csv" "$tmp/peer/spread.csv" <<'PY'
-import csv, sys
+python3 - "$d/regolith/series.csv" "$d/lammps/series.csv" "${d%/same}/nudge-1/regolith/series.csv" "$tmp/peer/spread.csv" \
+  "${d%/same}/thick-blade" <<'PY'
+import csv, re, sys
 a, b, n = (next(csv.DictReader(open(p))) for p in sys.argv[1:4])
 if a != n:
     sys.exit(f"peer_smoke: the nudged cut's first row is not the same cut's: {n} against {a}")
+thick = sys.argv[5]
+t = next(csv.DictReader(open(thick + "/lammps/series.csv")))
+if t != b:
+    sys.exit(f"peer_smoke: the thick blade's first row is not the thin one's: {t} against {b}")
+thin = float(re.search(r"^variable blade_thickness equal (\S+)", open(thick + "/cut.vars").read(), re.M).group(1))
+drawn = [float(x) for x in re.findall(r"^region\s+blade block ([-+.0-9e]+) ", open(thick + "/log.lammps").read(), re.M)]
+if not drawn or abs(drawn[-1] + 20 * thin) > 1e-9 * thin:
+    sys.exit(f"peer_smoke: the thick blade's left face should be at -20 x {thin}: LAMMPS drew {drawn}")
 spread = list(csv.DictReader(open(sys.argv[4])))
 if not spread or any(r["regolith_n"] != "2" for r in spread):
     sys.exit(f"peer_smoke: spread.csv should hold regolith's 2 cuts per value: {spread}")
