@@ -5,8 +5,8 @@
 # keep the bits; the copied binary stays the one that started). The order puts the runs that
 # say most soonest: one whole cut (1/6 g, terrestrial, seed 1: the shared specimen, its
 # consolidated ground and the cut), its lunar twin, the blade sensitivities at paper size (short
-# cuts on the 1/6 g and 5 g grounds, which make the 5 g ones), then 5 g, the ground's initial
-# state at the other gravities, and the rest of the sweep. Runs nice, 2 threads, one job at a time (a paper
+# cuts on the 1/6 g and 5 g grounds, which make the 5 g ones), the ground's initial state at the
+# other gravities, then 5 g, and the rest of the sweep. Runs nice, 2 threads, one job at a time (a paper
 # cut on 2 threads beats two on one each while the specimen, which everything waits on, runs).
 # Copy finished records into the repository with tools/copy_records.sh DIR/paper (and
 # DIR/consolidation). Runs already recorded in data/records (a queue begun on another machine)
@@ -40,8 +40,9 @@ step "$m/paper.toml" --only seed=1,gravity=0.1667
 # 1/6 g and 5 g grounds.
 step "$m/paper_blade_friction.toml"
 step "$m/paper_blade_vdw.toml"
-step "$m/paper.toml" --only seed=1,gravity=5
+# The ground's initial state at every gravity (minutes each once the specimen is made), then 5 g.
 step "$m/consolidation.toml"
+step "$m/paper.toml" --only seed=1,gravity=5
 step "$m/paper.toml" --only seed=1
 step "$m/paper.toml" --only gravity=0.1667
 step "$m/paper.toml" --only gravity=5

@@ -4,10 +4,9 @@
 #   tests/peer/peer_cutting.sh [REGOLITH [OUT [JOBS]]]
 #     REGOLITH  default build/bin/regolith;  OUT  default build/peer-cutting;  JOBS  cuts at once (2)
 #   env: MANIFEST (default manifests/peer_cutting.toml), LMP (default lmp), CASES (default all:
-#        "same lever limit-total cap-total lammps-law lammps-exact no-rolling no-clamp pour nudge-1 nudge-2 nudge-3
-#        lammps-exact-nudge-1 lammps-exact-nudge-2 lammps-exact-nudge-3 lammps-nudge-1 lammps-nudge-2 lammps-nudge-3
-#        thick-blade"), GRAVITIES (the runs' run.gravity values to cut, as written in their run.json,
-#        space-separated; default every run's)
+#        "same lever limit-total cap-total lammps-law lammps-exact no-rolling no-clamp pour thick-blade", and
+#        nudge-K, lammps-exact-nudge-K and lammps-nudge-K for K = 1..6), GRAVITIES (the runs' run.gravity values to cut, space-separated, as
+#        %g writes them: "0.1667 5"; default every run's)
 # Per run of the manifest (one per gravity), in OUT/peer/g<gravity>/:
 #   study       the study's own cut, on its consolidated ground (contact history kept)
 #   same        both codes on the exported ground (ground.data: no contact history)
@@ -17,16 +16,17 @@
 #   lammps-law  regolith with all three of LAMMPS's readings at once
 #   lammps-exact  regolith read exactly as LAMMPS (lever_arm = lammps_granular and the two limits):
 #               the two codes step in lockstep to rounding (tests/peer/lockstep.py)
-#   lammps-exact-nudge-1..3  lammps-exact with the blade speed nudged as nudge-1..3
-#   lammps-nudge-1..3  LAMMPS with the blade speed nudged as nudge-1..3 (regolith's cut is that
+#   lammps-exact-nudge-1..6  lammps-exact with the blade speed nudged as nudge-1..6
+#   lammps-nudge-1..6  LAMMPS with the blade speed nudged as nudge-1..6 (regolith's cut is that
 #               case's): LAMMPS's own spread
 #   thick-blade LAMMPS's blade block 20 x as thick (the smallest disk's radius against 0.05 of it)
 #               (regolith's cut is case same's): how much the block's shape moves LAMMPS's cut
 #   no-rolling  both codes without rolling resistance (beta = 0)
 #   no-clamp    both codes without the clamp F_n >= 0
 #   pour        both codes on LAMMPS's own poured packing (tests/peer/in.pour)
-#   nudge-1..3  regolith on the exported ground with the blade speed x (1 + 2e-9), x (1 - 2e-9),
-#               x (1 + 1e-6): how far the cut parts from itself (chaos), beside LAMMPS's `same`
+#   nudge-1..6  regolith on the exported ground with the blade speed x (1 + 2e-9), x (1 - 2e-9),
+#               x (1 + 1e-6), x (1 - 1e-6), x (1 + 5e-9), x (1 - 5e-9): how far the cut parts from
+#               itself (chaos), beside LAMMPS's `same`
 # then `regolith peer-report OUT/peer`: comparison.csv, ratios.csv, packing.csv, the figure and
 # peer_cutting.md. Exits 77 (skipped) without LAMMPS.
 set -euo pipefail
@@ -37,7 +37,7 @@ out=$(realpath -m "${2:-$root/build/peer-cutting}")
 jobs=${3:-2}
 manifest=${MANIFEST:-$root/manifests/peer_cutting.toml}
 lmp=${LMP:-lmp}
-cases=${CASES:-same lever limit-total cap-total lammps-law lammps-exact no-rolling no-clamp pour nudge-1 nudge-2 nudge-3 lammps-exact-nudge-1 lammps-exact-nudge-2 lammps-exact-nudge-3 lammps-nudge-1 lammps-nudge-2 lammps-nudge-3 thick-blade}
+cases=${CASES:-same lever limit-total cap-total lammps-law lammps-exact no-rolling no-clamp pour thick-blade $(for k in 1 2 3 4 5 6; do echo nudge-$k lammps-exact-nudge-$k lammps-nudge-$k; done)}
 if ! command -v "$lmp" >/dev/null; then
   echo "peer-cutting: LAMMPS ($lmp) is not installed (apt-get install lammps); skipped" >&2
   exit 77
@@ -61,7 +61,7 @@ set_of() {  # the parameter overrides of a case, ';' between two (regolith --set
     no-clamp) echo 'material.damping_clamp=false' ;;
     nudge-*)
       python3 -c 'import json,sys; v=json.load(open(sys.argv[1]))["parameters"]["cutting.speed"]
-f={"nudge-1":1+2e-9,"nudge-2":1-2e-9,"nudge-3":1+1e-6}[sys.argv[2]]
+f={"nudge-1":1+2e-9,"nudge-2":1-2e-9,"nudge-3":1+1e-6,"nudge-4":1-1e-6,"nudge-5":1+5e-9,"nudge-6":1-5e-9}[sys.argv[2]]
 print("cutting.speed=%.10g" % (v*f))' "$2/run.json" "$1" ;;
   esac
 }
@@ -111,7 +111,7 @@ for run in "$out/$study"/*/; do
   run=${run%/}
   [ -f "$run/result.json" ] || continue
   g=$(python3 -c 'import json,sys; print(json.load(open(sys.argv[1]))["parameters"]["run.gravity"])' "$run/run.json")
-  [ -z "${GRAVITIES:-}" ] || [[ " $GRAVITIES " == *" $g "* ]] || continue
+  [ -z "${GRAVITIES:-}" ] || [[ " $GRAVITIES " == *" $(printf %g "$g") "* ]] || continue
   d="$out/peer/g$g"
   mkdir -p "$d"
   ln -sfn "$run" "$d/study"
