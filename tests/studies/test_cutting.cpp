@@ -417,8 +417,12 @@ TEST_F(CuttingRun, AnInclinedBladeIsSetInPlaceWithNothingBehindOrUnderItAndItsCu
     const Vec2 along = (s.top0 - s.tip0).normalized(), forward(along.y(), -along.x());
     const double lead = 0.005 * std::tan(attack * std::numbers::pi / 180);
     EXPECT_NEAR(s.tip0.x(), std::max(0.0, lead), 1e-15);
-    if (attack > 0) EXPECT_LT(s.top0.x(), s.tip0.x());  // the top leans back
-    if (attack < 0) EXPECT_GT(s.top0.x(), s.tip0.x());
+    if (attack > 0) {
+      EXPECT_LT(s.top0.x(), s.tip0.x());  // the top leans back
+    }
+    if (attack < 0) {
+      EXPECT_GT(s.top0.x(), s.tip0.x());
+    }
     EXPECT_EQ(w.wall(w.wallIndex("left")).b, Vec2(0.0, s.tip0.y()));
     if (attack == 0.0) {
       EXPECT_EQ(s.removed, 0u);
