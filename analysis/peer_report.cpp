@@ -145,6 +145,11 @@ PeerSpread peerSpread(const std::vector<PeerCut>& cuts, double g, const std::str
   return s;
 }
 
+double PeerSpread::gapInStandardErrors() const {
+  if (n < 2 || lammps_n < 2) return kNaN;
+  return (lammps_mean - mean) / std::sqrt(sd * sd / static_cast<double>(n) + lammps_sd * lammps_sd / static_cast<double>(lammps_n));
+}
+
 void writePeerReport(const std::string& folder, const std::string& out) {
   const auto cuts = readPeerCuts(folder);
   fs::create_directories(out);
@@ -242,15 +247,16 @@ void writePeerReport(const std::string& folder, const std::string& out) {
     tables::CsvWriter csv((fs::path(out) / "spread.csv").string(),
                   {"gravity", "reading", "value", "regolith_n", "regolith_mean", "regolith_sd", "regolith_min",
                    "regolith_max", "lammps", "lammps_over_mean", "lammps_inside", "lammps_n", "lammps_mean",
-                   "lammps_sd"});
+                   "lammps_sd", "gap_in_standard_errors"});
     md += "\n## regolith against itself\n\nregolith's cut of the exported ground under one reading of the law "
           "(`same`: the default; `lammps-exact`: LAMMPS's) and its nudged cuts (`nudge-*`, `lammps-exact-nudge-*`: "
           "the blade speed changed by 2e-9 or 1e-6 of itself), n cuts: their mean, sample sd and range, beside "
           "LAMMPS's cut of the same ground, and LAMMPS against itself where its nudged cuts were run "
-          "(`lammps-nudge-*`: its cut of `same` and those, mean +/- sd (n)).\n\n"
+          "(`lammps-nudge-*`: its cut of `same` and those, mean +/- sd (n)), and LAMMPS's mean less regolith's in "
+          "their combined standard error (Welch's t).\n\n"
           "| g | reading | value | n | regolith mean +/- sd | regolith range | LAMMPS | LAMMPS / mean | inside the range "
-          "| LAMMPS mean +/- sd (n) |\n"
-          "|---|---|---|---|---|---|---|---|---|---|\n";
+          "| LAMMPS mean +/- sd (n) | gap / SE |\n"
+          "|---|---|---|---|---|---|---|---|---|---|---|\n";
     for (const auto& reading : readings)
       for (double g : gravities)
         for (const auto& v : peerCompared()) {
@@ -259,13 +265,15 @@ void writePeerReport(const std::string& folder, const std::string& out) {
           csv.row({tables::fmtNumber(g), reading, v, std::to_string(s.n), tables::fmtNumber(s.mean), tables::fmtNumber(s.sd),
                    tables::fmtNumber(s.min), tables::fmtNumber(s.max), tables::fmtNumber(s.lammps),
                    tables::fmtNumber(s.lammps / s.mean), s.lammpsInside() ? "true" : "false",
-                   std::to_string(s.lammps_n), tables::fmtNumber(s.lammps_mean), tables::fmtNumber(s.lammps_sd)});
-          md += fmt::format("| {} | {} | {} | {} | {} +/- {} | {}-{} | {} | {} | {} | {} |\n", gravityLabel(g), reading, v,
+                   std::to_string(s.lammps_n), tables::fmtNumber(s.lammps_mean), tables::fmtNumber(s.lammps_sd),
+                   tables::fmtNumber(s.gapInStandardErrors())});
+          md += fmt::format("| {} | {} | {} | {} | {} +/- {} | {}-{} | {} | {} | {} | {} | {} |\n", gravityLabel(g), reading, v,
                             s.n, fixed(s.mean, 2), fixed(s.sd, 2), fixed(s.min, 2), fixed(s.max, 2), fixed(s.lammps, 2),
                             fixed(s.lammps / s.mean, 3), s.lammpsInside() ? "yes" : "no",
                             s.lammps_n > 1 ? fmt::format("{} +/- {} ({})", fixed(s.lammps_mean, 2), fixed(s.lammps_sd, 2),
                                                          s.lammps_n)
-                                           : "-");
+                                           : "-",
+                            fixed(s.gapInStandardErrors(), 1));
         }
     csv.commit();
   }

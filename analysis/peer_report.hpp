@@ -41,6 +41,9 @@ struct PeerSpread {
   std::size_t lammps_n = 0;
   double lammps_mean = 0, lammps_sd = 0;
   bool lammpsInside() const { return lammps >= min && lammps <= max; }
+  // LAMMPS's mean less regolith's in their combined standard error, sqrt(sd^2/n + sd_L^2/n_L)
+  // (Welch's t); NaN unless each code has two cuts or more.
+  double gapInStandardErrors() const;
 };
 PeerSpread peerSpread(const std::vector<PeerCut>& cuts, double gravity, const std::string& value,
                       const std::string& reading = "same");

@@ -84,6 +84,16 @@ TEST(PeerReport, LammpsSpreadIsItsSameAndNudgedCuts) {
   EXPECT_DOUBLE_EQ(s.lammps_sd, 2.0);
   EXPECT_DOUBLE_EQ(s.lammps, 5.0);
   EXPECT_EQ(s.n, 1u);  // regolith's nudged cut of a LAMMPS nudge case is not one of regolith's nudges
+  EXPECT_TRUE(std::isnan(s.gapInStandardErrors()));  // one regolith cut: no spread to weigh the gap by
+}
+
+// The gap in standard errors (Welch's t): regolith 4, 5, 6 (mean 5, sd 1), LAMMPS 5, 7, 9 (mean
+// 7, sd 2): 2 / sqrt(1/3 + 4/3).
+TEST(PeerReport, GapInStandardErrorsIsWelchsT) {
+  const std::vector<PeerCut> cuts = {cut(1, "same", "regolith", 4.0),      cut(1, "nudge-1", "regolith", 5.0),
+                                     cut(1, "nudge-2", "regolith", 6.0),   cut(1, "same", "lammps", 5.0),
+                                     cut(1, "lammps-nudge-1", "lammps", 7.0), cut(1, "lammps-nudge-2", "lammps", 9.0)};
+  EXPECT_NEAR(peerSpread(cuts, 1, "energy_J_per_m").gapInStandardErrors(), 2.0 / std::sqrt(5.0 / 3.0), 1e-12);
 }
 
 // The report from a folder of two cuts: its tables, and a figure with both codes' curves drawn
