@@ -76,8 +76,8 @@ bench: build
 bench-peer: build
 	bash tests/bench/compare.sh $(BENCH_N) $(BENCH_STEPS)
 
-# The cutting test in regolith and LAMMPS on the same disks (docs/peer-cutting.md); about two
-# hours on two cores. Skipped, with a message, without LAMMPS (apt-get install lammps).
+# The cutting test in regolith and LAMMPS on the same disks (docs/peer-cutting.md); about two and a
+# half hours on two cores. Skipped, with a message, without LAMMPS (apt-get install lammps).
 peer-cutting: build
 	@bash tests/peer/peer_cutting.sh $(BUILD)/bin/regolith $(BUILD)/peer-cutting 2; rc=$$?; \
 	  if [ $$rc = 77 ]; then echo "make peer-cutting: skipped (no LAMMPS)"; else exit $$rc; fi
