@@ -4,9 +4,10 @@
 #   tests/peer/peer_cutting.sh [REGOLITH [OUT [JOBS]]]
 #     REGOLITH  default build/bin/regolith;  OUT  default build/peer-cutting;  JOBS  cuts at once (2)
 #   env: MANIFEST (default manifests/peer_cutting.toml), LMP (default lmp), CASES (default all:
-#        "same lever limit-total cap-total lammps-law lammps-exact no-rolling no-clamp pour thick-blade", and
-#        nudge-K, lammps-exact-nudge-K and lammps-nudge-K for K = 1..6), GRAVITIES (the runs' run.gravity values to cut, space-separated, as
-#        %g writes them: "0.1667 5"; default every run's)
+#        "same lever limit-total cap-total lammps-law lammps-exact no-rolling no-clamp pour
+#        thick-blade", and nudge-K, lammps-exact-nudge-K and lammps-nudge-K for K = 1..6),
+#        GRAVITIES (the runs' run.gravity values to cut, space-separated, as %g writes them:
+#        "0.1667 5"; default every run's)
 # Per run of the manifest (one per gravity), in OUT/peer/g<gravity>/:
 #   study       the study's own cut, on its consolidated ground (contact history kept)
 #   same        both codes on the exported ground (ground.data: no contact history)

@@ -5,10 +5,10 @@
 # moved, the two codes see the very same overlaps, so the blade's F_x, F_y and moment about the
 # tip agree to rounding, and the nudged cut's first row is the same cut's, and so is the thick
 # block's (only its right face touches the disks at the start), whose left face LAMMPS drew at
-# x = -20 x the export's thickness; the report sets regolith's two cuts (n = 2) beside LAMMPS's; and in lockstep,
-# read exactly as LAMMPS, the two codes' disks part after 1 and 30 steps no more than regolith's
-# own do under a 1e-15 change of their positions. Exits 77
-# (skipped) without LAMMPS.
+# x = -20 x the export's thickness; the report sets regolith's two cuts (n = 2) beside LAMMPS's;
+# and in lockstep, read exactly as LAMMPS, the two codes' disks part after 1 and 30 steps no more
+# than regolith's own do under a 1e-15 change of their positions. Exits 77 (skipped) without
+# LAMMPS.
 #   peer_smoke.sh REGOLITH
 set -euo pipefail
 here=$(cd "$(dirname "$0")" && pwd)
