@@ -513,6 +513,166 @@ std::vector<ReportBlock> earthmovingSection(const StudyData& s, const std::strin
   return out;
 }
 
+// The vdW increment of the initial peak, lunar - terrestrial, and its share of the lunar peak:
+// the DEM's (seed by seed) beside the earthmoving equation's under three pairs of envelopes —
+// the project's calibration, the paper's Table 3 (terrestrial c = 0), and the paper's
+// Section 5.1 reading (the terrestrial soil carrying the apparent cohesion it states, the lunar
+// that plus Table 3's vdW cohesion). The equation's increment is its cohesion term (the same
+// at every g) plus a weight term from the lunar envelope's steeper angle (in proportion to g):
+// which pair the DEM's numbers follow says which reading of the paper they support.
+std::vector<ReportBlock> cohesionReadingsSection(const StudyData& s, const std::string& ref) {
+  std::vector<ReportBlock> out;
+  const std::map<std::string, tables::Envelope> ours = tables::projectEnvelopes(), paper = paperEnvelopes(ref);
+  // From the paper's cutting table: its shares of the initial peak by gravity, and the terrestrial
+  // apparent cohesion (kPa) its text states and its calibration table does not.
+  double stated = kNaN;
+  std::map<double, double> paper_share;
+  if (const fs::path pcut = fs::path(ref) / "paper_cutting.csv"; fs::exists(pcut))
+    for (const auto& row : tables::readCsv(pcut.string()).rows) {
+      if (row.size() < 4) continue;
+      if (row[0] == "vdw_share_peak_force") paper_share[toNumber(row[1])] = toNumber(row[3]);
+      if (row[0] == "terrestrial_apparent_cohesion") stated = toNumber(row[3]);
+    }
+  struct Reading {
+    std::string name;
+    tables::Envelope terrestrial, lunar;
+  };
+  std::vector<Reading> readings;
+  if (ours.count("terrestrial") && ours.count("lunar"))
+    readings.push_back({"ours", ours.at("terrestrial"), ours.at("lunar")});
+  const tables::Envelope pt = paper.at("terrestrial"), pl = paper.at("lunar");
+  readings.push_back({"paper, Table 3", pt, pl});
+  if (std::isfinite(stated))
+    readings.push_back({"paper, Section 5.1", {pt.phi_deg, stated}, {pl.phi_deg, stated + pl.c_kPa - pt.c_kPa}});
+  const auto paperShareAt = [&](double g) {
+    for (const auto& [pg, v] : paper_share)
+      if (std::abs(pg - g) < 1e-3) return v;
+    return kNaN;
+  };
+  // One row per gravity, blade angle, depth and blade friction where both environments ran.
+  struct Group {
+    double g, attack, depth, blade_mu;
+    std::map<std::string, const StudyRun*> terrestrial, lunar;  // by seed
+  };
+  std::vector<Group> groups;
+  for (const auto& r : s.runs) {
+    if (r.environment != "terrestrial" && r.environment != "lunar") continue;
+    const CutInputs in = cutInputsOf(r);
+    auto it = std::find_if(groups.begin(), groups.end(), [&](const Group& gr) {
+      return gr.g == r.gravity && gr.attack == in.attack_deg && gr.depth == in.depth && gr.blade_mu == in.blade_mu;
+    });
+    if (it == groups.end()) it = groups.insert(groups.end(), Group{r.gravity, in.attack_deg, in.depth, in.blade_mu, {}, {}});
+    (r.environment == "lunar" ? it->lunar : it->terrestrial)[r.seed] = &r;
+  }
+  std::stable_sort(groups.begin(), groups.end(), [](const Group& a, const Group& b) {
+    return std::tuple(a.attack, a.depth, a.blade_mu, a.g) < std::tuple(b.attack, b.depth, b.blade_mu, b.g);
+  });
+  std::vector<std::vector<std::string>> rows;
+  // Per blade: the increments at its lowest and highest gravity, DEM first, then each reading.
+  std::map<std::tuple<double, double, double>, std::vector<std::pair<double, std::vector<double>>>> growth;
+  for (const Group& gr : groups) {
+    std::vector<double> shares;
+    for (const auto& [seed, l] : gr.lunar) {
+      const auto t = gr.terrestrial.find(seed);
+      if (t == gr.terrestrial.end()) continue;
+      const double pl = l->number("peak_force_N_per_m"), ptr = t->second->number("peak_force_N_per_m");
+      if (std::isfinite(pl) && std::isfinite(ptr)) shares.push_back((pl - ptr) / pl);
+    }
+    if (shares.empty()) continue;
+    std::vector<const StudyRun*> lr, tr;
+    for (const auto& [seed, r] : gr.lunar) lr.push_back(r);
+    for (const auto& [seed, r] : gr.terrestrial) tr.push_back(r);
+    const double dem_increment = runStat(lr, "peak_force_N_per_m").mean - runStat(tr, "peak_force_N_per_m").mean;
+    const tables::MeanSpread share = tables::meanSpread(shares);
+    std::vector<std::string> row{gravityLabel(gr.g), num(gr.attack), num(gr.depth), num(gr.blade_mu),
+                                 std::to_string(shares.size()),
+                                 share.n > 1 ? fmt::format("{} ± {}", num(share.mean, 3), num(share.sd, 2))
+                                             : num(share.mean, 3),
+                                 num(dem_increment, 4), num(paperShareAt(gr.g), 3)};
+    std::vector<double> increments{dem_increment};
+    const CutInputs in = cutInputsOf(*tr.front());
+    for (const Reading& rd : readings) {
+      const tables::EnvironmentIncrement e = tables::predictedIncrement(
+          rd.terrestrial, rd.lunar, in.density, gr.g, in.void_ratio, in.depth, in.attack_deg, in.blade_mu);
+      row.push_back(fmt::format("{} ({})", num(e.share, 3), num(e.increment, 4)));
+      increments.push_back(e.increment);
+    }
+    growth[{gr.attack, gr.depth, gr.blade_mu}].emplace_back(gr.g, std::move(increments));
+    rows.push_back(std::move(row));
+  }
+  if (rows.empty()) return out;
+  std::vector<std::string> header{"g", "attack angle (deg)", "depth (m)", "blade mu", "seeds paired",
+                                  "DEM share of the initial peak", "DEM lunar - terrestrial (N/m)", "paper's share"};
+  std::vector<std::string> envelopes;
+  for (const Reading& rd : readings) {
+    header.push_back("equation, " + rd.name + ": share (increment, N/m)");
+    envelopes.push_back(fmt::format("{}: terrestrial phi {} deg, c {} kPa; lunar phi {} deg, c {} kPa", rd.name,
+                                    num(rd.terrestrial.phi_deg, 3), num(rd.terrestrial.c_kPa, 3),
+                                    num(rd.lunar.phi_deg, 3), num(rd.lunar.c_kPa, 3)));
+  }
+  out.push_back(heading("The vdW increment by the earthmoving equation: which reading of the paper", 3));
+  out.push_back(para(fmt::format(
+      "The initial peak's vdW share, (lunar - terrestrial) / lunar seed by seed (mean ± sd over the paired seeds), "
+      "and the increment lunar - terrestrial of the seeds' mean peaks, beside the same from the earthmoving "
+      "equation (previous section) for the run's blade and ground under three pairs of envelopes: {}. The paper's "
+      "Table 3 gives its terrestrial soil no cohesion; its Section 5.1 states an apparent cohesion of {} kPa, read "
+      "here as carried by both soils, the lunar one adding Table 3's vdW cohesion on top. The equation's "
+      "increment is a cohesion term, the same at every g, plus a weight term from the lunar envelope's steeper "
+      "friction angle that grows in proportion to g.",
+      fmt::join(envelopes, "; "), num(stated, 3))));
+  out.push_back(table(header, rows));
+  std::vector<std::string> growth_text;
+  for (const auto& [blade, by_g] : growth) {
+    if (by_g.size() < 2) continue;
+    const auto lo = std::min_element(by_g.begin(), by_g.end()), hi = std::max_element(by_g.begin(), by_g.end());
+    std::vector<std::string> parts{fmt::format("DEM x{}", num(hi->second[0] / lo->second[0], 3))};
+    for (std::size_t k = 0; k < readings.size(); ++k)
+      parts.push_back(fmt::format("{} x{}", readings[k].name, num(hi->second[k + 1] / lo->second[k + 1], 3)));
+    growth_text.push_back(fmt::format("attack {} deg, depth {} m, blade mu {}: from {} g to {} g the increment grows {}",
+                                      num(std::get<0>(blade)), num(std::get<1>(blade)), num(std::get<2>(blade)),
+                                      gravityLabel(lo->first), gravityLabel(hi->first), fmt::join(parts, ", ")));
+  }
+  if (!growth_text.empty()) out.push_back(para(fmt::format("{}.", fmt::join(growth_text, "; "))));
+  // Read backwards: the terrestrial cohesion at which the equation gives a share, the lunar soil
+  // carrying it plus the reading's vdW cohesion.
+  std::vector<std::vector<std::string>> implied;
+  const tables::Envelope one_angle{pt.phi_deg, pl.c_kPa};  // the terrestrial angle, the lunar cohesion
+  for (const Group& gr : groups) {
+    const double target = paperShareAt(gr.g);
+    if (!std::isfinite(target) || gr.terrestrial.empty() || gr.lunar.empty()) continue;
+    const CutInputs in = cutInputsOf(*gr.terrestrial.begin()->second);
+    const auto cohesionFor = [&](const tables::Envelope& t, const tables::Envelope& l, double share) {
+      const double c = tables::impliedTerrestrialCohesion(t, l, share, in.density, gr.g, in.void_ratio, in.depth,
+                                                          in.attack_deg, in.blade_mu);
+      return std::isnan(c) ? std::string("none") : num(c, 3);
+    };
+    std::vector<double> shares;
+    for (const auto& [seed, l] : gr.lunar)
+      if (const auto t = gr.terrestrial.find(seed); t != gr.terrestrial.end())
+        shares.push_back((l->number("peak_force_N_per_m") - t->second->number("peak_force_N_per_m")) /
+                         l->number("peak_force_N_per_m"));
+    const double dem = shares.empty() ? kNaN : tables::meanSpread(shares).mean;
+    implied.push_back({gravityLabel(gr.g), num(gr.attack), num(gr.depth), num(gr.blade_mu), num(target, 3),
+                       cohesionFor(pt, pl, target), cohesionFor(pt, one_angle, target),
+                       num(dem, 3),
+                       ours.count("terrestrial") && ours.count("lunar")
+                           ? cohesionFor(ours.at("terrestrial"), ours.at("lunar"), dem)
+                           : std::string("-")});
+  }
+  if (!implied.empty()) {
+    out.push_back(para(fmt::format(
+        "Read backwards, the terrestrial cohesion c_T (kPa) at which the equation gives a share, the lunar soil "
+        "carrying c_T + {} kPa (Table 3's vdW cohesion; \"none\": no c_T from 0 to 100 kPa gives it): for the "
+        "paper's share with Table 3's friction angles ({} and {} deg), and with one angle in both ({} deg: vdW as "
+        "cohesion alone); for the DEM's share with our calibrated envelopes (whose terrestrial c is 0).",
+        num(pl.c_kPa - pt.c_kPa, 3), num(pt.phi_deg, 3), num(pl.phi_deg, 3), num(pt.phi_deg, 3))));
+    out.push_back(table({"g", "attack angle (deg)", "depth (m)", "blade mu", "paper's share",
+                         "c_T, Table 3's angles", "c_T, one angle", "DEM share", "c_T, our envelopes"},
+                        implied));
+  }
+  return out;
+}
+
 std::vector<ReportBlock> heapSurchargeSection(const StudyData& s, const std::string&) {
   std::vector<ReportBlock> out;
   const std::map<std::string, tables::Envelope> ours = tables::projectEnvelopes();

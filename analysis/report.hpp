@@ -65,6 +65,10 @@ std::optional<ReportBlock> cutSetupNote(const StudyData& s);
 std::optional<ReportBlock> peaksNotFoundNote(const StudyData& s);
 std::vector<ReportBlock> paperSection(const StudyData& s, const std::string& ref);
 std::vector<ReportBlock> earthmovingSection(const StudyData& s, const std::string& ref);
+// The vdW increment of the initial peak, DEM beside the equation under the project's envelopes,
+// the paper's Table 3 and its Section 5.1 (a terrestrial apparent cohesion): which reading the
+// DEM follows.
+std::vector<ReportBlock> cohesionReadingsSection(const StudyData& s, const std::string& ref);
 // The heap each cut pushed up, as the equation's surcharge, beside the force at the end of the
 // cut (the last `kLateTravel` of travel), where the heap is the one measured.
 inline constexpr double kLateTravel = 0.02;  // m

@@ -37,7 +37,7 @@ const std::vector<ScenarioView>& scenarioViews() {
                     "level that no single stick-slip event swings.",
        .setup = cutSetupNote,
        .runs_caveat = peaksNotFoundNote,
-       .sections = sectionsOf<Sections>(paperSection, earthmovingSection, heapSurchargeSection)},
+       .sections = sectionsOf<Sections>(paperSection, earthmovingSection, cohesionReadingsSection, heapSurchargeSection)},
       {.name = "repose",
        .feels_gravity = true,
        .calibrates = Calibrates::repose_angle,

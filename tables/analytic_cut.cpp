@@ -2,10 +2,13 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdint>
 #include <filesystem>
+#include <limits>
 #include <numbers>
 #include <stdexcept>
 
+#include <boost/math/tools/toms748_solve.hpp>
 #include <fmt/format.h>
 
 #include "tables/table_diff.hpp"
@@ -65,6 +68,37 @@ EarthmovingForce predictedCut(const Envelope& e, double rho, double g_factor, do
                            .friction_deg = e.phi_deg,
                            .cohesion = 1e3 * e.c_kPa,
                            .surcharge = surcharge});
+}
+
+EnvironmentIncrement predictedIncrement(const Envelope& terrestrial, const Envelope& lunar, double rho,
+                                        double g_factor, double void_ratio, double depth, double attack_deg,
+                                        double blade_mu) {
+  EnvironmentIncrement out;
+  out.terrestrial = predictedCut(terrestrial, rho, g_factor, void_ratio, depth, attack_deg, blade_mu).horizontal;
+  out.lunar = predictedCut(lunar, rho, g_factor, void_ratio, depth, attack_deg, blade_mu).horizontal;
+  out.increment = out.lunar - out.terrestrial;
+  out.share = out.increment / out.lunar;
+  return out;
+}
+
+double impliedTerrestrialCohesion(const Envelope& terrestrial, const Envelope& lunar, double share, double rho,
+                                  double g_factor, double void_ratio, double depth, double attack_deg,
+                                  double blade_mu) {
+  const double added = lunar.c_kPa - terrestrial.c_kPa;
+  const auto gap = [&](double c) {
+    return predictedIncrement({terrestrial.phi_deg, c}, {lunar.phi_deg, c + added}, rho, g_factor, void_ratio, depth,
+                              attack_deg, blade_mu)
+               .share -
+           share;
+  };
+  constexpr double kMax = 100.0;
+  const double at0 = gap(0.0), atMax = gap(kMax);
+  if (!std::isfinite(share) || at0 * atMax > 0) return std::numeric_limits<double>::quiet_NaN();
+  if (at0 == 0) return 0.0;
+  std::uintmax_t iterations = 100;
+  const auto [lo, hi] = boost::math::tools::toms748_solve(gap, 0.0, kMax, at0, atMax,
+                                                          boost::math::tools::eps_tolerance<double>(40), iterations);
+  return 0.5 * (lo + hi);
 }
 
 HeapCut predictedCutWithHeap(const Envelope& e, double rho, double g_factor, double void_ratio, double depth,

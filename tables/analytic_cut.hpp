@@ -29,6 +29,28 @@ std::map<std::string, Envelope> envelopesFrom(const std::string& mohr_coulomb_cs
 EarthmovingForce predictedCut(const Envelope& e, double rho, double g_factor, double void_ratio, double depth,
                               double attack_deg, double blade_mu, double surcharge = 0);
 
+// What the equation says vdW adds to a cut: the same blade in the same ground (rho, e) read
+// with a terrestrial and a lunar envelope; lunar - terrestrial and its share of the lunar force,
+// as vdw_fraction.csv reads the DEM's. With equal friction angles the increment is the cohesion
+// term alone, the same at every g; a lunar angle above the terrestrial one adds a weight term
+// that grows in proportion to g.
+struct EnvironmentIncrement {
+  double terrestrial = 0, lunar = 0;  // horizontal force, N/m
+  double increment = 0;               // lunar - terrestrial, N/m
+  double share = 0;                   // increment / lunar
+};
+EnvironmentIncrement predictedIncrement(const Envelope& terrestrial, const Envelope& lunar, double rho,
+                                        double g_factor, double void_ratio, double depth, double attack_deg,
+                                        double blade_mu);
+
+// The terrestrial cohesion c_T (kPa) at which the equation's share equals `share`, with the
+// lunar soil carrying c_T plus (lunar.c_kPa - terrestrial.c_kPa) and each its own friction
+// angle (the envelopes' c_kPa are read only for that difference). The share falls as c_T grows;
+// NaN where `share` lies outside what c_T in [0, 100] kPa gives.
+double impliedTerrestrialCohesion(const Envelope& terrestrial, const Envelope& lunar, double share, double rho,
+                                  double g_factor, double void_ratio, double depth, double attack_deg,
+                                  double blade_mu);
+
 // The heap pushed up ahead of the blade as the equation's surcharge q (the paper's trapezium
 // load): the weight per area of the soil above the initial surface over the failure wedge's top,
 // from where the blade meets the surface (x_tip - d tan attack) to where the failure plane does

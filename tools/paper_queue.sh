@@ -6,7 +6,7 @@
 # say most soonest: one whole cut (1/6 g, terrestrial, seed 1: the shared specimen, its
 # consolidated ground and the cut), its lunar twin, the blade sensitivities at paper size (short
 # cuts on the 1/6 g and 5 g grounds, which make the 5 g ones), the ground's initial state at the
-# other gravities, then 5 g, and the rest of the sweep. Runs nice, 2 threads, one job at a time (a paper
+# other gravities, then 5 g, and the rest of the sweep. Runs nice, 2 threads, one job at a time by default (a paper
 # cut on 2 threads beats two on one each while the specimen, which everything waits on, runs).
 # Copy finished records into the repository with tools/copy_records.sh DIR/paper (and
 # DIR/consolidation). Runs already recorded in data/records (a queue begun on another machine)
@@ -14,6 +14,9 @@
 # Usage: tools/paper_queue.sh [DIR [REGOLITH]]   (default ../runs, build/bin/regolith)
 #   env THREADS (default 2): 1 while other work holds a core (two threads that sleep at barriers
 #   lose their turn to it); a run stopped and started again with other threads keeps its bits.
+#   env JOBS (default 1): runs at a time. JOBS=2 THREADS=1 once the specimen is made: two
+#   one-thread cuts step ≈ as fast together as one on two threads, and a build or test on one
+#   core slows one of them by half instead of stalling both threads at every barrier.
 set -uo pipefail
 cd "$(dirname "$0")/.."
 dir=$(realpath -m "${1:-../runs}")
@@ -28,7 +31,7 @@ export OMP_WAIT_POLICY=PASSIVE
 log="$dir/paper.log"
 step() {
   echo "$(date -u +%FT%TZ) paper queue: $*" | tee -a "$log"
-  nice -n 10 "$dir/bin/regolith" run "$@" --out "$dir" --jobs 1 --threads "${THREADS:-2}" "${reuse[@]}" >> "$log" 2>&1
+  nice -n 10 "$dir/bin/regolith" run "$@" --out "$dir" --jobs "${JOBS:-1}" --threads "${THREADS:-2}" "${reuse[@]}" >> "$log" 2>&1
   local rc=$?
   [ "$rc" = 130 ] && { echo "paper queue: interrupted" | tee -a "$log"; exit 130; }
   [ "$rc" = 0 ] || echo "paper queue: $1 ended with exit $rc; going on" | tee -a "$log"

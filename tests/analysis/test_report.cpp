@@ -8,11 +8,15 @@
 #include <set>
 #include <sstream>
 
+#include <fmt/format.h>
+
 #include "analysis/excavator.hpp"
 #include "analysis/figures.hpp"
 #include "analysis/report.hpp"
 #include "analysis/scenario_views.hpp"
 #include "analysis/study_data.hpp"
+#include "tables/analytic_cut.hpp"
+#include "tables/reductions.hpp"
 #include "tables/results.hpp"
 #include "tables/table_diff.hpp"
 #include "tests/analysis/fixture.hpp"
@@ -170,6 +174,10 @@ TEST(Report, MarkdownAndHtmlHoldTablesFiguresAndThePaper) {
   writeTextAtomically(ref + "/paper_calibration.csv",
                       "test,environment,quantity,value,unit,note\nbiaxial,terrestrial,peak "
                       "friction angle,38.8,deg,\n");
+  writeTextAtomically(ref + "/paper_cutting.csv",
+                      "quantity,gravity,environment,value,unit,where in the paper,note\n"
+                      "vdw_share_peak_force,0.1667,,0.214,-,Section 5.1,\n"
+                      "terrestrial_apparent_cohesion,,terrestrial,0.86,kPa,Section 5.1,\n");
   ReportOptions o;
   o.reference_dir = ref;
   ASSERT_EQ(runReport(dir, o), 0);
@@ -201,6 +209,42 @@ TEST(Report, MarkdownAndHtmlHoldTablesFiguresAndThePaper) {
   EXPECT_NE(md.find("| cutting depth | z | 0.02 | 0.07 | m | x 0.286 |"), std::string::npos);
   EXPECT_NE(md.find("| particle density | rho | 2600 | 2600 | kg/m^3 | same |"), std::string::npos);
   EXPECT_NE(md.find("Rankine"), std::string::npos);
+  // The vdW increment by the equation: the DEM's share seed by seed, the equation's under the
+  // paper's Table 3 (38.8 deg, c 0; the built-in lunar 42.6 deg, 0.2 kPa) and its Section 5.1
+  // reading (c_T 0.86, c_L 1.06 kPa), and the cohesion the paper's 1/6 g share implies.
+  EXPECT_NE(md.find("### The vdW increment by the earthmoving equation: which reading of the paper"), std::string::npos);
+  EXPECT_NE(md.find("paper, Section 5.1: terrestrial phi 38.8 deg, c 0.86 kPa; lunar phi 42.6 deg, c 1.06 kPa"),
+            std::string::npos);
+  {
+    const StudyData st = loadStudy(dir);
+    const StudyRun* t = st.select("terrestrial", 0.1667).front();
+    const CutInputs in = cutInputsOf(*t);
+    std::vector<double> shares;
+    for (const std::string& seed : st.seeds) {
+      double pt = NAN, pl = NAN;
+      for (const auto& r : st.runs)
+        if (r.seed == seed && std::abs(r.gravity - 0.1667) < 1e-9)
+          (r.environment == "lunar" ? pl : pt) = r.number("peak_force_N_per_m");
+      shares.push_back((pl - pt) / pl);
+    }
+    const MeanSpread dem = meanSpread(shares);
+    const EnvironmentIncrement table3 =
+        predictedIncrement({38.8, 0}, {42.6, 0.2}, in.density, 0.1667, in.void_ratio, in.depth, 0, in.blade_mu);
+    const EnvironmentIncrement stated =
+        predictedIncrement({38.8, 0.86}, {42.6, 1.06}, in.density, 0.1667, in.void_ratio, in.depth, 0, in.blade_mu);
+    const auto g3 = [](double v, int sig) { return fmt::format("{:.{}g}", v, sig); };
+    const std::string row = fmt::format("| 1/6 | 0 | 0.02 | {} | 2 | {} ± {} |", g3(in.blade_mu, 4), g3(dem.mean, 3),
+                                        g3(dem.sd, 2));
+    EXPECT_NE(md.find(row), std::string::npos) << row << "\n" << md;
+    EXPECT_NE(md.find(fmt::format(" | {} ({}) | {} ({}) |\n", g3(table3.share, 3), g3(table3.increment, 4),
+                                  g3(stated.share, 3), g3(stated.increment, 4))),
+              std::string::npos);
+    const double c = impliedTerrestrialCohesion({38.8, 0}, {38.8, 0.2}, 0.214, in.density, 0.1667, in.void_ratio,
+                                                in.depth, 0, in.blade_mu);
+    EXPECT_GT(c, 0.0);
+    EXPECT_NE(md.find(fmt::format("| 1/6 | 0 | 0.02 | {} | 0.214 | ", g3(in.blade_mu, 4))), std::string::npos);
+    EXPECT_NE(md.find(fmt::format("| {} | {} |", g3(c, 3), g3(dem.mean, 3))), std::string::npos);
+  }
   // The heap as surcharge: each environment and gravity, both seeds, the fixture's blade.
   EXPECT_NE(md.find("### The heap as surcharge, at the end of the cut"), std::string::npos);
   EXPECT_NE(md.find("| terrestrial | 1/6 | 0 | 0.02 | 2 |"), std::string::npos) << md;

@@ -176,3 +176,49 @@ TEST(HeapSurcharge, TheWedgesSpanAndItsSurchargeAreSolvedTogether) {
   EXPECT_EQ(again.horizontal, c.force.horizontal);
   EXPECT_GT(c.iterations, 1);
 }
+
+TEST(EnvironmentIncrement, RankinesWedgeGivesTheCohesionTermAtEveryGravityAndAFrictionTermInProportionToIt) {
+  // Smooth vertical blade: P = gamma d^2 Kp / 2 + 2 c d sqrt(Kp) (Rankine). With one friction
+  // angle in both environments the lunar increment is the cohesion term, the same at 1/6 g and
+  // 5 g, and its share of the lunar force falls as the weight term grows.
+  const double rho = 2600, e = 0.22, d = 0.07, phi = 40.0, c_kPa = 0.5, kp = rankineKp(phi);
+  for (const double g : {1.0 / 6.0, 5.0}) {
+    const double gamma = rho * 9.8 * g / (1 + e), weight = 0.5 * gamma * d * d * kp,
+                 cohesion = 2 * 1e3 * c_kPa * d * std::sqrt(kp);
+    const EnvironmentIncrement i = predictedIncrement({phi, 0.0}, {phi, c_kPa}, rho, g, e, d, 0.0, 0.0);
+    EXPECT_NEAR(i.terrestrial, weight, 1e-6 * weight) << g;
+    EXPECT_NEAR(i.increment, cohesion, 1e-6 * cohesion) << g;
+    EXPECT_NEAR(i.share, cohesion / (weight + cohesion), 1e-6) << g;
+  }
+  // The same envelope in both: nothing added.
+  const EnvironmentIncrement none = predictedIncrement({phi, c_kPa}, {phi, c_kPa}, rho, 1.0, e, d, 0.0, 0.5);
+  EXPECT_EQ(none.increment, 0.0);
+  EXPECT_EQ(none.share, 0.0);
+  // No cohesion, a steeper lunar angle: the increment is the weight terms' difference, 30 x from
+  // 1/6 g to 5 g, and its share the same at both.
+  const auto low = predictedIncrement({38.8, 0.0}, {42.6, 0.0}, rho, 1.0 / 6.0, e, d, 0.0, 0.0);
+  const auto high = predictedIncrement({38.8, 0.0}, {42.6, 0.0}, rho, 5.0, e, d, 0.0, 0.0);
+  EXPECT_NEAR(high.increment / low.increment, 30.0, 1e-6);
+  EXPECT_NEAR(low.share, 1 - rankineKp(38.8) / rankineKp(42.6), 1e-6);
+  EXPECT_NEAR(high.share, low.share, 1e-9);
+}
+
+TEST(EnvironmentIncrement, TheImpliedTerrestrialCohesionGivesBackTheShareItWasReadFrom) {
+  const Envelope t{38.8, 0.0}, l{42.6, 0.2};
+  for (const double g : {1.0 / 6.0, 1.0}) {
+    for (const double c : {0.0, 0.35, 0.86, 4.0}) {
+      const double share = predictedIncrement({38.8, c}, {42.6, c + 0.2}, 2600, g, 0.22, 0.07, 0.0, 0.5).share;
+      EXPECT_NEAR(impliedTerrestrialCohesion(t, l, share, 2600, g, 0.22, 0.07, 0.0, 0.5), c, 1e-6) << g << " " << c;
+    }
+    // A share above the cohesionless soil's, or below what any cohesion gives, has none.
+    const double at0 = predictedIncrement(t, l, 2600, g, 0.22, 0.07, 0.0, 0.5).share;
+    EXPECT_TRUE(std::isnan(impliedTerrestrialCohesion(t, l, at0 + 0.01, 2600, g, 0.22, 0.07, 0.0, 0.5)));
+    EXPECT_TRUE(std::isnan(impliedTerrestrialCohesion(t, l, 0.01, 2600, g, 0.22, 0.07, 0.0, 0.5)));
+  }
+  // One friction angle in both (vdW as cohesion alone), Rankine's wedge: the share is
+  // 2 dc d sqrt(Kp) / (gamma d^2 Kp / 2 + 2 (c + dc) d sqrt(Kp)) by hand, for c = 0.5 kPa.
+  const double rho = 2600, e = 0.22, d = 0.07, kp = rankineKp(40.0), gamma = rho * 9.8 / (1 + e), dc = 200.0;
+  const double c = 500.0,
+               share = 2 * dc * d * std::sqrt(kp) / (0.5 * gamma * d * d * kp + 2 * (c + dc) * d * std::sqrt(kp));
+  EXPECT_NEAR(impliedTerrestrialCohesion({40.0, 0.0}, {40.0, 0.2}, share, rho, 1.0, e, d, 0.0, 0.0), c / 1e3, 1e-6);
+}
