@@ -52,6 +52,11 @@ const std::vector<FigureFile>& catalogue() {
       {"vdw_share.png",
        "Share of van der Waals attraction, (X_lunar - X_terrestrial) / X_lunar, in peak force, "
        "peak moment and energy (paper Figs. 15, 20, 23)."},
+      {"vdw_increment.png",
+       "What van der Waals attraction adds, X_lunar - X_terrestrial seed by seed, to the initial peak force, "
+       "the peak moment and the energy against gravity (points: mean over the paired seeds, sd bars), the force "
+       "beside the earthmoving equation's increment (lines: the project's calibrated envelopes, solid; the "
+       "paper's Table 3, dashed) (paper Figs. 15, 20, 23)."},
       {"coordination.png", "Final coordination number against gravity (paper Fig. 16)."},
       {"initial_stress.png",
        "Initial stress of the consolidated ground: sigma_v, sigma_h and K0 against depth (paper "
@@ -438,6 +443,68 @@ void vdwFigure(const StudyData& s, const std::string& out, const FigureOptions& 
   if (!panels.empty())
     save(out, "vdw_share.png", drawCharts(panels, o.panel_width * 3 / 4, o.panel_height, 3),
          written);
+}
+
+// lunar - terrestrial against gravity, seed-paired, as the paper draws its "additional" force,
+// moment and energy; the force with the equation's increment beside it.
+void vdwIncrementFigure(const StudyData& s, const std::string& out, const FigureOptions& o,
+                        std::vector<FigureFile>& written) {
+  if (s.gravities.size() < 2 || s.runs.empty()) return;
+  const double gmax = s.gravities.back();
+  double energy_at = s.runs.front().parameter("cutting.energy_at", kNaN);
+  std::vector<ChartPanel> panels;
+  for (const auto& [column, title, ylabel] : std::vector<std::tuple<std::string, std::string, std::string>>{
+           {"peak_force_N_per_m", "added to the initial peak force", "lunar - terrestrial F_x (N/m)"},
+           {"peak_moment_Nm_per_m", "added to the peak moment", "lunar - terrestrial M (N m/m)"},
+           {"energy_J_per_m",
+            std::isfinite(energy_at) ? fmt::format("added to W at s = {:.4g} m", energy_at) : "added to W",
+            "lunar - terrestrial W (J/m)"}}) {
+    ChartPanel p;
+    p.title = title + seedNote(s);
+    p.xlabel = "gravity (multiples of 9.8 m/s^2)";
+    p.ylabel = ylabel;
+    p.zero_line = true;
+    PlotSeries pts;
+    pts.label = "DEM";
+    pts.colour = environmentColour("lunar");
+    pts.markers = true;
+    for (double g : s.gravities) {
+      const std::vector<double> d = pairedIncrements(s, g, column);
+      if (d.empty()) continue;
+      const tables::MeanSpread m = tables::meanSpread(d);
+      addMean(pts, g, Stat{m.mean, m.sd, m.n});
+    }
+    dropEmptyBars(pts);
+    if (pts.x.size() < 2) continue;
+    p.series.push_back(pts);
+    if (column == "peak_force_N_per_m") {
+      const auto ours = tables::projectEnvelopes(), paper = paperEnvelopes(o.reference_dir);
+      const CutInputs in = cutInputsOf(s.runs.front());
+      for (const auto& [envelopes, which, dashed] :
+           {std::tuple{&ours, "equation, our envelopes", false}, std::tuple{&paper, "equation, paper's Table 3", true}}) {
+        if (!envelopes->count("terrestrial") || !envelopes->count("lunar")) continue;
+        PlotSeries line;
+        line.label = which;
+        line.colour = environmentColour("lunar");
+        line.dashed = dashed;
+        line.width = 1.5;
+        for (int k = 0; k <= 40; ++k) {
+          const double g = gmax * 1.02 * k / 40.0;
+          line.x.push_back(g);
+          line.y.push_back(tables::predictedIncrement(envelopes->at("terrestrial"), envelopes->at("lunar"), in.density,
+                                                      g, in.void_ratio, in.depth, in.attack_deg, in.blade_mu)
+                               .increment);
+        }
+        p.series.push_back(line);
+      }
+    }
+    p.fixed_x = true;
+    p.x_min = 0;
+    p.x_max = gmax * 1.05;
+    panels.push_back(p);
+  }
+  if (!panels.empty())
+    save(out, "vdw_increment.png", drawCharts(panels, o.panel_width * 3 / 4, o.panel_height, 3), written);
 }
 
 void stressFigure(const StudyData& s, const std::string& out, const FigureOptions& o,
@@ -1077,6 +1144,7 @@ void cuttingFigures(const StudyData& s, const std::string& out_dir, const Figure
   guarded("evolution", [&] { evolutionFigures(s, out_dir, o, written); });
   guarded("gravity", [&] { gravityFigures(s, out_dir, o, written); });
   guarded("vdW share", [&] { vdwFigure(s, out_dir, o, written); });
+  guarded("vdW increment", [&] { vdwIncrementFigure(s, out_dir, o, written); });
   guarded("initial stress", [&] { stressFigure(s, out_dir, o, written); });
   guarded("heap", [&] { heapFigure(s, out_dir, o, written); });
   if (o.fields) guarded("field maps", [&] { fieldFigures(s, out_dir, o, written); });

@@ -222,6 +222,19 @@ Stat seedStat(const StudyData& s, const std::string& environment, double gravity
   return runStat(s.select(environment, gravity), column);
 }
 
+std::vector<double> pairedIncrements(const StudyData& s, double gravity, const std::string& column) {
+  std::vector<double> out;
+  const auto terrestrial = s.select("terrestrial", gravity), lunar = s.select("lunar", gravity);
+  for (const StudyRun* l : lunar)
+    for (const StudyRun* t : terrestrial)
+      if (t->seed == l->seed) {
+        const double d = l->number(column) - t->number(column);
+        if (std::isfinite(d)) out.push_back(d);
+        break;
+      }
+  return out;
+}
+
 Stat runStat(const std::vector<const StudyRun*>& runs, const std::string& column) {
   std::vector<double> v;
   for (const StudyRun* r : runs) {

@@ -79,6 +79,10 @@ Stat seedStat(const StudyData& s, const std::string& environment, double gravity
 // The same over any runs (NaN values left out).
 Stat runStat(const std::vector<const StudyRun*>& runs, const std::string& column);
 
+// Seed by seed at one gravity, lunar - terrestrial of a summary column (the seeds that ran in
+// both environments; NaN values left out): the vdW increment the paper draws against gravity.
+std::vector<double> pairedIncrements(const StudyData& s, double gravity, const std::string& column);
+
 // "0.1667" -> "1/6"; other gravities as they print.
 std::string gravityLabel(double g);
 

@@ -18,6 +18,7 @@
 #include "analysis/image.hpp"
 #include "analysis/paper_reference.hpp"
 #include "analysis/study_data.hpp"
+#include "tables/reductions.hpp"
 #include "tables/run_filter.hpp"
 #include "tests/analysis/fixture.hpp"
 #include "tests/analysis/pixels.hpp"
@@ -112,6 +113,12 @@ TEST(Figures, StudyLoadsAxesSeedsAndStats) {
   EXPECT_EQ(st.n, 2u);
   EXPECT_NEAR(st.mean, 115.0, 1e-9);  // the seeds are 115 (1 -/+ 3 %)
   EXPECT_NEAR(st.sd, 115.0 * 0.03 * std::sqrt(2.0), 1e-9);
+  // lunar - terrestrial seed by seed: (40 + 110 g - 115 g) (1 -/+ 3 %).
+  const MeanSpread added = meanSpread(pairedIncrements(s, 1.0, "peak_force_N_per_m"));
+  EXPECT_EQ(added.n, 2u);
+  EXPECT_NEAR(added.mean, 35.0, 1e-9);
+  EXPECT_NEAR(added.sd, 35.0 * 0.03 * std::sqrt(2.0), 1e-9);
+  EXPECT_TRUE(pairedIncrements(s, 3.0, "peak_force_N_per_m").empty());  // no such gravity
   EXPECT_EQ(gravityLabel(0.1667), "1/6");
   EXPECT_EQ(gravityLabel(2), "2");
   fs::remove_all(out);
@@ -134,6 +141,7 @@ TEST(Figures, EveryFigureIsWrittenAtItsSizeAndIsNotBlank) {
       {"gravity_analytic.png", {400, 260}},
       {"coordination.png", {400, 260}},
       {"vdw_share.png", {900, 260}},
+      {"vdw_increment.png", {900, 260}},
       {"initial_stress.png", {900, 325}},
       {"heap.png", {800, 260}},
       {"fields_displacement.png", {760, 510}},
@@ -143,6 +151,15 @@ TEST(Figures, EveryFigureIsWrittenAtItsSizeAndIsNotBlank) {
   for (const auto& [name, size] : expected)
     expectDrawing(dir + "/" + name, size.first, size.second);
   EXPECT_EQ(listFigures(dir).size(), expected.size());
+  // The vdW increment: three panels (force, moment, energy), the DEM's points in lunar colour in
+  // each, the force's panel with the equation's two lines too.
+  const RgbImage inc = readPng(dir + "/vdw_increment.png");
+  int in_panel[3];
+  for (int k = 0; k < 3; ++k) {
+    in_panel[k] = countNear(inc, environmentColour("lunar"), 300 * k, 0, 300 * (k + 1), 260);
+    EXPECT_GT(in_panel[k], kDrawn) << k;
+  }
+  EXPECT_GT(in_panel[0], in_panel[1]);
   fs::remove_all(out);
 }
 
