@@ -291,84 +291,90 @@ void World::computeForces(double dt_h, double kick) {
   constexpr std::size_t kBlock = 512;
   const std::size_t blocks = (ns + kBlock - 1) / kBlock;
   const PairKernel kernel = pair_kernel_;
-#pragma omp parallel for schedule(static) num_threads(threads_) if (n > kSerialBelow)
-  for (std::size_t blk = 0; blk < blocks; ++blk)
-    pairForces(kernel, law, view, dt_h, blk * kBlock, std::min(ns, (blk + 1) * kBlock));
-
-  // Disk–wall contacts: the disk is body i, the wall body j.
   const std::size_t nw = w_particle_.size();
-#pragma omp parallel for schedule(static) num_threads(threads_) if (n > kSerialBelow)
-  for (std::size_t s = 0; s < nw; ++s) {
-    const std::uint32_t i = w_particle_[s];
-    const Wall& wall = walls_[w_wall_[s]];
-    const Vec2 c(p_.x[i], p_.y[i]);
-    const Vec2 q = closestOnSegment(wall.a, wall.b, c);
-    const Vec2 dq = q - c;
-    const double d2 = dq.squaredNorm();
-    if (d2 >= p_.r[i] * p_.r[i] || d2 == 0.0) {
-      wh_fs_[s] = wh_mr_[s] = 0.0;
-      ws_fx_[s] = ws_fy_[s] = ws_tq_[s] = ws_mr_[s] = 0.0;
-      ws_touch_[s] = 0;
-      continue;
-    }
-    const double d = std::sqrt(d2);
-    const double nx = dq.x() / d, ny = dq.y() / d;
-    const double tx = -ny, ty = nx;
-    const double dvx = wall.velocity.x() - p_.vx[i], dvy = wall.velocity.y() - p_.vy[i];
-    ContactKinematics k;
-    k.overlap = p_.r[i] - d;
-    k.rbar = p_.r[i];
-    k.m_eff = p_.m[i];
-    k.vn = dvx * nx + dvy * ny;
-    const ContactLaw& wlaw = wall_laws_[w_wall_[s]];
-    const double arm = wlaw.leverArm(p_.r[i], k.overlap);
-    k.vt = dvx * tx + dvy * ty - p_.w[i] * arm;
-    k.dw = p_.w[i];
-    ContactHistory h{wh_fs_[s], wh_mr_[s]};
-    const ContactForces f = evaluate(wlaw, k, h, dt_h);
-    wh_fs_[s] = h.fs;
-    wh_mr_[s] = h.mr;
-    ws_fx_[s] = -(f.fn * nx + f.fs * tx);
-    ws_fy_[s] = -(f.fn * ny + f.fs * ty);
-    ws_tq_[s] = -wlaw.torqueArm(p_.r[i], k.overlap) * f.fs - f.mr;
-    ws_mr_[s] = f.mr;
-    ws_cx_[s] = q.x();
-    ws_cy_[s] = q.y();
-    ws_touch_[s] = 1;
-  }
-
-  // Gather: gravity, then slots as second body, as first body, then walls — a fixed order;
-  // then the kick v += kick F/m (the step's second half-kick; 0 when only reading forces).
   const double gx = gravity_.x(), gy = gravity_.y();
-#pragma omp parallel for schedule(static) num_threads(threads_) if (n > kSerialBelow)
-  for (std::size_t i = 0; i < n; ++i) {
-    double fx = p_.m[i] * gx, fy = p_.m[i] * gy, tq = 0.0;
-    for (std::uint32_t k = tr_start_[i]; k < tr_start_[i + 1]; ++k) {
-      const SlotForces& o = s_out_[tr_slot_[k]];
-      fx += o.fx;
-      fy += o.fy;
-      tq += o.tj;
+  // One parallel region for the three loops: a fork costs as much as a loop over a small bed's
+  // walls. Each iteration does what it did alone, so the bits do not depend on it.
+#pragma omp parallel num_threads(threads_) if (n > kSerialBelow)
+  {
+#pragma omp for schedule(static) nowait
+    for (std::size_t blk = 0; blk < blocks; ++blk)
+      pairForces(kernel, law, view, dt_h, blk * kBlock, std::min(ns, (blk + 1) * kBlock));
+
+    // Disk–wall contacts: the disk is body i, the wall body j. Independent of the pair slots;
+    // the barrier at this loop's end is the one the gather needs after both.
+#pragma omp for schedule(static)
+    for (std::size_t s = 0; s < nw; ++s) {
+      const std::uint32_t i = w_particle_[s];
+      const Wall& wall = walls_[w_wall_[s]];
+      const Vec2 c(p_.x[i], p_.y[i]);
+      const Vec2 q = closestOnSegment(wall.a, wall.b, c);
+      const Vec2 dq = q - c;
+      const double d2 = dq.squaredNorm();
+      if (d2 >= p_.r[i] * p_.r[i] || d2 == 0.0) {
+        wh_fs_[s] = wh_mr_[s] = 0.0;
+        ws_fx_[s] = ws_fy_[s] = ws_tq_[s] = ws_mr_[s] = 0.0;
+        ws_touch_[s] = 0;
+        continue;
+      }
+      const double d = std::sqrt(d2);
+      const double nx = dq.x() / d, ny = dq.y() / d;
+      const double tx = -ny, ty = nx;
+      const double dvx = wall.velocity.x() - p_.vx[i], dvy = wall.velocity.y() - p_.vy[i];
+      ContactKinematics k;
+      k.overlap = p_.r[i] - d;
+      k.rbar = p_.r[i];
+      k.m_eff = p_.m[i];
+      k.vn = dvx * nx + dvy * ny;
+      const ContactLaw& wlaw = wall_laws_[w_wall_[s]];
+      const double arm = wlaw.leverArm(p_.r[i], k.overlap);
+      k.vt = dvx * tx + dvy * ty - p_.w[i] * arm;
+      k.dw = p_.w[i];
+      ContactHistory h{wh_fs_[s], wh_mr_[s]};
+      const ContactForces f = evaluate(wlaw, k, h, dt_h);
+      wh_fs_[s] = h.fs;
+      wh_mr_[s] = h.mr;
+      ws_fx_[s] = -(f.fn * nx + f.fs * tx);
+      ws_fy_[s] = -(f.fn * ny + f.fs * ty);
+      ws_tq_[s] = -wlaw.torqueArm(p_.r[i], k.overlap) * f.fs - f.mr;
+      ws_mr_[s] = f.mr;
+      ws_cx_[s] = q.x();
+      ws_cy_[s] = q.y();
+      ws_touch_[s] = 1;
     }
-    for (std::uint32_t s = pairs_.row_start[i]; s < pairs_.row_start[i + 1]; ++s) {
-      const SlotForces& o = s_out_[s];
-      fx -= o.fx;
-      fy -= o.fy;
-      tq += o.ti;
+
+    // Gather: gravity, then slots as second body, as first body, then walls — a fixed order;
+    // then the kick v += kick F/m (the step's second half-kick; 0 when only reading forces).
+#pragma omp for schedule(static)
+    for (std::size_t i = 0; i < n; ++i) {
+      double fx = p_.m[i] * gx, fy = p_.m[i] * gy, tq = 0.0;
+      for (std::uint32_t k = tr_start_[i]; k < tr_start_[i + 1]; ++k) {
+        const SlotForces& o = s_out_[tr_slot_[k]];
+        fx += o.fx;
+        fy += o.fy;
+        tq += o.tj;
+      }
+      for (std::uint32_t s = pairs_.row_start[i]; s < pairs_.row_start[i + 1]; ++s) {
+        const SlotForces& o = s_out_[s];
+        fx -= o.fx;
+        fy -= o.fy;
+        tq += o.ti;
+      }
+      for (std::uint32_t s = w_row_start_[i]; s < w_row_start_[i + 1]; ++s) {
+        fx += ws_fx_[s];
+        fy += ws_fy_[s];
+        tq += ws_tq_[s];
+      }
+      p_.fx[i] = fx;
+      p_.fy[i] = fy;
+      p_.tq[i] = tq;
+      if (kick != 0.0) {
+        p_.vx[i] += kick * fx * p_.inv_m[i];
+        p_.vy[i] += kick * fy * p_.inv_m[i];
+        p_.w[i] += kick * tq * p_.inv_i[i];
+      }
     }
-    for (std::uint32_t s = w_row_start_[i]; s < w_row_start_[i + 1]; ++s) {
-      fx += ws_fx_[s];
-      fy += ws_fy_[s];
-      tq += ws_tq_[s];
-    }
-    p_.fx[i] = fx;
-    p_.fy[i] = fy;
-    p_.tq[i] = tq;
-    if (kick != 0.0) {
-      p_.vx[i] += kick * fx * p_.inv_m[i];
-      p_.vy[i] += kick * fy * p_.inv_m[i];
-      p_.w[i] += kick * tq * p_.inv_i[i];
-    }
-  }
+  }  // omp parallel
 
   // Wall totals in slot order.
   for (auto& w : walls_) {
