@@ -6,11 +6,12 @@
 # say most soonest: one whole cut (1/6 g, terrestrial, seed 1: the shared specimen, its
 # consolidated ground and the cut), its lunar twin, the blade sensitivities at paper size (short
 # cuts on the 1/6 g and 5 g grounds, which make the 5 g ones), the ground's initial state at the
-# other gravities, then 5 g, and the rest of the sweep. Runs nice, 2 threads, one job at a time by default (a paper
-# cut on 2 threads beats two on one each while the specimen, which everything waits on, runs).
-# Copy finished records into the repository with tools/copy_records.sh DIR/paper (and
-# DIR/consolidation). Runs already recorded in data/records (a queue begun on another machine)
-# are copied in (`--reuse`), not run again.
+# other gravities, then 5 g, the resolution ladder's coarse seeds, the rest of seed 1, the
+# ladder's middle rung, and the rest of the sweep. Runs nice, 2 threads, one job at a time by
+# default (a paper cut on 2 threads beats two on one each while the specimen, which everything
+# waits on, runs). Copy finished records into the repository with tools/copy_records.sh
+# DIR/paper (and DIR/consolidation, DIR/ladder-coarse, ...). Runs already recorded in
+# data/records (a queue begun on another machine) are copied in (`--reuse`), not run again.
 # Usage: tools/paper_queue.sh [DIR [REGOLITH]]   (default ../runs, build/bin/regolith)
 #   env THREADS (default 2): 1 while other work holds a core (two threads that sleep at barriers
 #   lose their turn to it); a run stopped and started again with other threads keeps its bits.
@@ -23,7 +24,7 @@ dir=$(realpath -m "${1:-../runs}")
 mkdir -p "$dir/bin" "$dir/manifests"
 cp "${2:-build/bin/regolith}" "$dir/bin/regolith"
 cp manifests/paper.toml manifests/consolidation.toml manifests/paper_blade_friction.toml \
-  manifests/paper_blade_vdw.toml "$dir/manifests/"
+  manifests/paper_blade_vdw.toml manifests/ladder_coarse.toml manifests/ladder_mid.toml "$dir/manifests/"
 rm -rf "$dir/records" && cp -r data/records "$dir/records"
 reuse=()
 for r in "$dir"/records/*/; do reuse+=(--reuse "$r"); done
@@ -46,7 +47,11 @@ step "$m/paper_blade_vdw.toml"
 # The ground's initial state at every gravity (minutes each once the specimen is made), then 5 g.
 step "$m/consolidation.toml"
 step "$m/paper.toml" --only seed=1,gravity=5
+# The resolution ladder's spread (§3 of the issue): three seeds on the coarse disks (minutes),
+# then the middle rung (about an hour on two cores).
+step "$m/ladder_coarse.toml"
 step "$m/paper.toml" --only seed=1
+step "$m/ladder_mid.toml"
 step "$m/paper.toml" --only gravity=0.1667
 step "$m/paper.toml" --only gravity=5
 step "$m/paper.toml"
