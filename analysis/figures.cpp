@@ -58,6 +58,10 @@ const std::vector<FigureFile>& catalogue() {
        "beside the earthmoving equation's increment (lines: the project's calibrated envelopes, solid; the "
        "paper's Table 3, dashed) (paper Figs. 15, 20, 23)."},
       {"coordination.png", "Final coordination number against gravity (paper Fig. 16)."},
+      {"affected_zone.png",
+       "The cut's affected zone and heap against gravity, both environments (mean over seeds, sd bars): the "
+       "disks moving faster than cutting.affected_speed_ratio x the blade speed at the end of the cut, their "
+       "mean speed over the blade's, and the heap's front slope (paper Figs. 9 and 12)."},
       {"initial_stress.png",
        "Initial stress of the consolidated ground: sigma_v, sigma_h and K0 against depth (paper "
        "Fig. 7 / Table 2)."},
@@ -385,6 +389,24 @@ void gravityFigures(const StudyData& s, const std::string& out, const FigureOpti
                               "coordination number Z", false);
   if (!z.series.empty())
     save(out, "coordination.png", drawCharts({z}, o.panel_width, o.panel_height, 1), written);
+  // The affected zone (paper Fig. 12: larger at low g and without vdW, faster at high g and with
+  // it) and the heap's slope (Fig. 9: steeper at low g). The mean speed is read over the blade's.
+  const double v = s.runs.empty() ? kNaN : s.runs.front().parameter("cutting.speed", kNaN);
+  std::vector<ChartPanel> zone;
+  zone.push_back(gravityPanel(s, "affected_particles", "affected disks at the end" + seedNote(s), "disks", false));
+  ChartPanel speed = gravityPanel(s, "affected_mean_velocity_m_per_s", "their mean speed" + seedNote(s),
+                                  std::isfinite(v) ? "speed / blade speed" : "speed (m/s)", false);
+  if (std::isfinite(v))
+    for (auto& ps : speed.series) {
+      for (double& y : ps.y) y /= v;
+      for (double& e : ps.yerr) e /= v;
+    }
+  zone.push_back(speed);
+  zone.push_back(gravityPanel(s, "heap_front_slope_deg", "heap front slope" + seedNote(s), "slope (deg)", false));
+  std::erase_if(zone, [](const ChartPanel& p) { return p.series.empty(); });
+  if (!zone.empty())
+    save(out, "affected_zone.png", drawCharts(zone, o.panel_width * 3 / 4, o.panel_height, static_cast<int>(zone.size())),
+         written);
 }
 
 void vdwFigure(const StudyData& s, const std::string& out, const FigureOptions& o,

@@ -140,7 +140,9 @@ std::string writeStudy(const std::string& out, bool two_seeds) {
                                         "coordination_number",
                                         "heap_height_m",
                                         "heap_front_slope_deg",
-                                        "peak_found"};
+                                        "peak_found",
+                                        "affected_particles",
+                                        "affected_mean_velocity_m_per_s"};
   tables::CsvWriter summary((study / "summary.csv").string(), header);
   int k = 0;
   for (const auto& env : envs)
@@ -155,7 +157,8 @@ std::string writeStudy(const std::string& out, bool two_seeds) {
         const std::string key = fmt::format("c{}{}", lunar ? "l" : "t", gi);
         summary.row({id, "cutting", tables::fmtNumber(g), env, std::to_string(seed), "450", tables::fmtNumber(peak),
                      "0.002", tables::fmtNumber(moment), "0.004", tables::fmtNumber(energy),
-                     tables::fmtNumber(2.0 + 0.1 * gi + (lunar ? 0.2 : 0)), "0.018", "15", "true"});
+                     tables::fmtNumber(2.0 + 0.1 * gi + (lunar ? 0.2 : 0)), "0.018", "15", "true",
+                     tables::fmtNumber((lunar ? 500 : 600) - 50 * g), tables::fmtNumber((0.012 + 0.001 * g) * jitter)});
         const fs::path run = study / id;
         fs::create_directories(run);
         tables::writeTextAtomically(

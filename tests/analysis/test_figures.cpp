@@ -140,6 +140,7 @@ TEST(Figures, EveryFigureIsWrittenAtItsSizeAndIsNotBlank) {
       {"gravity_energy.png", {400, 260}},
       {"gravity_analytic.png", {400, 260}},
       {"coordination.png", {400, 260}},
+      {"affected_zone.png", {900, 260}},
       {"vdw_share.png", {900, 260}},
       {"vdw_increment.png", {900, 260}},
       {"initial_stress.png", {900, 325}},
