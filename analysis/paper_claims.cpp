@@ -319,7 +319,9 @@ std::vector<ClaimRow> judgePaperCutting(const CuttingOutcomes& o, const tables::
       row.verdict = verdictOf(holds);
       row.basis = below ? "the ratio < 1 in each environment" : "the ratio >= 1.2 (\"much above\") in each environment";
     } else if (q == "terrestrial_apparent_cohesion") {
-      out.push_back(notMeasured(row, "a cutting study does not measure cohesion: see the biaxial calibration"));
+      out.push_back(notMeasured(row, "a cutting study does not measure cohesion (the biaxial calibration does); the "
+                                       "earthmoving section below reads the vdW shares back into the terrestrial "
+                                       "cohesion they need"));
       continue;
     } else {
       out.push_back(notMeasured(row, "no rule for this row yet"));
