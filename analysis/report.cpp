@@ -570,7 +570,8 @@ std::vector<ReportBlock> cohesionReadingsSection(const StudyData& s, const std::
   std::vector<std::vector<std::string>> rows;
   // Per blade: the increments at its lowest and highest gravity, DEM first, then each reading.
   std::map<std::tuple<double, double, double>, std::vector<std::pair<double, std::vector<double>>>> growth;
-  for (const Group& gr : groups) {
+  // The DEM's share of the initial peak, seed by seed (the seeds in both environments).
+  const auto seedShares = [](const Group& gr) {
     std::vector<double> shares;
     for (const auto& [seed, l] : gr.lunar) {
       const auto t = gr.terrestrial.find(seed);
@@ -578,6 +579,10 @@ std::vector<ReportBlock> cohesionReadingsSection(const StudyData& s, const std::
       const double pl = l->number("peak_force_N_per_m"), ptr = t->second->number("peak_force_N_per_m");
       if (std::isfinite(pl) && std::isfinite(ptr)) shares.push_back((pl - ptr) / pl);
     }
+    return shares;
+  };
+  for (const Group& gr : groups) {
+    const std::vector<double> shares = seedShares(gr);
     if (shares.empty()) continue;
     std::vector<const StudyRun*> lr, tr;
     for (const auto& [seed, r] : gr.lunar) lr.push_back(r);
@@ -646,11 +651,7 @@ std::vector<ReportBlock> cohesionReadingsSection(const StudyData& s, const std::
                                                           in.attack_deg, in.blade_mu);
       return std::isnan(c) ? std::string("none") : num(c, 3);
     };
-    std::vector<double> shares;
-    for (const auto& [seed, l] : gr.lunar)
-      if (const auto t = gr.terrestrial.find(seed); t != gr.terrestrial.end())
-        shares.push_back((l->number("peak_force_N_per_m") - t->second->number("peak_force_N_per_m")) /
-                         l->number("peak_force_N_per_m"));
+    const std::vector<double> shares = seedShares(gr);
     const double dem = shares.empty() ? kNaN : tables::meanSpread(shares).mean;
     implied.push_back({gravityLabel(gr.g), num(gr.attack), num(gr.depth), num(gr.blade_mu), num(target, 3),
                        cohesionFor(pt, pl, target), cohesionFor(pt, one_angle, target),
