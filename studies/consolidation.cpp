@@ -75,17 +75,15 @@ ConsolidationResult runConsolidation(const ParamSet& p, const std::string& speci
   const double dt = w.timeStep();
   // Gravity switched on gradually: applied at once, the ground falls onto itself, overshoots
   // its weight and the friction holds the horizontal stress of that overshoot. The force of
-  // each step takes the gravity of its end time; a resumed run sets it from its clock.
+  // each step takes the gravity of its end time, the first step's that of the onset (as the
+  // grounds made so far had it); a run resumed at any step, step 0 included, sets it the same way.
   const double settle_from = getReal(p, "consolidation.relax_time") + getReal(p, "consolidation.gravity_ramp_time");
   const auto set_gravity = [&p, g](core::World& ww) {
-    ww.setGravity({0.0, -g * consolidationGravityFactor(p, ww.time() + ww.timeStep())});
+    const double t = ww.stepCount() == 0 ? 0.0 : ww.time() + ww.timeStep();
+    ww.setGravity({0.0, -g * consolidationGravityFactor(p, t)});
   };
   if (settle_from > 0) {
-    if (resumed) {
-      set_gravity(w);
-    } else {
-      w.setGravity({0.0, -g * consolidationGravityFactor(p, 0.0)});
-    }
+    set_gravity(w);
     w.addObserver(1, [&](const core::World&) { set_gravity(w); });
   }
   if (!resumed) w.prepare();

@@ -131,8 +131,8 @@ TEST(Biaxial, ServoHoldsTheConfiningStressWhileShearing) {
 }
 
 TEST(Biaxial, AResumedTestIsBitIdentical) {
-  // Stopped while the servo confines the sample, and again while it is sheared: the series
-  // and the result are the straight run's, bit for bit.
+  // Stopped before its first step, while the servo confines the sample, and again while it is
+  // sheared: the series and the result are the straight run's, bit for bit.
   const SmallBiaxial sample;
   int all_checks = 0;
   const fs::path straight = sample.run("straight", [&] { return ++all_checks < 0; });
@@ -141,7 +141,7 @@ TEST(Biaxial, AResumedTestIsBitIdentical) {
   ASSERT_GT(std::stoll(readCsv((straight / "series.csv").string()).rows.at(0).at(0)), 100'000);
   ASSERT_GT(all_checks, 450);
   const fs::path broken = sample.dir / "broken";
-  for (const int stop_at : {100, 350}) {
+  for (const int stop_at : {1, 100, 350}) {
     int checks = 0;
     EXPECT_THROW(sample.run("broken", [&] { return ++checks == stop_at; }), Interrupted) << stop_at;
     ASSERT_TRUE(fs::exists(broken / "checkpoint.h5"));

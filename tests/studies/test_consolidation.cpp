@@ -1,6 +1,6 @@
 // Consolidation under gravity: the strip stress is the weight above, gravity applied gradually
 // loads the floor without the overshoot of a sudden onset, and a run stopped in the middle of
-// its ramp resumes bit for bit.
+// its ramp, or before its first step, resumes bit for bit.
 #include <gtest/gtest.h>
 #include <unistd.h>
 
@@ -196,4 +196,24 @@ TEST(Consolidation, AResumedRampIsBitIdentical) {
   EXPECT_EQ(readCsv((ground.dir / "straight" / "profile.csv").string()).rows,
             readCsv((ground.dir / "broken" / "profile.csv").string()).rows);
   EXPECT_EQ(straight.peak_floor_load, std::stod(b.columns.at("peak_floor_load")));
+}
+
+TEST(Consolidation, StoppedBeforeItsFirstStepItResumesBitIdentical) {
+  // A Ctrl-C that lands while the job starts (before its first step) checkpoints step 0; the
+  // resumed run's first step must take the gravity the straight run's took (the onset's, 0
+  // here), not that of the step after.
+  const CompactedGround ground;
+  for (const char* extra : {"gravity_ramp_time = 0.06", "gravity_ramp_time = 0.06\nrelax_time = 0.005"}) {
+    const ParamSet p = ground.params(extra);
+    fs::remove_all(ground.dir / "straight");
+    fs::remove_all(ground.dir / "broken");
+    const ConsolidationResult straight = ground.run(p, "straight");
+    EXPECT_THROW(ground.run(p, "broken", [] { return true; }), Interrupted) << extra;
+    ASSERT_TRUE(fs::exists(ground.dir / "broken" / "checkpoint.h5"));
+    ground.run(p, "broken");
+    const JobResult a = readResult((ground.dir / "straight" / "result.json").string());
+    const JobResult b = readResult((ground.dir / "broken" / "result.json").string());
+    EXPECT_EQ(a.columns, b.columns) << extra;
+    EXPECT_EQ(straight.peak_floor_load, std::stod(b.columns.at("peak_floor_load"))) << extra;
+  }
 }

@@ -227,11 +227,14 @@ TEST_F(CuttingRun, ResumedRunIsBitIdentical) {
   runCutting(p, ground(), straight);
 
   JobContext broken = context("broken");
-  int checks = 0;
-  broken.stop_requested = [&] { return ++checks == 9; };  // mid-cut, after a snapshot or two
-  EXPECT_THROW(runCutting(p, ground(), broken), Interrupted);
-  ASSERT_TRUE(fs::exists(fs::path(broken.dir) / "checkpoint.h5"));
-  EXPECT_FALSE(fs::exists(fs::path(broken.dir) / "result.json"));
+  // Before the first step (a Ctrl-C while the job starts), then mid-cut, after a snapshot or two.
+  for (const int stop_at : {1, 9}) {
+    int checks = 0;
+    broken.stop_requested = [&] { return ++checks == stop_at; };
+    EXPECT_THROW(runCutting(p, ground(), broken), Interrupted) << stop_at;
+    ASSERT_TRUE(fs::exists(fs::path(broken.dir) / "checkpoint.h5"));
+    EXPECT_FALSE(fs::exists(fs::path(broken.dir) / "result.json"));
+  }
   broken.stop_requested = [] { return false; };
   runCutting(p, ground(), broken);
 

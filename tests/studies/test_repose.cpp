@@ -226,9 +226,9 @@ TEST(Repose, AJobWhoseFaceStoodWritesNoAngle) {
 }
 
 TEST(Repose, AResumedSlumpIsBitIdentical) {
-  // The calibration's slumps are stopped and resumed across sessions: one stopped while the
-  // gate rises (0.5 m/s), and again once it has cleared the heap, ends where the straight one
-  // does, bit for bit.
+  // The calibration's slumps are stopped and resumed across sessions: one stopped before its
+  // first step, again while the gate rises (0.5 m/s), and again once it has cleared the heap,
+  // ends where the straight one does, bit for bit.
   const std::string lines = "[repose]\nmax_time = 0.15\nlift_speed = 0.5\n";
   SmallSlump box(lines);
   const ParamSet p = box.params(lines);
@@ -237,7 +237,7 @@ TEST(Repose, AResumedSlumpIsBitIdentical) {
   box.slumpIn(straight, p, [&] { return ++all_checks < 0; });
   ASSERT_GT(all_checks, 50);
   const fs::path broken = box.newRun();
-  for (const int stop_at : {10, 50}) {
+  for (const int stop_at : {1, 10, 40}) {  // checks 1, 10 and 49 of the straight run
     int checks = 0;
     EXPECT_THROW(box.slumpIn(broken, p, [&] { return ++checks == stop_at; }), Interrupted) << stop_at;
     ASSERT_TRUE(fs::exists(broken / "checkpoint.h5"));
