@@ -15,6 +15,7 @@ namespace regolith::analysis {
 namespace {
 
 constexpr const char* kEnvs[] = {"terrestrial", "lunar"};
+constexpr const char* kLaterForce = "later_force_N_per_m";  // laterForce(), from each run's series
 
 std::string num(double v, int sig = 3) {
   if (!std::isfinite(v)) return "-";
@@ -127,11 +128,14 @@ std::string_view name(Verdict v) {
 CuttingOutcomes cuttingOutcomes(const StudyData& s) {
   CuttingOutcomes o;
   o.gravities = s.gravities;
-  for (const auto& r : s.runs)
+  for (const auto& r : s.runs) {
     for (const auto& [col, cell] : r.summary) {
       const double v = toNumber(cell);
       if (std::isfinite(v)) o.column[col][r.environment][r.gravity].push_back(v);
     }
+    if (const double later = laterForce(r); std::isfinite(later))
+      o.column[kLaterForce][r.environment][r.gravity].push_back(later);
+  }
   if (s.vdw) {
     const auto& h = s.vdw->header;
     const auto at = [&](const std::string& c) { return std::find(h.begin(), h.end(), c) - h.begin(); };
@@ -299,23 +303,29 @@ std::vector<ClaimRow> judgePaperCutting(const CuttingOutcomes& o, const tables::
       row.verdict = verdictOf(steeper_low && al.n > 0 && at.n > 0 && al.mean > at.mean);
       row.basis = fmt::format("slopes against g < 0 in both, and lunar steeper at {} g", gravityLabel(g0));
     } else if (q == "initial_peak_vs_later" && g) {
-      std::vector<std::string> parts;
+      // "Later" read as the second half of the travel, once the heap the paper names as the
+      // cause has built; the early window's mean (the dip after the peak) is shown beside it.
+      std::vector<std::string> parts, early;
       bool holds = true;
       int n = 0;
       const bool below = row.paper.find("below") != std::string::npos;
       for (const char* env : kEnvs) {
-        const tables::MeanSpread p = columnAt(o, "peak_force_N_per_m", env, *g), m = columnAt(o, "mean_force_N_per_m", env, *g);
+        const tables::MeanSpread p = columnAt(o, "peak_force_N_per_m", env, *g), m = columnAt(o, kLaterForce, env, *g);
         if (p.n == 0 || m.n == 0) continue;
         ++n;
         const double ratio = p.mean / m.mean;
         parts.push_back(fmt::format("{} {}", env, num(ratio)));
+        if (const tables::MeanSpread e = columnAt(o, "mean_force_N_per_m", env, *g); e.n > 0)
+          early.push_back(fmt::format("{} {}", env, num(p.mean / e.mean)));
         holds = holds && (below ? ratio < 1.0 : ratio >= 1.2);
       }
       if (n == 0) {
-        out.push_back(notMeasured(row, "no runs with a mean force at this gravity"));
+        out.push_back(notMeasured(row, "no runs with a force series at this gravity"));
         continue;
       }
-      row.ours = fmt::format("initial peak / mean force over the mean-force window: {}", fmt::join(parts, ", "));
+      row.ours = fmt::format("initial peak / mean force over the second half of the travel: {}", fmt::join(parts, ", "));
+      if (!early.empty())
+        row.ours += fmt::format(" (over the mean-force window: {})", fmt::join(early, ", "));
       row.verdict = verdictOf(holds);
       row.basis = below ? "the ratio < 1 in each environment" : "the ratio >= 1.2 (\"much above\") in each environment";
     } else if (q == "terrestrial_apparent_cohesion") {

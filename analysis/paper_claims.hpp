@@ -13,8 +13,9 @@ namespace regolith::analysis {
 
 struct StudyData;
 
-// Per environment and gravity, a summary column's values over the seeds; per gravity, the
-// seeds' vdW shares ("force", "moment", "energy", "mean_force").
+// Per environment and gravity, a summary column's values over the seeds (and
+// "later_force_N_per_m", laterForce() of each run with a series); per gravity, the seeds' vdW
+// shares ("force", "moment", "energy", "mean_force").
 struct CuttingOutcomes {
   using BySeed = std::vector<double>;
   std::vector<double> gravities;  // sorted

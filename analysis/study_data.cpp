@@ -222,6 +222,17 @@ Stat seedStat(const StudyData& s, const std::string& environment, double gravity
   return runStat(s.select(environment, gravity), column);
 }
 
+double laterForce(const StudyRun& r) {
+  const fs::path p = fs::path(r.dir) / "series.csv";
+  if (r.dir.empty() || !fs::exists(p)) return kNaN;
+  const Columns c = readColumns(p.string());
+  const auto s = c.find("displacement_m"), fx = c.find("fx_N_per_m");
+  if (s == c.end() || fx == c.end() || s->second.empty()) return kNaN;
+  const double travel = *std::max_element(s->second.begin(), s->second.end());
+  const tables::MeanSpread later = tables::windowStat(s->second, fx->second, 0.5 * travel, travel);
+  return later.n ? later.mean : kNaN;
+}
+
 std::vector<double> pairedIncrements(const StudyData& s, double gravity, const std::string& column) {
   std::vector<double> out;
   const auto terrestrial = s.select("terrestrial", gravity), lunar = s.select("lunar", gravity);

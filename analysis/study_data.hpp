@@ -79,6 +79,10 @@ Stat seedStat(const StudyData& s, const std::string& environment, double gravity
 // The same over any runs (NaN values left out).
 Stat runStat(const std::vector<const StudyRun*>& runs, const std::string& column);
 
+// A cut's mean F_x over the second half of its travel, from its series.csv (NaN without one):
+// the force once the heap has built, "the later values" the paper sets the initial peak against.
+double laterForce(const StudyRun& r);
+
 // Seed by seed at one gravity, lunar - terrestrial of a summary column (the seeds that ran in
 // both environments; NaN values left out): the vdW increment the paper draws against gravity.
 std::vector<double> pairedIncrements(const StudyData& s, double gravity, const std::string& column);

@@ -1,6 +1,13 @@
 // The rules that set the paper's cutting results beside a study's, on outcomes made up so that
 // each rule's answer is known.
 #include <gtest/gtest.h>
+#include <unistd.h>
+
+#include <cmath>
+#include <filesystem>
+#include <fstream>
+
+#include <fmt/format.h>
 
 #include "analysis/paper_claims.hpp"
 #include "analysis/study_data.hpp"
@@ -19,9 +26,13 @@ CuttingOutcomes outcomes() {
   auto& force = o.column["peak_force_N_per_m"];
   force["terrestrial"] = {{0.1667, {100, 110, 90}}, {1.0, {600}}, {5.0, {3000}}};
   force["lunar"] = {{0.1667, {130, 140, 120}}, {1.0, {680}}, {5.0, {3200}}};
+  // The early window's mean (the dip after the peak) and the second half of the travel's.
   auto& mean = o.column["mean_force_N_per_m"];
-  mean["terrestrial"] = {{0.1667, {70}}, {5.0, {3300}}};
-  mean["lunar"] = {{0.1667, {90}}, {5.0, {3500}}};
+  mean["terrestrial"] = {{0.1667, {50}}, {5.0, {2000}}};
+  mean["lunar"] = {{0.1667, {60}}, {5.0, {2100}}};
+  auto& later = o.column["later_force_N_per_m"];
+  later["terrestrial"] = {{0.1667, {70}}, {5.0, {3300}}};
+  later["lunar"] = {{0.1667, {90}}, {5.0, {3500}}};
   auto& arm = o.column["moment_arm_m"];
   arm["terrestrial"] = {{0.1667, {0.030}}, {1.0, {0.025}}, {5.0, {0.024}}};
   arm["lunar"] = {{0.1667, {0.032}}, {1.0, {0.026}}, {5.0, {0.025}}};
@@ -70,7 +81,10 @@ TEST(PaperClaims, TheInitialPeakAgainstTheMeanForceAndTheArmDifference) {
                              {"moment_arm_difference", "0.1667 vs 5", "", "0.007", "m", "", ""},
                              {"terrestrial_apparent_cohesion", "", "terrestrial", "0.86", "kPa", "", ""}}));
   ASSERT_EQ(rows.size(), 5u);
-  EXPECT_EQ(rows[0].verdict, Verdict::Holds) << rows[0].ours;  // 3000 / 3300, 3200 / 3500
+  // Against the later force: 3000 / 3300, 3200 / 3500 (the early window's 1.5 would not hold).
+  EXPECT_EQ(rows[0].verdict, Verdict::Holds) << rows[0].ours;
+  EXPECT_NE(rows[0].ours.find("terrestrial 0.909"), std::string::npos) << rows[0].ours;
+  EXPECT_NE(rows[0].ours.find("mean-force window: terrestrial 1.5"), std::string::npos) << rows[0].ours;
   EXPECT_EQ(rows[1].verdict, Verdict::Holds) << rows[1].ours;  // 100 / 70, 130 / 90
   EXPECT_EQ(rows[2].verdict, Verdict::NotMeasured);            // no 2 g runs
   EXPECT_EQ(rows[3].verdict, Verdict::Holds) << rows[3].ours;  // 0.006 and 0.007 m
@@ -91,4 +105,27 @@ TEST(PaperClaims, OutcomesTakeTheSeedsRowsOfTheSharesTableNotItsMeanAndSd) {
   const CuttingOutcomes o = cuttingOutcomes(s);
   EXPECT_EQ(o.share.at("force").at(0.1667), (std::vector<double>{0.2, 0.4}));
   EXPECT_EQ(o.share.at("energy").at(5.0), (std::vector<double>{0.02}));
+}
+
+TEST(PaperClaims, TheLaterForceIsTheMeanOverTheSecondHalfOfTheTravel) {
+  // A series whose F_x is 10 N/m up to 40 mm of an 80 mm travel and 30 N/m from there: the
+  // second half's mean is 30; a run without a series has none.
+  const auto dir = std::filesystem::temp_directory_path() / fmt::format("regolith-later-{}", ::getpid());
+  std::filesystem::create_directories(dir / "cut");
+  {
+    std::ofstream f(dir / "cut" / "series.csv");
+    f << "step,displacement_m,fx_N_per_m\n";
+    for (int k = 0; k <= 80; ++k) f << k << "," << 1e-3 * k << "," << (k < 40 ? 10 : 30) << "\n";
+  }
+  StudyData s;
+  s.gravities = {1.0};
+  StudyRun with{.id = "a", .environment = "terrestrial", .seed = "1", .gravity = 1.0, .dir = (dir / "cut").string()};
+  StudyRun without{.id = "b", .environment = "lunar", .seed = "1", .gravity = 1.0, .dir = (dir / "none").string()};
+  EXPECT_DOUBLE_EQ(laterForce(with), 30.0);
+  EXPECT_TRUE(std::isnan(laterForce(without)));
+  s.runs = {with, without};
+  const CuttingOutcomes o = cuttingOutcomes(s);
+  EXPECT_EQ(o.column.at("later_force_N_per_m").at("terrestrial").at(1.0), (std::vector<double>{30.0}));
+  EXPECT_FALSE(o.column.at("later_force_N_per_m").count("lunar"));
+  std::filesystem::remove_all(dir);
 }
