@@ -7,7 +7,8 @@
 # consolidated ground and the cut), its lunar twin, the blade sensitivities at paper size (short
 # cuts on the 1/6 g and 5 g grounds, which make the 5 g ones), the ground's initial state at the
 # other gravities, then 5 g, the resolution ladder's coarse seeds, the rest of seed 1, the
-# ladder's middle rung, and the rest of the sweep. Runs nice, 2 threads, one job at a time by
+# ladder's middle rung, seeds 2-3 at 1/6 g and 5 g, the repose calibration on the ramped
+# grounds, and the rest of the sweep. Runs nice, 2 threads, one job at a time by
 # default (a paper cut on 2 threads beats two on one each while the specimen, which everything
 # waits on, runs). Copy finished records into the repository with tools/copy_records.sh
 # DIR/paper (and DIR/consolidation, DIR/ladder-coarse, ...). Runs already recorded in
@@ -24,7 +25,7 @@ dir=$(realpath -m "${1:-../runs}")
 mkdir -p "$dir/bin" "$dir/manifests"
 cp "${2:-build/bin/regolith}" "$dir/bin/regolith"
 cp manifests/paper.toml manifests/consolidation.toml manifests/paper_blade_friction.toml \
-  manifests/paper_blade_vdw.toml manifests/ladder_coarse.toml manifests/ladder_mid.toml "$dir/manifests/"
+  manifests/paper_blade_vdw.toml manifests/ladder_coarse.toml manifests/ladder_mid.toml manifests/repose_ramped.toml "$dir/manifests/"
 rm -rf "$dir/records" && cp -r data/records "$dir/records"
 reuse=()
 for r in "$dir"/records/*/; do reuse+=(--reuse "$r"); done
@@ -54,5 +55,8 @@ step "$m/paper.toml" --only seed=1
 step "$m/ladder_mid.toml"
 step "$m/paper.toml" --only gravity=0.1667
 step "$m/paper.toml" --only gravity=5
+# The calibration's slumps again on grounds of today's consolidation (§1: calibration and
+# reproduction on the same soil; about 4.5 h of one core), then the rest of the sweep.
+step "$m/repose_ramped.toml"
 step "$m/paper.toml"
 echo "$(date -u +%FT%TZ) paper queue: all done" | tee -a "$log"
