@@ -3,6 +3,7 @@ add_library(regolith_core
   particles.cpp
   neighbor.cpp
   world.cpp
+  balanced_split.cpp
   pair_forces.cpp
   hdf5_io.cpp
   checkpoint.cpp

@@ -152,21 +152,33 @@ void World::step() {
 
   // First half-kick and drift; the largest displacement since the last list build.
   const std::size_t n = p_.size();
-  double max_d2 = 0.0;
   const bool have_ref = x_ref_.size() == n;
-#pragma omp parallel for schedule(static) num_threads(threads_) if (n > kSerialBelow) reduction(max : max_d2)
-  for (std::size_t i = 0; i < n; ++i) {
-    p_.vx[i] += half * p_.fx[i] * p_.inv_m[i];
-    p_.vy[i] += half * p_.fy[i] * p_.inv_m[i];
-    p_.w[i] += half * p_.tq[i] * p_.inv_i[i];
-    p_.x[i] += dt * p_.vx[i];
-    p_.y[i] += dt * p_.vy[i];
-    p_.theta[i] += dt * p_.w[i];
-    if (have_ref) {
-      const double dx = p_.x[i] - x_ref_[i], dy = p_.y[i] - y_ref_[i];
-      max_d2 = std::max(max_d2, dx * dx + dy * dy);
+  const int team = n > kSerialBelow ? threads_ : 1;
+  drift_split_.prepare(team, n);
+  thread_max_d2_.assign(static_cast<std::size_t>(team), 0.0);
+#pragma omp parallel num_threads(team)
+  for (int part = omp_get_thread_num(); part < team; part += omp_get_num_threads()) {
+    const double start = omp_get_wtime();
+    const auto [lo, hi] = drift_split_.range(part);
+    double max_d2 = 0.0;
+    for (std::size_t i = lo; i < hi; ++i) {
+      p_.vx[i] += half * p_.fx[i] * p_.inv_m[i];
+      p_.vy[i] += half * p_.fy[i] * p_.inv_m[i];
+      p_.w[i] += half * p_.tq[i] * p_.inv_i[i];
+      p_.x[i] += dt * p_.vx[i];
+      p_.y[i] += dt * p_.vy[i];
+      p_.theta[i] += dt * p_.w[i];
+      if (have_ref) {
+        const double dx = p_.x[i] - x_ref_[i], dy = p_.y[i] - y_ref_[i];
+        max_d2 = std::max(max_d2, dx * dx + dy * dy);
+      }
     }
+    thread_max_d2_[static_cast<std::size_t>(part)] = max_d2;
+    drift_split_.record(part, omp_get_wtime() - start);
   }
+  drift_split_.rebalance();
+  // A maximum is exact in any order: the split does not reach the bits.
+  const double max_d2 = *std::max_element(thread_max_d2_.begin(), thread_max_d2_.end());
   max_disp_ = std::sqrt(max_d2);
 
   // Neighbour update: a pair gap closes by at most twice the largest disk displacement, a
@@ -288,22 +300,28 @@ void World::computeForces(double dt_h, double kick) {
                            s_const_.cn.data(), s_const_.cs.data(), s_const_.b.data(),
                            s_const_.kr_kappa.data(), s_const_.cr.data(), h_fs_.data(),
                            h_mr_.data(), s_out_.data(), s_touch_.data()};
-  constexpr std::size_t kBlock = 512;
-  const std::size_t blocks = (ns + kBlock - 1) / kBlock;
   const PairKernel kernel = pair_kernel_;
   const std::size_t nw = w_particle_.size();
   const double gx = gravity_.x(), gy = gravity_.y();
+  const int team = n > kSerialBelow ? threads_ : 1;
+  pair_split_.prepare(team, ns);
+  gather_split_.prepare(team, n);
   // One parallel region for the three loops: a fork costs as much as a loop over a small bed's
-  // walls. Each iteration does what it did alone, so the bits do not depend on it.
-#pragma omp parallel num_threads(threads_) if (n > kSerialBelow)
+  // walls. Each slot and each disk does what it did alone, so the bits do not depend on the
+  // split. (A team smaller than asked for takes the ranges in turn.)
+#pragma omp parallel num_threads(team)
   {
-#pragma omp for schedule(static) nowait
-    for (std::size_t blk = 0; blk < blocks; ++blk)
-      pairForces(kernel, law, view, dt_h, blk * kBlock, std::min(ns, (blk + 1) * kBlock));
+    const int t = omp_get_thread_num(), got = omp_get_num_threads();
+    const double start = omp_get_wtime();
+    for (int part = t; part < team; part += got) {
+      const auto [lo, hi] = pair_split_.range(part);
+      pairForces(kernel, law, view, dt_h, lo, hi);
+    }
 
-    // Disk–wall contacts: the disk is body i, the wall body j. Independent of the pair slots;
-    // the barrier at this loop's end is the one the gather needs after both.
-#pragma omp for schedule(static)
+    // Disk–wall contacts: the disk is body i, the wall body j. Independent of the pair slots.
+    // The pair split is timed with them, so that the threads reach the barrier the gather
+    // needs together.
+#pragma omp for schedule(static) nowait
     for (std::size_t s = 0; s < nw; ++s) {
       const std::uint32_t i = w_particle_[s];
       const Wall& wall = walls_[w_wall_[s]];
@@ -342,39 +360,47 @@ void World::computeForces(double dt_h, double kick) {
       ws_cy_[s] = q.y();
       ws_touch_[s] = 1;
     }
+    if (got == team) pair_split_.record(t, omp_get_wtime() - start);
+#pragma omp barrier
 
     // Gather: gravity, then slots as second body, as first body, then walls — a fixed order;
     // then the kick v += kick F/m (the step's second half-kick; 0 when only reading forces).
-#pragma omp for schedule(static)
-    for (std::size_t i = 0; i < n; ++i) {
-      double fx = p_.m[i] * gx, fy = p_.m[i] * gy, tq = 0.0;
-      for (std::uint32_t k = tr_start_[i]; k < tr_start_[i + 1]; ++k) {
-        const SlotForces& o = s_out_[tr_slot_[k]];
-        fx += o.fx;
-        fy += o.fy;
-        tq += o.tj;
+    for (int part = t; part < team; part += got) {
+      const double gather_start = omp_get_wtime();
+      const auto [lo, hi] = gather_split_.range(part);
+      for (std::size_t i = lo; i < hi; ++i) {
+        double fx = p_.m[i] * gx, fy = p_.m[i] * gy, tq = 0.0;
+        for (std::uint32_t k = tr_start_[i]; k < tr_start_[i + 1]; ++k) {
+          const SlotForces& o = s_out_[tr_slot_[k]];
+          fx += o.fx;
+          fy += o.fy;
+          tq += o.tj;
+        }
+        for (std::uint32_t s = pairs_.row_start[i]; s < pairs_.row_start[i + 1]; ++s) {
+          const SlotForces& o = s_out_[s];
+          fx -= o.fx;
+          fy -= o.fy;
+          tq += o.ti;
+        }
+        for (std::uint32_t s = w_row_start_[i]; s < w_row_start_[i + 1]; ++s) {
+          fx += ws_fx_[s];
+          fy += ws_fy_[s];
+          tq += ws_tq_[s];
+        }
+        p_.fx[i] = fx;
+        p_.fy[i] = fy;
+        p_.tq[i] = tq;
+        if (kick != 0.0) {
+          p_.vx[i] += kick * fx * p_.inv_m[i];
+          p_.vy[i] += kick * fy * p_.inv_m[i];
+          p_.w[i] += kick * tq * p_.inv_i[i];
+        }
       }
-      for (std::uint32_t s = pairs_.row_start[i]; s < pairs_.row_start[i + 1]; ++s) {
-        const SlotForces& o = s_out_[s];
-        fx -= o.fx;
-        fy -= o.fy;
-        tq += o.ti;
-      }
-      for (std::uint32_t s = w_row_start_[i]; s < w_row_start_[i + 1]; ++s) {
-        fx += ws_fx_[s];
-        fy += ws_fy_[s];
-        tq += ws_tq_[s];
-      }
-      p_.fx[i] = fx;
-      p_.fy[i] = fy;
-      p_.tq[i] = tq;
-      if (kick != 0.0) {
-        p_.vx[i] += kick * fx * p_.inv_m[i];
-        p_.vy[i] += kick * fy * p_.inv_m[i];
-        p_.w[i] += kick * tq * p_.inv_i[i];
-      }
+      gather_split_.record(part, omp_get_wtime() - gather_start);
     }
   }  // omp parallel
+  pair_split_.rebalance();
+  gather_split_.rebalance();
 
   // Wall totals in slot order.
   for (auto& w : walls_) {

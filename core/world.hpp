@@ -16,6 +16,7 @@
 #include <string>
 #include <vector>
 
+#include "core/balanced_split.hpp"
 #include "core/contact_law.hpp"
 #include "core/neighbor.hpp"
 #include "core/pair_forces.hpp"
@@ -186,6 +187,11 @@ class World {
   std::vector<double> wh_fs_, wh_mr_;
   std::vector<double> ws_fx_, ws_fy_, ws_tq_, ws_mr_, ws_cx_, ws_cy_;  // force/torque on disk
   std::vector<std::uint8_t> ws_touch_;
+
+  // How the drift, the pair slots and the gather are split among the threads: contiguous
+  // ranges that follow each thread's measured time (balanced_split.hpp); never results.
+  BalancedSplit drift_split_, pair_split_{8}, gather_split_;
+  std::vector<double> thread_max_d2_;
 };
 
 // Delta t = f sqrt(m_min / k_n) (docs/model.md §4); f > 0.3 is refused unless forced.

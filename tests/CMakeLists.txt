@@ -6,7 +6,8 @@ add_executable(core_tests
   core/test_walls.cpp
   core/test_lammps_data.cpp
   core/test_determinism.cpp
-  core/test_pair_forces.cpp)
+  core/test_pair_forces.cpp
+  core/test_balanced_split.cpp)
 target_link_libraries(core_tests PRIVATE regolith_core GTest::gtest_main)
 gtest_discover_tests(core_tests DISCOVERY_TIMEOUT 60)
 

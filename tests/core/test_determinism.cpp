@@ -57,10 +57,10 @@ constexpr std::int64_t kSteps = 5000;
 
 }  // namespace
 
-TEST(Determinism, BitIdenticalForOneTwoAndFourThreads) {
+TEST(Determinism, BitIdenticalForOneTwoThreeAndFourThreads) {
   for (const char* env : {"terrestrial", "lunar"}) {
     std::vector<Fingerprint> prints;
-    for (const int threads : {1, 2, 4}) {
+    for (const int threads : {1, 2, 3, 4}) {
       World w = scene(builtinEnvironment(env));
       w.setThreads(threads);
       w.run(kSteps);
@@ -70,6 +70,7 @@ TEST(Determinism, BitIdenticalForOneTwoAndFourThreads) {
     }
     EXPECT_EQ(prints[0], prints[1]) << env;
     EXPECT_EQ(prints[0], prints[2]) << env;
+    EXPECT_EQ(prints[0], prints[3]) << env;
   }
 }
 
