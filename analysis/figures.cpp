@@ -651,24 +651,21 @@ std::vector<double> fieldGravities(const StudyData& s) {
   return out;
 }
 
+fs::path snapshotCollection(const StudyRun& r) { return fs::path(r.dir) / "snapshots" / "particles.pvd"; }
+bool keptSnapshots(const StudyRun& r) { return !r.dir.empty() && fs::exists(snapshotCollection(r)); }
+
 void fieldFigures(const StudyData& s, const std::string& out, const FigureOptions& o,
                   std::vector<FigureFile>& written) {
   const std::vector<double> gs = fieldGravities(s);
-  // Snapshot of each tile: the first seed's run, at the displacement all runs share nearest to
-  // the energy point.
+  // Snapshot of each tile (fieldMapRuns), at the displacement all runs share nearest to the
+  // energy point.
   struct Tile {
     const StudyRun* run;
     std::vector<std::pair<double, std::string>> snaps;
   };
   std::vector<Tile> tiles;
   for (double g : gs)
-    for (const auto& env : s.environments) {
-      auto runs = s.select(env, g);
-      if (runs.empty()) continue;
-      const fs::path pvd = fs::path(runs.front()->dir) / "snapshots" / "particles.pvd";
-      if (!fs::exists(pvd)) continue;
-      tiles.push_back({runs.front(), readCollection(pvd.string())});
-    }
+    for (const StudyRun* r : fieldMapRuns(s, g)) tiles.push_back({r, readCollection(snapshotCollection(*r).string())});
   if (tiles.empty()) {
     spdlog::warn("figures: no snapshots; field maps skipped");
     return;
@@ -1023,6 +1020,31 @@ void reposeFigure(const StudyData& s, const std::string& out, const FigureOption
 }
 
 }  // namespace
+
+std::vector<const StudyRun*> fieldMapRuns(const StudyData& s, double g) {
+  std::vector<std::vector<const StudyRun*>> by_env;
+  for (const auto& env : s.environments)
+    if (auto runs = s.select(env, g); !runs.empty()) by_env.push_back(std::move(runs));
+  for (const auto& seed : s.seeds) {
+    std::vector<const StudyRun*> pair;
+    for (const auto& runs : by_env)
+      for (const StudyRun* r : runs)
+        if (r->seed == seed && keptSnapshots(*r)) {
+          pair.push_back(r);
+          break;
+        }
+    if (!pair.empty() && pair.size() == by_env.size()) return pair;
+  }
+  std::vector<const StudyRun*> out;
+  for (const auto& runs : by_env)
+    for (const StudyRun* r : runs)
+      if (keptSnapshots(*r)) {
+        out.push_back(r);
+        break;
+      }
+  return out;
+}
+
 
 ReposeAxis reposeAxis(const StudyData& s) {
   const std::string damping = dampingAxis(s);

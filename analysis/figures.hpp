@@ -38,6 +38,12 @@ void reposeFigures(const StudyData& s, const std::string& out_dir, const FigureO
 void biaxialFigures(const StudyData& s, const std::string& out_dir, const FigureOptions& o,
                     std::vector<FigureFile>& written);
 
+// The runs whose snapshots the field maps (Figs. 10-12) draw at gravity g, one per environment in
+// the study's order: the first seed whose runs in every environment kept their snapshots (a
+// twin pair on one ground), else per environment the first run that kept them (records carry
+// no VTK files, so a run copied in from them has none). Environments with none are left out.
+std::vector<const StudyRun*> fieldMapRuns(const StudyData& s, double g);
+
 // The figures the report lists for a study (those present in `figures_dir`).
 std::vector<FigureFile> listFigures(const std::string& figures_dir);
 

@@ -2,10 +2,12 @@
 // a drawing (not blank), with the colours of its series; the per-index seed statistics behind the
 // error bars.
 #include <gtest/gtest.h>
+#include <unistd.h>
 
 #include <algorithm>
 #include <cmath>
 #include <filesystem>
+#include <fstream>
 #include <functional>
 #include <map>
 #include <string>
@@ -96,6 +98,37 @@ TEST(Figures, MeanOverSeriesPerIndex) {
   EXPECT_DOUBLE_EQ(m[2], 5);  // NaN left out
   EXPECT_NEAR(sd[0], std::sqrt(2.0), 1e-12);
   EXPECT_DOUBLE_EQ(sd[2], 0);
+}
+
+TEST(Figures, FieldMapsTakeTheFirstSeedWhoseTwinsKeptTheirSnapshots) {
+  // Seed 1 came from the records (no VTK files), seed 2 kept both, seed 3 only its lunar run:
+  // the maps draw seed 2's pair; without seed 2, each environment's first run that kept them.
+  const fs::path dir = fs::temp_directory_path() / fmt::format("regolith-fieldruns-{}", ::getpid());
+  StudyData s;
+  s.environments = {"terrestrial", "lunar"};
+  s.seeds = {"1", "2", "3"};
+  s.gravities = {0.1667};
+  const auto add = [&](const std::string& env, const std::string& seed, bool kept) {
+    StudyRun r;
+    r.id = env + seed, r.environment = env, r.seed = seed, r.gravity = 0.1667;
+    r.dir = (dir / (env + seed)).string();
+    fs::create_directories(fs::path(r.dir) / "snapshots");
+    if (kept) std::ofstream(fs::path(r.dir) / "snapshots" / "particles.pvd") << "<VTKFile/>";
+    s.runs.push_back(r);
+  };
+  add("terrestrial", "1", false), add("lunar", "1", false);
+  add("terrestrial", "2", true), add("lunar", "2", true);
+  add("terrestrial", "3", false), add("lunar", "3", true);
+  const auto ids = [](const std::vector<const StudyRun*>& runs) {
+    std::vector<std::string> out;
+    for (const StudyRun* r : runs) out.push_back(r->id);
+    return out;
+  };
+  EXPECT_EQ(ids(fieldMapRuns(s, 0.1667)), (std::vector<std::string>{"terrestrial2", "lunar2"}));
+  s.runs.erase(s.runs.begin() + 2, s.runs.begin() + 4);  // no seed 2
+  EXPECT_EQ(ids(fieldMapRuns(s, 0.1667)), (std::vector<std::string>{"lunar3"}));
+  EXPECT_TRUE(fieldMapRuns(s, 5.0).empty());
+  fs::remove_all(dir);
 }
 
 TEST(Figures, StudyLoadsAxesSeedsAndStats) {

@@ -119,8 +119,11 @@ TEST(PaperClaims, TheLaterForceIsTheMeanOverTheSecondHalfOfTheTravel) {
   }
   StudyData s;
   s.gravities = {1.0};
-  StudyRun with{.id = "a", .environment = "terrestrial", .seed = "1", .gravity = 1.0, .dir = (dir / "cut").string()};
-  StudyRun without{.id = "b", .environment = "lunar", .seed = "1", .gravity = 1.0, .dir = (dir / "none").string()};
+  StudyRun with, without;
+  with.id = "a", with.environment = "terrestrial", with.seed = "1", with.gravity = 1.0;
+  with.dir = (dir / "cut").string();
+  without.id = "b", without.environment = "lunar", without.seed = "1", without.gravity = 1.0;
+  without.dir = (dir / "none").string();
   EXPECT_DOUBLE_EQ(laterForce(with), 30.0);
   EXPECT_TRUE(std::isnan(laterForce(without)));
   s.runs = {with, without};
