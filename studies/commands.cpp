@@ -26,6 +26,7 @@ struct StudyCommands {
   RunOptions run;
   std::string job_study, job_name;
   int job_threads = 1;
+  double job_checkpoint_interval = 0;
   std::string status_dir, summarize_dir;
   bool summarize_reduce_again = false;
   SubmitOptions submit;
@@ -76,12 +77,17 @@ std::shared_ptr<StudyCommands> addStudyCommands(CLI::App& app) {
   c->run_cmd->add_option("--reuse", c->run.reuse,
                       "another study's folder (repeatable): its finished runs with this study's run ids are copied in, not run again")
       ->check(CLI::ExistingDirectory);
+  c->run_cmd->add_option("--checkpoint-interval", c->run.checkpoint_interval,
+                         "wall seconds between a job's checkpoints, in place of the manifest's output.checkpoint_interval "
+                         "(not part of the run ids: a run begun with another interval resumes)")
+      ->check(CLI::PositiveNumber);
 
   c->job = app.add_subcommand("_job", "(internal) execute one job of a study in this process");
   c->job->group("");
   c->job->add_option("STUDY_DIR", c->job_study)->required();
   c->job->add_option("JOB", c->job_name)->required();
   c->job->add_option("--threads", c->job_threads);
+  c->job->add_option("--checkpoint-interval", c->job_checkpoint_interval);
 
   c->status = app.add_subcommand("status", "Show done / running / pending / failed runs of a study folder");
   c->status->add_option("DIR", c->status_dir, "study folder (OUT/<study name>)")->required()->check(CLI::ExistingDirectory);
@@ -140,7 +146,10 @@ int runStudyCommand(const StudyCommands& c) {
   if (*c.bench_cmd) return runBench(c.bench);
   if (*c.expand) return runExpand(c.expand_manifest);
   if (*c.run_cmd) return runStudy(c.run);
-  if (*c.job) return runJob(c.job_study, c.job_name, c.job_threads);
+  if (*c.job) {
+    setCheckpointIntervalOverride(c.job_checkpoint_interval);
+    return runJob(c.job_study, c.job_name, c.job_threads);
+  }
   if (*c.status) return studyStatus(c.status_dir);
   if (*c.summarize) return summarizeStudy(c.summarize_dir, c.summarize_reduce_again);
   if (*c.submit_cmd) return submitStudy(c.submit);

@@ -55,6 +55,7 @@ namespace fs = std::filesystem;
 namespace {
 
 volatile std::sig_atomic_t g_stop = 0;
+double g_checkpoint_override = 0;  // setCheckpointIntervalOverride
 void onStopSignal(int) { g_stop = 1; }
 
 void installStopHandlers() {
@@ -157,7 +158,8 @@ JobContext jobContext(const fs::path& dir, const ParamSet& params, int threads) 
   JobContext ctx;
   ctx.dir = dir.string();
   ctx.threads = threads;
-  ctx.checkpoint_interval_s = getReal(params, "output.checkpoint_interval");
+  ctx.checkpoint_interval_s =
+      g_checkpoint_override > 0 ? g_checkpoint_override : getReal(params, "output.checkpoint_interval");
   ctx.stop_requested = [] { return g_stop != 0; };
   ctx.report = progressWriter(dir);
   return ctx;
@@ -394,6 +396,7 @@ pid_t spawnJob(const fs::path& study_dir, const Job& job, int threads) {
   const std::string exe = selfName(), log = (job.dir / "log.txt").string(), t = std::to_string(threads);
   const std::string sd = study_dir.string();
   std::vector<std::string> args = {exe, "_job", sd, job.name, "--threads", t};
+  if (g_checkpoint_override > 0) args.insert(args.end(), {"--checkpoint-interval", fmt::format("{}", g_checkpoint_override)});
   std::vector<char*> argv;
   for (auto& a : args) argv.push_back(a.data());
   argv.push_back(nullptr);
@@ -846,7 +849,10 @@ bool scheduleJobs(std::vector<Job>& jobs, const Study& s, const CoreShare& c, bo
 
 }  // namespace
 
+void setCheckpointIntervalOverride(double seconds) { g_checkpoint_override = seconds; }
+
 int runStudy(const RunOptions& o) {
+  if (o.checkpoint_interval > 0) setCheckpointIntervalOverride(o.checkpoint_interval);
   // The whole manifest is validated (by prepareStudyDir) before anything runs.
   const fs::path study_dir = prepareStudyDir(o.manifest, o.out);
   const Study s{study_dir};

@@ -30,7 +30,14 @@ struct RunOptions {
   int jobs = 0, threads = 0;  // 0: fill the machine
   std::string only;           // comma-separated: run-id prefixes or axis=value terms
   std::vector<std::string> reuse;  // other studies' folders whose finished runs may be copied in
+  double checkpoint_interval = 0;  // > 0: wall seconds between checkpoints, for this invocation
 };
+
+// Wall seconds between a job's checkpoints in this process and the jobs it starts, in place of
+// each run's output.checkpoint_interval (0: the manifest's). How often a job checkpoints never
+// changes its results (a resumed job continues bit for bit), so it is not part of any run id:
+// a run begun with one interval is resumed, not run again, with another.
+void setCheckpointIntervalOverride(double seconds);
 
 // Copies into study `s` each finished run of the folders `from` that `s` has not run yet (no
 // folder of its own): the same run id with the same parameters (sameIdentity) is the same

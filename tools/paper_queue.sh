@@ -19,6 +19,8 @@
 #   env JOBS (default 1): runs at a time. JOBS=2 THREADS=1 once the specimen is made: two
 #   one-thread cuts step ≈ as fast together as one on two threads, and a build or test on one
 #   core slows one of them by half instead of stalling both threads at every barrier.
+#   env CHECKPOINT (default 300): wall seconds between checkpoints (the manifests' 900 s is in
+#   their run ids; a session that ends with a kill loses at most this much of each job).
 set -uo pipefail
 cd "$(dirname "$0")/.."
 dir=$(realpath -m "${1:-../runs}")
@@ -33,7 +35,8 @@ export OMP_WAIT_POLICY=PASSIVE
 log="$dir/paper.log"
 step() {
   echo "$(date -u +%FT%TZ) paper queue: $*" | tee -a "$log"
-  nice -n 10 "$dir/bin/regolith" run "$@" --out "$dir" --jobs "${JOBS:-1}" --threads "${THREADS:-2}" "${reuse[@]}" >> "$log" 2>&1
+  nice -n 10 "$dir/bin/regolith" run "$@" --out "$dir" --jobs "${JOBS:-1}" --threads "${THREADS:-2}" \
+    --checkpoint-interval "${CHECKPOINT:-300}" "${reuse[@]}" >> "$log" 2>&1
   local rc=$?
   [ "$rc" = 130 ] && { echo "paper queue: interrupted" | tee -a "$log"; exit 130; }
   [ "$rc" = 0 ] || echo "paper queue: $1 ended with exit $rc; going on" | tee -a "$log"

@@ -5,6 +5,7 @@
 #  - the tables are bit-identical for another thread count, and after two runners at once;
 #  - after kill -9 at a random moment, and after Ctrl-C (SIGINT), a re-run finishes only what
 #    is missing and gives bit-identical tables;
+#  - --checkpoint-interval overrides the manifest's without touching run ids or tables;
 #  - a study copied with its records alone (no HDF5, no stage cache) resumes to the same tables;
 #    status and run name the binaries that made its runs;
 #  - run.json lists every attempt at a run (binary, times, outcome), a cut-off one included;
@@ -35,6 +36,16 @@ done
 grep -q '"git_commit"' "$work/a/$study"/*/run.json || fail "run.json records provenance"
 "$regolith" status "$work/a/$study" | tee "$work/status.txt" | tail -n 1
 grep -q "run done: 4" "$work/status.txt" || fail "status shows 4 runs done"
+
+echo "-- --checkpoint-interval overrides the manifest's for the jobs it starts, and changes no run id or table"
+"$regolith" run "$manifest" --out "$work/ci" --jobs 2 --threads 1 --checkpoint-interval 0.05 > "$work/ci.log" 2>&1 ||
+  { cat "$work/ci.log"; fail "run with --checkpoint-interval"; }
+diff <(ls "$work/a/$study") <(ls "$work/ci/$study") || fail "the same run ids with another checkpoint interval"
+diff <(tables "$work/a") <(tables "$work/ci") || fail "tables differ with another checkpoint interval"
+# The manifest's 1 s would give a run of a few seconds a checkpoint or two; 0.05 s gives dozens.
+for log in "$work/ci/$study"/*/log.txt; do
+  [ "$(grep -c "checkpoint at step" "$log")" -ge 5 ] || { cat "$log"; fail "$log: checkpoints every 0.05 s"; }
+done
 
 echo "-- re-running a finished study does no work"
 before=$(stat -c %Y "$work/a/$study"/*/result.json | sort | md5sum)
