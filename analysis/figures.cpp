@@ -1,6 +1,7 @@
 #include "analysis/figures.hpp"
 
 #include <algorithm>
+#include <functional>
 #include <cmath>
 #include <filesystem>
 #include <limits>
@@ -1025,26 +1026,20 @@ std::vector<const StudyRun*> fieldMapRuns(const StudyData& s, double g) {
   std::vector<std::vector<const StudyRun*>> by_env;
   for (const auto& env : s.environments)
     if (auto runs = s.select(env, g); !runs.empty()) by_env.push_back(std::move(runs));
-  for (const auto& seed : s.seeds) {
-    std::vector<const StudyRun*> pair;
-    for (const auto& runs : by_env)
-      for (const StudyRun* r : runs)
-        if (r->seed == seed && keptSnapshots(*r)) {
-          pair.push_back(r);
-          break;
-        }
-    if (!pair.empty() && pair.size() == by_env.size()) return pair;
-  }
-  std::vector<const StudyRun*> out;
-  for (const auto& runs : by_env)
-    for (const StudyRun* r : runs)
-      if (keptSnapshots(*r)) {
-        out.push_back(r);
-        break;
-      }
-  return out;
+  // Each environment's first run that kept its snapshots and that `also` accepts.
+  const auto first = [&](const std::function<bool(const StudyRun&)>& also) {
+    std::vector<const StudyRun*> out;
+    for (const auto& runs : by_env) {
+      const auto it = std::find_if(runs.begin(), runs.end(), [&](const StudyRun* r) { return keptSnapshots(*r) && also(*r); });
+      if (it != runs.end()) out.push_back(*it);
+    }
+    return out;
+  };
+  for (const auto& seed : s.seeds)
+    if (auto pair = first([&](const StudyRun& r) { return r.seed == seed; }); !pair.empty() && pair.size() == by_env.size())
+      return pair;
+  return first([](const StudyRun&) { return true; });
 }
-
 
 ReposeAxis reposeAxis(const StudyData& s) {
   const std::string damping = dampingAxis(s);

@@ -29,8 +29,6 @@ class BalancedSplit {
   // recorded rates (items per second) would have made equal in time.
   void rebalance();
 
-  const std::vector<double>& fractions() const { return bounds_; }  // threads + 1, 0 to 1
-
  private:
   std::size_t grain_;
   std::size_t n_ = 0;
