@@ -6,9 +6,9 @@
 # say most soonest: one whole cut (1/6 g, terrestrial, seed 1: the shared specimen, its
 # consolidated ground and the cut), its lunar twin, the blade sensitivities at paper size (short
 # cuts on the 1/6 g and 5 g grounds, which make the 5 g ones), the ground's initial state at the
-# other gravities, then 5 g, the resolution ladder's coarse seeds, the rest of seed 1, the
-# ladder's middle rung, seeds 2-3 at 1/6 g and 5 g, the repose calibration on the ramped
-# grounds, and the rest of the sweep. Runs nice, 2 threads, one job at a time by
+# other gravities, then 5 g, the resolution ladder's coarse seeds, the biaxial test at the
+# cut's stresses, the rest of seed 1, the ladder's middle rung, seeds 2-3 at 1/6 g and 5 g, the
+# repose calibration on the ramped grounds, and the rest of the sweep. Runs nice, 2 threads, one job at a time by
 # default (a paper cut on 2 threads beats two on one each while the specimen, which everything
 # waits on, runs). Copy finished records into the repository with tools/copy_records.sh
 # DIR/paper (and DIR/consolidation, DIR/ladder-coarse, ...). Runs already recorded in
@@ -27,7 +27,8 @@ dir=$(realpath -m "${1:-../runs}")
 mkdir -p "$dir/bin" "$dir/manifests"
 cp "${2:-build/bin/regolith}" "$dir/bin/regolith"
 cp manifests/paper.toml manifests/consolidation.toml manifests/paper_blade_friction.toml \
-  manifests/paper_blade_vdw.toml manifests/ladder_coarse.toml manifests/ladder_mid.toml manifests/repose_ramped.toml "$dir/manifests/"
+  manifests/paper_blade_vdw.toml manifests/ladder_coarse.toml manifests/ladder_mid.toml \
+  manifests/repose_ramped.toml manifests/biaxial_low.toml "$dir/manifests/"
 rm -rf "$dir/records" && cp -r data/records "$dir/records"
 reuse=()
 for r in "$dir"/records/*/; do reuse+=(--reuse "$r"); done
@@ -54,6 +55,8 @@ step "$m/paper.toml" --only seed=1,gravity=5
 # The resolution ladder's spread (§3 of the issue): three seeds on the coarse disks (minutes),
 # then the middle rung (about an hour on two cores).
 step "$m/ladder_coarse.toml"
+# The biaxial test at the cut's own stresses, 2.5 and 5 kPa (an hour of both cores).
+step "$m/biaxial_low.toml"
 step "$m/paper.toml" --only seed=1
 step "$m/ladder_mid.toml"
 step "$m/paper.toml" --only gravity=0.1667
