@@ -1,9 +1,9 @@
 #include "analysis/figures.hpp"
 
 #include <algorithm>
-#include <functional>
 #include <cmath>
 #include <filesystem>
+#include <functional>
 #include <limits>
 #include <map>
 #include <numbers>
@@ -1030,13 +1030,16 @@ std::vector<const StudyRun*> fieldMapRuns(const StudyData& s, double g) {
   const auto first = [&](const std::function<bool(const StudyRun&)>& also) {
     std::vector<const StudyRun*> out;
     for (const auto& runs : by_env) {
-      const auto it = std::find_if(runs.begin(), runs.end(), [&](const StudyRun* r) { return keptSnapshots(*r) && also(*r); });
+      const auto it = std::find_if(runs.begin(), runs.end(), [&](const StudyRun* r) {
+        return keptSnapshots(*r) && also(*r);
+      });
       if (it != runs.end()) out.push_back(*it);
     }
     return out;
   };
   for (const auto& seed : s.seeds)
-    if (auto pair = first([&](const StudyRun& r) { return r.seed == seed; }); !pair.empty() && pair.size() == by_env.size())
+    if (auto pair = first([&](const StudyRun& r) { return r.seed == seed; });
+        !pair.empty() && pair.size() == by_env.size())
       return pair;
   return first([](const StudyRun&) { return true; });
 }

@@ -8,8 +8,8 @@
 # cuts on the 1/6 g and 5 g grounds, which make the 5 g ones), the ground's initial state at the
 # other gravities, then 5 g, the resolution ladder's coarse seeds, the biaxial test at the
 # cut's stresses, the rest of seed 1, the ladder's middle rung, seeds 2-3 at 1/6 g and 5 g, the
-# repose calibration on the ramped grounds, and the rest of the sweep. Runs nice, 2 threads, one job at a time by
-# default (a paper cut on 2 threads beats two on one each while the specimen, which everything
+# repose calibration on the ramped grounds, and the rest of the sweep. Runs nice, 2 threads,
+# one job at a time by default (a paper cut on 2 threads beats two on one each while the specimen, which everything
 # waits on, runs). Copy finished records into the repository with tools/copy_records.sh
 # DIR/paper (and DIR/consolidation, DIR/ladder-coarse, ...). Runs already recorded in
 # data/records (a queue begun on another machine) are copied in (`--reuse`), not run again.
