@@ -45,6 +45,9 @@ add_test(NAME records
   COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/studies/records_test.sh $<TARGET_FILE:regolith>
           ${CMAKE_SOURCE_DIR}/data/records)
 
+# The paper queue refuses a binary built from an uncommitted tree, and runs its steps in order.
+add_test(NAME paper_queue COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/studies/paper_queue_test.sh)
+
 # make peer-cutting's pipeline on a tiny ground, both codes (skipped without LAMMPS).
 add_test(NAME peer_cutting_smoke
   COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/peer/peer_smoke.sh $<TARGET_FILE:regolith>)

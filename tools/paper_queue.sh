@@ -21,11 +21,20 @@
 #   core slows one of them by half instead of stalling both threads at every barrier.
 #   env CHECKPOINT (default 300): wall seconds between checkpoints (the manifests' 900 s is in
 #   their run ids; a session that ends with a kill loses at most this much of each job).
+#   env ALLOW_DIRTY=1: accept a binary built from an uncommitted tree (refused otherwise: its runs'
+#   provenance would name a commit that is not the code that made them).
 set -uo pipefail
 cd "$(dirname "$0")/.."
 dir=$(realpath -m "${1:-../runs}")
 mkdir -p "$dir/bin" "$dir/manifests"
-cp "${2:-build/bin/regolith}" "$dir/bin/regolith"
+bin="${2:-build/bin/regolith}"
+version=$("$bin" --version) || { echo "paper queue: $bin does not run" >&2; exit 2; }
+if [[ "$version" == *dirty* && "${ALLOW_DIRTY:-0}" != 1 ]]; then
+  echo "paper queue: $bin is built from an uncommitted tree ($version);" \
+    "commit and rebuild, or set ALLOW_DIRTY=1" >&2
+  exit 2
+fi
+cp "$bin" "$dir/bin/regolith"
 cp manifests/paper.toml manifests/consolidation.toml manifests/paper_blade_friction.toml \
   manifests/paper_blade_vdw.toml manifests/ladder_coarse.toml manifests/ladder_mid.toml \
   manifests/repose_ramped.toml manifests/biaxial_low.toml "$dir/manifests/"
