@@ -202,6 +202,11 @@ Rgb environmentColour(const std::string& environment) {
   return {0.4, 0.4, 0.4};
 }
 
+Rgb lighter(Rgb colour) {
+  for (double& c : colour) c = 0.5 * (c + 1.0);
+  return colour;
+}
+
 Rgb paperColour(const std::string& environment) {
   if (environment == "lunar") return {0.93, 0.45, 0.10};  // orange
   return {0.80, 0.12, 0.15};                              // red

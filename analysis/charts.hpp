@@ -40,6 +40,8 @@ RgbImage drawCharts(const std::vector<ChartPanel>& panels, int panel_width, int 
 
 // The colours that tell the environments apart in every figure.
 Rgb environmentColour(const std::string& environment);
+// A colour halfway to white: a second line of the same environment.
+Rgb lighter(Rgb colour);
 
 // The paper's values (reds, apart from the viridis of our series), per environment.
 Rgb paperColour(const std::string& environment);

@@ -44,7 +44,8 @@ const std::vector<FigureFile>& catalogue() {
       {"gravity_analytic.png",
        "Initial peak cutting resistance against gravity (points: mean over seeds, sd bars) beside "
        "the fundamental earthmoving equation for the study's blade and depth (lines: the project's "
-       "calibrated envelope, solid; the paper's, dashed), both environments."},
+       "calibrated envelope, solid; the paper's, dashed; pale: the project's envelope on a curved failure "
+       "surface, the lower bound of Lancellotta 2002, vertical blades only), both environments."},
       {"gravity_peak_moment.png",
        "Bending moment at the initial peak against gravity, with linear fits (paper Fig. 19)."},
       {"gravity_energy.png",
@@ -57,7 +58,8 @@ const std::vector<FigureFile>& catalogue() {
        "What van der Waals attraction adds, X_lunar - X_terrestrial seed by seed, to the initial peak force, "
        "the peak moment and the energy against gravity (points: mean over the paired seeds, sd bars), the force "
        "beside the earthmoving equation's increment (lines: the project's calibrated envelopes, solid; the "
-       "paper's Table 3, dashed) (paper Figs. 15, 20, 23)."},
+       "paper's Table 3, dashed; pale: the project's envelopes on a curved failure surface, vertical blades "
+       "only) (paper Figs. 15, 20, 23)."},
       {"coordination.png", "Final coordination number against gravity (paper Fig. 16)."},
       {"affected_zone.png",
        "The cut's affected zone and heap against gravity, both environments (mean over seeds, sd bars): the "
@@ -380,6 +382,19 @@ void gravityFigures(const StudyData& s, const std::string& out, const FigureOpti
         }
         a.series.push_back(line);
       }
+      if (const auto it = ours.find(env); it != ours.end()) {
+        PlotSeries line;
+        line.label = env + " curved failure (lower bound), our envelope";
+        line.colour = lighter(environmentColour(env));
+        line.width = 2.5;
+        for (int k = 0; k <= 40; ++k) {
+          const double g = gmax * 1.02 * k / 40.0;
+          line.x.push_back(g);
+          line.y.push_back(
+              predictedCutFor(it->second, r0, g, kNaN, tables::FailureSurface::lower_bound).horizontal);
+        }
+        if (std::isfinite(line.y.front())) a.series.push_back(line);
+      }
     }
     a.fixed_x = true;
     a.x_min = 0;
@@ -503,22 +518,26 @@ void vdwIncrementFigure(const StudyData& s, const std::string& out, const Figure
     if (column == "peak_force_N_per_m") {
       const auto ours = tables::projectEnvelopes(), paper = paperEnvelopes(o.reference_dir);
       const CutInputs in = cutInputsOf(s.runs.front());
-      for (const auto& [envelopes, which, dashed] :
-           {std::tuple{&ours, "equation, our envelopes", false}, std::tuple{&paper, "equation, paper's Table 3", true}}) {
+      using tables::FailureSurface;
+      for (const auto& [envelopes, which, dashed, surface] :
+           {std::tuple{&ours, "equation, our envelopes", false, FailureSurface::planar_wedge},
+            std::tuple{&paper, "equation, paper's Table 3", true, FailureSurface::planar_wedge},
+            std::tuple{&ours, "curved failure (lower bound), our envelopes", false, FailureSurface::lower_bound}}) {
         if (!envelopes->count("terrestrial") || !envelopes->count("lunar")) continue;
         PlotSeries line;
         line.label = which;
-        line.colour = environmentColour("lunar");
+        line.colour = surface == FailureSurface::lower_bound ? lighter(environmentColour("lunar"))
+                                                             : environmentColour("lunar");
         line.dashed = dashed;
-        line.width = 1.5;
+        line.width = surface == FailureSurface::lower_bound ? 2.5 : 1.5;
         for (int k = 0; k <= 40; ++k) {
           const double g = gmax * 1.02 * k / 40.0;
           line.x.push_back(g);
           line.y.push_back(tables::predictedIncrement(envelopes->at("terrestrial"), envelopes->at("lunar"), in.density,
-                                                      g, in.void_ratio, in.depth, in.attack_deg, in.blade_mu)
+                                                      g, in.void_ratio, in.depth, in.attack_deg, in.blade_mu, surface)
                                .increment);
         }
-        p.series.push_back(line);
+        if (std::isfinite(line.y.front())) p.series.push_back(line);
       }
     }
     p.fixed_x = true;

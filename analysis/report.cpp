@@ -487,6 +487,17 @@ std::vector<ReportBlock> earthmovingSection(const StudyData& s, const std::strin
       row.push_back(fmt::format("{} ({} + {})", num(p.horizontal), num(p.weight_part), num(p.cohesion_part)));
       row.push_back(num(f.mean / p.horizontal, 3));
     }
+    // The same envelope on a curved failure surface (vertical blades only).
+    const auto it = ours.find(gr.env);
+    const tables::EarthmovingForce lb =
+        it == ours.end() ? tables::EarthmovingForce{}
+                         : predictedCutFor(it->second, *gr.runs.front(), gr.g, kNaN, tables::FailureSurface::lower_bound);
+    if (it == ours.end() || std::isnan(lb.horizontal)) {
+      row.insert(row.end(), {"-", "-"});
+    } else {
+      row.push_back(fmt::format("{} ({} + {})", num(lb.horizontal), num(lb.weight_part), num(lb.cohesion_part)));
+      row.push_back(num(f.mean / lb.horizontal, 3));
+    }
     rows.push_back(std::move(row));
   }
   out.push_back(heading("Peak force beside the earthmoving equation", 3));
@@ -505,10 +516,14 @@ std::vector<ReportBlock> earthmovingSection(const StudyData& s, const std::strin
       "calibration, {}, a negative intercept read as c = 0 with the envelope through the origin): "
       "{}. Predicted force as total (weight part + cohesion part), N/m; ratios are the DEM's "
       "initial peak (mean over seeds) over it; e is the ground's target void ratio. The equation knows neither the heap's surcharge nor "
-      "a failure zone that grows at low gravity.",
+      "a failure zone that grows at low gravity. Its failure surface is a plane, which a rough blade's friction "
+      "curves: the last two columns set our envelope on a curved one, the lower-bound stress field of Lancellotta "
+      "(2002) for a vertical wall (weight part gamma d^2 Kp / 2; cohesion by corresponding states, "
+      "(Kp - 1) c cot(phi) d), which the planar wedge exceeds most where the soil is dense and the blade rough.",
       fmt::join(blades, "; "), ours_note, fmt::join(env_text, "; "))));
   out.push_back(table({"environment", "g", "attack angle (deg)", "depth (m)", "DEM peak F_x (N/m)", "DEM mean F_x",
-                       "equation, our envelope", "peak / it", "equation, paper's envelope", "peak / it"},
+                       "equation, our envelope", "peak / it", "equation, paper's envelope", "peak / it",
+                       "curved failure (lower bound), our envelope", "peak / it"},
                       rows));
   return out;
 }
@@ -536,10 +551,14 @@ std::vector<ReportBlock> cohesionReadingsSection(const StudyData& s, const std::
   struct Reading {
     std::string name;
     tables::Envelope terrestrial, lunar;
+    tables::FailureSurface surface = tables::FailureSurface::planar_wedge;
   };
   std::vector<Reading> readings;
-  if (ours.count("terrestrial") && ours.count("lunar"))
+  if (ours.count("terrestrial") && ours.count("lunar")) {
     readings.push_back({"ours", ours.at("terrestrial"), ours.at("lunar")});
+    readings.push_back({"ours on a curved failure (lower bound)", ours.at("terrestrial"), ours.at("lunar"),
+                        tables::FailureSurface::lower_bound});
+  }
   const tables::Envelope pt = paper.at("terrestrial"), pl = paper.at("lunar");
   readings.push_back({"paper, Table 3", pt, pl});
   if (std::isfinite(stated))
@@ -598,7 +617,7 @@ std::vector<ReportBlock> cohesionReadingsSection(const StudyData& s, const std::
     const CutInputs in = cutInputsOf(*tr.front());
     for (const Reading& rd : readings) {
       const tables::EnvironmentIncrement e = tables::predictedIncrement(
-          rd.terrestrial, rd.lunar, in.density, gr.g, in.void_ratio, in.depth, in.attack_deg, in.blade_mu);
+          rd.terrestrial, rd.lunar, in.density, gr.g, in.void_ratio, in.depth, in.attack_deg, in.blade_mu, rd.surface);
       row.push_back(fmt::format("{} ({})", num(e.share, 3), num(e.increment, 4)));
       increments.push_back(e.increment);
     }
@@ -619,7 +638,8 @@ std::vector<ReportBlock> cohesionReadingsSection(const StudyData& s, const std::
   out.push_back(para(fmt::format(
       "The initial peak's vdW share, (lunar - terrestrial) / lunar seed by seed (mean ± sd over the paired seeds), "
       "and the increment lunar - terrestrial of the seeds' mean peaks, beside the same from the earthmoving "
-      "equation (previous section) for the run's blade and ground under three pairs of envelopes: {}. The paper's "
+      "equation (previous section) for the run's blade and ground under three pairs of envelopes, ours also on "
+      "the curved failure surface of the previous section (vertical blades only): {}. The paper's "
       "Table 3 gives its terrestrial soil no cohesion; its Section 5.1 states an apparent cohesion of {} kPa, read "
       "here as carried by both soils, the lunar one adding Table 3's vdW cohesion on top. The equation's "
       "increment is a cohesion term, the same at every g, plus a weight term from the lunar envelope's steeper "

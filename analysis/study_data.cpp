@@ -99,10 +99,11 @@ CutInputs cutInputsOf(const StudyRun& r) {
           r.parameter("cutting.attack_angle", 0.0), r.parameter("walls.blade_friction", 0.5)};
 }
 
-tables::EarthmovingForce predictedCutFor(const tables::Envelope& e, const StudyRun& r, double g_factor, double depth) {
+tables::EarthmovingForce predictedCutFor(const tables::Envelope& e, const StudyRun& r, double g_factor, double depth,
+                                         tables::FailureSurface surface) {
   const CutInputs in = cutInputsOf(r);
   return tables::predictedCut(e, in.density, g_factor, in.void_ratio, std::isnan(depth) ? in.depth : depth,
-                              in.attack_deg, in.blade_mu);
+                              in.attack_deg, in.blade_mu, 0.0, surface);
 }
 
 std::string StudyData::cacheDir() const {

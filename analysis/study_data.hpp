@@ -38,9 +38,10 @@ struct CutInputs {
 };
 CutInputs cutInputsOf(const StudyRun& r);
 // The equation's force on run r's blade in r's ground at g_factor x 9.8 m/s^2, `depth` deep
-// (r's own depth when NaN).
+// (r's own depth when NaN), by the planar wedge or the curved failure's lower bound.
 tables::EarthmovingForce predictedCutFor(const tables::Envelope& e, const StudyRun& r, double g_factor,
-                                         double depth = std::numeric_limits<double>::quiet_NaN());
+                                         double depth = std::numeric_limits<double>::quiet_NaN(),
+                                         tables::FailureSurface surface = tables::FailureSurface::planar_wedge);
 
 struct StudyData {
   std::string dir, name, scenario;

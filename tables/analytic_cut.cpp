@@ -60,22 +60,24 @@ double unitWeight(double rho, double g_factor, double void_ratio) { return rho *
 }  // namespace
 
 EarthmovingForce predictedCut(const Envelope& e, double rho, double g_factor, double void_ratio, double depth,
-                              double attack_deg, double blade_mu, double surcharge) {
-  return earthmovingForce({.unit_weight = unitWeight(rho, g_factor, void_ratio),
-                           .depth = depth,
-                           .rake_deg = 90.0 - attack_deg,  // a positive attack angle leans the top back
-                           .blade_friction_deg = std::atan(blade_mu) * 180.0 / std::numbers::pi,
-                           .friction_deg = e.phi_deg,
-                           .cohesion = 1e3 * e.c_kPa,
-                           .surcharge = surcharge});
+                              double attack_deg, double blade_mu, double surcharge, FailureSurface surface) {
+  const EarthmovingInputs in{.unit_weight = unitWeight(rho, g_factor, void_ratio),
+                             .depth = depth,
+                             .rake_deg = 90.0 - attack_deg,  // a positive attack angle leans the top back
+                             .blade_friction_deg = std::atan(blade_mu) * 180.0 / std::numbers::pi,
+                             .friction_deg = e.phi_deg,
+                             .cohesion = 1e3 * e.c_kPa,
+                             .surcharge = surcharge};
+  return surface == FailureSurface::lower_bound ? lowerBoundVerticalCut(in) : earthmovingForce(in);
 }
 
 EnvironmentIncrement predictedIncrement(const Envelope& terrestrial, const Envelope& lunar, double rho,
                                         double g_factor, double void_ratio, double depth, double attack_deg,
-                                        double blade_mu) {
+                                        double blade_mu, FailureSurface surface) {
   EnvironmentIncrement out;
-  out.terrestrial = predictedCut(terrestrial, rho, g_factor, void_ratio, depth, attack_deg, blade_mu).horizontal;
-  out.lunar = predictedCut(lunar, rho, g_factor, void_ratio, depth, attack_deg, blade_mu).horizontal;
+  out.terrestrial =
+      predictedCut(terrestrial, rho, g_factor, void_ratio, depth, attack_deg, blade_mu, 0.0, surface).horizontal;
+  out.lunar = predictedCut(lunar, rho, g_factor, void_ratio, depth, attack_deg, blade_mu, 0.0, surface).horizontal;
   out.increment = out.lunar - out.terrestrial;
   out.share = out.increment / out.lunar;
   return out;

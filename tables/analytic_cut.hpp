@@ -26,8 +26,13 @@ std::map<std::string, Envelope> envelopesFrom(const std::string& mohr_coulomb_cs
 // back, the rake from the horizontal 90 deg - attack_deg), `depth` deep, blade friction mu_blade, in a
 // ground of solid density rho and void ratio e under g_factor x 9.8 m/s^2; no adhesion, no
 // surcharge q (Pa) unless given.
+// `surface`: the planar wedge of the earthmoving equation (the default, what summary.csv's
+// analytic columns hold), or the lower-bound stress field of a curved failure
+// (lowerBoundVerticalCut: a vertical blade only, NaN at any other attack angle).
+enum class FailureSurface { planar_wedge, lower_bound };
 EarthmovingForce predictedCut(const Envelope& e, double rho, double g_factor, double void_ratio, double depth,
-                              double attack_deg, double blade_mu, double surcharge = 0);
+                              double attack_deg, double blade_mu, double surcharge = 0,
+                              FailureSurface surface = FailureSurface::planar_wedge);
 
 // What the equation says vdW adds to a cut: the same blade in the same ground (rho, e) read
 // with a terrestrial and a lunar envelope; lunar - terrestrial and its share of the lunar force,
@@ -41,7 +46,7 @@ struct EnvironmentIncrement {
 };
 EnvironmentIncrement predictedIncrement(const Envelope& terrestrial, const Envelope& lunar, double rho,
                                         double g_factor, double void_ratio, double depth, double attack_deg,
-                                        double blade_mu);
+                                        double blade_mu, FailureSurface surface = FailureSurface::planar_wedge);
 
 // The terrestrial cohesion c_T (kPa) at which the equation's share equals `share`, with the
 // lunar soil carrying c_T plus (lunar.c_kPa - terrestrial.c_kPa) and each its own friction

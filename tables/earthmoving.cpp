@@ -1,5 +1,6 @@
 #include "tables/earthmoving.hpp"
 
+#include <algorithm>
 #include <cmath>
 #include <limits>
 #include <numbers>
@@ -68,6 +69,36 @@ double coulombPassiveCoefficient(double friction_deg, double wall_friction_deg) 
   const double phi = friction_deg * kDeg, delta = wall_friction_deg * kDeg;
   const double root = std::sqrt(std::sin(phi + delta) * std::sin(phi) / std::cos(delta));
   return std::cos(phi) * std::cos(phi) / (std::cos(delta) * (1.0 - root) * (1.0 - root));
+}
+
+double lowerBoundPassiveCoefficient(double friction_deg, double wall_friction_deg) {
+  if (!(friction_deg > 0)) return kNaN;
+  const double phi = friction_deg * kDeg, delta = std::min(std::abs(wall_friction_deg), friction_deg) * kDeg;
+  const double sp = std::sin(phi), sd = std::sin(delta);
+  const double two_theta = std::asin(std::min(1.0, sd / sp)) + delta;
+  return std::cos(delta) / (1.0 - sp) * (std::cos(delta) + std::sqrt(std::max(0.0, sp * sp - sd * sd))) *
+         std::exp(two_theta * std::tan(phi));
+}
+
+EarthmovingForce lowerBoundVerticalCut(const EarthmovingInputs& in) {
+  EarthmovingForce f;
+  f.failure_angle_deg = kNaN;
+  const double kp = lowerBoundPassiveCoefficient(in.friction_deg, in.blade_friction_deg);
+  if (std::isnan(kp) || std::abs(in.rake_deg - 90.0) > 1e-12 || in.adhesion != 0.0) {
+    f.total = f.horizontal = f.vertical = kNaN;
+    f.weight_part = f.cohesion_part = f.adhesion_part = f.surcharge_part = kNaN;
+    return f;
+  }
+  const double d = in.depth, phi = in.friction_deg * kDeg;
+  f.weight_part = 0.5 * in.unit_weight * d * d * kp;
+  f.cohesion_part = in.cohesion == 0.0 ? 0.0 : (kp - 1.0) * in.cohesion / std::tan(phi) * d;
+  f.surcharge_part = kp * in.surcharge * d;
+  f.horizontal = f.weight_part + f.cohesion_part + f.surcharge_part;
+  // The thrust at delta to the blade's normal, signed as earthmovingForceAt's: P cos(90 deg + delta).
+  const double delta = std::min(in.blade_friction_deg, in.friction_deg) * kDeg;
+  f.vertical = -f.horizontal * std::tan(delta);
+  f.total = f.horizontal / std::cos(delta);
+  return f;
 }
 
 }  // namespace regolith::tables

@@ -47,4 +47,25 @@ EarthmovingForce earthmovingForce(const EarthmovingInputs& in);
 // thrust is P = gamma d^2 Kp / 2.
 double coulombPassiveCoefficient(double friction_deg, double wall_friction_deg);
 
+// Passive pressure on a vertical wall with friction delta and a level surface from a statically
+// admissible stress field (Lancellotta, Geotechnique 52(8), 2002): a lower bound by the limit
+// theorems, close to Sokolovski's characteristics solution. The wall's normal (for a vertical
+// wall, horizontal) stress is Kp times the overburden, with
+//   Kp = cos(delta) / (1 - sin(phi)) (cos(delta) + sqrt(sin^2 phi - sin^2 delta)) exp(2 theta tan phi),
+//   2 theta = asin(sin delta / sin phi) + delta;
+// Rankine's tan^2(45 + phi/2) at delta = 0. Wall friction curves the failure surface, which the
+// planar wedge above cannot follow: for a rough wall in a dense soil the wedge, an upper bound,
+// overestimates the passive force by far (its horizontal Kp is 1.8 x this one at phi = 41.8 deg,
+// delta = 26.6 deg). A wall rougher than the soil shears in the soil: delta is capped at phi.
+// NaN for phi <= 0.
+double lowerBoundPassiveCoefficient(double friction_deg, double wall_friction_deg);
+
+// The horizontal force per metre on a vertical blade from that stress field, in the parts of
+// EarthmovingForce: weight gamma d^2 Kp / 2; cohesion by Caquot's corresponding states (c acts
+// as an all-round pressure c cot phi; Bell's 2 c d sqrt(Kp) at delta = 0), (Kp - 1) c cot(phi) d;
+// surcharge Kp q d. The states' theorem also lends the blade an adhesion c tan(delta) / tan(phi)
+// that a frictional blade lacks: for c > 0 and delta > 0 the cohesion part is an estimate.
+// Adhesion is not taken (NaN if given); failure_angle_deg is NaN (the surface is curved).
+EarthmovingForce lowerBoundVerticalCut(const EarthmovingInputs& in);
+
 }  // namespace regolith::tables

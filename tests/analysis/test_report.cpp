@@ -245,6 +245,34 @@ TEST(Report, MarkdownAndHtmlHoldTablesFiguresAndThePaper) {
     EXPECT_NE(md.find(fmt::format("| 1/6 | 0 | 0.02 | {} | 0.214 | ", g3(in.blade_mu, 4))), std::string::npos);
     EXPECT_NE(md.find(fmt::format("| {} | {} |", g3(c, 3), g3(dem.mean, 3))), std::string::npos);
   }
+  // The curved failure's lower bound beside the planar wedge, with our envelopes: the force and the
+  // DEM's peak over it ending each row of the earthmoving table; the increment it predicts in the
+  // readings table, right after the wedge's with the same envelopes.
+  {
+    const auto ours = projectEnvelopes();
+    ASSERT_TRUE(ours.count("terrestrial") && ours.count("lunar"));
+    const StudyData st = loadStudy(dir);
+    const std::vector<const StudyRun*> t = st.select("terrestrial", 0.1667);
+    ASSERT_FALSE(t.empty());
+    double peak = 0;
+    for (const StudyRun* r : t) peak += r->number("peak_force_N_per_m") / static_cast<double>(t.size());
+    const EarthmovingForce lb = predictedCutFor(ours.at("terrestrial"), *t.front(), 0.1667, NAN,
+                                                FailureSurface::lower_bound);
+    ASSERT_TRUE(std::isfinite(lb.horizontal));
+    EXPECT_LT(lb.horizontal, predictedCutFor(ours.at("terrestrial"), *t.front(), 0.1667).horizontal);
+    const std::string cell = fmt::format("| {:.4g} ({:.4g} + {:.4g}) | {:.3g} |\n", lb.horizontal, lb.weight_part,
+                                         lb.cohesion_part, peak / lb.horizontal);
+    EXPECT_NE(md.find(cell), std::string::npos) << cell;
+    const CutInputs in = cutInputsOf(*t.front());
+    const EnvironmentIncrement wedge = predictedIncrement(ours.at("terrestrial"), ours.at("lunar"), in.density, 0.1667,
+                                                          in.void_ratio, in.depth, 0, in.blade_mu);
+    const EnvironmentIncrement curved =
+        predictedIncrement(ours.at("terrestrial"), ours.at("lunar"), in.density, 0.1667, in.void_ratio, in.depth, 0,
+                           in.blade_mu, FailureSurface::lower_bound);
+    EXPECT_NE(md.find(fmt::format(" | {:.3g} ({:.4g}) | {:.3g} ({:.4g}) | ", wedge.share, wedge.increment,
+                                  curved.share, curved.increment)),
+              std::string::npos);
+  }
   // The heap as surcharge: each environment and gravity, both seeds, the fixture's blade.
   EXPECT_NE(md.find("### The heap as surcharge, at the end of the cut"), std::string::npos);
   EXPECT_NE(md.find("| terrestrial | 1/6 | 0 | 0.02 | 2 |"), std::string::npos) << md;

@@ -54,6 +54,60 @@ TEST(Earthmoving, ARoughVerticalBladeMeetsCoulombsPassiveThrust) {
   EXPECT_NEAR(coulombPassiveCoefficient(38.8, 0.0), rankineKp(38.8), 1e-12);
 }
 
+TEST(LowerBoundPassive, ASmoothWallIsRankineWithBellsCohesion) {
+  for (const double phi : {25.0, 38.8, 41.8, 43.7}) {
+    EXPECT_NEAR(lowerBoundPassiveCoefficient(phi, 0.0), rankineKp(phi), 1e-12 * rankineKp(phi)) << phi;
+    // Corresponding states at delta = 0 are Bell's 2 c d sqrt(Kp); both parts match the planar wedge.
+    const EarthmovingInputs in{.unit_weight = 20.9e3, .depth = 0.07, .friction_deg = phi, .cohesion = 234.0};
+    const EarthmovingForce lb = lowerBoundVerticalCut(in), wedge = earthmovingForce(in);
+    EXPECT_NEAR(lb.cohesion_part, 2.0 * 234.0 * 0.07 * std::sqrt(rankineKp(phi)), 1e-9 * lb.cohesion_part);
+    EXPECT_NEAR(lb.weight_part, wedge.weight_part, 1e-6 * wedge.weight_part);
+    EXPECT_NEAR(lb.horizontal, wedge.horizontal, 1e-6 * wedge.horizontal);
+    EXPECT_NEAR(lb.vertical, 0.0, 1e-12);
+  }
+  // phi -> 0: the undrained passive pressure sigma_v + 2 c, a force 2 c d.
+  const EarthmovingForce tresca =
+      lowerBoundVerticalCut({.unit_weight = 0.0, .depth = 0.07, .friction_deg = 1e-4, .cohesion = 234.0});
+  EXPECT_NEAR(tresca.cohesion_part, 2.0 * 234.0 * 0.07, 1e-5 * 2.0 * 234.0 * 0.07);
+}
+
+TEST(LowerBoundPassive, AFullyRoughWallHasTheClosedFormAndARougherOneShearsInTheSoil) {
+  // delta = phi: 2 theta = 90 deg + phi and the root vanishes, Kp = (1 + sin phi) e^((pi/2 + phi) tan phi);
+  // at 30 deg 1.5 e^(2 pi / (3 sqrt 3)) = 5.0262 (by hand).
+  EXPECT_NEAR(lowerBoundPassiveCoefficient(30.0, 30.0), 5.026202276, 1e-8);
+  for (const double phi : {20.0, 41.8}) {
+    const double p = phi * kDeg;
+    EXPECT_NEAR(lowerBoundPassiveCoefficient(phi, phi),
+                (1.0 + std::sin(p)) * std::exp((std::numbers::pi / 2.0 + p) * std::tan(p)), 1e-10);
+    EXPECT_EQ(lowerBoundPassiveCoefficient(phi, phi + 10.0), lowerBoundPassiveCoefficient(phi, phi));
+  }
+  EXPECT_TRUE(std::isnan(lowerBoundPassiveCoefficient(0.0, 0.0)));
+  EXPECT_TRUE(std::isnan(lowerBoundVerticalCut({.unit_weight = 1, .depth = 1, .rake_deg = 75, .friction_deg = 30})
+                             .horizontal));
+  EXPECT_TRUE(std::isnan(
+      lowerBoundVerticalCut({.unit_weight = 1, .depth = 1, .adhesion = 10, .friction_deg = 30}).horizontal));
+}
+
+TEST(LowerBoundPassive, ItRisesWithWallFrictionAndStaysBelowThePlanarWedge) {
+  for (const double phi : {30.0, 38.8, 41.8, 43.7}) {
+    double previous = lowerBoundPassiveCoefficient(phi, 0.0);
+    for (double delta = 2.0; delta <= phi; delta += 2.0) {
+      const double kp = lowerBoundPassiveCoefficient(phi, delta);
+      EXPECT_GT(kp, previous) << phi << " " << delta;
+      // The wedge (an upper bound) with the same wall: its horizontal coefficient Kp cos(delta).
+      EXPECT_LT(kp, coulombPassiveCoefficient(phi, delta) * std::cos(delta * kDeg)) << phi << " " << delta;
+      previous = kp;
+    }
+  }
+  // The paper's blade (mu 0.5) in the calibrated terrestrial soil: the wedge says 1.8 x as much.
+  const double delta = std::atan(0.5) / kDeg;
+  const EarthmovingInputs in{.unit_weight = 20.9e3, .depth = 0.07, .blade_friction_deg = delta, .friction_deg = 41.8};
+  const double ratio = earthmovingForce(in).horizontal / lowerBoundVerticalCut(in).horizontal;
+  EXPECT_GT(ratio, 1.75);
+  EXPECT_LT(ratio, 1.85);
+  EXPECT_NEAR(lowerBoundVerticalCut(in).vertical, -lowerBoundVerticalCut(in).horizontal * 0.5, 1e-9);
+}
+
 TEST(Earthmoving, WithoutCohesionTheForceIsProportionalToGravity) {
   EarthmovingInputs in{.unit_weight = 20.9e3 / 6, .depth = 0.07, .rake_deg = 75, .blade_friction_deg = 26.6,
                        .friction_deg = 41.8};
