@@ -756,6 +756,73 @@ std::vector<ReportBlock> heapSurchargeSection(const StudyData& s, const std::str
   return out;
 }
 
+// M_tip / F_x as the ratio of their means over a window of travel: before the heap has built
+// (10-50 % of the travel) and with it (the second half). Beside it, where the curved failure's
+// pressure on a vertical blade acts: its weight part rises with depth (resultant d/3 above the
+// tip), its cohesion part is uniform (d/2), so the arm falls from d/2 toward d/3 as g grows.
+std::vector<ReportBlock> momentArmSection(const StudyData& s, const std::string&) {
+  std::vector<ReportBlock> out;
+  const std::map<std::string, tables::Envelope> ours = tables::projectEnvelopes();
+  struct Row {
+    std::string env;
+    double g, attack, depth;
+    std::vector<double> early, late;
+    double resultant;
+  };
+  std::vector<Row> rows;
+  for (const auto& r : s.runs) {
+    const fs::path series = fs::path(r.dir) / "series.csv";
+    if (!fs::exists(series)) continue;
+    const Columns f = readColumns(series.string());
+    if (!f.count("displacement_m") || !f.count("fx_N_per_m") || !f.count("moment_tip_Nm_per_m")) continue;
+    const auto& sx = f.at("displacement_m");
+    if (sx.empty() || !(sx.back() > 0)) continue;
+    const auto arm = [&](double from, double to) {
+      const tables::MeanSpread fx = tables::windowStat(sx, f.at("fx_N_per_m"), from, to),
+                               m = tables::windowStat(sx, f.at("moment_tip_Nm_per_m"), from, to);
+      return fx.n && m.n && fx.mean != 0 ? m.mean / fx.mean : kNaN;
+    };
+    const double travel = sx.back();
+    const CutInputs in = cutInputsOf(r);
+    auto it = std::find_if(rows.begin(), rows.end(), [&](const Row& x) {
+      return x.env == r.environment && x.g == r.gravity && x.attack == in.attack_deg && x.depth == in.depth;
+    });
+    if (it == rows.end()) {
+      double resultant = kNaN;
+      if (const auto e = ours.find(r.environment); e != ours.end()) {
+        const tables::EarthmovingForce lb =
+            predictedCutFor(e->second, r, r.gravity, kNaN, tables::FailureSurface::lower_bound);
+        resultant = (lb.weight_part * in.depth / 3.0 + lb.cohesion_part * in.depth / 2.0) / lb.horizontal;
+      }
+      it = rows.insert(rows.end(), Row{r.environment, r.gravity, in.attack_deg, in.depth, {}, {}, resultant});
+    }
+    it->early.push_back(arm(0.1 * travel, 0.5 * travel));
+    it->late.push_back(arm(0.5 * travel, travel));
+  }
+  if (rows.empty()) return out;
+  sortByEnvironmentGravityBlade(s, rows);
+  const auto mm = [](const std::vector<double>& v) {
+    const tables::MeanSpread m = tables::meanSpread(v);
+    return m.n > 1 ? fmt::format("{} ± {}", num(1e3 * m.mean, 3), num(1e3 * m.sd, 2)) : num(1e3 * m.mean, 3);
+  };
+  std::vector<std::vector<std::string>> cells;
+  for (const Row& x : rows)
+    cells.push_back({x.env, gravityLabel(x.g), num(x.attack), num(x.depth), std::to_string(x.early.size()),
+                     mm(x.early), mm(x.late), num(1e3 * x.resultant, 3)});
+  out.push_back(heading("The moment arm through the cut", 3));
+  out.push_back(para(
+      "M_tip / F_x as the ratio of the unsmoothed moment's and force's means over a window of travel: from 10 % "
+      "to 50 % of it, before the heap has built, and over the second half (mean over seeds; ± the sd over "
+      "seeds). Beside it, the height above the tip where the curved failure's pressure (the earthmoving "
+      "section's lower bound, our envelope; vertical blades only) acts: its weight part rises with depth and "
+      "acts at a third of the depth, its cohesion part is uniform and acts at half, so a cohesive soil's arm "
+      "falls toward d/3 as gravity grows."));
+  out.push_back(table({"environment", "g", "attack angle (deg)", "depth (m)", "n", "arm, 10-50 % of travel (mm)",
+                       "arm, second half (mm)", "curved failure's resultant (mm)"},
+                      cells));
+  return out;
+}
+
 // Biaxial and repose studies: each choice of the swept model parameters beside the paper's
 // envelope and angle, and which comes closest.
 std::vector<ReportBlock> calibrationSection(const StudyData& s, const std::string& ref) {

@@ -73,6 +73,9 @@ std::vector<ReportBlock> cohesionReadingsSection(const StudyData& s, const std::
 // cut (the last `kLateTravel` of travel), where the heap is the one measured.
 inline constexpr double kLateTravel = 0.02;  // m
 std::vector<ReportBlock> heapSurchargeSection(const StudyData& s, const std::string& ref);
+// The moment arm through the cut (M_tip / F_x over early and late windows of travel) beside
+// where a curved failure's pressure on a vertical blade acts.
+std::vector<ReportBlock> momentArmSection(const StudyData& s, const std::string& ref);
 // Repose: the runs whose face stood, named. Repose and biaxial: each choice of the swept model
 // parameters beside the paper's angle or envelope, and which comes closest.
 std::optional<ReportBlock> stoodRunsNote(const StudyData& s);

@@ -172,14 +172,16 @@ std::string writeStudy(const std::string& out, bool two_seeds) {
                 id, key, kFixtureBinary, tables::fmtNumber(g), env, seed));
         tables::CsvWriter series((run / "series.csv").string(),
                          {"step", "time_s", "displacement_m", "fx_N_per_m", "fx_smooth_N_per_m",
-                          "moment_tip_smooth_Nm_per_m", "moment_arm_smooth_m", "energy_J_per_m"});
+                          "moment_tip_Nm_per_m", "moment_tip_smooth_Nm_per_m", "moment_arm_smooth_m",
+                          "energy_J_per_m"});
         double w = 0;
         for (int i = 0; i <= 200; ++i) {
           const double s = 1e-4 * i;
           const double f = peak * (1 - std::exp(-s / 0.002)) * (1 + 0.3 * std::sin(s / 0.003));
           w += f * 1e-4;
           series.row({std::to_string(i), tables::fmtNumber(0.1 + s / 0.05), tables::fmtNumber(s), tables::fmtNumber(f),
-                      tables::fmtNumber(f), tables::fmtNumber(f * 0.004), tables::fmtNumber(0.004), tables::fmtNumber(w)});
+                      tables::fmtNumber(f), tables::fmtNumber(f * 0.004), tables::fmtNumber(f * 0.004),
+                      tables::fmtNumber(0.004), tables::fmtNumber(w)});
         }
         series.commit();
         tables::CsvWriter heap((run / "heap.csv").string(), {"x_m", "surface_m", "rise_m"});

@@ -273,6 +273,25 @@ TEST(Report, MarkdownAndHtmlHoldTablesFiguresAndThePaper) {
                                   curved.share, curved.increment)),
               std::string::npos);
   }
+  // The moment arm through the cut: the fixture's moment is 4 mm x F_x at every step, so both
+  // windows read 4 mm; the curved failure's resultant is d/3 (6.67 mm at 0.02 m) in the
+  // cohesionless terrestrial soil and between d/3 and d/2 in the cohesive lunar one.
+  {
+    EXPECT_NE(md.find("### The moment arm through the cut"), std::string::npos);
+    const auto rowOf = [&](const std::string& prefix) {
+      const auto at = md.find(prefix);
+      return at == std::string::npos ? std::string() : md.substr(at, md.find('\n', at) - at);
+    };
+    const std::string t = rowOf("| terrestrial | 1/6 | 0 | 0.02 | 2 | 4");
+    ASSERT_FALSE(t.empty()) << md;
+    EXPECT_TRUE(t.ends_with("| 6.67 |")) << t;
+    EXPECT_EQ(count(t, "| 4"), 2) << t;
+    const std::string l = rowOf("| lunar | 1/6 | 0 | 0.02 | 2 | 4");
+    ASSERT_FALSE(l.empty());
+    const double resultant = std::stod(l.substr(l.rfind("| ", l.size() - 3) + 2));
+    EXPECT_GT(resultant, 20.0 / 3.0) << l;
+    EXPECT_LT(resultant, 10.0) << l;
+  }
   // The heap as surcharge: each environment and gravity, both seeds, the fixture's blade.
   EXPECT_NE(md.find("### The heap as surcharge, at the end of the cut"), std::string::npos);
   EXPECT_NE(md.find("| terrestrial | 1/6 | 0 | 0.02 | 2 |"), std::string::npos) << md;
