@@ -694,6 +694,22 @@ std::vector<ReportBlock> cohesionReadingsSection(const StudyData& s, const std::
   return out;
 }
 
+// The row of `rows` for run r's environment, gravity, blade angle and depth, added if new. Row
+// has those four members first; the reference lasts until the next call.
+template <typename Row>
+Row& cutGroupOf(std::vector<Row>& rows, const StudyRun& r, const CutInputs& in) {
+  const auto it = std::find_if(rows.begin(), rows.end(), [&](const Row& x) {
+    return x.env == r.environment && x.g == r.gravity && x.attack == in.attack_deg && x.depth == in.depth;
+  });
+  if (it != rows.end()) return *it;
+  Row row{};
+  row.env = r.environment;
+  row.g = r.gravity;
+  row.attack = in.attack_deg;
+  row.depth = in.depth;
+  return rows.emplace_back(std::move(row));
+}
+
 std::vector<ReportBlock> heapSurchargeSection(const StudyData& s, const std::string&) {
   std::vector<ReportBlock> out;
   const std::map<std::string, tables::Envelope> ours = tables::projectEnvelopes();
@@ -719,16 +735,12 @@ std::vector<ReportBlock> heapSurchargeSection(const StudyData& s, const std::str
         tables::predictedCutWithHeap(e->second, in.density, r.gravity, in.void_ratio, in.depth, in.attack_deg,
                                      in.blade_mu, sx.back(), h.at("x_m"), h.at("rise_m"));
     const double without = predictedCutFor(e->second, r, r.gravity).horizontal;
-    auto it = std::find_if(rows.begin(), rows.end(), [&](const Row& x) {
-      return x.env == r.environment && x.g == r.gravity && x.attack == in.attack_deg && x.depth == in.depth;
-    });
-    if (it == rows.end())
-      it = rows.insert(rows.end(), Row{r.environment, r.gravity, in.attack_deg, in.depth, {}, {}, {}, {}, {}});
-    it->late.push_back(late.n ? late.mean : kNaN);
-    it->rise.push_back(cut.mean_rise);
-    it->q.push_back(cut.q);
-    it->without.push_back(without);
-    it->with.push_back(cut.force.horizontal);
+    Row& row = cutGroupOf(rows, r, in);
+    row.late.push_back(late.n ? late.mean : kNaN);
+    row.rise.push_back(cut.mean_rise);
+    row.q.push_back(cut.q);
+    row.without.push_back(without);
+    row.with.push_back(cut.force.horizontal);
   }
   if (rows.empty()) return out;
   sortByEnvironmentGravityBlade(s, rows);
@@ -767,7 +779,7 @@ std::vector<ReportBlock> momentArmSection(const StudyData& s, const std::string&
     std::string env;
     double g, attack, depth;
     std::vector<double> early, late;
-    double resultant;
+    double resultant = kNaN;
   };
   std::vector<Row> rows;
   for (const auto& r : s.runs) {
@@ -784,20 +796,16 @@ std::vector<ReportBlock> momentArmSection(const StudyData& s, const std::string&
     };
     const double travel = sx.back();
     const CutInputs in = cutInputsOf(r);
-    auto it = std::find_if(rows.begin(), rows.end(), [&](const Row& x) {
-      return x.env == r.environment && x.g == r.gravity && x.attack == in.attack_deg && x.depth == in.depth;
-    });
-    if (it == rows.end()) {
-      double resultant = kNaN;
+    Row& row = cutGroupOf(rows, r, in);
+    if (row.early.empty()) {
       if (const auto e = ours.find(r.environment); e != ours.end()) {
         const tables::EarthmovingForce lb =
             predictedCutFor(e->second, r, r.gravity, kNaN, tables::FailureSurface::lower_bound);
-        resultant = (lb.weight_part * in.depth / 3.0 + lb.cohesion_part * in.depth / 2.0) / lb.horizontal;
+        row.resultant = (lb.weight_part * in.depth / 3.0 + lb.cohesion_part * in.depth / 2.0) / lb.horizontal;
       }
-      it = rows.insert(rows.end(), Row{r.environment, r.gravity, in.attack_deg, in.depth, {}, {}, resultant});
     }
-    it->early.push_back(arm(0.1 * travel, 0.5 * travel));
-    it->late.push_back(arm(0.5 * travel, travel));
+    row.early.push_back(arm(0.1 * travel, 0.5 * travel));
+    row.late.push_back(arm(0.5 * travel, travel));
   }
   if (rows.empty()) return out;
   sortByEnvironmentGravityBlade(s, rows);
