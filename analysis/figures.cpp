@@ -365,33 +365,23 @@ void gravityFigures(const StudyData& s, const std::string& out, const FigureOpti
       dropEmptyBars(pts);
       if (pts.x.empty()) continue;
       a.series.push_back(pts);
-      for (const auto& [envelopes, which, dashed] :
-           {std::tuple{&ours, "our envelope", false}, std::tuple{&paper, "paper's envelope", true}}) {
+      using tables::FailureSurface;
+      for (const auto& [envelopes, which, dashed, surface] :
+           {std::tuple{&ours, "equation, our envelope", false, FailureSurface::planar_wedge},
+            std::tuple{&paper, "equation, paper's envelope", true, FailureSurface::planar_wedge},
+            std::tuple{&ours, "curved failure (lower bound), our envelope", false, FailureSurface::lower_bound}}) {
         const auto it = envelopes->find(env);
         if (it == envelopes->end()) continue;
+        const bool curved = surface == FailureSurface::lower_bound;
         PlotSeries line;
-        line.label = fmt::format("{} equation, {} (phi {:.1f}, c {:.2g} kPa)", env, which, it->second.phi_deg,
-                                 it->second.c_kPa);
-        line.colour = environmentColour(env);
+        line.label = fmt::format("{} {} (phi {:.1f}, c {:.2g} kPa)", env, which, it->second.phi_deg, it->second.c_kPa);
+        line.colour = curved ? lighter(environmentColour(env)) : environmentColour(env);
         line.dashed = dashed;
-        line.width = 1.5;
+        line.width = curved ? 2.5 : 1.5;
         for (int k = 0; k <= 40; ++k) {
           const double g = gmax * 1.02 * k / 40.0;
           line.x.push_back(g);
-          line.y.push_back(predictedCutFor(it->second, r0, g).horizontal);
-        }
-        a.series.push_back(line);
-      }
-      if (const auto it = ours.find(env); it != ours.end()) {
-        PlotSeries line;
-        line.label = env + " curved failure (lower bound), our envelope";
-        line.colour = lighter(environmentColour(env));
-        line.width = 2.5;
-        for (int k = 0; k <= 40; ++k) {
-          const double g = gmax * 1.02 * k / 40.0;
-          line.x.push_back(g);
-          line.y.push_back(
-              predictedCutFor(it->second, r0, g, kNaN, tables::FailureSurface::lower_bound).horizontal);
+          line.y.push_back(predictedCutFor(it->second, r0, g, kNaN, surface).horizontal);
         }
         if (std::isfinite(line.y.front())) a.series.push_back(line);
       }

@@ -477,26 +477,22 @@ std::vector<ReportBlock> earthmovingSection(const StudyData& s, const std::strin
     std::vector<std::string> row{gr.env, gravityLabel(gr.g), num(gr.attack), num(gr.depth),
                                  f.n > 1 ? fmt::format("{} ± {}", num(f.mean), num(f.sd, 2)) : num(f.mean),
                                  m.n ? num(m.mean) : "-"};
-    for (const auto* envelopes : {&ours, &paper}) {
+    // Per prediction: the force (weight + cohesion) and the DEM's peak over it; "-" where the
+    // envelope is missing or the surface does not apply (the curved one: vertical blades only).
+    using tables::FailureSurface;
+    for (const auto& [envelopes, surface] : {std::pair{&ours, FailureSurface::planar_wedge},
+                                             std::pair{&paper, FailureSurface::planar_wedge},
+                                             std::pair{&ours, FailureSurface::lower_bound}}) {
       const auto it = envelopes->find(gr.env);
-      if (it == envelopes->end()) {
+      const tables::EarthmovingForce p =
+          it == envelopes->end() ? tables::EarthmovingForce{}
+                                 : predictedCutFor(it->second, *gr.runs.front(), gr.g, kNaN, surface);
+      if (it == envelopes->end() || std::isnan(p.horizontal)) {
         row.insert(row.end(), {"-", "-"});
         continue;
       }
-      const tables::EarthmovingForce p = predictedCutFor(it->second, *gr.runs.front(), gr.g);
       row.push_back(fmt::format("{} ({} + {})", num(p.horizontal), num(p.weight_part), num(p.cohesion_part)));
       row.push_back(num(f.mean / p.horizontal, 3));
-    }
-    // The same envelope on a curved failure surface (vertical blades only).
-    const auto it = ours.find(gr.env);
-    const tables::EarthmovingForce lb =
-        it == ours.end() ? tables::EarthmovingForce{}
-                         : predictedCutFor(it->second, *gr.runs.front(), gr.g, kNaN, tables::FailureSurface::lower_bound);
-    if (it == ours.end() || std::isnan(lb.horizontal)) {
-      row.insert(row.end(), {"-", "-"});
-    } else {
-      row.push_back(fmt::format("{} ({} + {})", num(lb.horizontal), num(lb.weight_part), num(lb.cohesion_part)));
-      row.push_back(num(f.mean / lb.horizontal, 3));
     }
     rows.push_back(std::move(row));
   }
@@ -770,8 +766,7 @@ std::vector<ReportBlock> heapSurchargeSection(const StudyData& s, const std::str
 
 // M_tip / F_x as the ratio of their means over a window of travel: before the heap has built
 // (10-50 % of the travel) and with it (the second half). Beside it, where the curved failure's
-// pressure on a vertical blade acts: its weight part rises with depth (resultant d/3 above the
-// tip), its cohesion part is uniform (d/2), so the arm falls from d/2 toward d/3 as g grows.
+// pressure on a vertical blade acts (tables::lowerBoundResultantHeight).
 std::vector<ReportBlock> momentArmSection(const StudyData& s, const std::string&) {
   std::vector<ReportBlock> out;
   const std::map<std::string, tables::Envelope> ours = tables::projectEnvelopes();
@@ -801,7 +796,7 @@ std::vector<ReportBlock> momentArmSection(const StudyData& s, const std::string&
       if (const auto e = ours.find(r.environment); e != ours.end()) {
         const tables::EarthmovingForce lb =
             predictedCutFor(e->second, r, r.gravity, kNaN, tables::FailureSurface::lower_bound);
-        row.resultant = (lb.weight_part * in.depth / 3.0 + lb.cohesion_part * in.depth / 2.0) / lb.horizontal;
+        row.resultant = tables::lowerBoundResultantHeight(lb, in.depth);
       }
     }
     row.early.push_back(arm(0.1 * travel, 0.5 * travel));

@@ -101,4 +101,8 @@ EarthmovingForce lowerBoundVerticalCut(const EarthmovingInputs& in) {
   return f;
 }
 
+double lowerBoundResultantHeight(const EarthmovingForce& f, double depth) {
+  return (f.weight_part * depth / 3.0 + (f.cohesion_part + f.surcharge_part) * depth / 2.0) / f.horizontal;
+}
+
 }  // namespace regolith::tables

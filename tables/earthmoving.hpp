@@ -68,4 +68,9 @@ double lowerBoundPassiveCoefficient(double friction_deg, double wall_friction_de
 // Adhesion is not taken (NaN if given); failure_angle_deg is NaN (the surface is curved).
 EarthmovingForce lowerBoundVerticalCut(const EarthmovingInputs& in);
 
+// The height above the blade tip where that force acts, for a blade `depth` deep: the weight
+// part's pressure rises with depth (its resultant at d/3), the cohesion and surcharge parts' are
+// uniform (at d/2). So a cohesive soil's arm falls from d/2 toward d/3 as gravity grows.
+double lowerBoundResultantHeight(const EarthmovingForce& f, double depth);
+
 }  // namespace regolith::tables

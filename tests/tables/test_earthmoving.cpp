@@ -108,6 +108,19 @@ TEST(LowerBoundPassive, ItRisesWithWallFrictionAndStaysBelowThePlanarWedge) {
   EXPECT_NEAR(lowerBoundVerticalCut(in).vertical, -lowerBoundVerticalCut(in).horizontal * 0.5, 1e-9);
 }
 
+TEST(LowerBoundPassive, TheResultantActsAtAThirdOfTheDepthForWeightAndAtHalfForCohesion) {
+  const double d = 0.07;
+  const EarthmovingForce weight = lowerBoundVerticalCut({.unit_weight = 20.9e3, .depth = d, .friction_deg = 41.8});
+  EXPECT_NEAR(lowerBoundResultantHeight(weight, d), d / 3.0, 1e-15);
+  const EarthmovingForce cohesion = lowerBoundVerticalCut({.depth = d, .friction_deg = 43.7, .cohesion = 234.0});
+  EXPECT_NEAR(lowerBoundResultantHeight(cohesion, d), d / 2.0, 1e-15);
+  // Both: the parts' heights weighted by the parts (hand sum, 1:1 gives 5 d / 12).
+  EarthmovingForce half{};
+  half.weight_part = half.cohesion_part = 100.0;
+  half.horizontal = 200.0;
+  EXPECT_NEAR(lowerBoundResultantHeight(half, d), 5.0 * d / 12.0, 1e-15);
+}
+
 TEST(Earthmoving, WithoutCohesionTheForceIsProportionalToGravity) {
   EarthmovingInputs in{.unit_weight = 20.9e3 / 6, .depth = 0.07, .rake_deg = 75, .blade_friction_deg = 26.6,
                        .friction_deg = 41.8};
