@@ -6,6 +6,7 @@
 
 #include "analysis/excavator.hpp"
 #include "analysis/figures.hpp"
+#include "analysis/ladder.hpp"
 #include "analysis/peer_report.hpp"
 #include "analysis/render.hpp"
 #include "analysis/report.hpp"
@@ -30,6 +31,10 @@ struct AnalysisCommands {
   CLI::App* excavator = nullptr;
   std::string excavator_dir;
   ExcavatorOptions excavator_options;
+
+  CLI::App* ladder = nullptr;
+  std::vector<std::string> ladder_dirs;
+  std::string ladder_out, ladder_reference;
 
   CLI::App* peer_report = nullptr;
   std::string peer_dir, peer_out;
@@ -114,6 +119,15 @@ std::shared_ptr<AnalysisCommands> addAnalysisCommands(CLI::App& app) {
                            "the runs to read, as for run (e.g. cutting.attack_angle=0): a study that sweeps more "
                            "than gravity, environment, seed and depth must pick one value of each other axis");
 
+  c->ladder = app.add_subcommand(
+      "ladder", "Set one cutting experiment at several disk sizes side by side (a resolution ladder): OUT/ladder.md, .csv");
+  c->ladder->add_option("DIR", c->ladder_dirs, "cutting study folders, one per disk size")
+      ->required()
+      ->check(CLI::ExistingDirectory);
+  c->ladder->add_option("--out", c->ladder_out, "folder for ladder.md and ladder.csv (default: the first DIR's parent)");
+  c->ladder->add_option("--reference", c->ladder_reference,
+                        "folder of the paper's values (default: the checkout's data/paper)");
+
   c->peer_report = app.add_subcommand(
       "peer-report", "Set regolith's and LAMMPS's cuts of the same ground side by side (make peer-cutting)");
   c->peer_report->add_option("DIR", c->peer_dir, "folder with cases.csv and the cuts it lists")
@@ -159,6 +173,7 @@ int runAnalysisCommand(const AnalysisCommands& c) {
     return runReport(c.report_dir, o);
   }
   if (*c.excavator) return runExcavator(c.excavator_dir, c.excavator_options);
+  if (*c.ladder) return runLadder(c.ladder_dirs, c.ladder_out, c.ladder_reference);
   if (*c.diff) return tables::runDiff(c.diff_reference, c.diff_candidate, c.diff_options);
   if (*c.peer_report) {
     writePeerReport(c.peer_dir, c.peer_out.empty() ? c.peer_dir : c.peer_out);

@@ -1,5 +1,5 @@
 #pragma once
-// The analysis subcommands of `regolith` (render, figures, report, excavator, peer-report, and
+// The analysis subcommands of `regolith` (render, figures, report, excavator, ladder, peer-report, and
 // diff, the gate CI compares summary tables with), kept here so
 // cli/main.cpp only registers them and dispatches.
 #include <memory>

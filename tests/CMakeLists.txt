@@ -59,7 +59,7 @@ add_test(NAME slurm_submit
           ${CMAKE_SOURCE_DIR}/manifests/smoke.toml)
 set_tests_properties(slurm_submit PROPERTIES TIMEOUT 1200 RUN_SERIAL TRUE SKIP_RETURN_CODE 77)
 
-# Analysis (render, figures, report, excavator) on a synthetic study written with the project's
+# Analysis (render, figures, report, excavator, ladder) on a synthetic study written with the project's
 # own writers; everything draws off-screen under a private Xvfb when there is no display.
 add_library(analysis_fixture STATIC analysis/fixture.cpp)
 target_include_directories(analysis_fixture PUBLIC ${PROJECT_SOURCE_DIR})
@@ -68,7 +68,7 @@ add_executable(make_analysis_fixture analysis/make_fixture.cpp)
 target_link_libraries(make_analysis_fixture PRIVATE analysis_fixture)
 add_executable(analysis_tests analysis/test_render.cpp analysis/test_figures.cpp
   analysis/test_report.cpp analysis/test_calibration.cpp analysis/test_paper_claims.cpp
-  analysis/test_peer_report.cpp)
+  analysis/test_peer_report.cpp analysis/test_ladder.cpp)
 target_link_libraries(analysis_tests PRIVATE regolith_analysis analysis_fixture GTest::gtest_main)
 target_compile_definitions(analysis_tests PRIVATE
   ANALYSIS_TEST_DATA="${CMAKE_CURRENT_SOURCE_DIR}/analysis/data")
