@@ -116,6 +116,10 @@ int runExcavator(const std::string& dir, const ExcavatorOptions& o) {
       const auto e = envelopes.find(env);
       c.analytic_force = e == envelopes.end() ? kNaN : predictedCutFor(e->second, r0, g, z0).horizontal;
       c.min_mass_analytic = smallestMass(o.safety * c.analytic_force * o.width, o.mu, g);
+      c.lower_bound_force = e == envelopes.end()
+                                ? kNaN
+                                : predictedCutFor(e->second, r0, g, z0, tables::FailureSurface::lower_bound).horizontal;
+      c.min_mass_lower_bound = smallestMass(o.safety * c.lower_bound_force * o.width, o.mu, g);
       c.traction = machine ? availableTraction(o.mass, o.mu, g) : kNaN;
       c.margin = c.traction - c.demand;
       c.ratio = c.demand > 0 ? c.traction / c.demand : kNaN;
@@ -131,17 +135,18 @@ int runExcavator(const std::string& dir, const ExcavatorOptions& o) {
   std::string text = fmt::format(
       "Excavator check on study '{}' ({}): {}traction coefficient {}, blade width {} m, safety factor {}.\n\n",
       s.name, s.dir, machine ? fmt::format("mass {} kg, ", o.mass) : std::string(), o.mu, o.width, o.safety);
-  text += fmt::format("{:<12} {:>14} {:>9} {:>13} {:>12} {:>12} {:>14} {:>12} {:>12} {:>8} {:>11}  {}\n",
-                      "environment", "g", "depth m", "peak F N/m", "equation N/m", "demand N", "min mass kg",
-                      "(equation)", "margin N", "T/D", "deepest m", "verdict");
+  text += fmt::format("{:<12} {:>14} {:>9} {:>13} {:>12} {:>12} {:>12} {:>14} {:>12} {:>12} {:>12} {:>8} {:>11}  {}\n",
+                      "environment", "g", "depth m", "peak F N/m", "equation N/m", "(curved)", "demand N",
+                      "min mass kg", "(equation)", "(curved)", "margin N", "T/D", "deepest m", "verdict");
   for (const auto& c : cases)
     text += fmt::format(
-        "{:<12} {:>14} {:>9.4g} {:>13} {:>12.4g} {:>12.4g} {:>14.4g} {:>12.4g} {:>12.4g} {:>8.3g} {:>11.4g}  {}\n",
+        "{:<12} {:>14} {:>9.4g} {:>13} {:>12.4g} {:>12.4g} {:>12.4g} {:>14.4g} {:>12.4g} {:>12.4g} {:>12.4g} {:>8.3g} "
+        "{:>11.4g}  {}\n",
         c.environment, c.body.empty() ? gravityLabel(c.gravity) : gravityLabel(c.gravity) + " " + c.body, c.depth,
         c.peak_sd > 0 ? fmt::format("{:.4g}+/-{:.2g}", c.peak_force, c.peak_sd)
                       : fmt::format("{:.4g}", c.peak_force),
-        c.analytic_force, c.demand, c.min_mass, c.min_mass_analytic, c.margin, c.ratio, c.deepest,
-        !machine ? "-" : c.margin >= 0 ? "can cut" : "stalls");
+        c.analytic_force, c.lower_bound_force, c.demand, c.min_mass, c.min_mass_analytic, c.min_mass_lower_bound,
+        c.margin, c.ratio, c.deepest, !machine ? "-" : c.margin >= 0 ? "can cut" : "stalls");
   text += fmt::format(
       "\nAssumptions:\n"
       "- Traction T = mu m g at each gravity of the study (g = factor x {} m/s^2): friction on "
@@ -154,7 +159,10 @@ int runExcavator(const std::string& dir, const ExcavatorOptions& o) {
       "- Margin = T - D; the machine can cut where the margin is >= 0 (T/D >= 1).\n"
       "- Smallest mass = D / (mu g), D with the safety factor; \"(equation)\": the same from the\n"
       "  fundamental earthmoving equation for the study's blade and depth, with the project's\n"
-      "  calibrated envelope of the environment (no surcharge, no growing failure zone).\n"
+      "  calibrated envelope of the environment (no surcharge, no growing failure zone), on a\n"
+      "  planar wedge (an upper bound: it over-predicts a rough blade's passive force); \"(curved)\":\n"
+      "  on a curved failure surface (Lancellotta's lower bound; vertical blade and level ground\n"
+      "  only, nan otherwise). The two masses bracket what the equation asks for.\n"
       "- Deepest cut: {}.\n",
       kStandardGravity,
       has_depth_axis
@@ -174,12 +182,14 @@ int runExcavator(const std::string& dir, const ExcavatorOptions& o) {
   tables::CsvWriter csv((fs::path(out) / "excavator.csv").string(),
                 {"environment", "gravity", "body", "depth_m", "peak_force_N_per_m", "peak_force_sd_N_per_m",
                  "analytic_force_N_per_m", "safety_factor", "demand_N", "min_mass_kg", "min_mass_analytic_kg",
-                 "traction_N", "margin_N", "traction_over_demand", "deepest_cut_m", "deepest_from"});
+                 "traction_N", "margin_N", "traction_over_demand", "deepest_cut_m", "deepest_from",
+                 "lower_bound_force_N_per_m", "min_mass_lower_bound_kg"});
   for (const auto& c : cases)
     csv.row({c.environment, tables::fmtNumber(c.gravity), c.body, tables::fmtNumber(c.depth), tables::fmtNumber(c.peak_force),
              tables::fmtNumber(c.peak_sd), tables::fmtNumber(c.analytic_force), tables::fmtNumber(o.safety), tables::fmtNumber(c.demand),
              tables::fmtNumber(c.min_mass), tables::fmtNumber(c.min_mass_analytic), tables::fmtNumber(c.traction), tables::fmtNumber(c.margin),
-             tables::fmtNumber(c.ratio), tables::fmtNumber(c.deepest), c.from_depth_axis ? "depth_axis" : "square_law"});
+             tables::fmtNumber(c.ratio), tables::fmtNumber(c.deepest), c.from_depth_axis ? "depth_axis" : "square_law",
+             tables::fmtNumber(c.lower_bound_force), tables::fmtNumber(c.min_mass_lower_bound)});
   csv.commit();
   tables::writeTextAtomically((fs::path(out) / "excavator.txt").string(), text);
 
@@ -219,17 +229,23 @@ int runExcavator(const std::string& dir, const ExcavatorOptions& o) {
         }
       if (!sd) d.yerr.clear();
       if (!d.x.empty()) p.series.push_back(d);
-      PlotSeries a;
-      a.label = env + ": the earthmoving equation x width";
-      a.colour = environmentColour(env);
-      a.dashed = true;
-      a.width = 1.0;
-      for (const auto& c : cases)
-        if (c.environment == env && std::isfinite(c.analytic_force)) {
-          a.x.push_back(c.gravity);
-          a.y.push_back(o.safety * c.analytic_force * o.width);
+      // The equation on both failure surfaces: the wedge in the environment's colour, the
+      // curved surface paler.
+      for (const bool curved : {false, true}) {
+        PlotSeries a;
+        a.label = env + (curved ? ": curved failure surface x width" : ": the earthmoving equation x width");
+        a.colour = curved ? lighter(environmentColour(env)) : environmentColour(env);
+        a.dashed = true;
+        a.width = 1.0;
+        for (const auto& c : cases) {
+          const double f = curved ? c.lower_bound_force : c.analytic_force;
+          if (c.environment == env && std::isfinite(f)) {
+            a.x.push_back(c.gravity);
+            a.y.push_back(o.safety * f * o.width);
+          }
         }
-      if (!a.x.empty()) p.series.push_back(a);
+        if (!a.x.empty()) p.series.push_back(a);
+      }
     }
     p.fixed_x = true;
     p.x_min = 0;

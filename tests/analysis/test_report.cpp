@@ -358,6 +358,12 @@ TEST(Excavator, CommandWritesTableAndPlot) {
     EXPECT_NEAR(m.at("min_mass_analytic_kg")[i], 1.5 * 0.5 * m.at("analytic_force_N_per_m")[i] / (0.5 * 9.8 * g),
                 1e-9);
     EXPECT_GT(m.at("analytic_force_N_per_m")[i], 0.0);
+    // The fixture's blade is vertical: the curved surface's lower bound is there, below the wedge,
+    // and sizes its own machine the same way.
+    EXPECT_GT(m.at("lower_bound_force_N_per_m")[i], 0.0);
+    EXPECT_LT(m.at("lower_bound_force_N_per_m")[i], m.at("analytic_force_N_per_m")[i]);
+    EXPECT_NEAR(m.at("min_mass_lower_bound_kg")[i],
+                1.5 * 0.5 * m.at("lower_bound_force_N_per_m")[i] / (0.5 * 9.8 * g), 1e-9);
     EXPECT_TRUE(std::isnan(m.at("traction_N")[i])) << "no machine, no traction";
   }
   EXPECT_THROW(runExcavator(dir, ExcavatorOptions{.mass = 0, .mu = 0.5, .width = 0.5, .safety = 0.5}),
