@@ -10,7 +10,7 @@ DEB_PACKAGES := cmake g++ make pkg-config libeigen3-dev libhdf5-dev libvtk9-dev 
   libboost-dev libhwy-dev libspdlog-dev libgtest-dev libgmock-dev libtomlplusplus-dev libcli11-dev nlohmann-json3-dev xvfb xauth \
   slurmctld slurmd slurm-client munge
 
-.PHONY: all deps configure build test bench bench-peer bench-scale peer-cutting peer-lockstep study figures paper smoke-reference clean
+.PHONY: all deps configure build test bench bench-peer bench-scale peer-cutting peer-lockstep study figures paper ladder smoke-reference clean
 
 all: build
 
@@ -54,6 +54,13 @@ figures: build
 # The full reproduction of Jiang et al. 2017 (30 runs of ~25k disks: see the README for its cost).
 paper: build
 	$(BUILD)/bin/regolith run manifests/paper.toml --out $(OUT)
+
+# The resolution ladder (docs/reproduction.md): the quick study's cut at three disk sizes, then
+# their table, $(OUT)/ladder.md and ladder.csv (about 3 h of two cores, 2 h of it the paper-size rung).
+ladder: build
+	for m in ladder_coarse ladder_mid ladder_paper; do \
+	  $(BUILD)/bin/regolith run manifests/$$m.toml --out $(OUT) || exit 1; done
+	$(BUILD)/bin/regolith ladder $(OUT)/ladder-coarse $(OUT)/ladder-mid $(OUT)/ladder-paper --out $(OUT)
 
 # Regenerates CI's reference tables; commit them with a note on why the numbers moved.
 smoke-reference: build

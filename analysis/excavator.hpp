@@ -39,7 +39,7 @@ struct ExcavatorCase {
   double analytic_force = 0;        // N/m: the earthmoving equation (planar wedge), our calibrated envelope
   double min_mass_analytic = 0;     // kg: the same from the equation
   // The same on a curved failure surface (its lower bound): NaN where that solution does not
-  // reach (a raked blade). A wedge over-predicts a rough blade's passive force, so the two
+  // reach (a blade leaning far back). A wedge over-predicts a rough blade's passive force, so the two
   // masses bracket the machine the equation asks for.
   double lower_bound_force = 0, min_mass_lower_bound = 0;
 };

@@ -45,7 +45,8 @@ const std::vector<FigureFile>& catalogue() {
        "Initial peak cutting resistance against gravity (points: mean over seeds, sd bars) beside "
        "the fundamental earthmoving equation for the study's blade and depth (lines: the project's "
        "calibrated envelope, solid; the paper's, dashed; pale: the project's envelope on a curved failure "
-       "surface, the lower bound of Lancellotta 2002, vertical blades only), both environments."},
+       "surface, the lower-bound stress field of Lancellotta 2002, where it reaches the blade's lean), both "
+       "environments."},
       {"gravity_peak_moment.png",
        "Bending moment at the initial peak against gravity, with linear fits (paper Fig. 19)."},
       {"gravity_energy.png",
@@ -58,8 +59,8 @@ const std::vector<FigureFile>& catalogue() {
        "What van der Waals attraction adds, X_lunar - X_terrestrial seed by seed, to the initial peak force, "
        "the peak moment and the energy against gravity (points: mean over the paired seeds, sd bars), the force "
        "beside the earthmoving equation's increment (lines: the project's calibrated envelopes, solid; the "
-       "paper's Table 3, dashed; pale: the project's envelopes on a curved failure surface, vertical blades "
-       "only) (paper Figs. 15, 20, 23)."},
+       "paper's Table 3, dashed; pale: the project's envelopes on a curved failure surface) (paper Figs. 15, "
+       "20, 23)."},
       {"coordination.png", "Final coordination number against gravity (paper Fig. 16)."},
       {"affected_zone.png",
        "The cut's affected zone and heap against gravity, both environments (mean over seeds, sd bars): the "

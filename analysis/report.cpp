@@ -478,7 +478,8 @@ std::vector<ReportBlock> earthmovingSection(const StudyData& s, const std::strin
                                  f.n > 1 ? fmt::format("{} ± {}", num(f.mean), num(f.sd, 2)) : num(f.mean),
                                  m.n ? num(m.mean) : "-"};
     // Per prediction: the force (weight + cohesion) and the DEM's peak over it; "-" where the
-    // envelope is missing or the surface does not apply (the curved one: vertical blades only).
+    // envelope is missing or the surface does not apply (the curved one: a blade leaning back past
+    // its wall zone's principal axes).
     using tables::FailureSurface;
     for (const auto& [envelopes, surface] : {std::pair{&ours, FailureSurface::planar_wedge},
                                              std::pair{&paper, FailureSurface::planar_wedge},
@@ -514,8 +515,11 @@ std::vector<ReportBlock> earthmovingSection(const StudyData& s, const std::strin
       "initial peak (mean over seeds) over it; e is the ground's target void ratio. The equation knows neither the heap's surcharge nor "
       "a failure zone that grows at low gravity. Its failure surface is a plane, which a rough blade's friction "
       "curves: the last two columns set our envelope on a curved one, the lower-bound stress field of Lancellotta "
-      "(2002) for a vertical wall (weight part gamma d^2 Kp / 2; cohesion by corresponding states, "
-      "(Kp - 1) c cot(phi) d), which the planar wedge exceeds most where the soil is dense and the blade rough.",
+      "(2002), turned for a leaning blade as Mylonakis et al. (2007) (normal force on the face Kp gamma d^2 / "
+      "(2 cos lean); cohesion by corresponding states, (Kp - 1) c cot(phi) d / cos lean; '-' where the blade "
+      "leans back past the field's reach, (asin(sin delta / sin phi) + delta) / 2), which the planar wedge "
+      "exceeds most where the soil is dense, the blade rough and upright; where the field's fan closes the two "
+      "meet.",
       fmt::join(blades, "; "), ours_note, fmt::join(env_text, "; "))));
   out.push_back(table({"environment", "g", "attack angle (deg)", "depth (m)", "DEM peak F_x (N/m)", "DEM mean F_x",
                        "equation, our envelope", "peak / it", "equation, paper's envelope", "peak / it",
@@ -635,7 +639,7 @@ std::vector<ReportBlock> cohesionReadingsSection(const StudyData& s, const std::
       "The initial peak's vdW share, (lunar - terrestrial) / lunar seed by seed (mean ± sd over the paired seeds), "
       "and the increment lunar - terrestrial of the seeds' mean peaks, beside the same from the earthmoving "
       "equation (previous section) for the run's blade and ground under three pairs of envelopes, ours also on "
-      "the curved failure surface of the previous section (vertical blades only): {}. The paper's "
+      "the curved failure surface of the previous section: {}. The paper's "
       "Table 3 gives its terrestrial soil no cohesion; its Section 5.1 states an apparent cohesion of {} kPa, read "
       "here as carried by both soils, the lunar one adding Table 3's vdW cohesion on top. The equation's "
       "increment is a cohesion term, the same at every g, plus a weight term from the lunar envelope's steeper "
@@ -766,7 +770,7 @@ std::vector<ReportBlock> heapSurchargeSection(const StudyData& s, const std::str
 
 // M_tip / F_x as the ratio of their means over a window of travel: before the heap has built
 // (10-50 % of the travel) and with it (the second half). Beside it, where the curved failure's
-// pressure on a vertical blade acts (tables::lowerBoundResultantHeight).
+// pressure on the blade acts (tables::lowerBoundResultantHeight).
 std::vector<ReportBlock> momentArmSection(const StudyData& s, const std::string&) {
   std::vector<ReportBlock> out;
   const std::map<std::string, tables::Envelope> ours = tables::projectEnvelopes();
@@ -817,7 +821,7 @@ std::vector<ReportBlock> momentArmSection(const StudyData& s, const std::string&
       "M_tip / F_x as the ratio of the unsmoothed moment's and force's means over a window of travel: from 10 % "
       "to 50 % of it, before the heap has built, and over the second half (mean over seeds; ± the sd over "
       "seeds). Beside it, the height above the tip where the curved failure's pressure (the earthmoving "
-      "section's lower bound, our envelope; vertical blades only) acts: its weight part rises with depth and "
+      "section's lower bound, our envelope) acts: its weight part rises with depth and "
       "acts at a third of the depth, its cohesion part is uniform and acts at half, so a cohesive soil's arm "
       "falls toward d/3 as gravity grows."));
   out.push_back(table({"environment", "g", "attack angle (deg)", "depth (m)", "n", "arm, 10-50 % of travel (mm)",

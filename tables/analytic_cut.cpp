@@ -68,7 +68,7 @@ EarthmovingForce predictedCut(const Envelope& e, double rho, double g_factor, do
                              .friction_deg = e.phi_deg,
                              .cohesion = 1e3 * e.c_kPa,
                              .surcharge = surcharge};
-  return surface == FailureSurface::lower_bound ? lowerBoundVerticalCut(in) : earthmovingForce(in);
+  return surface == FailureSurface::lower_bound ? lowerBoundCut(in) : earthmovingForce(in);
 }
 
 EnvironmentIncrement predictedIncrement(const Envelope& terrestrial, const Envelope& lunar, double rho,

@@ -71,33 +71,47 @@ double coulombPassiveCoefficient(double friction_deg, double wall_friction_deg) 
   return std::cos(phi) * std::cos(phi) / (std::cos(delta) * (1.0 - root) * (1.0 - root));
 }
 
-double lowerBoundPassiveCoefficient(double friction_deg, double wall_friction_deg) {
-  if (!(friction_deg > 0)) return kNaN;
+double lowerBoundPassiveCoefficient(double friction_deg, double wall_friction_deg, double wall_lean_deg) {
+  if (!(friction_deg > 0) || !(std::abs(wall_lean_deg) < 90.0)) return kNaN;
   const double phi = friction_deg * kDeg, delta = std::min(std::abs(wall_friction_deg), friction_deg) * kDeg;
   const double sp = std::sin(phi), sd = std::sin(delta);
-  const double two_theta = std::asin(std::min(1.0, sd / sp)) + delta;
+  // The wall's stress point on the Mohr circle lies 2 alpha = Delta + delta from the major
+  // principal stress's, sin Delta = sin delta / sin phi; the fan turns the principal axes from
+  // the Rankine zone's (horizontal) to the wall zone's, alpha below the wall's normal, which
+  // itself leans lean_deg above the horizontal: theta = alpha - lean.
+  const double theta = 0.5 * (std::asin(std::min(1.0, sd / sp)) + delta) - wall_lean_deg * kDeg;
+  if (theta < -1e-12) return kNaN;  // a fan turning back: no such field
   return std::cos(delta) / (1.0 - sp) * (std::cos(delta) + std::sqrt(std::max(0.0, sp * sp - sd * sd))) *
-         std::exp(two_theta * std::tan(phi));
+         std::exp(2.0 * std::max(0.0, theta) * std::tan(phi));
 }
 
-EarthmovingForce lowerBoundVerticalCut(const EarthmovingInputs& in) {
+EarthmovingForce lowerBoundCut(const EarthmovingInputs& in) {
   EarthmovingForce f;
   f.failure_angle_deg = kNaN;
-  const double kp = lowerBoundPassiveCoefficient(in.friction_deg, in.blade_friction_deg);
-  if (std::isnan(kp) || std::abs(in.rake_deg - 90.0) > 1e-12 || in.adhesion != 0.0) {
+  const double lean_deg = 90.0 - in.rake_deg;
+  const double kn = lowerBoundPassiveCoefficient(in.friction_deg, in.blade_friction_deg, lean_deg);
+  if (std::isnan(kn) || in.adhesion != 0.0) {
     f.total = f.horizontal = f.vertical = kNaN;
     f.weight_part = f.cohesion_part = f.adhesion_part = f.surcharge_part = kNaN;
     return f;
   }
-  const double d = in.depth, phi = in.friction_deg * kDeg;
-  f.weight_part = 0.5 * in.unit_weight * d * d * kp;
-  f.cohesion_part = in.cohesion == 0.0 ? 0.0 : (kp - 1.0) * in.cohesion / std::tan(phi) * d;
-  f.surcharge_part = kp * in.surcharge * d;
-  f.horizontal = f.weight_part + f.cohesion_part + f.surcharge_part;
-  // The thrust at delta to the blade's normal, signed as earthmovingForceAt's: P cos(90 deg + delta).
+  // Normal forces on the blade's face, d / cos(lean) long, the overburden at each point its depth.
+  const double d = in.depth, phi = in.friction_deg * kDeg, lean = lean_deg * kDeg;
+  const double length = d / std::cos(lean);
+  const double weight = 0.5 * in.unit_weight * d * length * kn;
+  const double cohesion = in.cohesion == 0.0 ? 0.0 : (kn - 1.0) * in.cohesion / std::tan(phi) * length;
+  const double surcharge = kn * in.surcharge * length;
+  // The thrust at delta to the normal, its friction pulling the blade up the face: horizontal
+  // cos(lean - delta) / cos(delta) of the normal force, vertical (down) sin(lean - delta) / cos(delta),
+  // as earthmovingForceAt's P sin(a + delta) and P cos(a + delta).
   const double delta = std::min(in.blade_friction_deg, in.friction_deg) * kDeg;
-  f.vertical = -f.horizontal * std::tan(delta);
-  f.total = f.horizontal / std::cos(delta);
+  const double h = std::cos(lean - delta) / std::cos(delta), v = std::sin(lean - delta) / std::cos(delta);
+  f.weight_part = weight * h;
+  f.cohesion_part = cohesion * h;
+  f.surcharge_part = surcharge * h;
+  f.horizontal = f.weight_part + f.cohesion_part + f.surcharge_part;
+  f.vertical = (weight + cohesion + surcharge) * v;
+  f.total = (weight + cohesion + surcharge) / std::cos(delta);
   return f;
 }
 

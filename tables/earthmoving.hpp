@@ -47,26 +47,36 @@ EarthmovingForce earthmovingForce(const EarthmovingInputs& in);
 // thrust is P = gamma d^2 Kp / 2.
 double coulombPassiveCoefficient(double friction_deg, double wall_friction_deg);
 
-// Passive pressure on a vertical wall with friction delta and a level surface from a statically
-// admissible stress field (Lancellotta, Geotechnique 52(8), 2002): a lower bound by the limit
-// theorems, close to Sokolovski's characteristics solution. The wall's normal (for a vertical
-// wall, horizontal) stress is Kp times the overburden, with
+// Passive pressure on a wall with friction delta and a level surface from a statically
+// admissible stress field (Lancellotta, Geotechnique 52(8), 2002, for a vertical wall; the same
+// construction for a leaning wall as Mylonakis, Kloukinas and Papantonopoulos, Soil Dyn. Earthq.
+// Eng. 27, 2007): a Rankine zone under the surface, a fan of characteristics from the wall's top,
+// and a zone along the wall whose stress meets it at delta. The wall's normal stress is Kp
+// times the overburden at that depth, with
 //   Kp = cos(delta) / (1 - sin(phi)) (cos(delta) + sqrt(sin^2 phi - sin^2 delta)) exp(2 theta tan phi),
-//   2 theta = asin(sin delta / sin phi) + delta;
-// Rankine's tan^2(45 + phi/2) at delta = 0. Wall friction curves the failure surface, which the
-// planar wedge above cannot follow: for a rough wall in a dense soil the wedge, an upper bound,
-// overestimates the passive force by far (its horizontal Kp is 1.8 x this one at phi = 41.8 deg,
-// delta = 26.6 deg). A wall rougher than the soil shears in the soil: delta is capped at phi.
-// NaN for phi <= 0.
-double lowerBoundPassiveCoefficient(double friction_deg, double wall_friction_deg);
+//   theta = (asin(sin delta / sin phi) + delta) / 2 - lean,
+// lean the wall's tilt from vertical (positive: its top leans back from the soil, the blade's
+// attack angle). Rankine's tan^2(45 + phi/2) for a smooth vertical wall; Prandtl's bearing
+// capacity factor N_q = exp(pi tan phi) tan^2(45 + phi/2) for a smooth "wall" lying face down
+// (lean -90 deg). The fan is exact for a weightless soil; with weight, the overburden at each
+// depth stands in for the surcharge (the papers' approximation, close to Sokolovski's
+// characteristics). Wall friction curves the failure surface, which the planar wedge above
+// cannot follow: for a rough wall in a dense soil the wedge, an upper bound, overestimates the
+// passive force by far (its horizontal Kp is 1.8 x this one at phi = 41.8 deg, delta = 26.6 deg,
+// on a vertical wall). A wall rougher than the soil shears in the soil: delta is capped at phi.
+// NaN for phi <= 0, |lean| >= 90 deg, or theta < 0 (a wall leaning back past the wall zone's
+// principal axes, where the fan would have to turn back).
+double lowerBoundPassiveCoefficient(double friction_deg, double wall_friction_deg, double wall_lean_deg = 0.0);
 
-// The horizontal force per metre on a vertical blade from that stress field, in the parts of
-// EarthmovingForce: weight gamma d^2 Kp / 2; cohesion by Caquot's corresponding states (c acts
-// as an all-round pressure c cot phi; Bell's 2 c d sqrt(Kp) at delta = 0), (Kp - 1) c cot(phi) d;
-// surcharge Kp q d. The states' theorem also lends the blade an adhesion c tan(delta) / tan(phi)
-// that a frictional blade lacks: for c > 0 and delta > 0 the cohesion part is an estimate.
-// Adhesion is not taken (NaN if given); failure_angle_deg is NaN (the surface is curved).
-EarthmovingForce lowerBoundVerticalCut(const EarthmovingInputs& in);
+// The force per metre on a blade at in.rake_deg from that stress field, in the parts of
+// EarthmovingForce: the normal force on the face (d / cos(lean) long) is weight gamma d^2 Kp /
+// (2 cos lean); cohesion by Caquot's corresponding states (c acts as an all-round pressure
+// c cot phi; Bell's 2 c d sqrt(Kp) for a smooth vertical blade), (Kp - 1) c cot(phi) d / cos(lean);
+// surcharge Kp q d / cos(lean); the thrust leans delta from the normal. The states' theorem also
+// lends the blade an adhesion c tan(delta) / tan(phi) that a frictional blade lacks: for c > 0
+// and delta > 0 the cohesion part is an estimate. Adhesion is not taken (NaN if given), nor a
+// lean the field cannot reach (NaN); failure_angle_deg is NaN (the surface is curved).
+EarthmovingForce lowerBoundCut(const EarthmovingInputs& in);
 
 // The height above the blade tip where that force acts, for a blade `depth` deep: the weight
 // part's pressure rises with depth (its resultant at d/3), the cohesion and surcharge parts' are

@@ -5,6 +5,7 @@
 #include <cmath>
 #include <filesystem>
 #include <fstream>
+#include <limits>
 #include <numbers>
 #include <random>
 #include <unistd.h>
@@ -59,7 +60,7 @@ TEST(LowerBoundPassive, ASmoothWallIsRankineWithBellsCohesion) {
     EXPECT_NEAR(lowerBoundPassiveCoefficient(phi, 0.0), rankineKp(phi), 1e-12 * rankineKp(phi)) << phi;
     // Corresponding states at delta = 0 are Bell's 2 c d sqrt(Kp); both parts match the planar wedge.
     const EarthmovingInputs in{.unit_weight = 20.9e3, .depth = 0.07, .friction_deg = phi, .cohesion = 234.0};
-    const EarthmovingForce lb = lowerBoundVerticalCut(in), wedge = earthmovingForce(in);
+    const EarthmovingForce lb = lowerBoundCut(in), wedge = earthmovingForce(in);
     EXPECT_NEAR(lb.cohesion_part, 2.0 * 234.0 * 0.07 * std::sqrt(rankineKp(phi)), 1e-9 * lb.cohesion_part);
     EXPECT_NEAR(lb.weight_part, wedge.weight_part, 1e-6 * wedge.weight_part);
     EXPECT_NEAR(lb.horizontal, wedge.horizontal, 1e-6 * wedge.horizontal);
@@ -67,7 +68,7 @@ TEST(LowerBoundPassive, ASmoothWallIsRankineWithBellsCohesion) {
   }
   // phi -> 0: the undrained passive pressure sigma_v + 2 c, a force 2 c d.
   const EarthmovingForce tresca =
-      lowerBoundVerticalCut({.unit_weight = 0.0, .depth = 0.07, .friction_deg = 1e-4, .cohesion = 234.0});
+      lowerBoundCut({.unit_weight = 0.0, .depth = 0.07, .friction_deg = 1e-4, .cohesion = 234.0});
   EXPECT_NEAR(tresca.cohesion_part, 2.0 * 234.0 * 0.07, 1e-5 * 2.0 * 234.0 * 0.07);
 }
 
@@ -82,10 +83,12 @@ TEST(LowerBoundPassive, AFullyRoughWallHasTheClosedFormAndARougherOneShearsInThe
     EXPECT_EQ(lowerBoundPassiveCoefficient(phi, phi + 10.0), lowerBoundPassiveCoefficient(phi, phi));
   }
   EXPECT_TRUE(std::isnan(lowerBoundPassiveCoefficient(0.0, 0.0)));
-  EXPECT_TRUE(std::isnan(lowerBoundVerticalCut({.unit_weight = 1, .depth = 1, .rake_deg = 75, .friction_deg = 30})
+  // A smooth blade leaning back (rake 75 deg): the wall zone's principal axis, along its normal,
+  // lies above the Rankine zone's; no fan turns that way.
+  EXPECT_TRUE(std::isnan(lowerBoundCut({.unit_weight = 1, .depth = 1, .rake_deg = 75, .friction_deg = 30})
                              .horizontal));
   EXPECT_TRUE(std::isnan(
-      lowerBoundVerticalCut({.unit_weight = 1, .depth = 1, .adhesion = 10, .friction_deg = 30}).horizontal));
+      lowerBoundCut({.unit_weight = 1, .depth = 1, .adhesion = 10, .friction_deg = 30}).horizontal));
 }
 
 TEST(LowerBoundPassive, ItRisesWithWallFrictionAndStaysBelowThePlanarWedge) {
@@ -102,17 +105,77 @@ TEST(LowerBoundPassive, ItRisesWithWallFrictionAndStaysBelowThePlanarWedge) {
   // The paper's blade (mu 0.5) in the calibrated terrestrial soil: the wedge says 1.8 x as much.
   const double delta = std::atan(0.5) / kDeg;
   const EarthmovingInputs in{.unit_weight = 20.9e3, .depth = 0.07, .blade_friction_deg = delta, .friction_deg = 41.8};
-  const double ratio = earthmovingForce(in).horizontal / lowerBoundVerticalCut(in).horizontal;
+  const double ratio = earthmovingForce(in).horizontal / lowerBoundCut(in).horizontal;
   EXPECT_GT(ratio, 1.75);
   EXPECT_LT(ratio, 1.85);
-  EXPECT_NEAR(lowerBoundVerticalCut(in).vertical, -lowerBoundVerticalCut(in).horizontal * 0.5, 1e-9);
+  EXPECT_NEAR(lowerBoundCut(in).vertical, -lowerBoundCut(in).horizontal * 0.5, 1e-9);
+}
+
+TEST(LowerBoundPassive, ASmoothWallLyingFaceDownIsPrandtlsBearingCapacity) {
+  // Lean -90 deg: the "wall" is a smooth footing pressing on the surface beside a surcharge q;
+  // the fan turns 90 deg, Prandtl's N_q = e^(pi tan phi) tan^2(45 + phi/2), and the cohesion by
+  // corresponding states is N_c = (N_q - 1) cot phi (at 30 deg: 18.40 and 30.14, the textbooks').
+  for (const double phi : {20.0, 30.0, 41.8}) {
+    const double p = phi * kDeg;
+    const double nq = std::exp(std::numbers::pi * std::tan(p)) * rankineKp(phi);
+    EXPECT_NEAR(lowerBoundPassiveCoefficient(phi, 0.0, -90.0 + 1e-9), nq, 1e-6 * nq) << phi;
+  }
+  EXPECT_NEAR(lowerBoundPassiveCoefficient(30.0, 0.0, -90.0 + 1e-9), 18.401, 1e-3);
+  EXPECT_NEAR((lowerBoundPassiveCoefficient(30.0, 0.0, -90.0 + 1e-9) - 1.0) / std::tan(30.0 * kDeg), 30.140, 1e-3);
+  EXPECT_TRUE(std::isnan(lowerBoundPassiveCoefficient(30.0, 0.0, -90.0)));
+}
+
+TEST(LowerBoundPassive, ALeaningBladeIsTheVerticalOneTurnedAndStaysBelowThePlanarWedge) {
+  const double delta = std::atan(0.5) / kDeg, phi = 41.8;
+  const EarthmovingInputs vertical{.unit_weight = 20.9e3, .depth = 0.07, .blade_friction_deg = delta,
+                                   .friction_deg = phi, .cohesion = 200.0, .surcharge = 50.0};
+  // The fan turns by lean less than for a vertical wall: Kp(lean) = Kp(0) e^(-2 lean tan phi).
+  for (const double lean : {-20.0, 10.0, 30.0})
+    EXPECT_NEAR(lowerBoundPassiveCoefficient(phi, delta, lean),
+                lowerBoundPassiveCoefficient(phi, delta) * std::exp(-2.0 * lean * kDeg * std::tan(phi * kDeg)), 1e-12);
+  double previous = std::numeric_limits<double>::infinity();
+  for (const double lean : {-20.0, -10.0, 0.0, 10.0, 15.0, 20.0, 30.0}) {
+    EarthmovingInputs in = vertical;
+    in.rake_deg = 90.0 - lean;
+    // The wedge with the adhesion c tan(delta) / tan(phi) that corresponding states lend the
+    // stress field's blade: the same blade, so the field's force (a lower bound) is below it.
+    EarthmovingInputs with_adhesion = in;
+    with_adhesion.adhesion = in.cohesion * std::tan(delta * kDeg) / std::tan(phi * kDeg);
+    const EarthmovingForce lb = lowerBoundCut(in), wedge = earthmovingForce(with_adhesion);
+    // The face's normal force over its length d / cos(lean), turned by lean - delta.
+    const double kn = lowerBoundPassiveCoefficient(phi, delta, lean), length = 0.07 / std::cos(lean * kDeg);
+    const double normal = kn * (0.5 * 20.9e3 * 0.07 + 50.0) * length + (kn - 1.0) * 200.0 / std::tan(phi * kDeg) * length;
+    EXPECT_NEAR(lb.horizontal, normal * std::cos((lean - delta) * kDeg) / std::cos(delta * kDeg), 1e-9 * normal);
+    EXPECT_NEAR(lb.vertical, normal * std::sin((lean - delta) * kDeg) / std::cos(delta * kDeg), 1e-9 * normal);
+    EXPECT_NEAR(lb.weight_part + lb.cohesion_part + lb.surcharge_part, lb.horizontal, 1e-9 * lb.horizontal);
+    EXPECT_LT(lb.horizontal, wedge.horizontal) << lean;
+    EXPECT_LT(lb.horizontal, previous) << "leaning back eases the cut: " << lean;
+    previous = lb.horizontal;
+  }
+  // At a lean of (asin(sin delta / sin phi) + delta) / 2 = 34.3 deg the fan vanishes: the Rankine
+  // field meets the blade at delta, its failure planes are straight, and the wedge (upper bound)
+  // and the field (lower bound) are one exact solution.
+  const double alpha = 0.5 * (std::asin(std::sin(delta * kDeg) / std::sin(phi * kDeg)) / kDeg + delta);
+  EarthmovingInputs exact = vertical;
+  exact.rake_deg = 90.0 - alpha;
+  EarthmovingInputs exact_wedge = exact;
+  exact_wedge.adhesion = exact.cohesion * std::tan(delta * kDeg) / std::tan(phi * kDeg);
+  EXPECT_NEAR(lowerBoundCut(exact).horizontal, earthmovingForce(exact_wedge).horizontal,
+              1e-6 * lowerBoundCut(exact).horizontal);
+  EXPECT_NEAR(earthmovingForce(exact_wedge).failure_angle_deg, 45.0 - phi / 2.0, 1e-3);
+  // Past it the field does not reach.
+  EarthmovingInputs far = vertical;
+  far.rake_deg = 90.0 - 40.0;
+  EXPECT_TRUE(std::isnan(lowerBoundCut(far).horizontal));
+  EXPECT_TRUE(std::isfinite(lowerBoundPassiveCoefficient(phi, delta, 34.0)));
+  EXPECT_TRUE(std::isnan(lowerBoundPassiveCoefficient(phi, delta, 35.0)));
 }
 
 TEST(LowerBoundPassive, TheResultantActsAtAThirdOfTheDepthForWeightAndAtHalfForCohesion) {
   const double d = 0.07;
-  const EarthmovingForce weight = lowerBoundVerticalCut({.unit_weight = 20.9e3, .depth = d, .friction_deg = 41.8});
+  const EarthmovingForce weight = lowerBoundCut({.unit_weight = 20.9e3, .depth = d, .friction_deg = 41.8});
   EXPECT_NEAR(lowerBoundResultantHeight(weight, d), d / 3.0, 1e-15);
-  const EarthmovingForce cohesion = lowerBoundVerticalCut({.depth = d, .friction_deg = 43.7, .cohesion = 234.0});
+  const EarthmovingForce cohesion = lowerBoundCut({.depth = d, .friction_deg = 43.7, .cohesion = 234.0});
   EXPECT_NEAR(lowerBoundResultantHeight(cohesion, d), d / 2.0, 1e-15);
   // Both: the parts' heights weighted by the parts (hand sum, 1:1 gives 5 d / 12).
   EarthmovingForce half{};
