@@ -9,6 +9,7 @@
 #include <fmt/ranges.h>
 #include <spdlog/spdlog.h>
 
+#include "analysis/charts.hpp"
 #include "analysis/paper_reference.hpp"
 #include "tables/reductions.hpp"
 #include "tables/results.hpp"
@@ -146,6 +147,66 @@ const std::vector<std::string> kRatioColumns = {"peak_force_N_per_m", "mean_forc
                                                 "energy_J_per_m"};
 
 }  // namespace
+
+std::vector<ChartPanel> ladderPanels(const std::vector<LadderRung>& rungs) {
+  std::vector<ChartPanel> panels;
+  const std::vector<Quantity> quantities = byRungQuantities(rungs.front());
+  const auto labelOf = [&](const std::string& column) {
+    return std::find_if(quantities.begin(), quantities.end(), [&](const Quantity& q) { return q.column == column; })
+        ->label;
+  };
+  const auto diameter = [](const LadderRung& r) { return 0.5e3 * (r.d_min + r.d_max); };
+  // From zero diameter, where a converged quantity would be read off.
+  const auto axis = [&](ChartPanel& p) {
+    p.xlabel = "mean disk diameter (mm)";
+    p.fixed_x = true;
+    p.x_min = 0;
+    p.x_max = 1.1 * diameter(rungs.back());
+  };
+  // A point per rung that has the statistic, its sd as the bar; the line joins the panel if any.
+  const auto addPoints = [&](PlotSeries& line, ChartPanel& p, const auto& statOfRung) {
+    for (const auto& rung : rungs) {
+      const Stat st = statOfRung(rung);
+      if (st.n == 0) continue;
+      line.x.push_back(diameter(rung));
+      line.y.push_back(st.mean);
+      line.yerr.push_back(st.n > 1 ? st.sd : 0.0);
+    }
+    if (!line.x.empty()) p.series.push_back(std::move(line));
+  };
+  for (double g : unionGravities(rungs)) {
+    for (const std::string column : {"peak_force_N_per_m", "mean_force_N_per_m", "energy_J_per_m"}) {
+      ChartPanel p;
+      p.title = fmt::format("g = {}: {}", gravityLabel(g), labelOf(column));
+      axis(p);
+      p.ylabel = labelOf(column);
+      for (const auto& env : unionEnvironments(rungs)) {
+        PlotSeries line;
+        line.label = env;
+        line.colour = environmentColour(env);
+        line.markers = true;
+        line.dashed = env == "lunar";
+        addPoints(line, p, [&](const LadderRung& rung) { return runStat(rung.study.select(env, g), column); });
+      }
+      panels.push_back(std::move(p));
+    }
+    ChartPanel shares;
+    shares.title = fmt::format("g = {}: vdW share, (lunar - terrestrial) / lunar", gravityLabel(g));
+    axis(shares);
+    shares.ylabel = "share";
+    shares.zero_line = true;
+    int k = 0;
+    for (const auto& sh : kShares) {
+      PlotSeries line;
+      line.label = sh.label;
+      line.colour = seriesColour(k++, static_cast<int>(kShares.size()));
+      line.markers = true;
+      addPoints(line, shares, [&](const LadderRung& rung) { return statOf(seedShares(rung.study, g, sh.column)); });
+    }
+    panels.push_back(std::move(shares));
+  }
+  return panels;
+}
 
 std::vector<LadderRung> loadLadder(const std::vector<std::string>& dirs) {
   if (dirs.empty()) throw std::runtime_error("ladder: no study folders given");
@@ -294,12 +355,25 @@ std::vector<ReportBlock> ladderBlocks(const std::vector<LadderRung>& rungs, cons
   return out;
 }
 
-int runLadder(const std::vector<std::string>& dirs, const std::string& out, const std::string& reference_dir) {
+int runLadder(const std::vector<std::string>& dirs, const std::string& out, const std::string& reference_dir,
+              bool draw) {
   try {
     const auto rungs = loadLadder(dirs);
     const fs::path dir = out.empty() ? fs::path(dirs.front()).parent_path() : fs::path(out);
     fs::create_directories(dir);
-    tables::writeTextAtomically((dir / "ladder.md").string(), toMarkdown(ladderBlocks(rungs, reference_dir)));
+    std::vector<ReportBlock> blocks = ladderBlocks(rungs, reference_dir);
+    if (draw) {
+      const auto panels = ladderPanels(rungs);
+      writePng((dir / "ladder.png").string(), drawCharts(panels, 640, 420, 4));
+      ReportBlock figure;
+      figure.kind = ReportBlock::image;
+      figure.path = "ladder.png";
+      figure.text =
+          "Against the mean disk diameter, per gravity: the initial peak, the mean force over the window, W, "
+          "and the vdW shares (points: mean over seeds, bars: sd where a rung has several).";
+      blocks.push_back(figure);
+    }
+    tables::writeTextAtomically((dir / "ladder.md").string(), toMarkdown(blocks));
 
     tables::CsvWriter csv((dir / "ladder.csv").string(),
                           {"study", "d_min_m", "d_max_m", "gravity", "environment", "quantity", "n", "mean", "sd"});

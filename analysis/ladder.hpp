@@ -5,6 +5,7 @@
 #include <string>
 #include <vector>
 
+#include "analysis/charts.hpp"
 #include "analysis/report.hpp"
 #include "analysis/study_data.hpp"
 
@@ -31,8 +32,14 @@ std::vector<LadderRung> loadLadder(const std::vector<std::string>& dirs);
 // paper_cutting.csv has them; each rung over the finest), as report blocks.
 std::vector<ReportBlock> ladderBlocks(const std::vector<LadderRung>& rungs, const std::string& reference_dir);
 
-// Writes OUT/ladder.md and OUT/ladder.csv (one row per rung, gravity, environment and
-// quantity: n, mean, sd). Returns 0, or 2 with the error logged.
-int runLadder(const std::vector<std::string>& dirs, const std::string& out, const std::string& reference_dir);
+// Per gravity, the initial peak, the mean force, W and the vdW shares against the mean disk
+// diameter, a line per environment (per share), sd bars where a rung has several seeds.
+std::vector<ChartPanel> ladderPanels(const std::vector<LadderRung>& rungs);
+
+// Writes OUT/ladder.md, OUT/ladder.csv (one row per rung, gravity, environment and quantity: n,
+// mean, sd) and, with `draw`, OUT/ladder.png (ladderPanels, 4 a row). Returns 0, or 2 with the
+// error logged.
+int runLadder(const std::vector<std::string>& dirs, const std::string& out, const std::string& reference_dir,
+              bool draw = true);
 
 }  // namespace regolith::analysis

@@ -10,10 +10,13 @@
 #include <fmt/format.h>
 #include <gtest/gtest.h>
 
+#include "analysis/charts.hpp"
+#include "analysis/image.hpp"
 #include "analysis/ladder.hpp"
 #include "tables/results.hpp"
 #include "tables/table_diff.hpp"
 #include "tests/analysis/fixture.hpp"
+#include "tests/analysis/pixels.hpp"
 
 namespace fs = std::filesystem;
 using namespace regolith;
@@ -86,6 +89,22 @@ TEST(Ladder, EachRungIsItsSeedsMeanAndSpreadAndStandsOverTheFinest) {
 
   ASSERT_EQ(analysis::runLadder({coarse, fine}, out, (fs::path(out) / "paper").string()), 0);
   const std::string md = readText(fs::path(out) / "ladder.md");
+  // One gravity: four panels a row (peak, mean force, W, shares) of 640 x 420.
+  const analysis::RgbImage png = analysis::readPng((fs::path(out) / "ladder.png").string());
+  EXPECT_EQ(png.width, 4 * 640);
+  EXPECT_EQ(png.height, 420);
+  EXPECT_GT(pixels::countNear(png, analysis::environmentColour("lunar"), 30), 50) << "the lunar line";
+  EXPECT_NE(md.find("![ladder.png](ladder.png)"), std::string::npos);
+  const auto panels = analysis::ladderPanels(analysis::loadLadder({coarse, fine}));
+  ASSERT_EQ(panels.size(), 4u);
+  // The peak panel's terrestrial line: finest first, 80 then 100 +/- 10 at 1.75 and 4.67 mm.
+  const auto& t = panels[0].series.at(0);
+  ASSERT_EQ(t.x.size(), 2u);
+  EXPECT_NEAR(t.x[0], 1.75, 1e-12);
+  EXPECT_NEAR(t.x[1], 4.6665, 1e-12);
+  EXPECT_NEAR(t.y[1], 100.0, 1e-12);
+  EXPECT_NEAR(t.yerr[1], 10.0, 1e-12);
+  EXPECT_EQ(t.yerr[0], 0.0);
   // Terrestrial peaks 90, 100, 110: 100 +/- 10 over n = 3; seed 1 found no initial peak.
   EXPECT_NE(md.find("| 1/6 | terrestrial | 4-5.33 mm | 3 | 100.0 ± 10.0 |"), std::string::npos) << md;
   EXPECT_NE(md.find("| 2 of 3 |"), std::string::npos) << md;
