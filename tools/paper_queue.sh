@@ -8,17 +8,18 @@
 # cuts on the 1/6 g and 5 g grounds, which make the 5 g ones), the ground's initial state at the
 # other gravities, then 5 g, the resolution ladder's coarse seeds, the biaxial test at the
 # cut's stresses, the rest of seed 1, the ladder's middle rung, seeds 2-3 at 1/6 g and 5 g, the
-# repose calibration on the ramped grounds, and the rest of the sweep. Runs nice, 2 threads,
-# one job at a time by default (a paper cut on 2 threads beats two on one each while the specimen, which everything
-# waits on, runs). Copy finished records into the repository with tools/copy_records.sh
+# repose calibration on the ramped grounds, and the rest of the sweep. Runs nice, two jobs at a
+# time by default, the cores shared by the runner among the jobs that can run (a lone job, the
+# specimen that everything waits on, gets both). Copy finished records into the repository with tools/copy_records.sh
 # DIR/paper (and DIR/consolidation, DIR/ladder-coarse, ...). Runs already recorded in
 # data/records (a queue begun on another machine) are copied in (`--reuse`), not run again.
 # Usage: tools/paper_queue.sh [DIR [REGOLITH]]   (default ../runs, build/bin/regolith)
-#   env THREADS (default 2): 1 while other work holds a core (two threads that sleep at barriers
-#   lose their turn to it); a run stopped and started again with other threads keeps its bits.
-#   env JOBS (default 1): runs at a time. JOBS=2 THREADS=1 once the specimen is made: two
-#   one-thread cuts step ≈ as fast together as one on two threads, and a build or test on one
-#   core slows one of them by half instead of stalling both threads at every barrier.
+#   env JOBS (default 2): runs at a time. Two one-thread cuts step about as fast together as one
+#   on two threads, and a build or test on one core slows one of them by half instead of stalling
+#   both threads at every barrier. JOBS=1: one cut at a time on both cores, the first done in
+#   half the time (what a session that may not get this machine back can still finish).
+#   env THREADS (default: unset, the runner shares the cores): threads per job, fixed; a run
+#   stopped and started again with other threads keeps its bits.
 #   env CHECKPOINT (default 300): wall seconds between checkpoints (the manifests' 900 s is in
 #   their run ids; a session that ends with a kill loses at most this much of each job).
 #   env ALLOW_DIRTY=1: accept a binary built from an uncommitted tree (refused otherwise: its runs'
@@ -43,9 +44,11 @@ reuse=()
 for r in "$dir"/records/*/; do reuse+=(--reuse "$r"); done
 export OMP_WAIT_POLICY=PASSIVE
 log="$dir/paper.log"
+threads=()
+[ -n "${THREADS:-}" ] && threads=(--threads "$THREADS")
 step() {
   echo "$(date -u +%FT%TZ) paper queue: $*" | tee -a "$log"
-  nice -n 10 "$dir/bin/regolith" run "$@" --out "$dir" --jobs "${JOBS:-1}" --threads "${THREADS:-2}" \
+  nice -n 10 "$dir/bin/regolith" run "$@" --out "$dir" --jobs "${JOBS:-2}" "${threads[@]}" \
     --checkpoint-interval "${CHECKPOINT:-300}" "${reuse[@]}" >> "$log" 2>&1
   local rc=$?
   [ "$rc" = 130 ] && { echo "paper queue: interrupted" | tee -a "$log"; exit 130; }

@@ -38,9 +38,16 @@ first=$(head -n 1 "$tmp/calls")
 records=$(find "$src/data/records" -mindepth 1 -maxdepth 1 -type d | wc -l)
 while read -r call; do
   [[ "$call" == *"--checkpoint-interval 300"* ]] || fail "no checkpoint override: $call"
+  # By default two jobs, the cores shared by the runner (a lone specimen gets both): no --threads.
+  [[ "$call" == *"--jobs 2 "* && "$call" != *"--threads"* ]] || fail "not two jobs on shared cores: $call"
   n=$(grep -o -- "--reuse " <<< "$call" | wc -l)
   [ "$n" = "$records" ] || fail "$n of $records record folders reused: $call"
 done < "$tmp/calls"
 [ "$(wc -l < "$tmp/calls")" = "$(grep -c '^step ' "$src/tools/paper_queue.sh")" ] \
   || fail "not every step ran"
+rm -f "$tmp/calls"
+JOBS=1 THREADS=2 "$src/tools/paper_queue.sh" "$tmp/q3" "$tmp/clean" > /dev/null || fail "JOBS=1 THREADS=2 refused"
+while read -r call; do
+  [[ "$call" == *"--jobs 1 --threads 2 "* ]] || fail "JOBS and THREADS not passed: $call"
+done < "$tmp/calls"
 echo "paper_queue_test: ok ($(wc -l < "$tmp/calls") steps)"
