@@ -718,7 +718,7 @@ std::vector<ReportBlock> heapSurchargeSection(const StudyData& s, const std::str
   struct Row {
     std::string env;
     double g, attack, depth;
-    std::vector<double> late, rise, q, without, with;
+    std::vector<double> late, rise, q, without, with, curved_without, curved_with;
   };
   std::vector<Row> rows;
   for (const auto& r : s.runs) {
@@ -735,23 +735,35 @@ std::vector<ReportBlock> heapSurchargeSection(const StudyData& s, const std::str
         tables::predictedCutWithHeap(e->second, in.density, r.gravity, in.void_ratio, in.depth, in.attack_deg,
                                      in.blade_mu, sx.back(), h.at("x_m"), h.at("rise_m"));
     const double without = predictedCutFor(e->second, r, r.gravity).horizontal;
+    const tables::HeapCut curved = tables::predictedCutWithHeap(
+        e->second, in.density, r.gravity, in.void_ratio, in.depth, in.attack_deg, in.blade_mu, sx.back(), h.at("x_m"),
+        h.at("rise_m"), tables::FailureSurface::lower_bound);
     Row& row = cutGroupOf(rows, r, in);
     row.late.push_back(late.n ? late.mean : kNaN);
     row.rise.push_back(cut.mean_rise);
     row.q.push_back(cut.q);
     row.without.push_back(without);
     row.with.push_back(cut.force.horizontal);
+    row.curved_without.push_back(
+        predictedCutFor(e->second, r, r.gravity, kNaN, tables::FailureSurface::lower_bound).horizontal);
+    row.curved_with.push_back(curved.force.horizontal);
   }
   if (rows.empty()) return out;
   sortByEnvironmentGravityBlade(s, rows);
   std::vector<std::vector<std::string>> cells;
   for (const Row& x : rows) {
-    const tables::MeanSpread late = tables::meanSpread(x.late), with = tables::meanSpread(x.with),
-                             without = tables::meanSpread(x.without);
-    cells.push_back({x.env, gravityLabel(x.g), num(x.attack), num(x.depth), std::to_string(x.late.size()),
-                     x.late.size() > 1 ? fmt::format("{} ± {}", num(late.mean), num(late.sd, 2)) : num(late.mean),
-                     num(1e3 * tables::meanSpread(x.rise).mean, 3), num(tables::meanSpread(x.q).mean, 3),
-                     num(without.mean), num(late.mean / without.mean, 3), num(with.mean), num(late.mean / with.mean, 3)});
+    const tables::MeanSpread late = tables::meanSpread(x.late);
+    std::vector<std::string> row{x.env, gravityLabel(x.g), num(x.attack), num(x.depth), std::to_string(x.late.size()),
+                                 x.late.size() > 1 ? fmt::format("{} ± {}", num(late.mean), num(late.sd, 2))
+                                                   : num(late.mean),
+                                 num(1e3 * tables::meanSpread(x.rise).mean, 3), num(tables::meanSpread(x.q).mean, 3)};
+    // Each prediction and the late force over it (NaN where the curved field does not reach: "-").
+    for (const auto* v : {&x.without, &x.with, &x.curved_without, &x.curved_with}) {
+      const double m = tables::meanSpread(*v).mean;
+      row.push_back(num(m));
+      row.push_back(num(late.mean / m, 3));
+    }
+    cells.push_back(std::move(row));
   }
   out.push_back(heading("The heap as surcharge, at the end of the cut", 3));
   out.push_back(para(fmt::format(
@@ -759,11 +771,14 @@ std::vector<ReportBlock> heapSurchargeSection(const StudyData& s, const std::str
       "q = gamma x the mean rise above the initial surface over the failure wedge's top (from where the blade "
       "meets the surface to where the failure plane does, the plane chosen with that q), the trapezium load the "
       "paper suggests. Beside it the DEM's force where that heap stands: the unsmoothed F_x over the last {} mm "
-      "of travel (mean over seeds of each run's mean; ± the sd over seeds). Our envelope, as above. A ratio "
-      "nearer 1 with q than without says the heap accounts for the force's rise through the cut.",
+      "of travel (mean over seeds of each run's mean; ± the sd over seeds). Our envelope, as above, on the "
+      "planar wedge and on the curved failure surface (its lower bound; q over the span its slip line from the "
+      "tip reaches, which q does not move; the mean rise and q shown are the wedge's). A ratio nearer 1 with q "
+      "than without says the heap accounts for the force's rise through the cut.",
       num(1e3 * kLateTravel))));
   out.push_back(table({"environment", "g", "attack angle (deg)", "depth (m)", "n", "DEM late F_x (N/m)",
-                       "heap mean rise (mm)", "q (Pa)", "equation", "late / it", "equation with q", "late / it"},
+                       "heap mean rise (mm)", "q (Pa)", "equation", "late / it", "equation with q", "late / it",
+                       "curved failure", "late / it", "curved failure with q", "late / it"},
                       cells));
   return out;
 }

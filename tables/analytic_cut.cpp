@@ -57,17 +57,23 @@ namespace {
 // The bulk unit weight of a ground of solid density rho and void ratio e, N/m^3.
 double unitWeight(double rho, double g_factor, double void_ratio) { return rho * 9.8 * g_factor / (1.0 + void_ratio); }
 
+// A cutting run's blade and ground as the equation's inputs.
+EarthmovingInputs cutInputs(const Envelope& e, double rho, double g_factor, double void_ratio, double depth,
+                            double attack_deg, double blade_mu, double surcharge) {
+  return {.unit_weight = unitWeight(rho, g_factor, void_ratio),
+          .depth = depth,
+          .rake_deg = 90.0 - attack_deg,  // a positive attack angle leans the top back
+          .blade_friction_deg = std::atan(blade_mu) * 180.0 / std::numbers::pi,
+          .friction_deg = e.phi_deg,
+          .cohesion = 1e3 * e.c_kPa,
+          .surcharge = surcharge};
+}
+
 }  // namespace
 
 EarthmovingForce predictedCut(const Envelope& e, double rho, double g_factor, double void_ratio, double depth,
                               double attack_deg, double blade_mu, double surcharge, FailureSurface surface) {
-  const EarthmovingInputs in{.unit_weight = unitWeight(rho, g_factor, void_ratio),
-                             .depth = depth,
-                             .rake_deg = 90.0 - attack_deg,  // a positive attack angle leans the top back
-                             .blade_friction_deg = std::atan(blade_mu) * 180.0 / std::numbers::pi,
-                             .friction_deg = e.phi_deg,
-                             .cohesion = 1e3 * e.c_kPa,
-                             .surcharge = surcharge};
+  const EarthmovingInputs in = cutInputs(e, rho, g_factor, void_ratio, depth, attack_deg, blade_mu, surcharge);
   return surface == FailureSurface::lower_bound ? lowerBoundCut(in) : earthmovingForce(in);
 }
 
@@ -105,16 +111,26 @@ double impliedTerrestrialCohesion(const Envelope& terrestrial, const Envelope& l
 
 HeapCut predictedCutWithHeap(const Envelope& e, double rho, double g_factor, double void_ratio, double depth,
                              double attack_deg, double blade_mu, double tip_x, const std::vector<double>& heap_x,
-                             const std::vector<double>& heap_rise) {
+                             const std::vector<double>& heap_rise, FailureSurface surface) {
   if (heap_x.size() != heap_rise.size()) throw std::invalid_argument("predictedCutWithHeap: x and rise differ in length");
   const double gamma = unitWeight(rho, g_factor, void_ratio), deg = std::numbers::pi / 180.0;
   HeapCut h;
-  h.force = predictedCut(e, rho, g_factor, void_ratio, depth, attack_deg, blade_mu);
+  h.force = predictedCut(e, rho, g_factor, void_ratio, depth, attack_deg, blade_mu, 0.0, surface);
   h.from_x = tip_x - depth * std::tan(attack_deg * deg);
-  // q moves b, b moves the span q is taken over: iterate until the span stops moving (in
-  // practice a few steps; the span's end moves less than a micrometre at the last).
+  // The curved surface's reach is its field's geometry alone.
+  const double reach = surface == FailureSurface::lower_bound
+                           ? lowerBoundSurfaceReach(cutInputs(e, rho, g_factor, void_ratio, depth, attack_deg, blade_mu, 0.0))
+                           : 0.0;
+  if (std::isnan(reach)) {
+    h.to_x = h.mean_rise = h.q = std::numeric_limits<double>::quiet_NaN();
+    return h;
+  }
+  // On the plane, q moves b, b moves the span q is taken over: iterate until the span stops
+  // moving (in practice a few steps; the span's end moves less than a micrometre at the last).
   for (h.iterations = 1; h.iterations <= 50; ++h.iterations) {
-    const double to = tip_x + depth / std::tan(h.force.failure_angle_deg * deg);
+    const double to = surface == FailureSurface::lower_bound
+                          ? h.from_x + reach
+                          : tip_x + depth / std::tan(h.force.failure_angle_deg * deg);
     double sum = 0;
     int n = 0;
     for (std::size_t i = 0; i < heap_x.size(); ++i)
@@ -126,7 +142,7 @@ HeapCut predictedCutWithHeap(const Envelope& e, double rho, double g_factor, dou
     h.to_x = to;
     h.mean_rise = n ? sum / n : 0.0;
     h.q = gamma * h.mean_rise;
-    h.force = predictedCut(e, rho, g_factor, void_ratio, depth, attack_deg, blade_mu, h.q);
+    h.force = predictedCut(e, rho, g_factor, void_ratio, depth, attack_deg, blade_mu, h.q, surface);
     if (moved < 1e-6) break;
   }
   return h;

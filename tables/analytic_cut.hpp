@@ -70,8 +70,12 @@ struct HeapCut {
   int iterations = 0;
   EarthmovingForce force;        // with q
 };
+// With `surface` lower_bound, the span is the curved failure's (lowerBoundSurfaceReach ahead of
+// where the blade meets the surface), fixed whatever q; NaN q and force where that field does not
+// reach the blade's lean.
 HeapCut predictedCutWithHeap(const Envelope& e, double rho, double g_factor, double void_ratio, double depth,
                              double attack_deg, double blade_mu, double tip_x, const std::vector<double>& heap_x,
-                             const std::vector<double>& heap_rise);
+                             const std::vector<double>& heap_rise,
+                             FailureSurface surface = FailureSurface::planar_wedge);
 
 }  // namespace regolith::tables

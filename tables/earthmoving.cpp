@@ -115,6 +115,21 @@ EarthmovingForce lowerBoundCut(const EarthmovingInputs& in) {
   return f;
 }
 
+double lowerBoundSurfaceReach(const EarthmovingInputs& in) {
+  const double lean_deg = 90.0 - in.rake_deg;
+  if (std::isnan(lowerBoundPassiveCoefficient(in.friction_deg, in.blade_friction_deg, lean_deg))) return kNaN;
+  const double phi = in.friction_deg * kDeg, delta = std::min(std::abs(in.blade_friction_deg), in.friction_deg) * kDeg;
+  const double alpha = 0.5 * (std::asin(std::min(1.0, std::sin(delta) / std::sin(phi))) + delta);
+  const double theta = std::max(0.0, alpha - lean_deg * kDeg), mu = std::numbers::pi / 4 - phi / 2;
+  // Polar about the blade's top: the slip line leaves the tip (radius d / cos lean) straight
+  // across the wall zone, meeting the fan's first ray at 90 deg - phi (sine rule in that
+  // triangle), spirals out by e^(theta tan phi), and runs straight up through the Rankine zone at
+  // mu = 45 deg - phi/2 to the surface, 2 r cos(mu) from the top (an isosceles triangle).
+  const double tip_radius = in.depth / std::cos(lean_deg * kDeg);
+  const double fan_in = tip_radius * std::sin(std::numbers::pi / 2 - mu + alpha) / std::cos(phi);
+  return 2.0 * fan_in * std::exp(theta * std::tan(phi)) * std::cos(mu);
+}
+
 double lowerBoundResultantHeight(const EarthmovingForce& f, double depth) {
   return (f.weight_part * depth / 3.0 + (f.cohesion_part + f.surcharge_part) * depth / 2.0) / f.horizontal;
 }

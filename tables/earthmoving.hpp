@@ -78,6 +78,14 @@ double lowerBoundPassiveCoefficient(double friction_deg, double wall_friction_de
 // lean the field cannot reach (NaN); failure_angle_deg is NaN (the surface is curved).
 EarthmovingForce lowerBoundCut(const EarthmovingInputs& in);
 
+// How far ahead of where the blade meets the surface that field's failure surface reaches it:
+// the slip line from the tip, straight across the zone along the blade, a log spiral through the
+// fan, straight at 45 deg - phi/2 through the Rankine zone. The field's geometry is that of a
+// weightless soil, so the reach depends on neither gravity, cohesion nor surcharge. d cot(45 deg
+// - phi/2) for a smooth vertical blade; where the fan closes, the planar wedge's span. NaN where
+// lowerBoundCut is.
+double lowerBoundSurfaceReach(const EarthmovingInputs& in);
+
 // The height above the blade tip where that force acts, for a blade `depth` deep: the weight
 // part's pressure rises with depth (its resultant at d/3), the cohesion and surcharge parts' are
 // uniform (at d/2). So a cohesive soil's arm falls from d/2 toward d/3 as gravity grows.

@@ -296,6 +296,23 @@ TEST(Report, MarkdownAndHtmlHoldTablesFiguresAndThePaper) {
   EXPECT_NE(md.find("### The heap as surcharge, at the end of the cut"), std::string::npos);
   EXPECT_NE(md.find("| terrestrial | 1/6 | 0 | 0.02 | 2 |"), std::string::npos) << md;
   EXPECT_NE(md.find("| lunar | 1 | 0 | 0.02 | 2 |"), std::string::npos);
+  {
+    // Its row: the wedge and the curved failure, each without and with the heap's q, and the late
+    // force over each; the fixture's heap rises, so q adds to both, and the curved force is below the wedge's.
+    const auto heap = md.find("### The heap as surcharge, at the end of the cut");
+    const auto at = md.find("| terrestrial | 1/6 | 0 | 0.02 | 2 |", heap);
+    ASSERT_NE(at, std::string::npos);
+    std::vector<std::string> cells;
+    std::stringstream row(md.substr(at + 1, md.find('\n', at) - at - 1));
+    for (std::string c; std::getline(row, c, '|');) cells.push_back(c);
+    ASSERT_EQ(cells.size(), 16u) << md.substr(at, 300);
+    const auto value = [&](int i) { return std::stod(cells[i]); };
+    EXPECT_GT(value(10), value(8)) << "the wedge with q";
+    EXPECT_GT(value(14), value(12)) << "the curved surface with q";
+    EXPECT_LT(value(12), value(8)) << "the curved surface below the wedge";
+    // (printed to 3 and 4 significant digits: within 0.6 %)
+    EXPECT_NEAR(value(13), value(5) / value(12), 6e-3 * value(13)) << "late / curved";
+  }
   fs::remove_all(out);
 }
 

@@ -307,6 +307,42 @@ TEST(HeapSurcharge, TheWedgesSpanAndItsSurchargeAreSolvedTogether) {
   EXPECT_GT(c.iterations, 1);
 }
 
+TEST(HeapSurcharge, TheCurvedFailureReachesAsFarAsItsSlipLineFromTheTip) {
+  // A smooth vertical blade: Rankine's plane, d cot(45 - phi/2) ahead, whatever the surcharge.
+  for (const double phi : {30.0, 41.8})
+    EXPECT_NEAR(lowerBoundSurfaceReach({.depth = 0.07, .friction_deg = phi, .surcharge = 500.0}),
+                0.07 / std::tan((45.0 - phi / 2.0) * kDeg), 1e-12);
+  // Where the fan closes the slip line is the wedge's plane at 45 - phi/2 from the tip: the
+  // wedge's span, d tan(lean) behind the tip to d cot(45 - phi/2) ahead of it.
+  const double phi = 41.8, delta = std::atan(0.5) / kDeg, d = 0.07;
+  const double alpha = 0.5 * (std::asin(std::sin(delta * kDeg) / std::sin(phi * kDeg)) / kDeg + delta);
+  const EarthmovingInputs closed{.depth = d, .rake_deg = 90.0 - alpha, .blade_friction_deg = delta, .friction_deg = phi};
+  EXPECT_NEAR(lowerBoundSurfaceReach(closed), d * std::tan(alpha * kDeg) + d / std::tan((45.0 - phi / 2.0) * kDeg),
+              1e-12);
+  // A rough vertical blade: the spiral carries the slip line past Rankine's plane.
+  const EarthmovingInputs rough{.depth = d, .blade_friction_deg = delta, .friction_deg = phi};
+  EXPECT_GT(lowerBoundSurfaceReach(rough), d / std::tan((45.0 - phi / 2.0) * kDeg));
+  EarthmovingInputs far = rough;
+  far.rake_deg = 90.0 - 40.0;
+  EXPECT_TRUE(std::isnan(lowerBoundSurfaceReach(far)));
+
+  // A uniform heap over the whole reach: q = gamma h, the field's surcharge term Kp q d, no iteration.
+  const Envelope env{phi, 0.0};
+  const double rho = 2600, g = 1.0, e = 0.22, h = 0.02, tip = 0.1;
+  const double gamma = rho * 9.8 * g / (1 + e), kp = lowerBoundPassiveCoefficient(phi, delta);
+  std::vector<double> x, rise;
+  for (int i = 0; i <= 2000; ++i) {
+    x.push_back(1e-4 * i);
+    rise.push_back(x.back() >= tip ? h : 0.0);
+  }
+  const HeapCut c = predictedCutWithHeap(env, rho, g, e, d, 0.0, 0.5, tip, x, rise, FailureSurface::lower_bound);
+  EXPECT_NEAR(c.q, gamma * h, 1e-9 * gamma * h);
+  EXPECT_NEAR(c.to_x - c.from_x, lowerBoundSurfaceReach(rough), 1e-12);
+  EXPECT_NEAR(c.force.surcharge_part, kp * gamma * h * d, 1e-9 * c.force.surcharge_part);
+  EXPECT_LE(c.iterations, 2);
+  EXPECT_TRUE(std::isnan(predictedCutWithHeap(env, rho, g, e, d, 40.0, 0.5, tip, x, rise, FailureSurface::lower_bound).q));
+}
+
 TEST(EnvironmentIncrement, RankinesWedgeGivesTheCohesionTermAtEveryGravityAndAFrictionTermInProportionToIt) {
   // Smooth vertical blade: P = gamma d^2 Kp / 2 + 2 c d sqrt(Kp) (Rankine). With one friction
   // angle in both environments the lunar increment is the cohesion term, the same at 1/6 g and
