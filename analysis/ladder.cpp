@@ -60,35 +60,13 @@ std::string cell(const Stat& st, std::size_t runs, double scale = 1) {
   return c;
 }
 
-Stat statOf(const std::vector<double>& v) {
-  Stat st;
-  st.mean = st.sd = NAN;
-  std::vector<double> finite;
-  for (double x : v)
-    if (std::isfinite(x)) finite.push_back(x);
-  if (finite.empty()) return st;
-  const tables::MeanSpread m = tables::meanSpread(finite);
-  st.mean = m.mean;
-  st.sd = m.sd;
-  st.n = m.n;
-  return st;
-}
-
-// Seed by seed at gravity g, a column of the rung's vdw_fraction.csv (its mean and sd rows left
-// out).
-std::vector<double> seedShares(const StudyData& s, double g, const std::string& column) {
-  std::vector<double> out;
-  if (!s.vdw) return out;
-  const auto& h = s.vdw->header;
-  const auto at = [&](const std::string& name) { return std::find(h.begin(), h.end(), name) - h.begin(); };
-  const auto cg = at("gravity"), cs = at("seed"), cv = at(column);
-  if (cg == static_cast<long>(h.size()) || cs == static_cast<long>(h.size()) || cv == static_cast<long>(h.size()))
-    return out;
-  for (const auto& row : s.vdw->rows) {
-    if (!std::isfinite(toNumber(row[cs])) || std::abs(toNumber(row[cg]) - g) > 1e-9) continue;
-    out.push_back(toNumber(row[cv]));
-  }
-  return out;
+// Seed by seed at gravity g, a share column of the rung's vdw_fraction.csv.
+std::vector<double> sharesAt(const LadderRung& rung, double g, const std::string& column) {
+  const auto c = rung.shares.find(column);
+  if (c == rung.shares.end()) return {};
+  for (const auto& [gravity, values] : c->second)
+    if (std::abs(gravity - g) < 1e-9) return values;
+  return {};
 }
 
 std::vector<double> unionGravities(const std::vector<LadderRung>& rungs) {
@@ -105,10 +83,8 @@ std::vector<std::string> unionEnvironments(const std::vector<LadderRung>& rungs)
   for (const auto& r : rungs)
     for (const auto& e : r.study.environments)
       if (std::find(es.begin(), es.end(), e) == es.end()) es.push_back(e);
-  std::stable_sort(es.begin(), es.end(), [](const std::string& a, const std::string& b) {
-    const auto rank = [](const std::string& e) { return e == "terrestrial" ? 0 : e == "lunar" ? 1 : 2; };
-    return rank(a) < rank(b);
-  });
+  std::stable_sort(es.begin(), es.end(),
+                   [](const std::string& a, const std::string& b) { return environmentRank(a) < environmentRank(b); });
   return es;
 }
 
@@ -124,14 +100,6 @@ double paperValue(const std::optional<tables::CsvTable>& paper, const std::strin
   for (const auto& row : paper->rows)
     if (row[cq] == quantity && std::abs(toNumber(row[cg]) - g) < 1e-3) return toNumber(row[cv]);
   return NAN;
-}
-
-ReportBlock block(ReportBlock::Kind kind, std::string text, int level = 2) {
-  ReportBlock b;
-  b.kind = kind;
-  b.text = std::move(text);
-  b.level = level;
-  return b;
 }
 
 std::string diameterMm(double d) { return fmt::format("{:.3g}", 1e3 * d); }
@@ -201,7 +169,7 @@ std::vector<ChartPanel> ladderPanels(const std::vector<LadderRung>& rungs) {
       line.label = sh.label;
       line.colour = seriesColour(k++, static_cast<int>(kShares.size()));
       line.markers = true;
-      addPoints(line, shares, [&](const LadderRung& rung) { return statOf(seedShares(rung.study, g, sh.column)); });
+      addPoints(line, shares, [&](const LadderRung& rung) { return valuesStat(sharesAt(rung, g, sh.column)); });
     }
     panels.push_back(std::move(shares));
   }
@@ -231,6 +199,7 @@ std::vector<LadderRung> loadLadder(const std::vector<std::string>& dirs) {
                                              diameterMm(r.parameter("specimen.d_max", NAN)), first.id,
                                              diameterMm(rung.d_min), diameterMm(rung.d_max)));
     rung.label = fmt::format("{}-{} mm", diameterMm(rung.d_min), diameterMm(rung.d_max));
+    rung.shares = seedShares(s);
     for (const auto& other : rungs)
       if (other.d_min == rung.d_min && other.d_max == rung.d_max)
         throw std::runtime_error(fmt::format("ladder: {} and {} are both of {} disks", other.study.dir, dir, rung.label));
@@ -261,12 +230,12 @@ std::vector<ReportBlock> ladderBlocks(const std::vector<LadderRung>& rungs, cons
   const std::vector<Quantity> quantities = byRungQuantities(rungs.front());
   const StudyRun& r0 = rungs.front().study.runs.front();
 
-  out.push_back(block(ReportBlock::heading, "The resolution ladder", 1));
+  out.push_back(heading("The resolution ladder", 1));
   std::vector<std::string> sizes;
   for (const auto& r : rungs)
     sizes.push_back(fmt::format("{} ({}, {:.0f} disks on average)", r.label, fs::path(r.study.dir).filename().string(),
                                 runStat(allRuns(r.study), "n_particles").mean));
-  out.push_back(block(ReportBlock::paragraph,
+  out.push_back(para(
                       fmt::format("One cut ({:g} m/s after {:g} s, {:g} m of travel, {:g} m deep) at {} disk sizes: {}. "
                                   "Each cell is the mean ± sd over the rung's seeds (n in its column; a cell with "
                                   "fewer values says so).",
@@ -274,9 +243,8 @@ std::vector<ReportBlock> ladderBlocks(const std::vector<LadderRung>& rungs, cons
                                   r0.parameter("cutting.travel", NAN), r0.parameter("cutting.depth", NAN),
                                   rungs.size(), fmt::join(sizes, "; "))));
 
-  out.push_back(block(ReportBlock::heading, "By disk size"));
-  ReportBlock results = block(ReportBlock::table, "");
-  results.header = {"g", "environment", "disks", "n"};
+  out.push_back(heading("By disk size"));
+  ReportBlock results = table({"g", "environment", "disks", "n"}, {});
   for (const auto& q : quantities) results.header.push_back(q.label);
   results.header.push_back("initial peak found");
   for (double g : gravities)
@@ -296,19 +264,18 @@ std::vector<ReportBlock> ladderBlocks(const std::vector<LadderRung>& rungs, cons
   std::optional<tables::CsvTable> paper;
   const fs::path paper_csv = fs::path(referenceDir(reference_dir)) / "paper_cutting.csv";
   if (fs::exists(paper_csv)) paper = tables::readCsv(paper_csv.string());
-  out.push_back(block(ReportBlock::heading, "The vdW shares"));
-  out.push_back(block(ReportBlock::paragraph,
+  out.push_back(heading("The vdW shares"));
+  out.push_back(para(
                       "(lunar − terrestrial) / lunar seed by seed (the seeds that ran in both environments), "
                       "mean ± sd; the paper's own cut (0.01 m/s, its disks) below each gravity where it states a share."));
-  ReportBlock shares = block(ReportBlock::table, "");
-  shares.header = {"g", "disks", "n"};
+  ReportBlock shares = table({"g", "disks", "n"}, {});
   for (const auto& sh : kShares) shares.header.push_back(sh.label);
   for (double g : gravities) {
     for (const auto& rung : rungs) {
-      const auto seeds = seedShares(rung.study, g, kShares.front().column);
+      const auto seeds = sharesAt(rung, g, kShares.front().column);
       if (seeds.empty()) continue;
       std::vector<std::string> row = {gravityLabel(g), rung.label, fmt::format("{}", seeds.size())};
-      for (const auto& sh : kShares) row.push_back(cell(statOf(seedShares(rung.study, g, sh.column)), seeds.size()));
+      for (const auto& sh : kShares) row.push_back(cell(valuesStat(sharesAt(rung, g, sh.column)), seeds.size()));
       shares.rows.push_back(std::move(row));
     }
     std::vector<std::string> row = {gravityLabel(g), "the paper", "-"};
@@ -324,13 +291,12 @@ std::vector<ReportBlock> ladderBlocks(const std::vector<LadderRung>& rungs, cons
 
   if (rungs.size() > 1) {
     const LadderRung& finest = rungs.front();
-    out.push_back(block(ReportBlock::heading, "Each rung over the finest"));
-    out.push_back(block(ReportBlock::paragraph,
+    out.push_back(heading("Each rung over the finest"));
+    out.push_back(para(
                         fmt::format("The rung's mean over the {} rung's mean at the same gravity and environment: "
                                     "how far a coarser ground stands from the finest one.",
                                     finest.label)));
-    ReportBlock ratios = block(ReportBlock::table, "");
-    ratios.header = {"g", "environment", "disks"};
+    ReportBlock ratios = table({"g", "environment", "disks"}, {});
     for (const auto& c : kRatioColumns)
       ratios.header.push_back(std::find_if(quantities.begin(), quantities.end(), [&](const Quantity& q) {
                                 return q.column == c;
@@ -382,15 +348,16 @@ int runLadder(const std::vector<std::string>& dirs, const std::string& out, cons
                tables::fmtNumber(g), env, q, fmt::format("{}", st.n), tables::fmtNumber(st.mean),
                tables::fmtNumber(st.sd)});
     };
+    const std::vector<Quantity> quantities = byRungQuantities(rungs.front());
     for (const auto& r : rungs)
       for (double g : r.study.gravities) {
         for (const auto& env : r.study.environments) {
           const auto runs = r.study.select(env, g);
           if (runs.empty()) continue;
-          for (const auto& q : byRungQuantities(rungs.front())) row(r, g, env, q.column, runStat(runs, q.column));
+          for (const auto& q : quantities) row(r, g, env, q.column, runStat(runs, q.column));
         }
         for (const auto& sh : kShares) {
-          const Stat st = statOf(seedShares(r.study, g, sh.column));
+          const Stat st = valuesStat(sharesAt(r, g, sh.column));
           if (st.n) row(r, g, "vdw_share", sh.column, st);
         }
       }

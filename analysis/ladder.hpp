@@ -2,6 +2,7 @@
 // `regolith ladder DIR...`: one cutting experiment at several disk sizes (a resolution ladder),
 // set side by side: each rung's results as mean +/- sd over its seeds with n, the vdW shares
 // seed by seed, and each rung against the finest. Reads the studies' outputs only.
+#include <map>
 #include <string>
 #include <vector>
 
@@ -21,6 +22,7 @@ struct LadderRung {
   StudyData study;
   double d_min = 0, d_max = 0;  // m
   std::string label;            // "4.0-5.33 mm"
+  std::map<std::string, std::map<double, std::vector<double>>> shares;  // seedShares(study)
 };
 
 // The studies as rungs, finest disks first. Throws std::runtime_error naming the folder, run

@@ -136,21 +136,9 @@ CuttingOutcomes cuttingOutcomes(const StudyData& s) {
     if (const double later = laterForce(r); std::isfinite(later))
       o.column[kLaterForce][r.environment][r.gravity].push_back(later);
   }
-  if (s.vdw) {
-    const auto& h = s.vdw->header;
-    const auto at = [&](const std::string& c) { return std::find(h.begin(), h.end(), c) - h.begin(); };
-    const std::size_t g = at("gravity"), seed = at("seed");
-    for (const auto& row : s.vdw->rows) {
-      // Per-seed rows only: the table also holds each gravity's "mean" and "sd" rows.
-      if (seed >= row.size() || !std::isfinite(toNumber(row[seed]))) continue;
-      for (const char* share : {"force", "moment", "energy", "mean_force"}) {
-        const std::size_t k = at(std::string(share) + "_fraction");
-        if (g >= row.size() || k >= row.size()) continue;
-        const double v = toNumber(row[k]);
-        if (std::isfinite(v)) o.share[share][toNumber(row[g])].push_back(v);
-      }
-    }
-  }
+  const auto shares = seedShares(s);
+  for (const char* share : {"force", "moment", "energy", "mean_force"})
+    if (const auto it = shares.find(std::string(share) + "_fraction"); it != shares.end()) o.share[share] = it->second;
   return o;
 }
 

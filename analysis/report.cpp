@@ -78,7 +78,9 @@ std::string readFile(const fs::path& p) {
   return ss.str();
 }
 
-ReportBlock heading(const std::string& t, int level = 2) {
+}  // namespace
+
+ReportBlock heading(const std::string& t, int level) {
   ReportBlock b;
   b.kind = ReportBlock::heading;
   b.level = level;
@@ -99,7 +101,6 @@ ReportBlock table(std::vector<std::string> header, std::vector<std::vector<std::
   return b;
 }
 
-}  // namespace
 
 namespace {
 

@@ -18,6 +18,11 @@ struct ReportBlock {
   std::string lang;  // code: the Markdown fence's language
 };
 
+// The blocks a report is made of.
+ReportBlock heading(const std::string& text, int level = 2);
+ReportBlock para(const std::string& text);
+ReportBlock table(std::vector<std::string> header, std::vector<std::vector<std::string>> rows);
+
 std::string toMarkdown(const std::vector<ReportBlock>& blocks);
 // `base` is the folder image paths are relative to (their bytes are inlined as base64).
 std::string toHtml(const std::vector<ReportBlock>& blocks, const std::string& base);

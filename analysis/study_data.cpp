@@ -38,9 +38,8 @@ void indexAxes(StudyData& s) {
       s.seeds.push_back(r.seed);
   }
   std::sort(s.gravities.begin(), s.gravities.end());
-  auto rank = [](const std::string& e) { return e == "terrestrial" ? 0 : e == "lunar" ? 1 : 2; };
   std::stable_sort(s.environments.begin(), s.environments.end(),
-                   [&](const std::string& a, const std::string& b) { return rank(a) < rank(b); });
+                   [](const std::string& a, const std::string& b) { return environmentRank(a) < environmentRank(b); });
 }
 
 // An aggregate table (pooled over seeds) under --only terms: its rows on the filtered values
@@ -249,10 +248,14 @@ std::vector<double> pairedIncrements(const StudyData& s, double gravity, const s
 
 Stat runStat(const std::vector<const StudyRun*>& runs, const std::string& column) {
   std::vector<double> v;
-  for (const StudyRun* r : runs) {
-    const double x = r->number(column);
+  for (const StudyRun* r : runs) v.push_back(r->number(column));
+  return valuesStat(v);
+}
+
+Stat valuesStat(const std::vector<double>& values) {
+  std::vector<double> v;
+  for (double x : values)
     if (std::isfinite(x)) v.push_back(x);
-  }
   Stat st;
   if (v.empty()) {
     st.mean = st.sd = kNaN;
@@ -263,6 +266,28 @@ Stat runStat(const std::vector<const StudyRun*>& runs, const std::string& column
   st.sd = m.sd;
   st.n = m.n;
   return st;
+}
+
+int environmentRank(const std::string& environment) {
+  return environment == "terrestrial" ? 0 : environment == "lunar" ? 1 : 2;
+}
+
+std::map<std::string, std::map<double, std::vector<double>>> seedShares(const StudyData& s) {
+  std::map<std::string, std::map<double, std::vector<double>>> out;
+  if (!s.vdw) return out;
+  const auto& h = s.vdw->header;
+  const auto at = [&](const std::string& c) { return static_cast<std::size_t>(std::find(h.begin(), h.end(), c) - h.begin()); };
+  const std::size_t g = at("gravity"), seed = at("seed");
+  for (const auto& row : s.vdw->rows) {
+    // Per-seed rows only: the table also holds each gravity's "mean" and "sd" rows.
+    if (seed >= row.size() || g >= row.size() || !std::isfinite(toNumber(row[seed]))) continue;
+    for (std::size_t k = 0; k < h.size() && k < row.size(); ++k) {
+      if (!h[k].ends_with("_fraction")) continue;
+      const double v = toNumber(row[k]);
+      if (std::isfinite(v)) out[h[k]][toNumber(row[g])].push_back(v);
+    }
+  }
+  return out;
 }
 
 std::string gravityLabel(double g) {

@@ -79,6 +79,15 @@ Stat seedStat(const StudyData& s, const std::string& environment, double gravity
               const std::string& column);
 // The same over any runs (NaN values left out).
 Stat runStat(const std::vector<const StudyRun*>& runs, const std::string& column);
+// The same over values (NaN values left out; mean and sd NaN, n 0 when none is left).
+Stat valuesStat(const std::vector<double>& values);
+
+// Terrestrial first, then lunar, then any other environment: the order of every table and figure.
+int environmentRank(const std::string& environment);
+
+// The seeds' rows of vdw_fraction.csv (not its "mean" and "sd" rows): per share column
+// ("force_fraction", ...), per gravity, the seeds' values (NaN cells left out). Empty without the table.
+std::map<std::string, std::map<double, std::vector<double>>> seedShares(const StudyData& s);
 
 // A cut's mean F_x over the second half of its travel, from its series.csv (NaN without one):
 // the force once the heap has built, "the later values" the paper sets the initial peak against.

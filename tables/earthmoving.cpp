@@ -16,6 +16,13 @@ constexpr double kNaN = std::numeric_limits<double>::quiet_NaN();
 
 double cot(double x) { return std::cos(x) / std::sin(x); }
 
+// The angle (radians) between the wall zone's major principal stress and the wall's normal in
+// the lower-bound field: half of asin(sin delta / sin phi) + delta (the wall's stress point on
+// the Mohr circle). delta in radians, already capped at phi.
+double wallZoneAngle(double phi, double delta) {
+  return 0.5 * (std::asin(std::min(1.0, std::sin(delta) / std::sin(phi))) + delta);
+}
+
 }  // namespace
 
 EarthmovingForce earthmovingForceAt(const EarthmovingInputs& in, double failure_angle_deg) {
@@ -79,7 +86,7 @@ double lowerBoundPassiveCoefficient(double friction_deg, double wall_friction_de
   // principal stress's, sin Delta = sin delta / sin phi; the fan turns the principal axes from
   // the Rankine zone's (horizontal) to the wall zone's, alpha below the wall's normal, which
   // itself leans lean_deg above the horizontal: theta = alpha - lean.
-  const double theta = 0.5 * (std::asin(std::min(1.0, sd / sp)) + delta) - wall_lean_deg * kDeg;
+  const double theta = wallZoneAngle(phi, delta) - wall_lean_deg * kDeg;
   if (theta < -1e-12) return kNaN;  // a fan turning back: no such field
   return std::cos(delta) / (1.0 - sp) * (std::cos(delta) + std::sqrt(std::max(0.0, sp * sp - sd * sd))) *
          std::exp(2.0 * std::max(0.0, theta) * std::tan(phi));
@@ -119,7 +126,7 @@ double lowerBoundSurfaceReach(const EarthmovingInputs& in) {
   const double lean_deg = 90.0 - in.rake_deg;
   if (std::isnan(lowerBoundPassiveCoefficient(in.friction_deg, in.blade_friction_deg, lean_deg))) return kNaN;
   const double phi = in.friction_deg * kDeg, delta = std::min(std::abs(in.blade_friction_deg), in.friction_deg) * kDeg;
-  const double alpha = 0.5 * (std::asin(std::min(1.0, std::sin(delta) / std::sin(phi))) + delta);
+  const double alpha = wallZoneAngle(phi, delta);
   const double theta = std::max(0.0, alpha - lean_deg * kDeg), mu = std::numbers::pi / 4 - phi / 2;
   // Polar about the blade's top: the slip line leaves the tip (radius d / cos lean) straight
   // across the wall zone, meeting the fan's first ray at 90 deg - phi (sine rule in that
