@@ -48,10 +48,11 @@ vtkSmartPointer<vtkTable> xyTable(const std::vector<double>& x, const std::vecto
   return t;
 }
 
-// At 16 px, VTK 9.1's chart text (under Mesa) draws a stray copy of a string's top half beneath
-// it; the sizes around it do not.
+// VTK 9.1's chart text under Mesa misdraws two sizes: at 16 px a stray copy of a string's top
+// half beneath it, at 15 px the left edge of a right-aligned tick label's first digit (the y
+// axis's "2400" read "|400"). 14 px draws cleanly.
 int textSize(int px) {
-  return px == 16 ? 15 : px;
+  return (px == 16 || px == 15) ? 14 : px;
 }
 
 unsigned char byte(double c) {

@@ -120,11 +120,11 @@ std::shared_ptr<AnalysisCommands> addAnalysisCommands(CLI::App& app) {
                            "than gravity, environment, seed and depth must pick one value of each other axis");
 
   c->ladder = app.add_subcommand(
-      "ladder", "Set one cutting experiment at several disk sizes side by side (a resolution ladder): OUT/ladder.md, .csv");
+      "ladder", "Set one cutting experiment at several disk sizes side by side (a resolution ladder): OUT/ladder.md, .csv, .png");
   c->ladder->add_option("DIR", c->ladder_dirs, "cutting study folders, one per disk size")
       ->required()
       ->check(CLI::ExistingDirectory);
-  c->ladder->add_option("--out", c->ladder_out, "folder for ladder.md and ladder.csv (default: the first DIR's parent)");
+  c->ladder->add_option("--out", c->ladder_out, "folder for ladder.md, ladder.csv and ladder.png (default: the first DIR's parent)");
   c->ladder->add_option("--reference", c->ladder_reference,
                         "folder of the paper's values (default: the checkout's data/paper)");
 
