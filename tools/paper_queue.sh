@@ -8,16 +8,16 @@
 # cuts on the 1/6 g and 5 g grounds, which make the 5 g ones), the ground's initial state at the
 # other gravities, then 5 g, the resolution ladder's coarse seeds, the biaxial test at the
 # cut's stresses, the rest of seed 1, the ladder's middle rung, seeds 2-3 at 1/6 g and 5 g, the
-# repose calibration on the ramped grounds, and the rest of the sweep. Runs nice, two jobs at a
-# time by default, the cores shared by the runner among the jobs that can run (a lone job, the
-# specimen that everything waits on, gets both). Copy finished records into the repository with tools/copy_records.sh
+# repose calibration on the ramped grounds, and the rest of the sweep. Runs nice, one job at a
+# time on all the cores by default. Copy finished records into the repository with tools/copy_records.sh
 # DIR/paper (and DIR/consolidation, DIR/ladder-coarse, ...). Runs already recorded in
 # data/records (a queue begun on another machine) are copied in (`--reuse`), not run again.
 # Usage: tools/paper_queue.sh [DIR [REGOLITH]]   (default ../runs, build/bin/regolith)
-#   env JOBS (default 2): runs at a time. Two one-thread cuts step about as fast together as one
-#   on two threads, and a build or test on one core slows one of them by half instead of stalling
-#   both threads at every barrier. JOBS=1: one cut at a time on both cores, the first done in
-#   half the time (what a session that may not get this machine back can still finish).
+#   env JOBS (default 1): runs at a time, the cores shared by the runner among the jobs that can
+#   run. One cut on both cores (4.6-7e7 particle-steps/s: 2.2e11 in about an hour) is done in
+#   two thirds of the time two side by side take (3.5-4e7 each): what a session that may not
+#   get this machine back can still finish. JOBS=2 suits a machine busy with builds and tests,
+#   which slow one one-thread job instead of every barrier of a two-thread one.
 #   env THREADS (default: unset, the runner shares the cores): threads per job, fixed; a run
 #   stopped and started again with other threads keeps its bits.
 #   env CHECKPOINT (default 300): wall seconds between checkpoints (the manifests' 900 s is in
@@ -42,13 +42,16 @@ cp manifests/paper.toml manifests/consolidation.toml manifests/paper_blade_frict
 rm -rf "$dir/records" && cp -r data/records "$dir/records"
 reuse=()
 for r in "$dir"/records/*/; do reuse+=(--reuse "$r"); done
-export OMP_WAIT_POLICY=PASSIVE
+# No wait policy of our own: the runner makes a job's threads sleep at barriers only where the
+# jobs' threads outnumber the free cores. A lone two-thread cut made to sleep stepped 4.0e7
+# particle-steps/s against 4.6-7.1e7 spinning (the 2 g cut, alternate minutes on this 2-core
+# machine, 2026-12-25; the bench's 10k bed: 4.95e7 against 6.86e7, tests/bench/RESULTS.md).
 log="$dir/paper.log"
 threads=()
 [ -n "${THREADS:-}" ] && threads=(--threads "$THREADS")
 step() {
   echo "$(date -u +%FT%TZ) paper queue: $*" | tee -a "$log"
-  nice -n 10 "$dir/bin/regolith" run "$@" --out "$dir" --jobs "${JOBS:-2}" "${threads[@]}" \
+  nice -n 10 "$dir/bin/regolith" run "$@" --out "$dir" --jobs "${JOBS:-1}" "${threads[@]}" \
     --checkpoint-interval "${CHECKPOINT:-300}" "${reuse[@]}" >> "$log" 2>&1
   local rc=$?
   [ "$rc" = 130 ] && { echo "paper queue: interrupted" | tee -a "$log"; exit 130; }

@@ -1,7 +1,8 @@
 #!/usr/bin/env bash
 # tools/paper_queue.sh with stand-in binaries: one built from an uncommitted tree is refused
 # before anything is copied or run; a clean one is copied and called for every step in the
-# queue's order, each with the checkpoint override and every record folder to reuse.
+# queue's order, each with the checkpoint override and every record folder to reuse, and no
+# wait policy of the queue's own.
 set -euo pipefail
 src=$(cd "$(dirname "$0")/../.." && pwd)
 tmp=$(mktemp -d)
@@ -12,7 +13,7 @@ stand_in() {  # $1 path, $2 version suffix
   cat > "$1" <<SH
 #!/bin/sh
 [ "\$1" = --version ] && { echo "regolith 0.1.0 (0123abc$2) GNU 12"; exit 0; }
-echo "\$*" >> "$tmp/calls"
+echo "\$* wait=\${OMP_WAIT_POLICY-unset}" >> "$tmp/calls"
 SH
   chmod +x "$1"
 }
@@ -38,16 +39,18 @@ first=$(head -n 1 "$tmp/calls")
 records=$(find "$src/data/records" -mindepth 1 -maxdepth 1 -type d | wc -l)
 while read -r call; do
   [[ "$call" == *"--checkpoint-interval 300"* ]] || fail "no checkpoint override: $call"
-  # By default two jobs, the cores shared by the runner (a lone specimen gets both): no --threads.
-  [[ "$call" == *"--jobs 2 "* && "$call" != *"--threads"* ]] || fail "not two jobs on shared cores: $call"
+  # The runner alone decides whether threads sleep at barriers (a lone 2-thread cut must spin).
+  [[ "$call" == *" wait=unset" ]] || fail "the queue set OMP_WAIT_POLICY itself: $call"
+  # By default one job on the cores the runner gives it: no --threads.
+  [[ "$call" == *"--jobs 1 "* && "$call" != *"--threads"* ]] || fail "not one job on the runner's cores: $call"
   n=$(grep -o -- "--reuse " <<< "$call" | wc -l)
   [ "$n" = "$records" ] || fail "$n of $records record folders reused: $call"
 done < "$tmp/calls"
 [ "$(wc -l < "$tmp/calls")" = "$(grep -c '^step ' "$src/tools/paper_queue.sh")" ] \
   || fail "not every step ran"
 rm -f "$tmp/calls"
-JOBS=1 THREADS=2 "$src/tools/paper_queue.sh" "$tmp/q3" "$tmp/clean" > /dev/null || fail "JOBS=1 THREADS=2 refused"
+JOBS=2 THREADS=1 "$src/tools/paper_queue.sh" "$tmp/q3" "$tmp/clean" > /dev/null || fail "JOBS=2 THREADS=1 refused"
 while read -r call; do
-  [[ "$call" == *"--jobs 1 --threads 2 "* ]] || fail "JOBS and THREADS not passed: $call"
+  [[ "$call" == *"--jobs 2 --threads 1 "* ]] || fail "JOBS and THREADS not passed: $call"
 done < "$tmp/calls"
 echo "paper_queue_test: ok ($(wc -l < "$tmp/calls") steps)"
