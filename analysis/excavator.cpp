@@ -161,9 +161,10 @@ int runExcavator(const std::string& dir, const ExcavatorOptions& o) {
       "  fundamental earthmoving equation for the study's blade and depth, with the project's\n"
       "  calibrated envelope of the environment (no surcharge, no growing failure zone), on a\n"
       "  planar wedge (an upper bound: it over-predicts a rough blade's passive force); \"(curved)\":\n"
-      "  on a curved failure surface (Lancellotta's lower bound; level ground, a blade leaning back\n"
-      "  no farther than (asin(sin delta / sin phi) + delta) / 2, about 34 deg for the calibrated\n"
-      "  soils and a blade of mu 0.5; nan past it). The two masses bracket what the equation asks for.\n"
+      "  on a curved failure surface (Lancellotta's lower bound on level ground; for a blade leaning\n"
+      "  back past (asin(sin delta / sin phi) + delta) / 2, about 34 deg for the calibrated soils and\n"
+      "  a blade of mu 0.5, a stress discontinuity in the fan's place). The two masses bracket what\n"
+      "  the equation asks for.\n"
       "- Deepest cut: {}.\n",
       kStandardGravity,
       has_depth_axis

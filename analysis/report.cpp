@@ -479,8 +479,7 @@ std::vector<ReportBlock> earthmovingSection(const StudyData& s, const std::strin
                                  f.n > 1 ? fmt::format("{} ± {}", num(f.mean), num(f.sd, 2)) : num(f.mean),
                                  m.n ? num(m.mean) : "-"};
     // Per prediction: the force (weight + cohesion) and the DEM's peak over it; "-" where the
-    // envelope is missing or the surface does not apply (the curved one: a blade leaning back past
-    // its wall zone's principal axes).
+    // envelope is missing or the surface does not apply.
     using tables::FailureSurface;
     for (const auto& [envelopes, surface] : {std::pair{&ours, FailureSurface::planar_wedge},
                                              std::pair{&paper, FailureSurface::planar_wedge},
@@ -517,8 +516,9 @@ std::vector<ReportBlock> earthmovingSection(const StudyData& s, const std::strin
       "a failure zone that grows at low gravity. Its failure surface is a plane, which a rough blade's friction "
       "curves: the last two columns set our envelope on a curved one, the lower-bound stress field of Lancellotta "
       "(2002), turned for a leaning blade as Mylonakis et al. (2007) (normal force on the face Kp gamma d^2 / "
-      "(2 cos lean); cohesion by corresponding states, (Kp - 1) c cot(phi) d / cos lean; '-' where the blade "
-      "leans back past the field's reach, (asin(sin delta / sin phi) + delta) / 2), which the planar wedge "
+      "(2 cos lean); cohesion by corresponding states, (Kp - 1) c cot(phi) d / cos lean; for a blade leaning back "
+      "past (asin(sin delta / sin phi) + delta) / 2, where the fan would turn back, a stress discontinuity "
+      "from the blade's top in its place), which the planar wedge "
       "exceeds most where the soil is dense, the blade rough and upright; where the field's fan closes the two "
       "meet.",
       fmt::join(blades, "; "), ours_note, fmt::join(env_text, "; "))));

@@ -28,8 +28,8 @@ std::map<std::string, Envelope> envelopesFrom(const std::string& mohr_coulomb_cs
 // surcharge q (Pa) unless given.
 // `surface`: the planar wedge of the earthmoving equation (the default, what summary.csv's
 // analytic columns hold), or the lower-bound stress field of a curved failure
-// (lowerBoundCut: NaN where the blade leans back too far for that field, past about 34 deg for
-// the calibrated soils and a blade of mu 0.5).
+// (lowerBoundCut: past about 34 deg of lean for the calibrated soils and a blade of mu 0.5 a
+// stress discontinuity takes the fan's place).
 enum class FailureSurface { planar_wedge, lower_bound };
 EarthmovingForce predictedCut(const Envelope& e, double rho, double g_factor, double void_ratio, double depth,
                               double attack_deg, double blade_mu, double surcharge = 0,

@@ -23,6 +23,29 @@ double wallZoneAngle(double phi, double delta) {
   return 0.5 * (std::asin(std::min(1.0, std::sin(delta) / std::sin(phi))) + delta);
 }
 
+// A stress discontinuity that turns the principal axes by `turn` (radians, > 0) between two
+// zones at failure: the traction on it has obliquity rho, sin rho = sin phi cos(turn), and is
+// the far point of one zone's Mohr circle and the near point of the other's, so the mean
+// stresses stand in the ratio (cos rho - S) / (cos rho + S), S = sin phi sin(turn) (low over
+// high). To first order e^(-2 turn tan phi), the fan's.
+struct Discontinuity {
+  double rho;          // obliquity of the traction on it
+  double mean_ratio;   // mean stress beyond it over before it, < 1
+};
+Discontinuity discontinuity(double phi, double turn) {
+  const double sin_rho = std::sin(phi) * std::cos(turn), s = std::sin(phi) * std::sin(turn);
+  const double cos_rho = std::sqrt(1.0 - sin_rho * sin_rho);
+  return {std::asin(sin_rho), (cos_rho - s) / (cos_rho + s)};
+}
+
+// Where that discontinuity runs from the corner where the face meets the surface: this angle
+// (radians) below the surface, between the Rankine zone (above it) and the wall zone; the
+// Rankine zone's traction on it is its near point, 2 psi = rho + 90 deg + turn from the
+// horizontal major principal stress.
+double discontinuityDip(const Discontinuity& d, double turn) {
+  return std::numbers::pi / 4 - 0.5 * (d.rho + turn);
+}
+
 }  // namespace
 
 EarthmovingForce earthmovingForceAt(const EarthmovingInputs& in, double failure_angle_deg) {
@@ -87,9 +110,14 @@ double lowerBoundPassiveCoefficient(double friction_deg, double wall_friction_de
   // the Rankine zone's (horizontal) to the wall zone's, alpha below the wall's normal, which
   // itself leans lean_deg above the horizontal: theta = alpha - lean.
   const double theta = wallZoneAngle(phi, delta) - wall_lean_deg * kDeg;
-  if (theta < -1e-12) return kNaN;  // a fan turning back: no such field
-  return std::cos(delta) / (1.0 - sp) * (std::cos(delta) + std::sqrt(std::max(0.0, sp * sp - sd * sd))) *
-         std::exp(2.0 * std::max(0.0, theta) * std::tan(phi));
+  const double wall_zone = std::cos(delta) / (1.0 - sp) * (std::cos(delta) + std::sqrt(std::max(0.0, sp * sp - sd * sd)));
+  if (theta >= 0.0) return wall_zone * std::exp(2.0 * theta * std::tan(phi));
+  // Leaning back further, the axes turn the other way, which no fan can do: a discontinuity
+  // from the corner turns them, the mean stress falling across it. It must dip into the soil
+  // above the face, which meets the surface at 90 deg - lean.
+  const Discontinuity d = discontinuity(phi, -theta);
+  if (!(discontinuityDip(d, -theta) < std::numbers::pi / 2 - wall_lean_deg * kDeg)) return kNaN;
+  return wall_zone * d.mean_ratio;
 }
 
 EarthmovingForce lowerBoundCut(const EarthmovingInputs& in) {
@@ -126,8 +154,20 @@ double lowerBoundSurfaceReach(const EarthmovingInputs& in) {
   const double lean_deg = 90.0 - in.rake_deg;
   if (std::isnan(lowerBoundPassiveCoefficient(in.friction_deg, in.blade_friction_deg, lean_deg))) return kNaN;
   const double phi = in.friction_deg * kDeg, delta = std::min(std::abs(in.blade_friction_deg), in.friction_deg) * kDeg;
-  const double alpha = wallZoneAngle(phi, delta);
-  const double theta = std::max(0.0, alpha - lean_deg * kDeg), mu = std::numbers::pi / 4 - phi / 2;
+  const double alpha = wallZoneAngle(phi, delta), lean = lean_deg * kDeg;
+  const double mu = std::numbers::pi / 4 - phi / 2;
+  if (alpha < lean) {
+    // Past the fan: from the tip (d tan lean, -d), the corner at the origin, the slip line runs
+    // at mu above the wall zone's major principal axis (lean - alpha above the horizontal) to
+    // the discontinuity, then at mu above the horizontal through the Rankine zone to the surface.
+    const double turn = lean - alpha, dip = discontinuityDip(discontinuity(phi, turn), turn);
+    const double w = turn + mu, tx = in.depth * std::tan(lean), ty = -in.depth;
+    // tip + s (cos w, sin w) = r (cos dip, -sin dip)
+    const double s = (tx * std::sin(dip) + ty * std::cos(dip)) / -(std::cos(w) * std::sin(dip) + std::sin(w) * std::cos(dip));
+    const double px = tx + s * std::cos(w), py = ty + s * std::sin(w);
+    return px - py / std::tan(mu);
+  }
+  const double theta = alpha - lean;
   // Polar about the blade's top: the slip line leaves the tip (radius d / cos lean) straight
   // across the wall zone, meeting the fan's first ray at 90 deg - phi (sine rule in that
   // triangle), spirals out by e^(theta tan phi), and runs straight up through the Rankine zone at

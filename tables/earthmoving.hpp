@@ -64,8 +64,12 @@ double coulombPassiveCoefficient(double friction_deg, double wall_friction_deg);
 // cannot follow: for a rough wall in a dense soil the wedge, an upper bound, overestimates the
 // passive force by far (its horizontal Kp is 1.8 x this one at phi = 41.8 deg, delta = 26.6 deg,
 // on a vertical wall). A wall rougher than the soil shears in the soil: delta is capped at phi.
-// NaN for phi <= 0, |lean| >= 90 deg, or theta < 0 (a wall leaning back past the wall zone's
-// principal axes, where the fan would have to turn back).
+// A wall leaning back past the wall zone's principal axes (theta < 0, about 34 deg for a blade of
+// mu 0.5 in the calibrated soils) would need the fan to turn back; there a stress discontinuity
+// from the wall's top turns the axes by -theta instead, and exp(2 theta tan phi) becomes the
+// ratio of the mean stresses across it, (cos rho - S) / (cos rho + S), sin rho = sin phi
+// cos(theta), S = sin phi sin(-theta) (equal to first order). NaN for phi <= 0, |lean| >= 90
+// deg, or a discontinuity that would not dip into the soil above the face.
 double lowerBoundPassiveCoefficient(double friction_deg, double wall_friction_deg, double wall_lean_deg = 0.0);
 
 // The force per metre on a blade at in.rake_deg from that stress field, in the parts of
@@ -80,7 +84,7 @@ EarthmovingForce lowerBoundCut(const EarthmovingInputs& in);
 
 // How far ahead of where the blade meets the surface that field's failure surface reaches it:
 // the slip line from the tip, straight across the zone along the blade, a log spiral through the
-// fan, straight at 45 deg - phi/2 through the Rankine zone. The field's geometry is that of a
+// fan (or, past it, a kink at the discontinuity), straight at 45 deg - phi/2 through the Rankine zone. The field's geometry is that of a
 // weightless soil, so the reach depends on neither gravity, cohesion nor surcharge. d cot(45 deg
 // - phi/2) for a smooth vertical blade; where the fan closes, the planar wedge's span. NaN where
 // lowerBoundCut is.

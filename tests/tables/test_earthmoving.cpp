@@ -8,6 +8,7 @@
 #include <limits>
 #include <numbers>
 #include <random>
+#include <tuple>
 #include <unistd.h>
 
 #include <Eigen/Dense>
@@ -84,8 +85,10 @@ TEST(LowerBoundPassive, AFullyRoughWallHasTheClosedFormAndARougherOneShearsInThe
   }
   EXPECT_TRUE(std::isnan(lowerBoundPassiveCoefficient(0.0, 0.0)));
   // A smooth blade leaning back (rake 75 deg): the wall zone's principal axis, along its normal,
-  // lies above the Rankine zone's; no fan turns that way.
-  EXPECT_TRUE(std::isnan(lowerBoundCut({.unit_weight = 1, .depth = 1, .rake_deg = 75, .friction_deg = 30})
+  // lies 15 deg above the Rankine zone's; no fan turns that way, a discontinuity does: Rankine's
+  // 3 times (cos rho - S) / (cos rho + S), sin rho = sin 30 cos 15, S = sin 30 sin 15 (by hand).
+  EXPECT_NEAR(lowerBoundPassiveCoefficient(30.0, 0.0, 15.0), 2.227445, 1e-6);
+  EXPECT_TRUE(std::isnan(lowerBoundCut({.unit_weight = 1, .depth = 1, .rake_deg = 0, .friction_deg = 30})
                              .horizontal));
   EXPECT_TRUE(std::isnan(
       lowerBoundCut({.unit_weight = 1, .depth = 1, .adhesion = 10, .friction_deg = 30}).horizontal));
@@ -163,12 +166,83 @@ TEST(LowerBoundPassive, ALeaningBladeIsTheVerticalOneTurnedAndStaysBelowThePlana
   EXPECT_NEAR(lowerBoundCut(exact).horizontal, earthmovingForce(exact_wedge).horizontal,
               1e-6 * lowerBoundCut(exact).horizontal);
   EXPECT_NEAR(earthmovingForce(exact_wedge).failure_angle_deg, 45.0 - phi / 2.0, 1e-3);
-  // Past it the field does not reach.
-  EarthmovingInputs far = vertical;
-  far.rake_deg = 90.0 - 40.0;
-  EXPECT_TRUE(std::isnan(lowerBoundCut(far).horizontal));
-  EXPECT_TRUE(std::isfinite(lowerBoundPassiveCoefficient(phi, delta, 34.0)));
-  EXPECT_TRUE(std::isnan(lowerBoundPassiveCoefficient(phi, delta, 35.0)));
+  // Past it a discontinuity takes the fan's place: the coefficient goes on falling, continuous
+  // through that lean, and stays below the wedge.
+  const double eps = 1e-7;
+  EXPECT_NEAR(lowerBoundPassiveCoefficient(phi, delta, alpha + eps), lowerBoundPassiveCoefficient(phi, delta, alpha - eps),
+              1e-6);
+  double kp_before = lowerBoundPassiveCoefficient(phi, delta, alpha);
+  for (const double lean : {35.0, 40.0, 45.0, 50.0, 60.0}) {
+    EarthmovingInputs in = vertical;
+    in.rake_deg = 90.0 - lean;
+    EarthmovingInputs with_adhesion = in;
+    with_adhesion.adhesion = in.cohesion * std::tan(delta * kDeg) / std::tan(phi * kDeg);
+    const double kp = lowerBoundPassiveCoefficient(phi, delta, lean);
+    EXPECT_LT(kp, kp_before) << lean;
+    EXPECT_LT(lowerBoundCut(in).horizontal, earthmovingForce(with_adhesion).horizontal) << lean;
+    kp_before = kp;
+  }
+}
+
+namespace {
+// The stress (compression positive) of a zone at failure, mean p, major principal axis at beta
+// (radians from the horizontal).
+Eigen::Matrix2d zoneStress(double p, double beta, double phi) {
+  const double r = p * std::sin(phi), c = std::cos(2 * beta), s = std::sin(2 * beta);
+  return (Eigen::Matrix2d() << p + r * c, r * s, r * s, p - r * c).finished();
+}
+}  // namespace
+
+// A blade leaning back past the fan: the field the coefficient implies is built here from the
+// Mohr-Coulomb zones alone, and checked for what makes it statically admissible.
+TEST(LowerBoundPassive, PastTheFanADiscontinuityJoinsTwoZonesAtFailure) {
+  for (const auto& [phi_deg, delta_deg, lean_deg] :
+       {std::tuple{41.8, std::atan(0.5) / kDeg, 45.0}, {30.0, 20.0, 40.0}, {43.7, 26.6, 60.0}, {35.0, 0.0, 20.0}}) {
+    const double phi = phi_deg * kDeg, delta = delta_deg * kDeg, lean = lean_deg * kDeg;
+    const double kp = lowerBoundPassiveCoefficient(phi_deg, delta_deg, lean_deg);
+    ASSERT_TRUE(std::isfinite(kp));
+    // Under a level surface loaded by 1: Rankine's passive zone, sigma_v = 1, the major axis horizontal.
+    const Eigen::Matrix2d rankine = zoneStress(1.0 / (1.0 - std::sin(phi)), 0.0, phi);
+    EXPECT_NEAR(rankine(1, 1), 1.0, 1e-12);
+    // Along the face (normal n at lean above the horizontal): the traction kp n plus the
+    // friction, kp tan(delta), down the face on the soil rising along it; a zone at failure
+    // carries it with its major axis alpha below n.
+    const Eigen::Vector2d n(std::cos(lean), std::sin(lean)), down(std::sin(lean), -std::cos(lean));
+    const double alpha = 0.5 * (std::asin(std::sin(delta) / std::sin(phi)) + delta);
+    const double p_wall = kp / (std::cos(delta) * (std::cos(delta) + std::sqrt(std::pow(std::sin(phi), 2) -
+                                                                                 std::pow(std::sin(delta), 2))));
+    const Eigen::Matrix2d wall = zoneStress(p_wall, lean - alpha, phi);
+    const Eigen::Vector2d t_face = wall * n;
+    EXPECT_NEAR(t_face.dot(n), kp, 1e-9 * kp) << lean_deg;
+    EXPECT_NEAR(t_face.dot(down), kp * std::tan(delta), 1e-9 * kp) << lean_deg;
+    // The two zones must meet on a line from the blade's top that dips into the soil, between
+    // the surface (dip 0) and the face (dip 90 deg - lean), the traction on it the same from
+    // both sides: a root of the shear components' gap where the normal ones agree too (their
+    // gap only touches zero there: two Mohr circles through one point of the envelope's ray).
+    const auto normal_gap = [&](double dip) {
+      const Eigen::Vector2d m(std::sin(dip), std::cos(dip));
+      return m.dot((rankine - wall) * m);
+    };
+    const auto shear_gap = [&](double dip) {
+      const Eigen::Vector2d m(std::sin(dip), std::cos(dip)), t(std::cos(dip), -std::sin(dip));
+      return t.dot((rankine - wall) * m);
+    };
+    int joins = 0;
+    const int steps = 20000;
+    const double face_dip = std::numbers::pi / 2 - lean;
+    for (int k = 0; k < steps; ++k) {
+      double lo = face_dip * k / steps, hi = face_dip * (k + 1) / steps;
+      if (shear_gap(lo) * shear_gap(hi) > 0) continue;
+      for (int it = 0; it < 100; ++it) {
+        const double mid = 0.5 * (lo + hi);
+        (shear_gap(lo) * shear_gap(mid) <= 0 ? hi : lo) = mid;
+      }
+      if (std::abs(normal_gap(lo)) < 1e-9 * kp) ++joins;
+    }
+    EXPECT_EQ(joins, 1) << phi_deg << " " << delta_deg << " " << lean_deg;
+    // The mean stress falls across it (the fan's e^(2 theta tan phi) < 1, to first order).
+    EXPECT_LT(p_wall, 1.0 / (1.0 - std::sin(phi)));
+  }
 }
 
 TEST(LowerBoundPassive, TheResultantActsAtAThirdOfTheDepthForWeightAndAtHalfForCohesion) {
@@ -322,9 +396,18 @@ TEST(HeapSurcharge, TheCurvedFailureReachesAsFarAsItsSlipLineFromTheTip) {
   // A rough vertical blade: the spiral carries the slip line past Rankine's plane.
   const EarthmovingInputs rough{.depth = d, .blade_friction_deg = delta, .friction_deg = phi};
   EXPECT_GT(lowerBoundSurfaceReach(rough), d / std::tan((45.0 - phi / 2.0) * kDeg));
-  EarthmovingInputs far = rough;
-  far.rake_deg = 90.0 - 40.0;
-  EXPECT_TRUE(std::isnan(lowerBoundSurfaceReach(far)));
+  // Past the fan the slip line kinks at the discontinuity: continuous through the lean where
+  // the fan closes, and at 45 deg of lean (delta = atan 0.5, phi = 41.8) the two straight pieces
+  // by hand: from the tip (0.07, -0.07) at 10.64 + 24.1 deg to the discontinuity dipping 19.22
+  // deg, then at 24.1 deg to the surface.
+  EarthmovingInputs past = rough, before = rough;
+  past.rake_deg = 90.0 - (alpha + 1e-7);
+  before.rake_deg = 90.0 - (alpha - 1e-7);
+  EXPECT_NEAR(lowerBoundSurfaceReach(past), lowerBoundSurfaceReach(before), 1e-8);
+  EarthmovingInputs lean45 = rough;
+  lean45.rake_deg = 45.0;
+  EXPECT_NEAR(lowerBoundSurfaceReach(lean45), 0.2025, 5e-4);
+  EXPECT_LT(lowerBoundSurfaceReach(lean45), lowerBoundSurfaceReach(past));  // leaning back, the surface comes nearer
 
   // A uniform heap over the whole reach: q = gamma h, the field's surcharge term Kp q d, no iteration.
   const Envelope env{phi, 0.0};
@@ -340,7 +423,12 @@ TEST(HeapSurcharge, TheCurvedFailureReachesAsFarAsItsSlipLineFromTheTip) {
   EXPECT_NEAR(c.to_x - c.from_x, lowerBoundSurfaceReach(rough), 1e-12);
   EXPECT_NEAR(c.force.surcharge_part, kp * gamma * h * d, 1e-9 * c.force.surcharge_part);
   EXPECT_LE(c.iterations, 2);
-  EXPECT_TRUE(std::isnan(predictedCutWithHeap(env, rho, g, e, d, 40.0, 0.5, tip, x, rise, FailureSurface::lower_bound).q));
+  // Past the fan (40 deg) the span is the kinked slip line's.
+  const HeapCut leaning = predictedCutWithHeap(env, rho, g, e, d, 40.0, 0.5, tip, x, rise, FailureSurface::lower_bound);
+  EarthmovingInputs at40 = rough;
+  at40.rake_deg = 50.0;
+  EXPECT_NEAR(leaning.to_x - leaning.from_x, lowerBoundSurfaceReach(at40), 1e-12);
+  EXPECT_TRUE(std::isfinite(leaning.q));
 }
 
 TEST(EnvironmentIncrement, RankinesWedgeGivesTheCohesionTermAtEveryGravityAndAFrictionTermInProportionToIt) {
