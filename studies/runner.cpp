@@ -478,8 +478,10 @@ int runJob(const std::string& study_dir, const std::string& job, int threads) {
   throw std::runtime_error(fmt::format("unknown job '{}'", job));
 }
 
-bool passiveWaitNeeded(int jobs, int threads, int cores, bool user_set) {
-  return !user_set && threads > 1 && jobs * threads > cores;
+std::optional<WaitSetting> jobWaitSetting(int jobs, int threads, int cores, bool user_set) {
+  if (user_set || threads <= 1) return std::nullopt;
+  if (jobs * threads > cores) return WaitSetting{"OMP_WAIT_POLICY", "PASSIVE"};
+  return WaitSetting{"GOMP_SPINCOUNT", "10000"};
 }
 
 int busyCores(const std::string& cpu_before, const std::string& cpu_after, int cores) {
@@ -679,10 +681,12 @@ void fitToBusyMachine(const CoreShare& c, int ncpu) {
                  "same for any thread count)",
                  busy, ncpu, c.jobs, c.threads);
   const int free_cores = std::max(1, ncpu - busy);
-  if (passiveWaitNeeded(c.jobs, c.threads, free_cores, std::getenv("OMP_WAIT_POLICY") != nullptr)) {
-    setenv("OMP_WAIT_POLICY", "PASSIVE", 1);  // the jobs inherit it
-    spdlog::info("{} jobs x {} threads exceed the {} free cores: the jobs' threads sleep at barriers "
-                 "(OMP_WAIT_POLICY=PASSIVE) instead of spinning", c.jobs, c.threads, free_cores);
+  const bool user_set = std::getenv("OMP_WAIT_POLICY") != nullptr || std::getenv("GOMP_SPINCOUNT") != nullptr;
+  if (const auto wait = jobWaitSetting(c.jobs, c.threads, free_cores, user_set)) {
+    setenv(wait->name.c_str(), wait->value.c_str(), 1);  // the jobs inherit it
+    if (wait->name == "OMP_WAIT_POLICY")
+      spdlog::info("{} jobs x {} threads exceed the {} free cores: the jobs' threads sleep at barriers "
+                   "(OMP_WAIT_POLICY=PASSIVE) instead of spinning", c.jobs, c.threads, free_cores);
   }
 }
 

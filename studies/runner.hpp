@@ -9,6 +9,7 @@
 //   <study>/<run id>/       run.json, result.json, profile.csv, consolidated.h5, log.txt
 //   <study>/summary.csv ... the study tables
 #include <deque>
+#include <optional>
 #include <string>
 #include <utility>
 #include <vector>
@@ -89,10 +90,18 @@ class EtaEstimate {
   WindowedRate rate_;  // of the share done, from (0, 0)
 };
 
-// Whether the jobs should run with OMP_WAIT_POLICY=PASSIVE: when jobs x threads exceed the
-// cores, a thread spinning at a barrier takes a core from another job's work. One thread a job
-// has no team to wait in, and a user's own OMP_WAIT_POLICY is kept.
-bool passiveWaitNeeded(int jobs, int threads, int cores, bool user_set);
+// How the jobs' OpenMP threads wait at a barrier, as an environment variable for them, where
+// the user set neither OMP_WAIT_POLICY nor GOMP_SPINCOUNT (user_set) and a job has a team to
+// wait in (threads > 1). Jobs x threads beyond the cores: OMP_WAIT_POLICY=PASSIVE, sleep at once
+// (a thread spinning at a barrier takes a core from another job's work). Otherwise
+// GOMP_SPINCOUNT=10000, a short spin, then sleep: on idle cores as fast as libgomp's default
+// spin (300,000), which collapses when other work takes a core mid-study (2 threads, the bench's
+// 10k bed, one busy process beside it: 1.0e6 particle-steps/s against 4.2-4.7e7; alone 5.3-5.7e7
+// against 5.4-6.0e7; PASSIVE 2.6-3.1e7 either way; tests/bench/RESULTS.md).
+struct WaitSetting {
+  std::string name, value;
+};
+std::optional<WaitSetting> jobWaitSetting(int jobs, int threads, int cores, bool user_set);
 
 // Cores at work between two readings of /proc/stat's first ("cpu ...") line, of a machine of
 // `cores`: the share of the time not idle (nor waiting on I/O), rounded; 0 when unreadable.

@@ -42,10 +42,9 @@ cp manifests/paper.toml manifests/consolidation.toml manifests/paper_blade_frict
 rm -rf "$dir/records" && cp -r data/records "$dir/records"
 reuse=()
 for r in "$dir"/records/*/; do reuse+=(--reuse "$r"); done
-# No wait policy of our own: the runner makes a job's threads sleep at barriers only where the
-# jobs' threads outnumber the free cores. A lone two-thread cut made to sleep stepped 4.0e7
-# particle-steps/s against 4.6-7.1e7 spinning (the 2 g cut, alternate minutes on this 2-core
-# machine, 2026-12-25; the bench's 10k bed: 4.95e7 against 6.86e7, tests/bench/RESULTS.md).
+# No wait policy of our own: the runner's (a short spin where the jobs fit the free cores, a
+# sleep where they do not). A lone two-thread cut made to sleep stepped 4.0e7 particle-steps/s
+# against 4.6-7.1e7 spinning (the 2 g cut, 2026-12-25; tests/bench/RESULTS.md).
 log="$dir/paper.log"
 threads=()
 [ -n "${THREADS:-}" ] && threads=(--threads "$THREADS")

@@ -79,11 +79,19 @@ TEST(RunnerEta, ReadsOnlyTheProgressOfTheJobProcessItStarted) {
   EXPECT_FALSE(progressIsFrom(nlohmann::json(), 4242));  // none yet
 }
 
-TEST(RunnerThreads, OversubscribedTeamsSleepAtBarriers) {
-  EXPECT_TRUE(passiveWaitNeeded(2, 2, 2, false));   // 4 threads on 2 cores
-  EXPECT_FALSE(passiveWaitNeeded(1, 2, 2, false));  // fits
-  EXPECT_FALSE(passiveWaitNeeded(4, 1, 2, false));  // single-thread jobs: no barrier to spin at
-  EXPECT_FALSE(passiveWaitNeeded(2, 2, 2, true));   // the user's own setting stands
+namespace {
+std::string waitOf(int jobs, int threads, int cores, bool user_set) {
+  const auto w = jobWaitSetting(jobs, threads, cores, user_set);
+  return w ? w->name + "=" + w->value : "";
+}
+}  // namespace
+
+TEST(RunnerThreads, OversubscribedTeamsSleepAtBarriersAndOthersSpinBriefly) {
+  EXPECT_EQ(waitOf(2, 2, 2, false), "OMP_WAIT_POLICY=PASSIVE");  // 4 threads on 2 cores
+  EXPECT_EQ(waitOf(1, 2, 2, false), "GOMP_SPINCOUNT=10000");     // fits: a short spin, then sleep
+  EXPECT_EQ(waitOf(4, 1, 2, false), "");                         // single-thread jobs: no barrier to wait at
+  EXPECT_EQ(waitOf(2, 2, 2, true), "");                          // the user's own setting stands
+  EXPECT_EQ(waitOf(1, 2, 2, true), "");
 }
 
 TEST(RunnerProgress, AJobsRateIsItsLastMinutesSoAPauseLeavesIt) {
@@ -115,8 +123,9 @@ TEST(RunnerThreads, BusyCoresAreTheShareOfTimeNotIdleBetweenTwoReadings) {
   EXPECT_EQ(busyCores(before, before, 2), 0);       // no time between the readings
   EXPECT_EQ(busyCores("cpu0 1 2 3 4 5 6 7 8", before, 2), 0);  // not the machine's line
   // Two busy cores of 2 take the passive wait for a 2-thread job that would fit an idle machine.
-  EXPECT_FALSE(passiveWaitNeeded(1, 2, 2, false));
-  EXPECT_TRUE(passiveWaitNeeded(1, 2, std::max(1, 2 - busyCores(before, "cpu  945250 3112294 320436 285565 11408 0 4761 0 0 0", 2)), false));
+  EXPECT_EQ(waitOf(1, 2, 2, false), "GOMP_SPINCOUNT=10000");
+  EXPECT_EQ(waitOf(1, 2, std::max(1, 2 - busyCores(before, "cpu  945250 3112294 320436 285565 11408 0 4761 0 0 0", 2)), false),
+            "OMP_WAIT_POLICY=PASSIVE");
 }
 
 TEST(RunFilter, TermsAreRunIdPrefixesOrAxisValues) {
